@@ -1,0 +1,5 @@
+//! `evobiped`: the command-line front end.
+
+fn main() {
+    println!("evobiped {}", env!("CARGO_PKG_VERSION"));
+}

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Every check and test of the project, from a fresh machine: installs what is missing (OpenMPI and
+# libclang for the `mpi` feature, via apt), then formatting, lints (warnings are errors), and all
+# tests with and without the `mpi` feature. CI (.ci/run) calls exactly this script.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+log() { printf '\n=== %s\n' "$*"; }
+
+need_mpi_packages() {
+  command -v mpirun >/dev/null 2>&1 || return 0
+  [ -e /usr/include/x86_64-linux-gnu/openmpi/mpi.h ] || [ -e /usr/lib/x86_64-linux-gnu/openmpi/include/mpi.h ] || return 0
+  ls /usr/lib/llvm-*/lib/clang/*/include/stddef.h >/dev/null 2>&1 || return 0
+  ls /usr/lib/x86_64-linux-gnu/libclang*.so* /usr/lib/llvm-*/lib/libclang*.so* >/dev/null 2>&1 || return 0
+  return 1
+}
+
+if need_mpi_packages; then
+  log "installing OpenMPI and libclang (apt)"
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends \
+    libopenmpi-dev openmpi-bin libclang1-14 libclang-common-14-dev >/dev/null
+fi
+
+# mpirun as root inside CI containers, oversubscribed 2-core machines, loopback only.
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+export OMPI_MCA_rmaps_base_oversubscribe=1
+export OMPI_MCA_btl=self,vader OMPI_MCA_oob_tcp_if_include=lo OMPI_MCA_btl_tcp_if_include=lo
+export CARGO_TERM_COLOR=never
+
+log "cargo fmt --check"
+cargo fmt --all -- --check
+
+log "cargo clippy (all targets, warnings are errors)"
+cargo clippy --workspace --all-targets --locked -- -D warnings
+cargo clippy --workspace --all-targets --locked --features evobiped/mpi -- -D warnings
+
+log "cargo test (no MPI)"
+cargo test --workspace --locked
+
+log "cargo test --features mpi"
+cargo test --workspace --locked --features evobiped/mpi
