@@ -8,7 +8,9 @@
 //! This crate knows nothing of physics or MPI: problems plug in through an evaluator interface
 //! that scores a batch of groups.
 
+pub mod infix;
 pub mod primitives;
+pub mod sexpr;
 pub mod tree;
 
 pub use primitives::{Func, PrimitiveSet, Terminal};
