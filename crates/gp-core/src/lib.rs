@@ -13,5 +13,26 @@ pub mod primitives;
 pub mod sexpr;
 pub mod tree;
 
+// Evolution: initialisation, operators, selection, groups, the engine and its persistence.
+pub mod checkpoint;
+pub mod config;
+pub mod engine;
+pub mod group;
+pub mod init;
+pub mod ops;
+pub mod rng;
+pub mod select;
+pub mod stats;
+
 pub use primitives::{Func, PrimitiveSet, Terminal};
 pub use tree::{Node, NodeKind, Tree, TreeError};
+
+pub use checkpoint::{Checkpoint, CheckpointError};
+pub use config::{ConfigError, GpConfig};
+pub use engine::{
+    Batch, Engine, EngineError, EngineState, EvalError, Evaluation, Evaluator, RayonEvaluator,
+    SerialEvaluator, Termination,
+};
+pub use group::Group;
+pub use select::{Adjust, Selection};
+pub use stats::GenerationStats;

@@ -1,0 +1,302 @@
+//! Run configuration: every GP parameter, with the paper's Table 2 as defaults.
+//!
+//! `GpConfig` is read from TOML by the CLI (unknown keys are an error, missing keys take the
+//! defaults below) and stored in every checkpoint, so a resumed run uses exactly the settings
+//! it started with. [`GpConfig::validate`] reports the first problem with the field's name.
+
+use crate::init::RampSpec;
+use crate::ops::{Limits, MutationSpec};
+use crate::select::{Adjust, Selection};
+use serde::{Deserialize, Serialize};
+
+/// All parameters of a GP run.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct GpConfig {
+    /// Number of groups in the population. Default 1000 (Table 2).
+    pub population_size: usize,
+    /// Number of generations bred after the initial one (generation 0); the run stops when the
+    /// generation counter reaches this. Default 1000 (Table 2).
+    pub generations: u64,
+    /// Largest tree depth (a single node has depth 0). Default 15 (Table 2).
+    pub max_depth: usize,
+    /// Largest tree size in nodes, if limited. Default none.
+    pub max_nodes: Option<usize>,
+    /// Smallest depth of the ramped half-and-half initialisation. Default 2.
+    pub init_depth_min: usize,
+    /// Largest depth of the ramped half-and-half initialisation. Default 6.
+    pub init_depth_max: usize,
+    /// Probability that "grow" places a function (rather than a terminal) at a node above its
+    /// depth limit. Default 0.5 (see [`crate::init`] for why not lil-gp's uniform choice).
+    pub grow_function_prob: f64,
+    /// Attempts at a unique initial tree before a duplicate is accepted. Default 100 (lil-gp).
+    pub init_unique_attempts: usize,
+    /// Probability of crossover for a breeding operation. Default 0.8 (Table 2).
+    pub crossover_prob: f64,
+    /// Probability of reproduction (copy). Default 0.1 (Table 2).
+    pub reproduction_prob: f64,
+    /// Probability of subtree mutation. Default 0.1 (Table 2).
+    pub mutation_prob: f64,
+    /// Probability that a crossover or mutation point is an internal node. Default 0.9 (lil-gp).
+    pub internal_point_prob: f64,
+    /// Smallest depth of a subtree grown by mutation. Default 0.
+    pub mutation_depth_min: usize,
+    /// Largest depth of a subtree grown by mutation. Default 4 (lil-gp).
+    pub mutation_depth_max: usize,
+    /// Parent selection. Default greedy over-selection, Koza's form (Table 2).
+    pub selection: Selection,
+    /// Mapping of fitness to proportionate weights. Default `shift_min`.
+    pub adjust: Adjust,
+    /// Number of best groups copied unchanged into the next generation. Default 0.
+    pub elitism: usize,
+    /// Stop when the best fitness so far reaches this value. Default none.
+    pub fitness_target: Option<f64>,
+    /// Stop when any group of a generation reports success (the paper: 8 walking steps).
+    /// Default true.
+    pub stop_on_success: bool,
+    /// Reuse the evaluation of a group copied unchanged (reproduction, elitism) instead of
+    /// evaluating it again. Only valid for deterministic evaluations. Default true.
+    pub reuse_copied_evaluations: bool,
+}
+
+impl Default for GpConfig {
+    fn default() -> Self {
+        GpConfig {
+            population_size: 1000,
+            generations: 1000,
+            max_depth: 15,
+            max_nodes: None,
+            init_depth_min: 2,
+            init_depth_max: 6,
+            grow_function_prob: 0.5,
+            init_unique_attempts: 100,
+            crossover_prob: 0.8,
+            reproduction_prob: 0.1,
+            mutation_prob: 0.1,
+            internal_point_prob: 0.9,
+            mutation_depth_min: 0,
+            mutation_depth_max: 4,
+            selection: Selection::default(),
+            adjust: Adjust::default(),
+            elitism: 0,
+            fitness_target: None,
+            stop_on_success: true,
+            reuse_copied_evaluations: true,
+        }
+    }
+}
+
+/// A configuration value that cannot be used.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("invalid GP configuration: `{field}` {problem}")]
+pub struct ConfigError {
+    /// The offending field (dotted for nested ones, e.g. `selection.size`).
+    pub field: &'static str,
+    /// What is wrong with it.
+    pub problem: String,
+}
+
+fn err(field: &'static str, problem: impl Into<String>) -> Result<(), ConfigError> {
+    Err(ConfigError {
+        field,
+        problem: problem.into(),
+    })
+}
+
+fn check_prob(field: &'static str, p: f64) -> Result<(), ConfigError> {
+    if !(0.0..=1.0).contains(&p) {
+        return err(field, format!("must be a probability in [0, 1], got {p}"));
+    }
+    Ok(())
+}
+
+impl GpConfig {
+    /// Check every parameter; the error names the first bad field.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        if self.population_size < 2 {
+            return err(
+                "population_size",
+                format!("must be >= 2, got {}", self.population_size),
+            );
+        }
+        if self.population_size > u32::MAX as usize {
+            return err("population_size", "must fit in 32 bits");
+        }
+        if self.max_depth < 1 {
+            return err("max_depth", "must be >= 1");
+        }
+        if self.max_nodes.is_some_and(|m| m < 1) {
+            return err("max_nodes", "must be >= 1 when set");
+        }
+        if self.init_depth_min > self.init_depth_max {
+            return err(
+                "init_depth_min",
+                format!(
+                    "({}) must not exceed init_depth_max ({})",
+                    self.init_depth_min, self.init_depth_max
+                ),
+            );
+        }
+        if self.init_depth_max > self.max_depth {
+            return err(
+                "init_depth_max",
+                format!(
+                    "({}) must not exceed max_depth ({})",
+                    self.init_depth_max, self.max_depth
+                ),
+            );
+        }
+        if self.mutation_depth_min > self.mutation_depth_max {
+            return err("mutation_depth_min", "must not exceed mutation_depth_max");
+        }
+        check_prob("grow_function_prob", self.grow_function_prob)?;
+        check_prob("crossover_prob", self.crossover_prob)?;
+        check_prob("reproduction_prob", self.reproduction_prob)?;
+        check_prob("mutation_prob", self.mutation_prob)?;
+        check_prob("internal_point_prob", self.internal_point_prob)?;
+        let sum = self.crossover_prob + self.reproduction_prob + self.mutation_prob;
+        if (sum - 1.0).abs() > 1e-9 {
+            return err(
+                "crossover_prob",
+                format!("+ reproduction_prob + mutation_prob must be 1 (within 1e-9), got {sum}"),
+            );
+        }
+        if self.init_unique_attempts < 1 {
+            return err("init_unique_attempts", "must be >= 1");
+        }
+        if self.elitism >= self.population_size {
+            return err("elitism", "must be smaller than population_size");
+        }
+        if self.fitness_target.is_some_and(f64::is_nan) {
+            return err("fitness_target", "must not be NaN");
+        }
+        match self.selection {
+            Selection::Tournament { size } => {
+                if size < 1 {
+                    return err("selection.size", "tournament size must be >= 1");
+                }
+            }
+            Selection::OverselectKoza { cutoff, proportion }
+            | Selection::OverselectLilgp { cutoff, proportion } => {
+                if let Some(c) = cutoff {
+                    if !(c > 0.0 && c <= 1.0) {
+                        return err("selection.cutoff", format!("must be in (0, 1], got {c}"));
+                    }
+                }
+                check_prob("selection.proportion", proportion)?;
+            }
+            Selection::Proportionate => {}
+        }
+        Ok(())
+    }
+
+    /// The tree size limits.
+    pub fn limits(&self) -> Limits {
+        Limits {
+            max_depth: self.max_depth,
+            max_nodes: self.max_nodes,
+        }
+    }
+
+    /// The initialisation ramp.
+    pub fn ramp(&self) -> RampSpec {
+        RampSpec {
+            min_depth: self.init_depth_min,
+            max_depth: self.init_depth_max,
+            unique_attempts: self.init_unique_attempts,
+        }
+    }
+
+    /// The mutation settings.
+    pub fn mutation(&self) -> MutationSpec {
+        MutationSpec {
+            min_depth: self.mutation_depth_min,
+            max_depth: self.mutation_depth_max,
+            internal_prob: self.internal_point_prob,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_table_2_and_valid() {
+        let c = GpConfig::default();
+        c.validate().unwrap();
+        assert_eq!(c.population_size, 1000);
+        assert_eq!(c.generations, 1000);
+        assert_eq!(c.max_depth, 15);
+        assert_eq!(
+            (c.crossover_prob, c.reproduction_prob, c.mutation_prob),
+            (0.8, 0.1, 0.1)
+        );
+        assert_eq!(c.elitism, 0);
+        assert!(matches!(
+            c.selection,
+            Selection::OverselectKoza { cutoff: None, .. }
+        ));
+    }
+
+    fn check(edit: impl FnOnce(&mut GpConfig), field: &str) {
+        let mut c = GpConfig::default();
+        edit(&mut c);
+        let e = c.validate().expect_err("should be rejected");
+        assert_eq!(e.field, field, "{e}");
+    }
+
+    #[test]
+    fn bad_values_are_named() {
+        check(|c| c.mutation_prob = -0.1, "mutation_prob");
+        check(|c| c.crossover_prob = 0.7, "crossover_prob");
+        check(|c| c.max_depth = 0, "max_depth");
+        check(|c| c.init_depth_min = 7, "init_depth_min");
+        check(|c| c.init_depth_max = 16, "init_depth_max");
+        check(|c| c.population_size = 1, "population_size");
+        check(|c| c.elitism = 1000, "elitism");
+        check(
+            |c| c.selection = Selection::Tournament { size: 0 },
+            "selection.size",
+        );
+        check(
+            |c| {
+                c.selection = Selection::OverselectLilgp {
+                    cutoff: Some(1.5),
+                    proportion: 0.8,
+                }
+            },
+            "selection.cutoff",
+        );
+        let ok = GpConfig {
+            crossover_prob: 0.8 + 1e-12,
+            ..GpConfig::default()
+        };
+        ok.validate().unwrap();
+    }
+
+    #[test]
+    fn json_round_trip_and_unknown_keys_rejected() {
+        let c = GpConfig {
+            selection: Selection::Tournament { size: 7 },
+            adjust: Adjust::InverseError,
+            ..GpConfig::default()
+        };
+        let s = serde_json::to_string(&c).unwrap();
+        let back: GpConfig = serde_json::from_str(&s).unwrap();
+        assert_eq!(back, c);
+        let partial: GpConfig = serde_json::from_str(r#"{"population_size": 50}"#).unwrap();
+        assert_eq!(partial.population_size, 50);
+        assert_eq!(partial.max_depth, 15);
+        assert!(serde_json::from_str::<GpConfig>(r#"{"populaton_size": 50}"#).is_err());
+        let sel: GpConfig =
+            serde_json::from_str(r#"{"selection": {"method": "overselect_lilgp"}}"#).unwrap();
+        assert_eq!(
+            sel.selection,
+            Selection::OverselectLilgp {
+                cutoff: None,
+                proportion: 0.8
+            }
+        );
+    }
+}

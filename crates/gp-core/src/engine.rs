@@ -1,0 +1,624 @@
+//! The generational engine: initialise, then breed and evaluate one generation per step.
+//!
+//! ```text
+//! init:  ramped half-and-half per position -> evaluate all -> statistics
+//! step:  select + operators on groups (breed) -> evaluate new groups -> statistics
+//! ```
+//!
+//! The engine is a step-able object: [`Engine::init`], [`Engine::step`], [`Engine::state`],
+//! [`Engine::termination`], so the caller can checkpoint between generations
+//! ([`Engine::checkpoint`], [`Engine::from_checkpoint`]) and show progress. Problems plug in
+//! through [`Evaluator`], which scores a batch of groups: [`RayonEvaluator`] runs a `Sync`
+//! per-group function on a local thread pool; a distributed evaluator implements the same trait
+//! elsewhere.
+//!
+//! **Groups and operators.** The chosen operator is applied to every position of the selected
+//! group(s): crossover of two groups is K position-wise crossovers (tree k with tree k of the
+//! same partner, each with its own random points), mutation mutates every tree, reproduction
+//! copies the group. Frozen positions (fixed trees, see [`Engine::freeze`]) are copied through
+//! every operator untouched.
+//!
+//! **Randomness.** Initial tree `k` of group `i` uses `stream(seed, 0, i, INIT.at(k))`;
+//! breeding operation `j` of generation `g` uses `stream(seed, g, j, BREED)` for its operator
+//! choice, parent selection and all its points. Breeding runs in operation order, evaluation
+//! results are placed by index, so a run is a pure function of (config, primitive sets, frozen
+//! trees, seed) whatever the thread count.
+
+use crate::checkpoint::Checkpoint;
+use crate::config::{ConfigError, GpConfig};
+use crate::group::Group;
+use crate::init::{check_primitive_set, PrimitiveSetError, TreeBuilder, UniqueTrees};
+use crate::ops::{crossover, mutate};
+use crate::primitives::PrimitiveSet;
+use crate::rng::{stream, Purpose};
+use crate::select::{rank_key, rank_order, Selector};
+use crate::stats::GenerationStats;
+use crate::tree::Tree;
+use rand::Rng;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::sync::Arc;
+
+/// The result of evaluating one group.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Evaluation {
+    /// Fitness, higher is better; any value (NaN ranks last).
+    pub fitness: f64,
+    /// Problem-defined success (e.g. the walker completed 8 steps); may stop the run.
+    pub success: bool,
+    /// Named extra scores (e.g. `steps`, `distance`) reported in the statistics.
+    pub scores: BTreeMap<String, f64>,
+}
+
+impl Evaluation {
+    /// An evaluation with this fitness, no success and no extra scores.
+    pub fn new(fitness: f64) -> Evaluation {
+        Evaluation {
+            fitness,
+            success: false,
+            scores: BTreeMap::new(),
+        }
+    }
+
+    /// Set the success flag.
+    pub fn with_success(mut self, success: bool) -> Evaluation {
+        self.success = success;
+        self
+    }
+
+    /// Add a named score.
+    pub fn with_score(mut self, name: &str, value: f64) -> Evaluation {
+        self.scores.insert(name.to_string(), value);
+        self
+    }
+}
+
+/// A batch of groups to evaluate, with what a stateless worker needs to reproduce the request.
+#[derive(Clone, Copy, Debug)]
+pub struct Batch<'a> {
+    /// The run seed (for problems that draw from [`crate::rng::stream`] with `Purpose::EVAL`).
+    pub seed: u64,
+    /// The generation being evaluated.
+    pub generation: u64,
+    /// Population index of each group.
+    pub indices: &'a [usize],
+    /// The groups.
+    pub groups: &'a [&'a Group],
+}
+
+/// Why a batch could not be evaluated at all (a single group's failure should instead be
+/// reported as a poor [`Evaluation`]).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("evaluation failed: {0}")]
+pub struct EvalError(pub String);
+
+/// Scores batches of groups; returns one evaluation per group, in order.
+pub trait Evaluator {
+    /// Evaluate every group of `batch`.
+    fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Vec<Evaluation>, EvalError>;
+}
+
+/// Evaluates groups one after another on the calling thread with an `FnMut`.
+pub struct SerialEvaluator<F>(pub F);
+
+impl<F: FnMut(&Group) -> Evaluation> Evaluator for SerialEvaluator<F> {
+    fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Vec<Evaluation>, EvalError> {
+        Ok(batch.groups.iter().map(|g| (self.0)(g)).collect())
+    }
+}
+
+/// Evaluates groups in parallel on a rayon thread pool with a `Sync` per-group function.
+pub struct RayonEvaluator<F> {
+    f: F,
+    pool: Option<Arc<rayon::ThreadPool>>,
+}
+
+impl<F: Fn(&Group) -> Evaluation + Sync + Send> RayonEvaluator<F> {
+    /// Use rayon's global pool.
+    pub fn new(f: F) -> Self {
+        RayonEvaluator { f, pool: None }
+    }
+
+    /// Use the given pool (e.g. one with a fixed number of threads).
+    pub fn with_pool(f: F, pool: Arc<rayon::ThreadPool>) -> Self {
+        RayonEvaluator {
+            f,
+            pool: Some(pool),
+        }
+    }
+}
+
+impl<F: Fn(&Group) -> Evaluation + Sync + Send> Evaluator for RayonEvaluator<F> {
+    fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Vec<Evaluation>, EvalError> {
+        let f = &self.f;
+        // par_iter().collect() keeps input order, so results never depend on scheduling.
+        let run = || batch.groups.par_iter().map(|g| f(g)).collect();
+        Ok(match &self.pool {
+            Some(pool) => pool.install(run),
+            None => run(),
+        })
+    }
+}
+
+/// The best group seen in any generation so far.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct BestSoFar {
+    /// The group.
+    pub group: Group,
+    /// Its evaluation.
+    pub evaluation: Evaluation,
+    /// Generation it was found in.
+    pub generation: u64,
+}
+
+/// Everything that changes during a run; with the config and primitive sets it is all a
+/// checkpoint needs (no generator state: every stream is derived afresh).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct EngineState {
+    /// Run seed.
+    pub seed: u64,
+    /// Generation of `population` (0 = initial); meaningless before `init`.
+    pub generation: u64,
+    /// The current population (empty before `init`).
+    pub population: Vec<Group>,
+    /// Evaluation of each group of `population`.
+    pub evaluations: Vec<Evaluation>,
+    /// Statistics of every generation so far.
+    pub history: Vec<GenerationStats>,
+    /// Best group so far (strictly better fitness replaces it).
+    pub best: Option<BestSoFar>,
+    /// Fixed tree of each frozen position (`None` = evolved).
+    pub frozen: Vec<Option<Tree>>,
+    /// Total number of group evaluations performed.
+    pub evaluations_done: u64,
+    /// Initial trees accepted as duplicates because unique attempts ran out.
+    pub init_duplicates: usize,
+}
+
+/// Why a run stopped.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Termination {
+    /// A group of the current generation reported success.
+    Success,
+    /// The best fitness so far reached `fitness_target`.
+    FitnessTarget,
+    /// The generation counter reached `generations`.
+    GenerationLimit,
+}
+
+/// Errors of engine construction and stepping.
+#[derive(Debug, thiserror::Error)]
+pub enum EngineError {
+    /// The configuration is invalid.
+    #[error(transparent)]
+    Config(#[from] ConfigError),
+    /// A primitive set is unusable.
+    #[error(transparent)]
+    Primitives(#[from] PrimitiveSetError),
+    /// No primitive sets were given.
+    #[error("at least one primitive set (sub-population) is required")]
+    NoPositions,
+    /// The evaluator failed.
+    #[error(transparent)]
+    Eval(#[from] EvalError),
+    /// The evaluator returned the wrong number of evaluations.
+    #[error("evaluator returned {got} evaluations for {expected} groups")]
+    WrongCount {
+        /// Groups in the batch.
+        expected: usize,
+        /// Evaluations returned.
+        got: usize,
+    },
+    /// `step` before `init`.
+    #[error("the engine has not been initialised")]
+    NotInitialised,
+    /// `init` or `freeze` after `init`.
+    #[error("the engine is already initialised")]
+    AlreadyInitialised,
+    /// A frozen tree is invalid for its position.
+    #[error("frozen tree for position {position}: {problem}")]
+    BadFrozen {
+        /// The position.
+        position: usize,
+        /// What is wrong.
+        problem: String,
+    },
+    /// A checkpoint's contents are inconsistent.
+    #[error("inconsistent engine state: {0}")]
+    Inconsistent(String),
+}
+
+/// One member of a new population before evaluation.
+#[derive(Clone, Debug)]
+pub struct Offspring {
+    /// The group.
+    pub group: Group,
+    /// Index of the parent this group is an exact copy of, if it is one (reproduction,
+    /// elitism, or crossover whose every position fell back to the parent).
+    pub copy_of: Option<usize>,
+}
+
+/// Breed generation `generation` from `parents` with fitness `fitness`: elitism, then
+/// operations chosen by `crossover_prob` / `reproduction_prob` / `mutation_prob` until the
+/// population is full (the second child of the last crossover is dropped if there is no room).
+/// `frozen[k]` positions are copied unchanged.
+pub fn breed(
+    config: &GpConfig,
+    prims: &[PrimitiveSet],
+    frozen: &[bool],
+    parents: &[Group],
+    fitness: &[f64],
+    seed: u64,
+    generation: u64,
+) -> Vec<Offspring> {
+    let n = config.population_size;
+    let limits = config.limits();
+    let mspec = config.mutation();
+    let builders: Vec<TreeBuilder<'_>> = prims
+        .iter()
+        .map(|p| TreeBuilder::new(p, config.grow_function_prob))
+        .collect();
+    let selector = Selector::new(&config.selection, config.adjust, fitness);
+    let mut out = Vec::with_capacity(n);
+    for &i in rank_order(fitness).iter().take(config.elitism.min(n)) {
+        out.push(Offspring {
+            group: parents[i as usize].clone(),
+            copy_of: Some(i as usize),
+        });
+    }
+    let mut op = 0u64;
+    while out.len() < n {
+        let rng = &mut stream(seed, generation, op, Purpose::BREED);
+        op += 1;
+        let u: f64 = rng.random();
+        if u < config.crossover_prob {
+            let ia = selector.pick(rng);
+            let ib = selector.pick(rng);
+            let (a, b) = (&parents[ia], &parents[ib]);
+            let mut t1 = Vec::with_capacity(a.len());
+            let mut t2 = Vec::with_capacity(a.len());
+            let (mut all_a, mut all_b) = (true, true);
+            for ((ta, tb), &fixed) in a.trees.iter().zip(&b.trees).zip(frozen) {
+                if fixed {
+                    t1.push(ta.clone());
+                    t2.push(tb.clone());
+                    continue;
+                }
+                let (c1, c2, pts) = crossover(rng, ta, tb, config.internal_point_prob, &limits);
+                all_a &= pts.a_copied;
+                all_b &= pts.b_copied;
+                t1.push(c1);
+                t2.push(c2);
+            }
+            out.push(Offspring {
+                group: Group::new(t1),
+                copy_of: all_a.then_some(ia),
+            });
+            if out.len() < n {
+                out.push(Offspring {
+                    group: Group::new(t2),
+                    copy_of: all_b.then_some(ib),
+                });
+            }
+        } else if u < config.crossover_prob + config.reproduction_prob {
+            let ia = selector.pick(rng);
+            out.push(Offspring {
+                group: parents[ia].clone(),
+                copy_of: Some(ia),
+            });
+        } else {
+            let ia = selector.pick(rng);
+            let a = &parents[ia];
+            let trees = a
+                .trees
+                .iter()
+                .enumerate()
+                .map(|(k, t)| {
+                    if frozen[k] {
+                        t.clone()
+                    } else {
+                        mutate(rng, t, &builders[k], &mspec, &limits).0
+                    }
+                })
+                .collect();
+            out.push(Offspring {
+                group: Group::new(trees),
+                copy_of: None,
+            });
+        }
+    }
+    out
+}
+
+/// A generational GP run over groups of K trees.
+#[derive(Clone, Debug)]
+pub struct Engine {
+    config: GpConfig,
+    prims: Vec<PrimitiveSet>,
+    state: EngineState,
+}
+
+impl Engine {
+    /// A new, uninitialised engine with one primitive set per position (K = `prims.len()`).
+    pub fn new(
+        config: GpConfig,
+        prims: Vec<PrimitiveSet>,
+        seed: u64,
+    ) -> Result<Engine, EngineError> {
+        config.validate()?;
+        if prims.is_empty() {
+            return Err(EngineError::NoPositions);
+        }
+        for (k, p) in prims.iter().enumerate() {
+            check_primitive_set(p, k)?;
+        }
+        let k = prims.len();
+        Ok(Engine {
+            config,
+            prims,
+            state: EngineState {
+                seed,
+                generation: 0,
+                population: Vec::new(),
+                evaluations: Vec::new(),
+                history: Vec::new(),
+                best: None,
+                frozen: vec![None; k],
+                evaluations_done: 0,
+                init_duplicates: 0,
+            },
+        })
+    }
+
+    /// Fix position `position` to `tree` in every group (not evolved). Only before `init`.
+    pub fn freeze(&mut self, position: usize, tree: Tree) -> Result<(), EngineError> {
+        if self.is_initialised() {
+            return Err(EngineError::AlreadyInitialised);
+        }
+        let bad = |problem: String| EngineError::BadFrozen { position, problem };
+        let prims = self
+            .prims
+            .get(position)
+            .ok_or_else(|| bad(format!("only {} positions exist", self.prims.len())))?;
+        tree.validate(prims.num_vars())
+            .map_err(|e| bad(e.to_string()))?;
+        self.state.frozen[position] = Some(tree);
+        Ok(())
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &GpConfig {
+        &self.config
+    }
+
+    /// The primitive set of each position.
+    pub fn primitive_sets(&self) -> &[PrimitiveSet] {
+        &self.prims
+    }
+
+    /// The run state (population, evaluations, statistics, best so far, ...).
+    pub fn state(&self) -> &EngineState {
+        &self.state
+    }
+
+    /// True once `init` has run.
+    pub fn is_initialised(&self) -> bool {
+        !self.state.population.is_empty()
+    }
+
+    /// Statistics of the current generation.
+    pub fn last_stats(&self) -> Option<&GenerationStats> {
+        self.state.history.last()
+    }
+
+    /// Build and evaluate generation 0.
+    pub fn init(&mut self, evaluator: &mut dyn Evaluator) -> Result<&GenerationStats, EngineError> {
+        if self.is_initialised() {
+            return Err(EngineError::AlreadyInitialised);
+        }
+        let n = self.config.population_size;
+        let (limits, ramp) = (self.config.limits(), self.config.ramp());
+        let seed = self.state.seed;
+        let mut columns: Vec<Vec<Tree>> = Vec::with_capacity(self.prims.len());
+        let mut duplicates = 0;
+        for (k, prims) in self.prims.iter().enumerate() {
+            if let Some(t) = &self.state.frozen[k] {
+                columns.push(vec![t.clone(); n]);
+                continue;
+            }
+            let builder = TreeBuilder::new(prims, self.config.grow_function_prob);
+            let mut unique = UniqueTrees::default();
+            let column = (0..n)
+                .map(|i| {
+                    let rng = &mut stream(seed, 0, i as u64, Purpose::INIT.at(k));
+                    unique.ramped_tree(rng, &builder, &ramp, &limits, i)
+                })
+                .collect();
+            duplicates += unique.duplicates_accepted;
+            columns.push(column);
+        }
+        // Transpose the per-position columns into groups.
+        let mut columns: Vec<_> = columns.into_iter().map(Vec::into_iter).collect();
+        let population: Vec<Group> = (0..n)
+            .map(|_| Group::new(columns.iter_mut().filter_map(Iterator::next).collect()))
+            .collect();
+        let indices: Vec<usize> = (0..n).collect();
+        let evaluations = self.evaluate(evaluator, 0, &population, &indices)?;
+        self.state.init_duplicates = duplicates;
+        self.commit(0, population, evaluations, n);
+        Ok(self.state.history.last().expect("just recorded"))
+    }
+
+    /// Breed and evaluate the next generation. The state is unchanged if evaluation fails.
+    pub fn step(&mut self, evaluator: &mut dyn Evaluator) -> Result<&GenerationStats, EngineError> {
+        if !self.is_initialised() {
+            return Err(EngineError::NotInitialised);
+        }
+        let generation = self.state.generation + 1;
+        let frozen: Vec<bool> = self.state.frozen.iter().map(Option::is_some).collect();
+        let fitness: Vec<f64> = self.state.evaluations.iter().map(|e| e.fitness).collect();
+        let offspring = breed(
+            &self.config,
+            &self.prims,
+            &frozen,
+            &self.state.population,
+            &fitness,
+            self.state.seed,
+            generation,
+        );
+        let reuse = self.config.reuse_copied_evaluations;
+        let todo: Vec<usize> = (0..offspring.len())
+            .filter(|&i| !reuse || offspring[i].copy_of.is_none())
+            .collect();
+        let mut evaluations: Vec<Option<Evaluation>> = vec![None; offspring.len()];
+        if reuse {
+            for (i, o) in offspring.iter().enumerate() {
+                if let Some(p) = o.copy_of {
+                    evaluations[i] = Some(self.state.evaluations[p].clone());
+                }
+            }
+        }
+        let population: Vec<Group> = offspring.into_iter().map(|o| o.group).collect();
+        let fresh = self.evaluate(evaluator, generation, &population, &todo)?;
+        for (&i, e) in todo.iter().zip(fresh) {
+            evaluations[i] = Some(e);
+        }
+        let evaluations = evaluations
+            .into_iter()
+            .map(|e| e.expect("every group is evaluated or reused"))
+            .collect();
+        self.commit(generation, population, evaluations, todo.len());
+        Ok(self.state.history.last().expect("just recorded"))
+    }
+
+    /// Why the run should stop now, if it should.
+    pub fn termination(&self) -> Option<Termination> {
+        if !self.is_initialised() {
+            return None;
+        }
+        if self.config.stop_on_success && self.state.evaluations.iter().any(|e| e.success) {
+            return Some(Termination::Success);
+        }
+        if let (Some(target), Some(best)) = (self.config.fitness_target, &self.state.best) {
+            if rank_key(best.evaluation.fitness) >= target {
+                return Some(Termination::FitnessTarget);
+            }
+        }
+        if self.state.generation >= self.config.generations {
+            return Some(Termination::GenerationLimit);
+        }
+        None
+    }
+
+    /// Initialise if needed, then step until a termination criterion holds.
+    pub fn run(&mut self, evaluator: &mut dyn Evaluator) -> Result<Termination, EngineError> {
+        if !self.is_initialised() {
+            self.init(evaluator)?;
+        }
+        loop {
+            if let Some(t) = self.termination() {
+                return Ok(t);
+            }
+            self.step(evaluator)?;
+        }
+    }
+
+    /// A snapshot of everything needed to resume this run exactly.
+    pub fn checkpoint(&self) -> Checkpoint {
+        Checkpoint {
+            config: self.config.clone(),
+            prims: self.prims.clone(),
+            state: self.state.clone(),
+        }
+    }
+
+    /// Resume from a snapshot; the continued run equals one that never stopped.
+    pub fn from_checkpoint(ck: Checkpoint) -> Result<Engine, EngineError> {
+        let mut engine = Engine::new(ck.config, ck.prims, ck.state.seed)?;
+        let s = &ck.state;
+        let k = engine.prims.len();
+        let n = engine.config.population_size;
+        let bad = |m: String| Err(EngineError::Inconsistent(m));
+        if s.frozen.len() != k {
+            return bad(format!(
+                "{} frozen entries for {k} positions",
+                s.frozen.len()
+            ));
+        }
+        if !s.population.is_empty() {
+            if s.population.len() != n || s.evaluations.len() != n {
+                return bad(format!(
+                    "{} groups and {} evaluations for population size {n}",
+                    s.population.len(),
+                    s.evaluations.len()
+                ));
+            }
+            for (i, g) in s.population.iter().enumerate() {
+                if g.len() != k {
+                    return bad(format!("group {i} has {} trees, expected {k}", g.len()));
+                }
+                for (pos, t) in g.trees.iter().enumerate() {
+                    if let Err(e) = t.validate(engine.prims[pos].num_vars()) {
+                        return bad(format!("group {i} position {pos}: {e}"));
+                    }
+                }
+            }
+        }
+        engine.state = ck.state;
+        Ok(engine)
+    }
+
+    fn evaluate(
+        &self,
+        evaluator: &mut dyn Evaluator,
+        generation: u64,
+        population: &[Group],
+        indices: &[usize],
+    ) -> Result<Vec<Evaluation>, EngineError> {
+        let groups: Vec<&Group> = indices.iter().map(|&i| &population[i]).collect();
+        let batch = Batch {
+            seed: self.state.seed,
+            generation,
+            indices,
+            groups: &groups,
+        };
+        let out = evaluator.evaluate(&batch)?;
+        if out.len() != indices.len() {
+            return Err(EngineError::WrongCount {
+                expected: indices.len(),
+                got: out.len(),
+            });
+        }
+        Ok(out)
+    }
+
+    fn commit(
+        &mut self,
+        generation: u64,
+        population: Vec<Group>,
+        evaluations: Vec<Evaluation>,
+        evaluated: usize,
+    ) {
+        let stats = GenerationStats::compute(generation, &population, &evaluations, evaluated);
+        let bi = stats.best_index;
+        let better = self
+            .state
+            .best
+            .as_ref()
+            .is_none_or(|b| rank_key(evaluations[bi].fitness) > rank_key(b.evaluation.fitness));
+        if better {
+            self.state.best = Some(BestSoFar {
+                group: population[bi].clone(),
+                evaluation: evaluations[bi].clone(),
+                generation,
+            });
+        }
+        self.state.generation = generation;
+        self.state.population = population;
+        self.state.evaluations = evaluations;
+        self.state.evaluations_done += evaluated as u64;
+        self.state.history.push(stats);
+    }
+}

@@ -1,0 +1,428 @@
+//! Parent selection: greedy over-selection (two forms), tournament, fitness-proportionate.
+//!
+//! **Fitness convention.** The engine maximises [`crate::Evaluation::fitness`] (higher is
+//! better; any real value, negative included). A NaN fitness ranks below everything. Rank-based
+//! methods (tournament, the over-selection group boundary by count) use that order directly,
+//! ties broken by population index so the order is deterministic. Proportionate methods need
+//! non-negative weights, given by [`Adjust`]:
+//! - [`Adjust::ShiftMin`] (default): `a = f - min f` over the population, so the worst gets 0
+//!   and the scale of `f` (e.g. the walker's `10 x distance + 100 x steps`) is kept;
+//! - [`Adjust::InverseError`]: for problems whose fitness is minus an error
+//!   (`f = -standardized`), Koza's adjusted fitness `a = 1 / (1 + standardized)`.
+//!
+//! Non-finite adjusted values become 0. If every weight in a wheel (or wheel segment) is zero,
+//! that wheel picks uniformly.
+//!
+//! **Greedy over-selection, two forms.** Both sort the population best first, split it into a
+//! "group I" and the rest, and spin one roulette wheel whose intervals are the adjusted fitness
+//! scaled so group I holds `proportion` (0.8) of the wheel and the rest `1 - proportion` —
+//! i.e. group I is chosen 80 % of the time and selection inside each group is proportionate.
+//! They differ only in where group I ends:
+//! - [`Selection::OverselectKoza`] (Koza 1992, ECJ): the best `cutoff x N` individuals *by count*;
+//! - [`Selection::OverselectLilgp`] (lil-gp 1.0's `fitness_overselect`): the best individuals
+//!   holding the first `cutoff` fraction of the total adjusted fitness *mass* (the individual
+//!   that crosses the boundary is included).
+//!
+//! In both, `cutoff` defaults to lil-gp's `320 / N` (0.32 at N = 1000), capped at 1.
+
+use crate::rng::GpRng;
+use rand::Rng;
+use serde::{Deserialize, Serialize};
+
+/// A parent selection method.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "method", rename_all = "snake_case", deny_unknown_fields)]
+pub enum Selection {
+    /// Koza's greedy over-selection: the top `cutoff` fraction by count gets `proportion` of the
+    /// picks; proportionate within each group.
+    OverselectKoza {
+        /// Fraction of the population in group I; `None` = `320 / population` (capped at 1).
+        #[serde(default)]
+        cutoff: Option<f64>,
+        /// Share of picks from group I (default 0.8).
+        #[serde(default = "default_proportion")]
+        proportion: f64,
+    },
+    /// lil-gp's greedy over-selection: group I holds the top `cutoff` of the total adjusted
+    /// fitness; wheel intervals scaled to `proportion` / `1 - proportion`; one spin.
+    OverselectLilgp {
+        /// Fraction of the total adjusted fitness in group I; `None` = `320 / population`.
+        #[serde(default)]
+        cutoff: Option<f64>,
+        /// Share of the wheel given to group I (default 0.8).
+        #[serde(default = "default_proportion")]
+        proportion: f64,
+    },
+    /// Tournament: the best of `size` individuals drawn uniformly with replacement.
+    Tournament {
+        /// Tournament size k (>= 1).
+        size: usize,
+    },
+    /// Fitness-proportionate (roulette wheel) over adjusted fitness.
+    Proportionate,
+}
+
+fn default_proportion() -> f64 {
+    0.8
+}
+
+impl Default for Selection {
+    fn default() -> Self {
+        Selection::OverselectKoza {
+            cutoff: None,
+            proportion: 0.8,
+        }
+    }
+}
+
+/// How raw fitness (higher is better) maps to non-negative proportionate weights.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Adjust {
+    /// `a = f - min f`.
+    #[default]
+    ShiftMin,
+    /// `a = 1 / (1 + max(0, -f))`: Koza's adjusted fitness when `f` is minus an error.
+    InverseError,
+}
+
+/// The sort key of a fitness: NaN ranks below everything.
+#[inline]
+pub fn rank_key(f: f64) -> f64 {
+    if f.is_nan() {
+        f64::NEG_INFINITY
+    } else {
+        f
+    }
+}
+
+/// Adjusted (non-negative, finite) fitness of every individual.
+pub fn adjusted_fitness(adjust: Adjust, fitness: &[f64]) -> Vec<f64> {
+    let clean = |a: f64| if a.is_finite() && a > 0.0 { a } else { 0.0 };
+    match adjust {
+        Adjust::ShiftMin => {
+            let min = fitness
+                .iter()
+                .map(|&f| rank_key(f))
+                .filter(|f| f.is_finite())
+                .fold(f64::INFINITY, f64::min);
+            fitness.iter().map(|&f| clean(rank_key(f) - min)).collect()
+        }
+        Adjust::InverseError => fitness
+            .iter()
+            .map(|&f| clean(1.0 / (1.0 + (-rank_key(f)).max(0.0))))
+            .collect(),
+    }
+}
+
+/// Indices sorted best first (ties by index).
+pub fn rank_order(fitness: &[f64]) -> Vec<u32> {
+    let mut order: Vec<u32> = (0..fitness.len() as u32).collect();
+    order.sort_by(|&a, &b| {
+        rank_key(fitness[b as usize])
+            .total_cmp(&rank_key(fitness[a as usize]))
+            .then(a.cmp(&b))
+    });
+    order
+}
+
+/// A selection method prepared for one generation's fitness values; `pick` is O(log N).
+#[derive(Clone, Debug)]
+pub struct Selector {
+    method: Prepared,
+}
+
+#[derive(Clone, Debug)]
+enum Prepared {
+    /// Roulette wheel over `order` with cumulative interval ends `cum`.
+    Wheel { order: Vec<u32>, cum: Vec<f64> },
+    /// Tournament of `size` using each individual's rank (0 = best).
+    Tournament { size: usize, rank: Vec<u32> },
+}
+
+impl Selector {
+    /// Prepare `selection` for a population with these fitness values (non-empty).
+    pub fn new(selection: &Selection, adjust: Adjust, fitness: &[f64]) -> Selector {
+        let n = fitness.len();
+        assert!(n > 0, "selection from an empty population");
+        let method = match *selection {
+            Selection::Tournament { size } => {
+                let order = rank_order(fitness);
+                let mut rank = vec![0u32; n];
+                for (r, &i) in order.iter().enumerate() {
+                    rank[i as usize] = r as u32;
+                }
+                Prepared::Tournament {
+                    size: size.max(1),
+                    rank,
+                }
+            }
+            Selection::Proportionate => {
+                let order: Vec<u32> = (0..n as u32).collect();
+                let adj = adjusted_fitness(adjust, fitness);
+                Prepared::Wheel {
+                    cum: wheel(&adj, &[(0..n, 1.0)]),
+                    order,
+                }
+            }
+            Selection::OverselectKoza { cutoff, proportion }
+            | Selection::OverselectLilgp { cutoff, proportion } => {
+                let order = rank_order(fitness);
+                let adj_raw = adjusted_fitness(adjust, fitness);
+                let adj: Vec<f64> = order.iter().map(|&i| adj_raw[i as usize]).collect();
+                let cutoff = cutoff.unwrap_or(320.0 / n as f64).clamp(0.0, 1.0);
+                let split = if matches!(selection, Selection::OverselectKoza { .. }) {
+                    ((cutoff * n as f64).round() as usize).clamp(1, n)
+                } else {
+                    mass_split(&adj, cutoff)
+                };
+                let segments = if split == n {
+                    vec![(0..n, 1.0)]
+                } else {
+                    vec![(0..split, proportion), (split..n, 1.0 - proportion)]
+                };
+                Prepared::Wheel {
+                    cum: wheel(&adj, &segments),
+                    order,
+                }
+            }
+        };
+        Selector { method }
+    }
+
+    /// Pick one individual's index.
+    pub fn pick(&self, rng: &mut GpRng) -> usize {
+        match &self.method {
+            Prepared::Wheel { order, cum } => {
+                let total = *cum.last().expect("non-empty");
+                let u = rng.random::<f64>() * total;
+                let k = cum.partition_point(|&c| c <= u).min(cum.len() - 1);
+                order[k] as usize
+            }
+            Prepared::Tournament { size, rank } => {
+                let n = rank.len();
+                let mut best = rng.random_range(0..n);
+                for _ in 1..*size {
+                    let c = rng.random_range(0..n);
+                    if rank[c] < rank[best] {
+                        best = c;
+                    }
+                }
+                best
+            }
+        }
+    }
+}
+
+/// Size of lil-gp's group I: the shortest best-first prefix whose adjusted fitness reaches
+/// `cutoff` of the total (at least one individual). With zero total mass, fall back to the
+/// count form so the split is still meaningful.
+fn mass_split(adj_sorted: &[f64], cutoff: f64) -> usize {
+    let n = adj_sorted.len();
+    let total: f64 = adj_sorted.iter().sum();
+    if total <= 0.0 {
+        return ((cutoff * n as f64).round() as usize).clamp(1, n);
+    }
+    let target = cutoff * total;
+    let mut acc = 0.0;
+    for (k, &a) in adj_sorted.iter().enumerate() {
+        acc += a;
+        if acc >= target {
+            return k + 1;
+        }
+    }
+    n
+}
+
+/// Cumulative interval ends of a wheel over `weights`, where each segment's intervals are
+/// scaled to sum to its share (uniform within a segment whose weights are all zero).
+fn wheel(weights: &[f64], segments: &[(std::ops::Range<usize>, f64)]) -> Vec<f64> {
+    let mut cum = Vec::with_capacity(weights.len());
+    let mut acc = 0.0;
+    for (range, share) in segments {
+        let sum: f64 = weights[range.clone()].iter().sum();
+        let len = range.len() as f64;
+        for &w in &weights[range.clone()] {
+            acc += if sum > 0.0 {
+                share * w / sum
+            } else {
+                share / len
+            };
+            cum.push(acc);
+        }
+    }
+    cum
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rng::{stream, Purpose};
+
+    /// Pearson chi-square of observed counts against expected probabilities (cells with
+    /// tiny expectation merged into one so the statistic is well behaved).
+    fn chi_square(counts: &[usize], probs: &[f64], draws: usize) -> (f64, usize) {
+        let mut stat = 0.0;
+        let mut cells = 0;
+        let (mut oc, mut ec) = (0.0, 0.0);
+        for (&c, &p) in counts.iter().zip(probs) {
+            let e = p * draws as f64;
+            if e < 5.0 {
+                oc += c as f64;
+                ec += e;
+                continue;
+            }
+            stat += (c as f64 - e).powi(2) / e;
+            cells += 1;
+        }
+        if ec > 0.0 {
+            stat += (oc - ec).powi(2) / ec.max(1e-9);
+            cells += 1;
+        }
+        (stat, cells - 1)
+    }
+
+    /// Upper bound on chi-square with `df` degrees of freedom that a correct sampler exceeds
+    /// with probability well under 1e-4 (Wilson-Hilferty with z = 4).
+    fn chi_bound(df: usize) -> f64 {
+        let k = df as f64;
+        let z = 4.0;
+        k * (1.0 - 2.0 / (9.0 * k) + z * (2.0 / (9.0 * k)).sqrt()).powi(3)
+    }
+
+    fn frequencies(sel: &Selector, n: usize, draws: usize, seed: u64) -> Vec<usize> {
+        let mut rng = stream(seed, 0, 0, Purpose::BREED);
+        let mut counts = vec![0; n];
+        for _ in 0..draws {
+            counts[sel.pick(&mut rng)] += 1;
+        }
+        counts
+    }
+
+    /// Fitness of a shuffled population so index order is not rank order.
+    fn shuffled_fitness(n: usize) -> Vec<f64> {
+        (0..n).map(|i| ((i * 37) % n) as f64 * 0.5 - 3.0).collect()
+    }
+
+    #[test]
+    fn koza_overselection_gives_top_group_eighty_percent() {
+        let n = 1000;
+        let fit = shuffled_fitness(n);
+        let sel = Selector::new(&Selection::default(), Adjust::ShiftMin, &fit);
+        let draws = 200_000;
+        let counts = frequencies(&sel, n, draws, 11);
+        let order = rank_order(&fit);
+        let top: usize = order[..320].iter().map(|&i| counts[i as usize]).sum();
+        // Binomial(draws, 0.8): sd = sqrt(draws * 0.16) ~ 179; allow 4 sd.
+        let p = top as f64 / draws as f64;
+        assert!((top as f64 - 0.8 * draws as f64).abs() < 4.0 * 179.0, "{p}");
+        // Within group I the picks are proportionate to adjusted fitness.
+        let adj = adjusted_fitness(Adjust::ShiftMin, &fit);
+        let s1: f64 = order[..320].iter().map(|&i| adj[i as usize]).sum();
+        let s2: f64 = order[320..].iter().map(|&i| adj[i as usize]).sum();
+        let probs: Vec<f64> = (0..n)
+            .map(|i| {
+                let r = order.iter().position(|&j| j as usize == i).unwrap();
+                if r < 320 {
+                    0.8 * adj[i] / s1
+                } else {
+                    0.2 * adj[i] / s2
+                }
+            })
+            .collect();
+        let (stat, df) = chi_square(&counts, &probs, draws);
+        assert!(stat < chi_bound(df), "chi2 {stat} df {df}");
+    }
+
+    #[test]
+    fn lilgp_overselection_splits_by_fitness_mass() {
+        // Ten individuals with adjusted fitness 9..0 (ShiftMin of 9..0): total 45; the top
+        // 32 % of the mass is 14.4, reached by 9 + 8 = 17 -> group I = the best two.
+        let fit: Vec<f64> = (0..10).map(|i| 9.0 - i as f64).collect();
+        let sel = Selector::new(
+            &Selection::OverselectLilgp {
+                cutoff: Some(0.32),
+                proportion: 0.8,
+            },
+            Adjust::ShiftMin,
+            &fit,
+        );
+        let draws = 100_000;
+        let counts = frequencies(&sel, 10, draws, 12);
+        let mut probs = vec![0.0; 10];
+        probs[0] = 0.8 * 9.0 / 17.0;
+        probs[1] = 0.8 * 8.0 / 17.0;
+        for (i, p) in probs.iter_mut().enumerate().skip(2) {
+            *p = 0.2 * (9 - i) as f64 / 28.0;
+        }
+        let (stat, df) = chi_square(&counts, &probs, draws);
+        assert!(
+            stat < chi_bound(df),
+            "chi2 {stat} df {df} counts {counts:?}"
+        );
+        assert_eq!(counts[9], 0, "zero adjusted fitness is never picked");
+        // The Koza form with the same cutoff takes 3 by count instead.
+        let koza = Selector::new(
+            &Selection::OverselectKoza {
+                cutoff: Some(0.32),
+                proportion: 0.8,
+            },
+            Adjust::ShiftMin,
+            &fit,
+        );
+        let counts = frequencies(&koza, 10, draws, 13);
+        let top3: usize = counts[..3].iter().sum();
+        assert!((top3 as f64 / draws as f64 - 0.8).abs() < 0.01);
+    }
+
+    #[test]
+    fn tournament_matches_rank_probabilities() {
+        let n = 50;
+        let fit = shuffled_fitness(n);
+        let k = 3;
+        let sel = Selector::new(&Selection::Tournament { size: k }, Adjust::ShiftMin, &fit);
+        let draws = 100_000;
+        let counts = frequencies(&sel, n, draws, 14);
+        let order = rank_order(&fit);
+        let mut probs = vec![0.0; n];
+        for (r, &i) in order.iter().enumerate() {
+            // P(best of k draws has rank r) = ((N - r)^k - (N - r - 1)^k) / N^k.
+            let a = (n - r) as f64;
+            probs[i as usize] =
+                (a.powi(k as i32) - (a - 1.0).powi(k as i32)) / (n as f64).powi(k as i32);
+        }
+        let (stat, df) = chi_square(&counts, &probs, draws);
+        assert!(stat < chi_bound(df), "chi2 {stat} df {df}");
+    }
+
+    #[test]
+    fn proportionate_matches_adjusted_fitness() {
+        let fit = vec![-5.0, 1.0, 3.0, f64::NAN, -2.0, 10.0];
+        let sel = Selector::new(&Selection::Proportionate, Adjust::InverseError, &fit);
+        let adj = adjusted_fitness(Adjust::InverseError, &fit);
+        assert_eq!(adj[3], 0.0);
+        assert_eq!(adj[0], 1.0 / 6.0);
+        assert_eq!(adj[1], 1.0);
+        let total: f64 = adj.iter().sum();
+        let probs: Vec<f64> = adj.iter().map(|a| a / total).collect();
+        let draws = 60_000;
+        let counts = frequencies(&sel, fit.len(), draws, 15);
+        let (stat, df) = chi_square(&counts, &probs, draws);
+        assert!(stat < chi_bound(df), "chi2 {stat} df {df}");
+    }
+
+    #[test]
+    fn all_equal_fitness_selects_uniformly() {
+        let fit = vec![4.0; 8];
+        let sel = Selector::new(&Selection::Proportionate, Adjust::ShiftMin, &fit);
+        let counts = frequencies(&sel, 8, 40_000, 16);
+        let (stat, df) = chi_square(&counts, &[0.125; 8], 40_000);
+        assert!(stat < chi_bound(df));
+    }
+
+    #[test]
+    fn nan_ranks_last() {
+        let order = rank_order(&[1.0, f64::NAN, 3.0, 1.0]);
+        assert_eq!(order, vec![2, 0, 3, 1]);
+    }
+}
