@@ -11,6 +11,7 @@
 pub mod infix;
 pub mod primitives;
 pub mod sexpr;
+pub mod tape;
 pub mod tree;
 
 // Evolution: initialisation, operators, selection, groups, the engine and its persistence.

@@ -1,0 +1,93 @@
+//! The group tape agrees with `Tree::eval` on random groups and random inputs, including NaN,
+//! infinities and signed zeros.
+
+mod common;
+
+use common::{random_inputs, random_tree, random_tree_of_size, Consts, Gen};
+use gp_core::tape::{GroupTape, Tape, TapeScratch};
+use gp_core::{Func, PrimitiveSet, Tree};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+/// Same bits, NaN payloads and signs included. (IEEE 754 does not say which payload an operation
+/// on two NaNs returns, so this also checks that the compiler orders the operands of commutative
+/// instructions the same way in both evaluators; it does in every build measured so far.)
+fn same(a: f64, b: f64) -> bool {
+    a.to_bits() == b.to_bits()
+}
+
+fn check_group(rng: &mut ChaCha8Rng, trees: &[Tree], num_vars: usize, calls: usize) -> usize {
+    let tape = GroupTape::compile(trees);
+    let refs: Vec<&Tree> = trees.iter().collect();
+    let tape_of_refs = GroupTape::compile(&refs);
+    let mut scratch = TapeScratch::new();
+    let mut out = vec![0.0; trees.len()];
+    let mut out2 = vec![0.0; trees.len()];
+    let mut nans = 0;
+    for call in 0..calls {
+        let inputs = random_inputs(rng, num_vars, call % 2 == 1);
+        tape.eval(&inputs, &mut out, &mut scratch).unwrap();
+        tape_of_refs.eval(&inputs, &mut out2, &mut scratch).unwrap();
+        for (k, t) in trees.iter().enumerate() {
+            let want = t.eval(&inputs);
+            assert!(
+                same(out[k], want),
+                "tree {k}: tape {:?} vs eval {want:?}",
+                out[k]
+            );
+            assert_eq!(out[k].to_bits(), out2[k].to_bits());
+            nans += usize::from(want.is_nan());
+        }
+    }
+    nans
+}
+
+#[test]
+fn tape_matches_tree_eval_on_random_groups() {
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    let sets = [PrimitiveSet::paper_functions(), Func::ALL.to_vec()];
+    let mut nans = 0;
+    for functions in sets {
+        for consts in [Consts::Moderate, Consts::Any] {
+            let g = Gen {
+                num_vars: 121,
+                functions: functions.clone(),
+                max_depth: 10,
+                leaf_prob: 0.25,
+                const_prob: 0.2,
+                consts,
+            };
+            for _ in 0..60 {
+                let trees: Vec<Tree> = (0..12).map(|_| random_tree(&mut rng, &g)).collect();
+                nans += check_group(&mut rng, &trees, 121, 40);
+            }
+        }
+    }
+    // The special inputs and constants must have produced NaN results to compare.
+    assert!(nans > 1000, "only {nans} NaN results");
+}
+
+#[test]
+fn tape_matches_tree_eval_on_large_unbalanced_trees() {
+    let mut rng = ChaCha8Rng::seed_from_u64(2);
+    let g = Gen {
+        num_vars: 121,
+        functions: Func::ALL.to_vec(),
+        max_depth: usize::MAX,
+        leaf_prob: 0.0,
+        const_prob: 0.3,
+        consts: Consts::Any,
+    };
+    for size in [1, 2, 3, 50, 400, 2500] {
+        let trees: Vec<Tree> = (0..3)
+            .map(|_| random_tree_of_size(&mut rng, &g, size))
+            .collect();
+        check_group(&mut rng, &trees, 121, 30);
+        for t in &trees {
+            let tape = Tape::compile(t);
+            let inputs = random_inputs(&mut rng, 121, true);
+            let got = tape.eval(&inputs, &mut TapeScratch::new()).unwrap();
+            assert!(same(got, t.eval(&inputs)));
+        }
+    }
+}
