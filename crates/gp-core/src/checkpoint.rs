@@ -32,12 +32,29 @@ const HEADER_LEN: usize = 36;
 /// Everything needed to resume a run exactly.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Checkpoint {
-    /// The run's configuration.
+    /// The run's configuration. Stored as its JSON text because bincode cannot decode the
+    /// internally tagged `selection` table that keeps the TOML form readable.
+    #[serde(with = "config_as_json")]
     pub config: GpConfig,
     /// Primitive set of each position.
     pub prims: Vec<PrimitiveSet>,
     /// Population, generation, statistics, best so far, seed, frozen trees.
     pub state: EngineState,
+}
+
+mod config_as_json {
+    use super::GpConfig;
+    use serde::{de::Error as _, ser::Error as _, Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(c: &GpConfig, s: S) -> Result<S::Ok, S::Error> {
+        let text = serde_json::to_string(c).map_err(S::Error::custom)?;
+        s.serialize_str(&text)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<GpConfig, D::Error> {
+        let text = String::deserialize(d)?;
+        serde_json::from_str(&text).map_err(D::Error::custom)
+    }
 }
 
 /// What is wrong with a checkpoint file.

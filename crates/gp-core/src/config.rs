@@ -167,8 +167,8 @@ impl GpConfig {
         if self.elitism >= self.population_size {
             return err("elitism", "must be smaller than population_size");
         }
-        if self.fitness_target.is_some_and(f64::is_nan) {
-            return err("fitness_target", "must not be NaN");
+        if self.fitness_target.is_some_and(|t| !t.is_finite()) {
+            return err("fitness_target", "must be a finite number when set");
         }
         match self.selection {
             Selection::Tournament { size } => {

@@ -1,0 +1,191 @@
+//! Symbolic regression with gp-core's public API: Koza's benchmark set-up.
+//!
+//! ```text
+//! cargo run --release -p gp-core --example symreg -- \
+//!     --target '(+ (* (* x x) (* x x)) (+ (* (* x x) x) (+ (* x x) x)))' \
+//!     --seed 1 --population 500 --generations 50
+//! ```
+//!
+//! Fitness cases are DEAP's 20 points x = -1.0, -0.9, ..., 0.9. The error of a tree is the sum of
+//! absolute errors (Koza's standardized fitness); the engine maximises `-error` and selection
+//! weights use Koza's adjusted fitness `1 / (1 + error)`. A hit is a point with |error| < 0.01;
+//! the run is solved (and stops) when all 20 points are hits. Function set: `+ - * %`
+//! (protected division); the only terminal is `x` unless `--erc` adds constants in [-1, 1).
+//!
+//! Defaults: the engine's (the paper's) greedy over-selection in Koza's form (at population
+//! 500 its cutoff 320 / 500 puts the top 64 % in group I), no ERCs (the quartic needs none, and
+//! `(% x x)` = 1 supplies constants anyway), max depth 17 (DEAP's), init depth 2..6,
+//! crossover 0.8, reproduction 0.1, mutation 0.1. `--selection tournament` (size 7),
+//! `lilgp` and `proportionate` are there to compare. Prints one JSON line at the end, where
+//! `best_fitness` is the best group's standardized fitness (sum of absolute errors, lower is
+//! better).
+
+use clap::{Parser, ValueEnum};
+use gp_core::sexpr::{parse_with, to_sexpr, ParseOptions};
+use gp_core::{
+    Adjust, Engine, Evaluation, Func, GpConfig, Group, PrimitiveSet, Selection, SerialEvaluator,
+};
+use std::process::ExitCode;
+use std::time::Instant;
+
+const QUARTIC: &str = "(+ (* (* x x) (* x x)) (+ (* (* x x) x) (+ (* x x) x)))";
+const HIT: f64 = 0.01;
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum SelectionArg {
+    Tournament,
+    Koza,
+    Lilgp,
+    Proportionate,
+}
+
+/// Koza-style symbolic regression on 20 points in [-1, 1).
+#[derive(Parser, Debug)]
+struct Args {
+    /// Target function as an s-expression in `x` (any gp-core function may appear).
+    #[arg(long, default_value = QUARTIC)]
+    target: String,
+    /// Run seed.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Population size.
+    #[arg(long, default_value_t = 500)]
+    population: usize,
+    /// Generations bred after the initial one.
+    #[arg(long, default_value_t = 50)]
+    generations: u64,
+    /// Parent selection.
+    #[arg(long, value_enum, default_value_t = SelectionArg::Koza)]
+    selection: SelectionArg,
+    /// Tournament size (with `--selection tournament`).
+    #[arg(long, default_value_t = 7)]
+    tournament_size: usize,
+    /// Add ephemeral random constants in [-1, 1) to the terminal set.
+    #[arg(long)]
+    erc: bool,
+    /// Maximum tree depth (a single node has depth 0).
+    #[arg(long, default_value_t = 17)]
+    max_depth: usize,
+    /// Print every generation's statistics as JSON lines on stderr.
+    #[arg(long)]
+    verbose: bool,
+}
+
+fn main() -> ExitCode {
+    let args = Args::parse();
+    match run(&args) {
+        Ok(line) => {
+            println!("{line}");
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("symreg: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// Sum of absolute errors and number of hits of `group`'s tree over the fitness cases.
+fn score(group: &Group, xs: &[f64], ys: &[f64]) -> (f64, usize) {
+    let tree = &group.trees[0];
+    let mut err = 0.0;
+    let mut hits = 0;
+    for (&x, &y) in xs.iter().zip(ys) {
+        let e = (tree.eval(&[x]) - y).abs();
+        // NaN or infinite output: the worst possible error (and no hit).
+        if !e.is_finite() {
+            return (f64::INFINITY, 0);
+        }
+        err += e;
+        hits += usize::from(e < HIT);
+    }
+    (err, hits)
+}
+
+fn run(args: &Args) -> Result<String, String> {
+    let start = Instant::now();
+    let prims = PrimitiveSet::new(
+        vec!["x".to_string()],
+        vec![Func::Add, Func::Sub, Func::Mul, Func::Div],
+        args.erc.then_some((-1.0, 1.0)),
+    );
+    let target_opts = ParseOptions {
+        allow_unlisted_functions: true,
+        ..ParseOptions::default()
+    };
+    let target =
+        parse_with(&args.target, &prims, &target_opts).map_err(|e| format!("--target: {e}"))?;
+    // DEAP's points: x / 10 for x in -10..10.
+    let xs: Vec<f64> = (-10..10).map(|i| i as f64 / 10.0).collect();
+    let ys: Vec<f64> = xs.iter().map(|&x| target.eval(&[x])).collect();
+    if ys.iter().any(|y| !y.is_finite()) {
+        return Err("--target is not finite at every fitness case".into());
+    }
+    let selection = match args.selection {
+        SelectionArg::Tournament => Selection::Tournament {
+            size: args.tournament_size,
+        },
+        SelectionArg::Koza => Selection::OverselectKoza {
+            cutoff: None,
+            proportion: 0.8,
+        },
+        SelectionArg::Lilgp => Selection::OverselectLilgp {
+            cutoff: None,
+            proportion: 0.8,
+        },
+        SelectionArg::Proportionate => Selection::Proportionate,
+    };
+    let config = GpConfig {
+        population_size: args.population,
+        generations: args.generations,
+        max_depth: args.max_depth,
+        selection,
+        adjust: Adjust::InverseError,
+        stop_on_success: true,
+        ..GpConfig::default()
+    };
+    let mut engine =
+        Engine::new(config, vec![prims.clone()], args.seed).map_err(|e| e.to_string())?;
+    let mut evaluator = SerialEvaluator(|g: &Group| {
+        let (err, hits) = score(g, &xs, &ys);
+        Evaluation::new(-err)
+            .with_success(hits == xs.len())
+            .with_score("hits", hits as f64)
+    });
+    engine.init(&mut evaluator).map_err(|e| e.to_string())?;
+    loop {
+        if args.verbose {
+            eprintln!(
+                "{}",
+                engine.last_stats().expect("initialised").to_json_line()
+            );
+        }
+        if engine.termination().is_some() {
+            break;
+        }
+        engine.step(&mut evaluator).map_err(|e| e.to_string())?;
+    }
+    let state = engine.state();
+    let best = state
+        .best
+        .as_ref()
+        .expect("an initialised engine has a best group");
+    let (err, hits) = score(&best.group, &xs, &ys);
+    let line = serde_json::json!({
+        "target": args.target,
+        "seed": args.seed,
+        "population": args.population,
+        "selection": format!("{:?}", args.selection).to_lowercase(),
+        "erc": args.erc,
+        "best_fitness": err,
+        "hits": hits,
+        "solved": hits == xs.len(),
+        "generations": state.generation,
+        "best_generation": best.generation,
+        "evaluations": state.evaluations_done,
+        "best_size": best.group.trees[0].len(),
+        "best": to_sexpr(&best.group.trees[0], &prims),
+        "seconds": start.elapsed().as_secs_f64(),
+    });
+    Ok(line.to_string())
+}

@@ -1,0 +1,351 @@
+//! Whole-run properties of the engine: determinism, exact resume, thread-count independence,
+//! checkpoint integrity, frozen positions, termination.
+
+use gp_core::checkpoint::{CheckpointProblem, FORMAT_VERSION};
+use gp_core::{
+    Adjust, Checkpoint, Engine, EngineError, Evaluation, Func, GpConfig, Group, PrimitiveSet,
+    RayonEvaluator, Selection, SerialEvaluator, Termination, Tree,
+};
+use std::sync::Arc;
+
+/// Three positions over two shared variables; position 2 may not read `b`.
+fn prims() -> Vec<PrimitiveSet> {
+    let base = PrimitiveSet::new(
+        vec!["a".into(), "b".into()],
+        vec![Func::Add, Func::Sub, Func::Mul, Func::H, Func::K],
+        Some((-1.0, 1.0)),
+    );
+    let mut restricted = base.clone();
+    restricted.terminal_weights = vec![1.0, 0.0, 1.0];
+    vec![base.clone(), base, restricted]
+}
+
+/// A toy group problem: position k should compute (k + 1) * a * b - a. Higher is better.
+fn toy(group: &Group) -> Evaluation {
+    let mut err = 0.0;
+    for i in 0..6 {
+        let a = i as f64 * 0.4 - 1.0;
+        let b = 0.5 - i as f64 * 0.3;
+        for (k, t) in group.trees.iter().enumerate() {
+            let want = (k as f64 + 1.0) * a * b - a;
+            err += (t.eval(&[a, b]) - want).abs();
+        }
+    }
+    let size = group.total_nodes() as f64;
+    Evaluation::new(-err)
+        .with_success(err < 1e-9)
+        .with_score("error", err)
+        .with_score("size", size)
+}
+
+fn config() -> GpConfig {
+    GpConfig {
+        population_size: 60,
+        generations: 8,
+        max_depth: 8,
+        init_depth_max: 4,
+        stop_on_success: false,
+        ..GpConfig::default()
+    }
+}
+
+fn assert_same(a: &Engine, b: &Engine) {
+    let (sa, sb) = (a.state(), b.state());
+    assert_eq!(sa.generation, sb.generation);
+    assert_eq!(sa.population.len(), sb.population.len());
+    for (i, (x, y)) in sa.population.iter().zip(&sb.population).enumerate() {
+        assert!(x.bit_eq(y), "group {i} differs");
+    }
+    for (x, y) in sa.evaluations.iter().zip(&sb.evaluations) {
+        assert_eq!(x.fitness.to_bits(), y.fitness.to_bits());
+        assert_eq!(x.success, y.success);
+    }
+    let lines = |e: &Engine| -> Vec<String> {
+        e.state().history.iter().map(|s| s.to_json_line()).collect()
+    };
+    assert_eq!(lines(a), lines(b));
+    let (ba, bb) = (sa.best.as_ref().unwrap(), sb.best.as_ref().unwrap());
+    assert!(ba.group.bit_eq(&bb.group));
+    assert_eq!(
+        ba.evaluation.fitness.to_bits(),
+        bb.evaluation.fitness.to_bits()
+    );
+    assert_eq!(sa.evaluations_done, sb.evaluations_done);
+}
+
+fn run_to_end(config: GpConfig, seed: u64) -> Engine {
+    let mut e = Engine::new(config, prims(), seed).unwrap();
+    let t = e.run(&mut SerialEvaluator(toy)).unwrap();
+    assert_eq!(t, Termination::GenerationLimit);
+    e
+}
+
+#[test]
+fn same_seed_gives_bit_identical_runs() {
+    let a = run_to_end(config(), 5);
+    let b = run_to_end(config(), 5);
+    assert_same(&a, &b);
+    assert_eq!(a.state().generation, 8);
+    assert_eq!(a.state().history.len(), 9);
+    // The run actually evolved something, and a different seed gives a different run.
+    let h = &a.state().history;
+    assert!(
+        h[8].best_fitness > h[0].best_fitness,
+        "no progress: {:?}",
+        h[8]
+    );
+    let c = run_to_end(config(), 6);
+    assert!(!c.state().population[0].bit_eq(&a.state().population[0]));
+    // Every tree respects the limits and its primitive set.
+    let ps = prims();
+    for g in &a.state().population {
+        for (k, t) in g.trees.iter().enumerate() {
+            t.validate(ps[k].num_vars()).unwrap();
+            assert!(t.depth() <= 8);
+            if k == 2 {
+                assert!(t
+                    .nodes()
+                    .iter()
+                    .all(|n| n.kind != gp_core::NodeKind::Var(1)));
+            }
+        }
+    }
+}
+
+#[test]
+fn resume_from_checkpoint_equals_uninterrupted_run() {
+    let full = run_to_end(config(), 9);
+    let dir = std::env::temp_dir().join(format!("gp-core-resume-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("run.ckpt");
+    let mut first = Engine::new(config(), prims(), 9).unwrap();
+    let mut ev = SerialEvaluator(toy);
+    first.init(&mut ev).unwrap();
+    for _ in 0..3 {
+        first.step(&mut ev).unwrap();
+    }
+    first.checkpoint().save(&path).unwrap();
+    drop(first);
+    let loaded = Checkpoint::load(&path).unwrap();
+    let mut resumed = Engine::from_checkpoint(loaded).unwrap();
+    assert_eq!(resumed.state().generation, 3);
+    assert_eq!(resumed.run(&mut ev).unwrap(), Termination::GenerationLimit);
+    assert_same(&full, &resumed);
+    // No temporary file is left next to the checkpoint.
+    let names: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(names, vec![std::ffi::OsString::from("run.ckpt")]);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn thread_count_does_not_change_the_run() {
+    let run = |threads| {
+        let pool = Arc::new(
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap(),
+        );
+        let mut e = Engine::new(config(), prims(), 13).unwrap();
+        e.run(&mut RayonEvaluator::with_pool(toy, pool)).unwrap();
+        e
+    };
+    let one = run(1);
+    let two = run(2);
+    assert_same(&one, &two);
+    assert_same(&one, &run_to_end(config(), 13));
+}
+
+#[test]
+fn every_selection_method_runs_deterministically() {
+    let methods = [
+        Selection::OverselectLilgp {
+            cutoff: None,
+            proportion: 0.8,
+        },
+        Selection::Tournament { size: 4 },
+        Selection::Proportionate,
+    ];
+    for selection in methods {
+        let c = GpConfig {
+            selection,
+            adjust: Adjust::InverseError,
+            elitism: 2,
+            ..config()
+        };
+        let a = run_to_end(c.clone(), 3);
+        let b = run_to_end(c, 3);
+        assert_same(&a, &b);
+        // With elitism the best fitness never decreases.
+        let h = &a.state().history;
+        assert!(h.windows(2).all(|w| w[1].best_fitness >= w[0].best_fitness));
+    }
+}
+
+#[test]
+fn copies_reuse_evaluations_only_when_asked() {
+    let reuse = run_to_end(config(), 21);
+    let fresh = run_to_end(
+        GpConfig {
+            reuse_copied_evaluations: false,
+            ..config()
+        },
+        21,
+    );
+    // Same run either way (the toy problem is deterministic), fewer evaluations with reuse.
+    for (x, y) in reuse
+        .state()
+        .population
+        .iter()
+        .zip(&fresh.state().population)
+    {
+        assert!(x.bit_eq(y));
+    }
+    assert_eq!(fresh.state().evaluations_done, 60 * 9);
+    assert!(reuse.state().evaluations_done < fresh.state().evaluations_done);
+}
+
+#[test]
+fn frozen_positions_never_change() {
+    let fixed = Tree::from_prefix(&[
+        gp_core::NodeKind::Func(Func::Mul),
+        gp_core::NodeKind::Var(0),
+        gp_core::NodeKind::Const(0.25),
+    ])
+    .unwrap();
+    let mut e = Engine::new(config(), prims(), 4).unwrap();
+    e.freeze(1, fixed.clone()).unwrap();
+    assert!(matches!(
+        e.freeze(7, fixed.clone()),
+        Err(EngineError::BadFrozen { position: 7, .. })
+    ));
+    e.run(&mut SerialEvaluator(toy)).unwrap();
+    assert!(e
+        .state()
+        .population
+        .iter()
+        .all(|g| g.trees[1].bit_eq(&fixed)));
+    assert!(e
+        .state()
+        .population
+        .iter()
+        .any(|g| !g.trees[0].bit_eq(&e.state().population[0].trees[0])));
+    assert!(matches!(
+        e.freeze(1, fixed),
+        Err(EngineError::AlreadyInitialised)
+    ));
+}
+
+#[test]
+fn success_and_fitness_target_stop_the_run() {
+    // Success as soon as any group has a tree of more than 20 nodes at position 0.
+    let big =
+        |g: &Group| Evaluation::new(g.trees[0].len() as f64).with_success(g.trees[0].len() > 20);
+    let mut e = Engine::new(
+        GpConfig {
+            stop_on_success: true,
+            ..config()
+        },
+        prims(),
+        1,
+    )
+    .unwrap();
+    assert_eq!(
+        e.run(&mut SerialEvaluator(big)).unwrap(),
+        Termination::Success
+    );
+    assert!(e.state().history.last().unwrap().successes > 0);
+    // Stop as soon as the best fitness reaches what a reference run had by generation 3.
+    let reference = run_to_end(config(), 1);
+    let target = reference.state().history[3].best_fitness;
+    let c = GpConfig {
+        fitness_target: Some(target),
+        ..config()
+    };
+    let mut e = Engine::new(c, prims(), 1).unwrap();
+    assert_eq!(e.run(&mut SerialEvaluator(toy)).unwrap(), Termination::FitnessTarget);
+    assert!(e.state().generation <= 3);
+    assert!(e.state().best.as_ref().unwrap().evaluation.fitness >= target);
+    assert!(target > reference.state().history[0].best_fitness, "target reached trivially");
+}
+
+#[test]
+fn evaluator_returning_wrong_count_is_an_error_and_leaves_state() {
+    struct Short;
+    impl gp_core::Evaluator for Short {
+        fn evaluate(
+            &mut self,
+            b: &gp_core::Batch<'_>,
+        ) -> Result<Vec<Evaluation>, gp_core::EvalError> {
+            Ok(vec![Evaluation::new(0.0); b.groups.len().saturating_sub(1)])
+        }
+    }
+    let mut e = Engine::new(config(), prims(), 1).unwrap();
+    assert!(matches!(
+        e.step(&mut Short),
+        Err(EngineError::NotInitialised)
+    ));
+    assert!(matches!(
+        e.init(&mut Short),
+        Err(EngineError::WrongCount {
+            expected: 60,
+            got: 59
+        })
+    ));
+    assert!(!e.is_initialised());
+}
+
+#[test]
+fn bad_checkpoints_give_typed_errors_naming_the_file() {
+    let mut e = Engine::new(
+        GpConfig {
+            population_size: 10,
+            ..config()
+        },
+        prims(),
+        2,
+    )
+    .unwrap();
+    e.init(&mut SerialEvaluator(toy)).unwrap();
+    let bytes = e.checkpoint().to_bytes().unwrap();
+    let back = Checkpoint::from_bytes(&bytes).unwrap();
+    assert_eq!(back, e.checkpoint());
+
+    let dir = std::env::temp_dir().join(format!("gp-core-bad-ckpt-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let check = |name: &str, data: &[u8], want: fn(&CheckpointProblem) -> bool| {
+        let p = dir.join(name);
+        std::fs::write(&p, data).unwrap();
+        let err = Checkpoint::load(&p).unwrap_err();
+        assert!(want(&err.problem), "{name}: {err}");
+        assert!(err.to_string().contains(name), "{err}");
+    };
+    check("truncated.ckpt", &bytes[..bytes.len() - 7], |p| {
+        matches!(p, CheckpointProblem::Truncated { .. })
+    });
+    check("header-only.ckpt", &bytes[..20], |p| {
+        matches!(p, CheckpointProblem::Truncated { .. })
+    });
+    let mut flipped = bytes.clone();
+    let mid = flipped.len() / 2;
+    flipped[mid] ^= 0x10;
+    check("flipped.ckpt", &flipped, |p| {
+        matches!(p, CheckpointProblem::Checksum { .. })
+    });
+    let mut version = bytes.clone();
+    version[16..20].copy_from_slice(&(FORMAT_VERSION + 1).to_le_bytes());
+    check(
+        "version.ckpt",
+        &version,
+        |p| matches!(p, CheckpointProblem::WrongVersion { found, .. } if *found == FORMAT_VERSION + 1),
+    );
+    check("other.ckpt", b"not a checkpoint at all, just text", |p| {
+        matches!(p, CheckpointProblem::BadMagic)
+    });
+    let err = Checkpoint::load(&dir.join("missing.ckpt")).unwrap_err();
+    assert!(matches!(err.problem, CheckpointProblem::Io(_)));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

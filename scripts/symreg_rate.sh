@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Success rate of the symbolic-regression example on Koza's quartic over seeds 1..30.
+#
+# Usage: scripts/symreg_rate.sh [extra symreg arguments, e.g. --selection koza]
+# Prints one line per seed (seed, solved, generations, seconds) and then the success rate and
+# the mean wall time per run (as measured by the example itself, excluding process start-up).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cargo build --release -q -p gp-core --example symreg
+bin=target/release/examples/symreg
+quartic='(+ (* (* x x) (* x x)) (+ (* (* x x) x) (+ (* x x) x)))'
+solved=0
+total_seconds=0
+runs=30
+for seed in $(seq 1 "$runs"); do
+    line=$("$bin" --target "$quartic" --seed "$seed" --population 500 --generations 50 "$@")
+    ok=$(sed -n 's/.*"solved":\([a-z]*\).*/\1/p' <<<"$line")
+    gens=$(sed -n 's/.*"generations":\([0-9]*\).*/\1/p' <<<"$line")
+    secs=$(sed -n 's/.*"seconds":\([0-9.e-]*\).*/\1/p' <<<"$line")
+    printf 'seed %2d solved %-5s generations %2s seconds %s\n' "$seed" "$ok" "$gens" "$secs"
+    [[ $ok == true ]] && solved=$((solved + 1))
+    total_seconds=$(awk -v a="$total_seconds" -v b="$secs" 'BEGIN { printf "%.6f", a + b }')
+done
+awk -v s="$solved" -v n="$runs" -v t="$total_seconds" \
+    'BEGIN { printf "solved %d/%d (%.1f %%), mean %.4f s per run\n", s, n, 100 * s / n, t / n }'
