@@ -121,8 +121,8 @@ fn random_leaf(rng: &mut ChaCha8Rng, g: &Gen) -> NodeKind {
     }
 }
 
-/// A random tree of exactly `size` nodes (sizes of binary children split uniformly), for
-/// benchmarks that need a given total node count.
+/// A random tree of exactly `size` nodes (binary children split their sizes within the middle
+/// half), for benchmarks that need a given total node count.
 pub fn random_tree_of_size(rng: &mut ChaCha8Rng, g: &Gen, size: usize) -> Tree {
     let unary: Vec<Func> = g
         .functions
@@ -152,7 +152,10 @@ pub fn random_tree_of_size(rng: &mut ChaCha8Rng, g: &Gen, size: usize) -> Tree {
             todo.push(n - 1);
         } else if can_binary {
             kinds.push(NodeKind::Func(binary[rng.random_range(0..binary.len())]));
-            let left = rng.random_range(1..n - 1);
+            // Children split within the middle half, so large trees stay fairly shallow.
+            let m = n - 1;
+            let lo = (m / 4).max(1);
+            let left = rng.random_range(lo..=m - lo);
             // Pushed in reverse: the left child is built first.
             todo.push(n - 1 - left);
             todo.push(left);
