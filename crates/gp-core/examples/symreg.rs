@@ -9,7 +9,9 @@
 //! Fitness cases are DEAP's 20 points x = -1.0, -0.9, ..., 0.9. The error of a tree is the sum of
 //! absolute errors (Koza's standardized fitness); the engine maximises `-error` and selection
 //! weights use Koza's adjusted fitness `1 / (1 + error)`. A hit is a point with |error| < 0.01;
-//! the run is solved (and stops) when all 20 points are hits. Function set: `+ - * %`
+//! the run is solved (and stops, unless `--no-early-stop`) when all 20 points are hits. Trees are
+//! evaluated through `gp_core::tape::Tape` (bit-identical to `Tree::eval`, about 20 % faster
+//! here including compilation). Function set: `+ - * %`
 //! (protected division); the only terminal is `x` unless `--erc` adds constants in [-1, 1).
 //!
 //! Defaults: the engine's (the paper's) greedy over-selection in Koza's form (at population
@@ -22,6 +24,7 @@
 
 use clap::{Parser, ValueEnum};
 use gp_core::sexpr::{parse_with, to_sexpr, ParseOptions};
+use gp_core::tape::{Tape, TapeScratch};
 use gp_core::{
     Adjust, Engine, Evaluation, Func, GpConfig, Group, PrimitiveSet, Selection, SerialEvaluator,
 };
@@ -66,6 +69,9 @@ struct Args {
     /// Maximum tree depth (a single node has depth 0).
     #[arg(long, default_value_t = 17)]
     max_depth: usize,
+    /// Run all generations even once solved (for timing against tools that do not stop).
+    #[arg(long)]
+    no_early_stop: bool,
     /// Print every generation's statistics as JSON lines on stderr.
     #[arg(long)]
     verbose: bool,
@@ -87,11 +93,13 @@ fn main() -> ExitCode {
 
 /// Sum of absolute errors and number of hits of `group`'s tree over the fitness cases.
 fn score(group: &Group, xs: &[f64], ys: &[f64]) -> (f64, usize) {
-    let tree = &group.trees[0];
+    let tape = Tape::compile(&group.trees[0]);
+    let mut scratch = TapeScratch::new();
     let mut err = 0.0;
     let mut hits = 0;
     for (&x, &y) in xs.iter().zip(ys) {
-        let e = (tree.eval(&[x]) - y).abs();
+        let out = tape.eval(&[x], &mut scratch).unwrap_or(f64::NAN);
+        let e = (out - y).abs();
         // NaN or infinite output: the worst possible error (and no hit).
         if !e.is_finite() {
             return (f64::INFINITY, 0);
@@ -141,7 +149,7 @@ fn run(args: &Args) -> Result<String, String> {
         max_depth: args.max_depth,
         selection,
         adjust: Adjust::InverseError,
-        stop_on_success: true,
+        stop_on_success: !args.no_early_stop,
         ..GpConfig::default()
     };
     let mut engine =

@@ -244,6 +244,12 @@ pub struct Offspring {
 /// operations chosen by `crossover_prob` / `reproduction_prob` / `mutation_prob` until the
 /// population is full (the second child of the last crossover is dropped if there is no room).
 /// `frozen[k]` positions are copied unchanged.
+///
+/// Preconditions (kept by [`Engine`], which is the normal caller): `parents` is non-empty,
+/// `fitness` has one entry per parent, and `prims` and `frozen` one entry per position.
+///
+/// # Panics
+/// If those preconditions are broken.
 pub fn breed(
     config: &GpConfig,
     prims: &[PrimitiveSet],

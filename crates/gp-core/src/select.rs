@@ -141,7 +141,10 @@ enum Prepared {
 }
 
 impl Selector {
-    /// Prepare `selection` for a population with these fitness values (non-empty).
+    /// Prepare `selection` for a population with these fitness values.
+    ///
+    /// # Panics
+    /// If `fitness` is empty (there is nothing to select; the engine never asks).
     pub fn new(selection: &Selection, adjust: Adjust, fitness: &[f64]) -> Selector {
         let n = fitness.len();
         assert!(n > 0, "selection from an empty population");
