@@ -2,3 +2,53 @@
 //!
 //! Reduced-coordinate rigid-body dynamics, ground contact and passive joint structures of the
 //! paper's walker. This crate knows nothing of genetic programming or MPI.
+//!
+//! ## Public API
+//! - Model (immutable): [`BodyModel::default_3d`] (the paper's body, 29 DOF, embedded
+//!   `models/body3d.toml`), [`BodyModel::planar`] (sagittal variant, 14 DOF),
+//!   [`BodyModel::from_toml_str`]`(src, origin_name)`, [`BodyModel::from_toml_file`]`(path)`;
+//!   errors are [`ModelError`] naming file, field and reason. The DOF table is in [`model`].
+//! - State (mutable): [`SimState::new`]`(&model)` (upright, feet on the ground, at rest),
+//!   [`SimState::with_config`], [`SimConfig`] (dt 0.5 ms, [`Integrator`], contact/passive
+//!   switches, timers, divergence limits).
+//! - Step: [`step`]`(&model, &mut state, &tau) -> StepOutcome` with `tau` the generalized forces
+//!   (length `model.nv()`); [`StepOutcome::Diverged`] reports NaN, energy blow-up or sinking.
+//! - Outputs after each step: `state.xpos`/`state.xrot` (segment poses), `state.sensors`
+//!   ([`Sensors`]: joint angles and rates, absolute segment angles and angular velocities, foot
+//!   contact flags and forces, ground reaction force, COM position and velocity),
+//!   `state.contacts`; [`energy`] and [`momentum`] for tests.
+//! - MuJoCo cross-check: [`to_mjcf`]`(&model) -> String`,
+//!   [`forward_mujoco_convention`]`(&model, qpos, qvel, qfrc, ForwardOptions) -> Result<Vec<f64>,
+//!   ForwardError>`, and [`forward_batch_json`] (JSON lines in, qacc JSON lines out).
+//! - Speed: [`bench_standing`]`(&model, steps) -> BenchReport`.
+//!
+//! ## Pipeline (one file per stage, see [`step`])
+//! kinematics -> contact -> passive -> dynamics (ABA) -> integrate -> kinematics + sensors.
+
+pub mod bench;
+pub mod contact;
+pub mod dynamics;
+pub mod integrate;
+pub mod kinematics;
+pub mod mjcf;
+pub mod model;
+pub mod passive;
+pub mod posture;
+pub mod sensors;
+pub mod sim;
+pub mod spatial;
+pub mod state;
+pub mod timers;
+
+pub use bench::{bench_standing, BenchReport};
+pub use mjcf::{
+    forward_batch_json, forward_mujoco_convention, to_mjcf, ForwardError, ForwardOptions,
+};
+pub use model::{
+    BodyModel, ContactParams, Dof, DofKind, ModelError, PassiveParams, RootKind, Segment, Side,
+};
+pub use posture::PostureController;
+pub use sensors::{energy, momentum, Energy};
+pub use sim::{forward, step, Divergence, StepOutcome};
+pub use state::{ContactState, Integrator, Sensors, SimConfig, SimState};
+pub use timers::StageTimers;

@@ -1,0 +1,100 @@
+//! Stage 4, forward dynamics: Featherstone's articulated-body algorithm in reduced (joint)
+//! coordinates, all spatial quantities in world coordinates about the world origin (so no
+//! link-to-link transforms are needed).
+//!
+//! Each joint DOF is one step of the recursion; several DOFs of one segment act as massless
+//! intermediate links (the segment's inertia sits on its last DOF). A free root is a 6-DOF joint
+//! solved with a 6x6 Cholesky factorisation. Gravity enters as an upward acceleration of the
+//! world. Reads the kinematics buffers, `xfrc` and `qfrc_total`; writes `qacc`.
+
+use crate::model::{BodyModel, RootKind};
+use crate::spatial::cross_force;
+use crate::state::SimState;
+use nalgebra::{Matrix6, Vector6};
+
+/// Computes `qacc` from the generalized forces in `st.qfrc_total` and the external forces in
+/// `st.xfrc`. On a singular or non-finite system `qacc` becomes NaN (detected by the caller).
+pub fn aba(model: &BodyModel, st: &mut SimState) {
+    let vo = model.qvel_offset();
+    let n = model.dofs.len();
+    // World acceleration that reproduces gravity on every body.
+    let a_world = Vector6::new(0.0, 0.0, 0.0, 0.0, 0.0, model.gravity);
+    let mut root_ia = Matrix6::<f64>::zeros();
+    let mut root_pa = Vector6::<f64>::zeros();
+
+    // Initialise: each segment's inertia and bias force on its last DOF (or the root).
+    for j in 0..n {
+        st.ia[j] = Matrix6::zeros();
+        st.pa[j] = Vector6::zeros();
+    }
+    for (b, seg) in model.segments.iter().enumerate() {
+        let iv = st.xinertia[b] * st.xvel[b];
+        let bias = cross_force(&st.xvel[b], &iv) - st.xfrc[b];
+        if seg.dofs.is_empty() {
+            root_ia += st.xinertia[b];
+            root_pa += bias;
+        } else {
+            let j = seg.dofs.end - 1;
+            st.ia[j] = st.xinertia[b];
+            st.pa[j] = bias;
+        }
+    }
+
+    // Backward pass: articulated inertias and bias forces, leaves to root.
+    for j in (0..n).rev() {
+        let s = st.dof_s[j];
+        let u = st.ia[j] * s;
+        let d = s.dot(&u);
+        let dinv = 1.0 / d;
+        let ub = st.qfrc_total[vo + j] - s.dot(&st.pa[j]);
+        st.uvec[j] = u;
+        st.dinv[j] = dinv;
+        st.ubias[j] = ub;
+        let ia_a = st.ia[j] - (u * dinv) * u.transpose();
+        let pa_a = st.pa[j] + ia_a * st.dof_c[j] + u * (ub * dinv);
+        match model.dofs[j].parent {
+            Some(p) => {
+                st.ia[p] += ia_a;
+                st.pa[p] += pa_a;
+            }
+            None => {
+                root_ia += ia_a;
+                root_pa += pa_a;
+            }
+        }
+    }
+
+    // Root acceleration.
+    let a_root = match model.root {
+        RootKind::Free => {
+            let s = st.root_s;
+            let d6 = s.transpose() * root_ia * s;
+            let tau = Vector6::from_column_slice(&st.qfrc_total[0..6]);
+            let rhs = tau - s.transpose() * (root_pa + root_ia * (a_world + st.root_c));
+            match d6.cholesky() {
+                Some(ch) => {
+                    let qdd = ch.solve(&rhs);
+                    st.qacc[0..6].copy_from_slice(qdd.as_slice());
+                    a_world + st.root_c + s * qdd
+                }
+                None => {
+                    st.qacc.iter_mut().for_each(|x| *x = f64::NAN);
+                    return;
+                }
+            }
+        }
+        RootKind::Planar | RootKind::Fixed => a_world,
+    };
+
+    // Forward pass: joint accelerations, root to leaves.
+    for j in 0..n {
+        let ap = match model.dofs[j].parent {
+            Some(p) => st.acc[p],
+            None => a_root,
+        };
+        let a = ap + st.dof_c[j];
+        let qdd = (st.ubias[j] - st.uvec[j].dot(&a)) * st.dinv[j];
+        st.qacc[vo + j] = qdd;
+        st.acc[j] = a + st.dof_s[j] * qdd;
+    }
+}

@@ -1,0 +1,71 @@
+//! Spatial (6D) vector helpers in Featherstone's convention: motion vectors `[w; v]`, force
+//! vectors `[n; f]`, all expressed in world coordinates about the world origin.
+//!
+//! Using one frame for every body (as MuJoCo does with its `c*` quantities) means the
+//! articulated-body recursion needs no coordinate transforms between links.
+
+use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+
+/// Builds `[a; b]`.
+#[inline(always)]
+pub fn join(a: &Vector3<f64>, b: &Vector3<f64>) -> Vector6<f64> {
+    Vector6::new(a.x, a.y, a.z, b.x, b.y, b.z)
+}
+
+/// Angular (first) part of a spatial vector.
+#[inline(always)]
+pub fn top(v: &Vector6<f64>) -> Vector3<f64> {
+    Vector3::new(v[0], v[1], v[2])
+}
+
+/// Linear (second) part of a spatial vector.
+#[inline(always)]
+pub fn bottom(v: &Vector6<f64>) -> Vector3<f64> {
+    Vector3::new(v[3], v[4], v[5])
+}
+
+/// Spatial motion cross product `v x m`.
+#[inline(always)]
+pub fn cross_motion(v: &Vector6<f64>, m: &Vector6<f64>) -> Vector6<f64> {
+    let (w, vl) = (top(v), bottom(v));
+    let (mw, mv) = (top(m), bottom(m));
+    join(&w.cross(&mw), &(w.cross(&mv) + vl.cross(&mw)))
+}
+
+/// Spatial force cross product `v x* f`.
+#[inline(always)]
+pub fn cross_force(v: &Vector6<f64>, f: &Vector6<f64>) -> Vector6<f64> {
+    let (w, vl) = (top(v), bottom(v));
+    let (n, ff) = (top(f), bottom(f));
+    join(&(w.cross(&n) + vl.cross(&ff)), &w.cross(&ff))
+}
+
+/// Skew-symmetric matrix with `skew(a) b = a x b`.
+#[inline(always)]
+pub fn skew(a: &Vector3<f64>) -> Matrix3<f64> {
+    Matrix3::new(0.0, -a.z, a.y, a.z, 0.0, -a.x, -a.y, a.x, 0.0)
+}
+
+/// Spatial inertia about the world origin of a body of mass `m` (kg) with its COM at `c` (m,
+/// world) and rotational inertia `ic` about the COM (kg m^2, world axes).
+#[inline]
+pub fn spatial_inertia(m: f64, c: &Vector3<f64>, ic: &Matrix3<f64>) -> Matrix6<f64> {
+    let cx = skew(c);
+    let mcx = cx * m;
+    let tl = ic + mcx * cx.transpose();
+    let mut out = Matrix6::zeros();
+    out.fixed_view_mut::<3, 3>(0, 0).copy_from(&tl);
+    out.fixed_view_mut::<3, 3>(0, 3).copy_from(&mcx);
+    out.fixed_view_mut::<3, 3>(3, 0).copy_from(&mcx.transpose());
+    out.fixed_view_mut::<3, 3>(3, 3)
+        .copy_from(&Matrix3::from_diagonal_element(m));
+    out
+}
+
+/// Rotation matrix for angle `q` (rad) about unit `axis` (Rodrigues).
+#[inline]
+pub fn axis_rotation(axis: &Vector3<f64>, q: f64) -> Matrix3<f64> {
+    let (s, c) = q.sin_cos();
+    let k = skew(axis);
+    Matrix3::identity() + k * s + k * k * (1.0 - c)
+}
