@@ -394,6 +394,27 @@ impl Engine {
         Ok(())
     }
 
+    /// Replace the terminal weights of position `position` (for adaptive terminal selection
+    /// between generations). Later initialisation and mutation draw terminals by the new
+    /// weights; the weights are part of the checkpoint. On error nothing changes.
+    pub fn set_terminal_weights(
+        &mut self,
+        position: usize,
+        weights: Vec<f64>,
+    ) -> Result<(), EngineError> {
+        let Some(prims) = self.prims.get(position) else {
+            return Err(EngineError::Inconsistent(format!(
+                "terminal weights for position {position}, but only {} positions exist",
+                self.prims.len()
+            )));
+        };
+        let mut updated = prims.clone();
+        updated.terminal_weights = weights;
+        check_primitive_set(&updated, position)?;
+        self.prims[position] = updated;
+        Ok(())
+    }
+
     /// The configuration.
     pub fn config(&self) -> &GpConfig {
         &self.config

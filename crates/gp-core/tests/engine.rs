@@ -266,10 +266,16 @@ fn success_and_fitness_target_stop_the_run() {
         ..config()
     };
     let mut e = Engine::new(c, prims(), 1).unwrap();
-    assert_eq!(e.run(&mut SerialEvaluator(toy)).unwrap(), Termination::FitnessTarget);
+    assert_eq!(
+        e.run(&mut SerialEvaluator(toy)).unwrap(),
+        Termination::FitnessTarget
+    );
     assert!(e.state().generation <= 3);
     assert!(e.state().best.as_ref().unwrap().evaluation.fitness >= target);
-    assert!(target > reference.state().history[0].best_fitness, "target reached trivially");
+    assert!(
+        target > reference.state().history[0].best_fitness,
+        "target reached trivially"
+    );
 }
 
 #[test]
@@ -348,4 +354,105 @@ fn bad_checkpoints_give_typed_errors_naming_the_file() {
     let err = Checkpoint::load(&dir.join("missing.ckpt")).unwrap_err();
     assert!(matches!(err.problem, CheckpointProblem::Io(_)));
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn initial_trees_are_unique_per_position() {
+    let mut e = Engine::new(config(), prims(), 8).unwrap();
+    e.init(&mut SerialEvaluator(toy)).unwrap();
+    assert_eq!(e.state().init_duplicates, 0);
+    let s = e.last_stats().unwrap();
+    for p in &s.positions {
+        assert_eq!(p.distinct, 1.0);
+        assert!(p.max_depth <= 4);
+    }
+    assert_eq!(s.distinct_groups, 1.0);
+}
+
+#[test]
+fn nan_and_infinite_fitness_do_not_break_the_run() {
+    // Every group scores NaN or minus infinity except a few; selection must still work.
+    let odd = |g: &Group| {
+        let n = g.total_nodes();
+        Evaluation::new(match n % 3 {
+            0 => f64::NAN,
+            1 => f64::NEG_INFINITY,
+            _ => n as f64,
+        })
+    };
+    for selection in [
+        Selection::default(),
+        Selection::OverselectLilgp {
+            cutoff: None,
+            proportion: 0.8,
+        },
+        Selection::Proportionate,
+        Selection::Tournament { size: 2 },
+    ] {
+        let mut e = Engine::new(
+            GpConfig {
+                selection,
+                ..config()
+            },
+            prims(),
+            3,
+        )
+        .unwrap();
+        assert_eq!(
+            e.run(&mut SerialEvaluator(odd)).unwrap(),
+            Termination::GenerationLimit
+        );
+        let best = e.state().best.as_ref().unwrap();
+        assert!(best.evaluation.fitness.is_finite());
+        let all_nan = |_: &Group| Evaluation::new(f64::NAN);
+        let mut e = Engine::new(config(), prims(), 3).unwrap();
+        assert_eq!(
+            e.run(&mut SerialEvaluator(all_nan)).unwrap(),
+            Termination::GenerationLimit
+        );
+    }
+}
+
+#[test]
+fn terminal_weights_can_change_between_generations() {
+    let c = GpConfig {
+        mutation_prob: 0.5,
+        crossover_prob: 0.4,
+        ..config()
+    };
+    let mut ev = SerialEvaluator(toy);
+    let mut baseline = Engine::new(c.clone(), prims(), 5).unwrap();
+    let mut e = Engine::new(c, prims(), 5).unwrap();
+    baseline.init(&mut ev).unwrap();
+    e.init(&mut ev).unwrap();
+    // Only `b` may be drawn at position 0 from now on; the ERC and `a` may not.
+    e.set_terminal_weights(0, vec![0.0, 1.0, 0.0]).unwrap();
+    assert!(e.set_terminal_weights(0, vec![1.0]).is_err());
+    assert!(e.set_terminal_weights(0, vec![-1.0, 1.0, 1.0]).is_err());
+    assert!(e.set_terminal_weights(9, vec![1.0; 3]).is_err());
+    assert_eq!(e.primitive_sets()[0].terminal_weights, vec![0.0, 1.0, 0.0]);
+    for _ in 0..4 {
+        e.step(&mut ev).unwrap();
+        baseline.step(&mut ev).unwrap();
+    }
+    // Same seed and start: the only difference is which terminals mutation drew.
+    assert!(
+        count_b(&e) > count_b(&baseline),
+        "mutation did not use the new weights"
+    );
+    // The weights travel with the checkpoint.
+    let resumed = Engine::from_checkpoint(e.checkpoint()).unwrap();
+    assert_eq!(
+        resumed.primitive_sets()[0].terminal_weights,
+        vec![0.0, 1.0, 0.0]
+    );
+}
+
+fn count_b(e: &Engine) -> usize {
+    e.state()
+        .population
+        .iter()
+        .flat_map(|g| g.trees[0].nodes())
+        .filter(|n| n.kind == gp_core::NodeKind::Var(1))
+        .count()
 }
