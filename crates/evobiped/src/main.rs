@@ -1,5 +1,45 @@
 //! `evobiped`: the command-line front end.
+//!
+//! Subcommands (each a module of its own in `cmd/`):
+//! - `model`: load (or take the default) body model, check it, export it as MuJoCo MJCF or as
+//!   the TOML model file.
+//! - `forward`: generalized accelerations for one state, in MuJoCo's conventions, as JSON.
+//! - `bench`: microseconds per simulation step of the full body, against a baseline.
+//!
+//! Every error is printed as one `error: ...` line chain naming the file and the problem, and
+//! the process exits non-zero; nothing here panics on bad input.
 
-fn main() {
-    println!("evobiped {}", env!("CARGO_PKG_VERSION"));
+mod cli;
+mod fsutil;
+
+use clap::Parser;
+use std::process::ExitCode;
+
+fn main() -> ExitCode {
+    let args = cli::Cli::parse();
+    init_tracing(args.verbose);
+    match cli::run(args) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(err) => {
+            eprintln!("error: {err}");
+            for cause in err.chain().skip(1) {
+                eprintln!("  caused by: {cause}");
+            }
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn init_tracing(verbose: u8) {
+    let default = match verbose {
+        0 => "warn",
+        1 => "info",
+        _ => "debug",
+    };
+    let filter = tracing_subscriber::EnvFilter::try_from_env("EVOBIPED_LOG")
+        .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new(default));
+    tracing_subscriber::fmt()
+        .with_env_filter(filter)
+        .with_writer(std::io::stderr)
+        .init();
 }

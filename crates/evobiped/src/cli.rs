@@ -1,0 +1,229 @@
+//! Command-line arguments and the dispatch to each subcommand.
+
+use crate::fsutil::write_atomic;
+use anyhow::{bail, Context, Result};
+use biped_sim::mjcf::StateJson;
+use biped_sim::{BodyModel, ForwardOptions};
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// evobiped: evolve the nervous system of a simulated human walker.
+#[derive(Parser, Debug)]
+#[command(version, about, propagate_version = true)]
+pub struct Cli {
+    /// More log output on stderr (-v info, -vv debug); `EVOBIPED_LOG` overrides.
+    #[arg(short, long, action = clap::ArgAction::Count, global = true)]
+    pub verbose: u8,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Check a body model and export it (MuJoCo MJCF).
+    Model(ModelArgs),
+    /// Generalized accelerations for a state given in MuJoCo's conventions, as JSON.
+    Forward(ForwardArgs),
+    /// Microseconds per simulation step of the full body standing with contact.
+    Bench(BenchArgs),
+}
+
+/// Which built-in body to use.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+enum BodyKind {
+    /// The paper's 3D 12-segment body (29 DOF).
+    #[value(name = "3d")]
+    ThreeD,
+    /// The same body with the lateral DOFs locked (sagittal plane).
+    Planar,
+}
+
+/// Where the body model comes from.
+#[derive(Args, Debug)]
+struct BodyArgs {
+    /// Built-in body.
+    #[arg(long, value_enum, default_value = "3d")]
+    body: BodyKind,
+    /// A body model file (TOML); overrides --body.
+    #[arg(long, value_name = "FILE")]
+    model: Option<PathBuf>,
+}
+
+impl BodyArgs {
+    fn load(&self) -> Result<BodyModel> {
+        match &self.model {
+            Some(path) => Ok(BodyModel::from_toml_file(path)?),
+            None => Ok(match self.body {
+                BodyKind::ThreeD => BodyModel::default_3d(),
+                BodyKind::Planar => BodyModel::planar(),
+            }),
+        }
+    }
+}
+
+#[derive(Args, Debug)]
+struct ModelArgs {
+    #[command(flatten)]
+    body: BodyArgs,
+    /// Write the model as MuJoCo MJCF to FILE (`-` for standard output).
+    #[arg(long, value_name = "FILE")]
+    mjcf: Option<PathBuf>,
+}
+
+#[derive(Args, Debug)]
+struct ForwardArgs {
+    #[command(flatten)]
+    body: BodyArgs,
+    /// State file: `{"qpos": [nq], "qvel": [nv], "qfrc": [nv]}` in MuJoCo's conventions.
+    #[arg(long, value_name = "FILE", required_unless_present = "batch")]
+    state: Option<PathBuf>,
+    /// Read one state object per line on standard input and print one result line each.
+    #[arg(long, conflicts_with = "state")]
+    batch: bool,
+    /// Leave out ground contact forces.
+    #[arg(long)]
+    no_contact: bool,
+    /// Leave out passive joint moments (ligaments, damping).
+    #[arg(long)]
+    no_passive: bool,
+}
+
+#[derive(Args, Debug)]
+struct BenchArgs {
+    #[command(flatten)]
+    body: BodyArgs,
+    /// Simulation steps to time.
+    #[arg(long, default_value_t = 20_000, value_parser = clap::value_parser!(u64).range(100..))]
+    steps: u64,
+    /// Print the report as one JSON object.
+    #[arg(long)]
+    json: bool,
+}
+
+/// Run the parsed command line.
+pub fn run(cli: Cli) -> Result<()> {
+    match cli.command {
+        Command::Model(a) => model(a),
+        Command::Forward(a) => forward(a),
+        Command::Bench(a) => bench(a),
+    }
+}
+
+fn model(args: ModelArgs) -> Result<()> {
+    let model = args.body.load()?;
+    match &args.mjcf {
+        Some(path) if path == Path::new("-") => {
+            emit(&biped_sim::to_mjcf(&model))?;
+        }
+        Some(path) => {
+            write_atomic(path, biped_sim::to_mjcf(&model).as_bytes())?;
+            eprintln!("wrote {}", path.display());
+        }
+        None => {
+            emit(&format!(
+                "{}\n",
+                serde_json::to_string_pretty(&summary(&model))?
+            ))?;
+        }
+    }
+    Ok(())
+}
+
+/// What `evobiped model` prints without an export option: enough to check a model file.
+fn summary(model: &BodyModel) -> serde_json::Value {
+    let segments: Vec<_> = model
+        .segments
+        .iter()
+        .map(|s| {
+            serde_json::json!({
+                "name": s.name,
+                "parent": s.parent.map(|p| model.segments[p].name.clone()),
+                "mass_kg": s.mass,
+                "length_m": s.length,
+                "dofs": model.dofs[s.dofs.clone()].iter().map(|d| d.name.clone()).collect::<Vec<_>>(),
+            })
+        })
+        .collect();
+    serde_json::json!({
+        "name": model.name,
+        "description": model.description,
+        "root": format!("{:?}", model.root),
+        "nq": model.nq(),
+        "nv": model.nv(),
+        "total_mass_kg": model.total_mass(),
+        "contact_points": model.contact_points.len(),
+        "segments": segments,
+    })
+}
+
+fn forward(args: ForwardArgs) -> Result<()> {
+    let model = args.body.load()?;
+    let opts = ForwardOptions {
+        contact: !args.no_contact,
+        passive: !args.no_passive,
+    };
+    if args.batch {
+        let stdin = std::io::stdin();
+        let stdout = std::io::stdout();
+        biped_sim::forward_batch_json(&model, stdin.lock(), stdout.lock(), opts)
+            .context("forward --batch: reading standard input or writing standard output")?;
+        return Ok(());
+    }
+    let Some(path) = args.state else {
+        bail!("--state FILE or --batch is required");
+    };
+    let text = std::fs::read_to_string(&path)
+        .with_context(|| format!("{}: cannot read state file", path.display()))?;
+    let state: StateJson = serde_json::from_str(&text)
+        .with_context(|| format!("{}: invalid state file", path.display()))?;
+    let qfrc = state.qfrc.unwrap_or_else(|| vec![0.0; model.nv()]);
+    let qacc = biped_sim::forward_mujoco_convention(&model, &state.qpos, &state.qvel, &qfrc, opts)
+        .with_context(|| {
+            format!(
+                "{}: state does not fit model {}",
+                path.display(),
+                model.name
+            )
+        })?;
+    emit(&format!("{}\n", serde_json::json!({ "qacc": qacc })))?;
+    Ok(())
+}
+
+fn bench(args: BenchArgs) -> Result<()> {
+    let model = args.body.load()?;
+    let report = biped_sim::bench_standing(&model, args.steps as usize);
+    if args.json {
+        emit(&format!("{}\n", serde_json::to_string(&report)?))?;
+    } else {
+        let mut text = format!(
+            "{} ({} DOF, dt {} ms, {} steps)\n  full step with contact: {:.3} us\n  \
+             same step, contact off: {:.3} us\n  plain kinematics + ABA: {:.3} us\n  \
+             ratio full / ABA: {:.2}\n  vertical GRF / weight at the end: {:.4}",
+            report.model,
+            report.nv,
+            report.dt * 1e3,
+            report.steps,
+            report.us_per_step,
+            report.us_per_step_no_contact,
+            report.us_per_aba,
+            report.ratio_to_aba,
+            report.grf_over_weight
+        );
+        for (stage, us) in &report.stages_us {
+            text.push_str(&format!("    {stage:<12} {us:.3} us\n"));
+        }
+        emit(&text)?;
+    }
+    Ok(())
+}
+
+/// Write to standard output; a closed pipe (`evobiped model | head`) ends the output quietly
+/// instead of panicking as `print!` does.
+fn emit(text: &str) -> Result<()> {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        other => other.context("writing standard output"),
+    }
+}
