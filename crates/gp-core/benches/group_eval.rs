@@ -14,7 +14,7 @@ mod common;
 
 use common::{random_inputs, random_tree_of_size, Gen};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use gp_core::tape::{GroupTape, TapeScratch};
+use gp_core::tape::{GroupTape, Kernel, TapeScratch};
 use gp_core::Tree;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -62,26 +62,30 @@ fn bench_group_eval(c: &mut Criterion) {
         let trees = group(&mut rng, total);
         let nodes: usize = trees.iter().map(Tree::len).sum();
         let depth = trees.iter().map(Tree::depth).max().unwrap_or(0);
-        let tape = GroupTape::compile(&trees);
-        eprintln!(
-            "group of {nodes} nodes, max depth {depth}: {} tape instructions, {} slots",
-            tape.len(),
-            tape.slots_used()
-        );
         bench.throughput(Throughput::Elements(nodes as u64));
-
         let mut out = vec![0.0; TREES];
-        let mut scratch = TapeScratch::new();
         let mut step = 0usize;
-        bench.bench_function(BenchmarkId::new("tape", nodes), |b| {
-            b.iter(|| {
-                step = step.wrapping_add(1);
-                let x = &inputs[step % inputs.len()];
-                tape.eval(black_box(x), &mut out, &mut scratch)
-                    .expect("inputs cover every variable");
-                black_box(&out);
-            })
-        });
+        for (name, kernel) in [
+            ("sequential", Kernel::Sequential),
+            ("batched", Kernel::Batched),
+        ] {
+            let tape = GroupTape::compile_with(&trees, kernel);
+            let mut scratch = TapeScratch::for_tape(&tape);
+            eprintln!(
+                "{name}: group of {nodes} nodes, max depth {depth}: {} function nodes, {} slots",
+                tape.len(),
+                tape.slots_used()
+            );
+            bench.bench_function(BenchmarkId::new(name, nodes), |b| {
+                b.iter(|| {
+                    step = step.wrapping_add(1);
+                    let x = &inputs[step % inputs.len()];
+                    tape.eval(black_box(x), &mut out, &mut scratch)
+                        .expect("inputs cover every variable");
+                    black_box(&out);
+                })
+            });
+        }
         bench.bench_function(BenchmarkId::new("tree_eval", nodes), |b| {
             b.iter(|| {
                 step = step.wrapping_add(1);

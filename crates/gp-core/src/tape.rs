@@ -2,21 +2,15 @@
 //!
 //! The walker evaluates all 12 trees of a group every 0.5 ms simulation step, 10^4-10^5 times per
 //! individual, so evaluation must be cheap and must not allocate. [`GroupTape::compile`] turns
-//! the trees into one flat list of register-machine instructions; [`GroupTape::eval`] runs it
-//! with caller-owned scratch ([`TapeScratch`], allocated once per thread).
+//! the trees into flat code once; [`GroupTape::eval`] runs it with caller-owned scratch
+//! ([`TapeScratch`], one per thread, reused for every tape and call). The tape itself is
+//! immutable and can be shared between threads.
 //!
-//! Design:
-//! - **Leaves are fused into their parent.** Every instruction is a whole function application
-//!   whose operands are a slot (an intermediate result), an input variable or a constant, each
-//!   encoded in the opcode (`MulIC` = input times constant). Leaves cost no dispatch of their
-//!   own, so a tape has one instruction per function node, not per node.
+//! Common to both kernels ([`Kernel`]):
 //! - **Constant subtrees are folded at compile time** with [`Func::apply`], the same function
 //!   [`Tree::eval`] calls, so folding cannot change a result.
-//! - **Slots are allocated by Sethi-Ullman numbering**: the child needing more slots is computed
-//!   first. A tree needs at most `log2(len) + 1` slots (33 for the largest possible `u32`-sized
-//!   tree), so the slots are a fixed `[f64; 64]` indexed with a mask, and the compiler drops
-//!   their bounds checks. Input reads keep a (never taken) bounds check; the input length is
-//!   checked once per call so a short input is an error, not a panic.
+//! - **Leaves cost nothing of their own**: an instruction is a whole function application whose
+//!   operands name an input, a constant or an intermediate result.
 //! - **Bit-identical to [`Tree::eval`]** for every input, NaN, infinities and signed zeros
 //!   included: each function node becomes exactly one [`Func::apply`] call on the same operand
 //!   values in the same operand order; only the order in which independent subtrees are
@@ -24,6 +18,28 @@
 //!   Nothing is reassociated or fused (no FMA). (IEEE 754 leaves open which payload an
 //!   operation on two NaNs returns; both evaluators compile `a + b` with the same operand order
 //!   in every build tested, and `tests/tape_equivalence.rs` checks NaN bits too.)
+//!
+//! [`Kernel::Batched`] (the default): every function node gets its own memory cell in
+//! `[inputs | constants | results]`; nodes are sorted by level (1 + the highest level among
+//! their children, leaves being level 0) and then by function, so nodes of one level never
+//! depend on each other and each run of equal functions is one tight loop over operand-index
+//! pairs, with no dispatch per node. The per-call cost is copying the inputs into the scratch.
+//!
+//! [`Kernel::Sequential`]: one instruction per function node with the operand kinds encoded
+//! in the opcode (`MulIC` = input times constant), dispatched through one `match`; slots are
+//! allocated by Sethi-Ullman numbering (the child needing more slots is computed first), so a
+//! tree needs at most `log2(len) + 1` slots (33 for the largest `u32`-sized tree) and the slots
+//! are a fixed `[f64; 64]` indexed with a mask, without bounds checks. Needs no heap scratch,
+//! but once the tape is longer than the branch predictor can learn, almost every dispatch
+//! mispredicts.
+//!
+//! Measured with `benches/group_eval.rs` (12 random trees over `+ - * H K`, 121 inputs; two runs
+//! on a shared 2-core machine), in ns per node at 100 / 300 / 1000 / 3000 nodes: batched
+//! 0.9-1.25 / 0.70-0.80 / 0.62 / 0.47-0.50, sequential 1.3 / 1.25-1.3 / 1.2-1.3 / 3.6-4.3,
+//! `Tree::eval` 2.7-4.5 / 2.8-3.7 / 2.7-3.7 / 4.8-5.4.
+//!
+//! Inputs are bounds-checked per read (safe code only); their length is checked once per call,
+//! so a short input vector is an error, never a panic.
 
 use crate::primitives::Func;
 use crate::tree::{NodeKind, Tree};
@@ -58,15 +74,29 @@ pub enum TapeError {
 /// it for every tape and call; its contents between calls mean nothing.
 #[derive(Clone, Debug)]
 pub struct TapeScratch {
+    /// Intermediate results of the sequential kernel.
     slots: [f64; SLOTS],
+    /// Memory of the batched kernel (inputs, constants, results), grown on demand.
+    mem: Vec<f64>,
 }
 
 impl TapeScratch {
-    /// Fresh scratch (512 bytes).
+    /// Fresh scratch (512 bytes; the batched kernel's memory grows on first use).
     pub fn new() -> Self {
         TapeScratch {
             slots: [0.0; SLOTS],
+            mem: Vec::new(),
         }
+    }
+
+    /// Scratch already large enough for `tape`, so that even its first evaluation does not
+    /// allocate.
+    pub fn for_tape(tape: &GroupTape) -> Self {
+        let mut s = Self::new();
+        if let Code::Batched(b) = &tape.code {
+            s.mem.resize(b.mem_len, 0.0);
+        }
+        s
     }
 }
 
@@ -260,35 +290,159 @@ enum Task {
     Emit(Instr),
 }
 
+/// Which evaluation strategy a [`GroupTape`] uses; see the module doc. Both give bit-identical
+/// results.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Kernel {
+    /// One fused instruction per function node, dispatched one at a time, intermediate results
+    /// in a few stack-like slots; needs no heap scratch. Slows down once the tape is too long
+    /// for the branch predictor to learn its sequence of opcodes.
+    Sequential,
+    /// Function nodes sorted by level (height above the leaves) and then by function, so each
+    /// run of equal functions is one tight loop with no dispatch per node; every intermediate
+    /// result gets its own memory cell. Costs copying the inputs per call, yet was faster at
+    /// every group size measured (24 to 3000 nodes), hence the default.
+    #[default]
+    Batched,
+}
+
 /// A group of trees compiled for evaluation against one input vector; see the module doc.
 ///
 /// The tape is immutable once compiled and can be shared between threads; each thread brings
 /// its own [`TapeScratch`].
 #[derive(Clone, Debug)]
 pub struct GroupTape {
-    code: Vec<Instr>,
     num_inputs: usize,
     num_outputs: usize,
-    slots: usize,
+    /// Function nodes left after constant folding.
+    func_nodes: usize,
+    code: Code,
+}
+
+#[derive(Clone, Debug)]
+enum Code {
+    Sequential(Sequential),
+    Batched(Batched),
 }
 
 impl GroupTape {
-    /// Compile trees (a `&[Tree]` or a `&[&Tree]`); output `k` of [`GroupTape::eval`] is the
-    /// value of `trees[k]`.
+    /// Compile trees (a `&[Tree]` or a `&[&Tree]`) with the default [`Kernel::Batched`];
+    /// output `k` of [`GroupTape::eval`] is the value of `trees[k]`.
     pub fn compile<T: Borrow<Tree>>(trees: &[T]) -> GroupTape {
-        let mut code = Vec::new();
+        Self::compile_with(trees, Kernel::default())
+    }
+
+    /// Compile trees with a chosen kernel (all kernels give bit-identical results).
+    pub fn compile_with<T: Borrow<Tree>>(trees: &[T], kernel: Kernel) -> GroupTape {
+        let trees: Vec<&Tree> = trees.iter().map(Borrow::borrow).collect();
+        let analyses: Vec<Analysis> = trees.iter().map(|t| analyse(t)).collect();
         let mut num_inputs = 0;
-        let mut slots = 0;
-        let mut tasks: Vec<Task> = Vec::new();
-        for (k, tree) in trees.iter().enumerate() {
-            let tree: &Tree = tree.borrow();
+        for tree in &trees {
             for node in tree.nodes() {
                 if let NodeKind::Var(v) = node.kind {
                     num_inputs = num_inputs.max(usize::from(v) + 1);
                 }
             }
+        }
+        let func_nodes = analyses
+            .iter()
+            .map(|an| an.operand.iter().filter(|o| o.is_none()).count())
+            .sum();
+        let code = match kernel {
+            Kernel::Batched => Code::Batched(Batched::compile(&trees, &analyses, num_inputs)),
+            Kernel::Sequential => Code::Sequential(Sequential::compile(&trees, &analyses)),
+        };
+        GroupTape {
+            num_inputs,
+            num_outputs: trees.len(),
+            func_nodes,
+            code,
+        }
+    }
+
+    /// Evaluate every tree against `inputs`, writing tree `k`'s value to `out[k]`.
+    ///
+    /// `inputs` may be longer than needed; `out` must have exactly one entry per tree. The
+    /// results are bit-identical to [`Tree::eval`] of each tree. Nothing allocates, except that
+    /// the batched kernel grows `scratch` the first time it meets a larger tape (see
+    /// [`TapeScratch::for_tape`] to size it up front).
+    pub fn eval(
+        &self,
+        inputs: &[f64],
+        out: &mut [f64],
+        scratch: &mut TapeScratch,
+    ) -> Result<(), TapeError> {
+        if inputs.len() < self.num_inputs {
+            return Err(TapeError::InputTooShort {
+                needed: self.num_inputs,
+                got: inputs.len(),
+            });
+        }
+        if out.len() != self.num_outputs {
+            return Err(TapeError::OutputLength {
+                expected: self.num_outputs,
+                got: out.len(),
+            });
+        }
+        match &self.code {
+            Code::Sequential(s) => run_sequential(&s.code, inputs, out, &mut scratch.slots),
+            Code::Batched(b) => b.run(&inputs[..self.num_inputs], out, &mut scratch.mem),
+        }
+        Ok(())
+    }
+
+    /// Number of trees (outputs).
+    pub fn num_outputs(&self) -> usize {
+        self.num_outputs
+    }
+
+    /// Length the input vector must have at least: the largest variable index read, plus one.
+    pub fn num_inputs(&self) -> usize {
+        self.num_inputs
+    }
+
+    /// Number of function nodes left after constant folding: the work per call.
+    pub fn len(&self) -> usize {
+        self.func_nodes
+    }
+
+    /// True when no tree has a function node left (every output is a leaf or a constant).
+    pub fn is_empty(&self) -> bool {
+        self.func_nodes == 0
+    }
+
+    /// The kernel in use.
+    pub fn kernel(&self) -> Kernel {
+        match self.code {
+            Code::Sequential(_) => Kernel::Sequential,
+            Code::Batched(_) => Kernel::Batched,
+        }
+    }
+
+    /// Largest number of intermediate slots any tree uses (sequential kernel), or the number of
+    /// memory cells (batched kernel: inputs, constants and one per function node).
+    pub fn slots_used(&self) -> usize {
+        match &self.code {
+            Code::Sequential(s) => s.slots,
+            Code::Batched(b) => b.mem_len,
+        }
+    }
+}
+
+/// The sequential kernel's code.
+#[derive(Clone, Debug)]
+struct Sequential {
+    code: Vec<Instr>,
+    slots: usize,
+}
+
+impl Sequential {
+    fn compile(trees: &[&Tree], analyses: &[Analysis]) -> Sequential {
+        let mut code = Vec::new();
+        let mut slots = 0;
+        let mut tasks: Vec<Task> = Vec::new();
+        for (k, (tree, an)) in trees.iter().zip(analyses).enumerate() {
             let out = u32::try_from(k).expect("fewer than 2^32 trees in a group");
-            let an = analyse(tree);
             let root_store = match an.operand[0] {
                 Some(Operand::Input(v)) => Instr {
                     op: StoreI,
@@ -323,66 +477,157 @@ impl GroupTape {
                 an.need[0]
             );
             slots = slots.max(an.need[0]);
-            generate(tree, &an, &mut tasks, &mut code);
+            generate(tree, an, &mut tasks, &mut code);
             code.push(root_store);
         }
-        GroupTape {
-            code,
-            num_inputs,
-            num_outputs: trees.len(),
-            slots,
+        Sequential { code, slots }
+    }
+}
+
+/// The batched kernel's code. Memory layout per call: `[inputs | constants | results]`, one
+/// result cell per function node in execution order.
+#[derive(Clone, Debug)]
+struct Batched {
+    consts: Vec<f64>,
+    /// Runs of equal functions within one level, in execution order.
+    runs: Vec<(Func, u32)>,
+    /// Memory cells of the operands of every function node, in execution order (the second is
+    /// unused by unary functions).
+    operands: Vec<[u32; 2]>,
+    /// Memory cell of each tree's value.
+    outputs: Vec<u32>,
+    mem_len: usize,
+}
+
+impl Batched {
+    fn compile(trees: &[&Tree], analyses: &[Analysis], num_inputs: usize) -> Batched {
+        let cell = |i: usize| u32::try_from(i).expect("fewer than 2^32 memory cells");
+        // Constants used as operands or outputs, deduplicated by bit pattern.
+        let mut consts: Vec<f64> = Vec::new();
+        let mut const_cells: std::collections::HashMap<u64, u32> = Default::default();
+        let mut intern = |c: f64| -> u32 {
+            *const_cells.entry(c.to_bits()).or_insert_with(|| {
+                consts.push(c);
+                cell(num_inputs + consts.len() - 1)
+            })
+        };
+        // (level, function rank, tree, node) of every function node; level = 1 + the highest
+        // level among its children, operands being level 0.
+        let mut items: Vec<(u32, usize, usize, usize)> = Vec::new();
+        let mut operand_cells: Vec<Vec<u32>> = Vec::with_capacity(trees.len());
+        for (t, (tree, an)) in trees.iter().zip(analyses).enumerate() {
+            let nodes = tree.nodes();
+            let mut level = vec![0u32; nodes.len()];
+            let mut cells = vec![u32::MAX; nodes.len()];
+            for i in (0..nodes.len()).rev() {
+                match an.operand[i] {
+                    Some(Operand::Input(v)) => cells[i] = u32::from(v),
+                    Some(Operand::Const(c)) => cells[i] = intern(c),
+                    Some(Operand::Slot(_)) => unreachable!("analysis never marks a slot"),
+                    None => {
+                        let NodeKind::Func(f) = nodes[i].kind else {
+                            unreachable!("leaves are always operands");
+                        };
+                        let a = i + 1;
+                        let mut l = level[a];
+                        if f.arity() == 2 {
+                            l = l.max(level[a + nodes[a].size as usize]);
+                        }
+                        level[i] = l + 1;
+                        let rank = Func::ALL.iter().position(|&g| g == f).unwrap_or(0);
+                        items.push((l + 1, rank, t, i));
+                    }
+                }
+            }
+            operand_cells.push(cells);
+        }
+        // Stable: ties keep tree and node order, so compilation is deterministic.
+        items.sort_by_key(|&(level, rank, _, _)| (level, rank));
+        let base = num_inputs + consts.len();
+        let mut operands = Vec::with_capacity(items.len());
+        let mut runs: Vec<(Func, u32)> = Vec::new();
+        let mut last_key = None;
+        for (k, &(level, _, t, i)) in items.iter().enumerate() {
+            let nodes = trees[t].nodes();
+            let NodeKind::Func(f) = nodes[i].kind else {
+                unreachable!("items are function nodes");
+            };
+            let cells = &mut operand_cells[t];
+            let a = i + 1;
+            // Children have lower levels, so their cells are assigned already.
+            let b = if f.arity() == 2 {
+                cells[a + nodes[a].size as usize]
+            } else {
+                0
+            };
+            operands.push([cells[a], b]);
+            cells[i] = cell(base + k);
+            if last_key == Some((level, f)) {
+                if let Some(run) = runs.last_mut() {
+                    run.1 += 1;
+                }
+            } else {
+                runs.push((f, 1));
+                last_key = Some((level, f));
+            }
+        }
+        let outputs = operand_cells.iter().map(|cells| cells[0]).collect();
+        Batched {
+            consts,
+            runs,
+            operands,
+            outputs,
+            mem_len: base + items.len(),
         }
     }
 
-    /// Evaluate every tree against `inputs`, writing tree `k`'s value to `out[k]`.
-    ///
-    /// `inputs` may be longer than needed; `out` must have exactly one entry per tree. Nothing
-    /// allocates. The results are bit-identical to [`Tree::eval`] of each tree.
-    pub fn eval(
-        &self,
-        inputs: &[f64],
-        out: &mut [f64],
-        scratch: &mut TapeScratch,
-    ) -> Result<(), TapeError> {
-        if inputs.len() < self.num_inputs {
-            return Err(TapeError::InputTooShort {
-                needed: self.num_inputs,
-                got: inputs.len(),
-            });
+    /// `inputs` has exactly the tape's number of inputs.
+    fn run(&self, inputs: &[f64], out: &mut [f64], mem: &mut Vec<f64>) {
+        if mem.len() < self.mem_len {
+            mem.resize(self.mem_len, 0.0);
         }
-        if out.len() != self.num_outputs {
-            return Err(TapeError::OutputLength {
-                expected: self.num_outputs,
-                got: out.len(),
-            });
+        let n_in = inputs.len();
+        mem[..n_in].copy_from_slice(inputs);
+        mem[n_in..n_in + self.consts.len()].copy_from_slice(&self.consts);
+        let mut pos = n_in + self.consts.len();
+        let mut ops = &self.operands[..];
+        for &(f, len) in &self.runs {
+            let len = len as usize;
+            // Operands of a run lie before it (lower levels, inputs, constants): split so the
+            // run's results are written through a plain slice.
+            let (src, rest) = mem.split_at_mut(pos);
+            let dst = &mut rest[..len];
+            let (run_ops, tail) = ops.split_at(len);
+            match f {
+                Func::Add => binary_run(src, dst, run_ops, |x, y| Func::Add.apply(x, y)),
+                Func::Sub => binary_run(src, dst, run_ops, |x, y| Func::Sub.apply(x, y)),
+                Func::Mul => binary_run(src, dst, run_ops, |x, y| Func::Mul.apply(x, y)),
+                Func::Div => binary_run(src, dst, run_ops, |x, y| Func::Div.apply(x, y)),
+                Func::H => unary_run(src, dst, run_ops, |x| Func::H.apply(x, 0.0)),
+                Func::K => unary_run(src, dst, run_ops, |x| Func::K.apply(x, 0.0)),
+                Func::Sin => unary_run(src, dst, run_ops, |x| Func::Sin.apply(x, 0.0)),
+                Func::Cos => unary_run(src, dst, run_ops, |x| Func::Cos.apply(x, 0.0)),
+            }
+            pos += len;
+            ops = tail;
         }
-        run(&self.code, inputs, out, &mut scratch.slots);
-        Ok(())
+        for (o, &c) in out.iter_mut().zip(&self.outputs) {
+            *o = mem[c as usize];
+        }
     }
+}
 
-    /// Number of trees (outputs).
-    pub fn num_outputs(&self) -> usize {
-        self.num_outputs
+#[inline(always)]
+fn binary_run(src: &[f64], dst: &mut [f64], ops: &[[u32; 2]], f: impl Fn(f64, f64) -> f64) {
+    for (d, &[a, b]) in dst.iter_mut().zip(ops) {
+        *d = f(src[a as usize], src[b as usize]);
     }
+}
 
-    /// Length the input vector must have at least: the largest variable index read, plus one.
-    pub fn num_inputs(&self) -> usize {
-        self.num_inputs
-    }
-
-    /// Number of instructions (function nodes after folding, plus one store per tree).
-    pub fn len(&self) -> usize {
-        self.code.len()
-    }
-
-    /// True when the tape has no instructions (a group of no trees).
-    pub fn is_empty(&self) -> bool {
-        self.code.is_empty()
-    }
-
-    /// Largest number of intermediate slots any tree uses.
-    pub fn slots_used(&self) -> usize {
-        self.slots
+#[inline(always)]
+fn unary_run(src: &[f64], dst: &mut [f64], ops: &[[u32; 2]], f: impl Fn(f64) -> f64) {
+    for (d, &[a, _]) in dst.iter_mut().zip(ops) {
+        *d = f(src[a as usize]);
     }
 }
 
@@ -454,7 +699,7 @@ fn generate(tree: &Tree, an: &Analysis, tasks: &mut Vec<Task>, code: &mut Vec<In
 
 /// The interpreter loop: one `match` per instruction, compiled to a jump table.
 #[inline(never)]
-fn run(code: &[Instr], inputs: &[f64], out: &mut [f64], s: &mut [f64; SLOTS]) {
+fn run_sequential(code: &[Instr], inputs: &[f64], out: &mut [f64], s: &mut [f64; SLOTS]) {
     for ins in code {
         // Masking proves every slot index in range, so slot accesses carry no bounds check.
         let d = usize::from(ins.dst) & MASK;
@@ -555,17 +800,20 @@ mod tests {
     /// Compile `srcs` as one group and compare with `Tree::eval` bit for bit on `inputs`.
     fn check(srcs: &[&str], inputs: &[f64]) {
         let trees: Vec<Tree> = srcs.iter().map(|s| tree(s)).collect();
-        let tape = GroupTape::compile(&trees);
-        let mut out = vec![0.0; trees.len()];
-        tape.eval(inputs, &mut out, &mut TapeScratch::new())
-            .unwrap();
-        for (t, (src, got)) in trees.iter().zip(srcs.iter().zip(&out)) {
-            let want = t.eval(inputs);
-            assert_eq!(
-                got.to_bits(),
-                want.to_bits(),
-                "{src} at {inputs:?}: {got:?} vs {want:?}"
-            );
+        for kernel in [Kernel::Sequential, Kernel::Batched] {
+            let tape = GroupTape::compile_with(&trees, kernel);
+            assert_eq!(tape.kernel(), kernel);
+            let mut out = vec![0.0; trees.len()];
+            tape.eval(inputs, &mut out, &mut TapeScratch::new())
+                .unwrap();
+            for (t, (src, got)) in trees.iter().zip(srcs.iter().zip(&out)) {
+                let want = t.eval(inputs);
+                assert_eq!(
+                    got.to_bits(),
+                    want.to_bits(),
+                    "{kernel:?}: {src} at {inputs:?}: {got:?} vs {want:?}"
+                );
+            }
         }
     }
 
@@ -606,8 +854,8 @@ mod tests {
     fn constant_subtrees_are_folded_and_leaves_fused() {
         let t = tree("(+ (* 2.0 (H -1.0)) (- x y))");
         let tape = Tape::compile(&t);
-        // One instruction for `(- x y)`, one for `+` with the folded constant, one store.
-        assert_eq!(tape.as_group().len(), 3);
+        // `(- x y)` and `+` with the folded constant are left.
+        assert_eq!(tape.as_group().len(), 2);
         assert_eq!(tape.eval(&[3.0, 1.0], &mut TapeScratch::new()), Ok(2.0));
     }
 
@@ -619,15 +867,18 @@ mod tests {
             src = format!("(* {src} (- {src} z))");
         }
         let t = tree(&src);
-        let tape = Tape::compile(&t);
-        assert!(
-            tape.as_group().slots_used() <= 11,
-            "{}",
-            tape.as_group().slots_used()
-        );
+        let tape = GroupTape::compile_with(&[&t], Kernel::Sequential);
+        assert!(tape.slots_used() <= 11, "{}", tape.slots_used());
         let inputs = [1.0001, 0.9999, 0.5];
-        let got = tape.eval(&inputs, &mut TapeScratch::new()).unwrap();
-        assert_eq!(got.to_bits(), t.eval(&inputs).to_bits());
+        let mut out = [0.0];
+        tape.eval(&inputs, &mut out, &mut TapeScratch::new())
+            .unwrap();
+        assert_eq!(out[0].to_bits(), t.eval(&inputs).to_bits());
+        // The default kernel gives the same value.
+        let auto = Tape::compile(&t);
+        assert_eq!(auto.as_group().kernel(), Kernel::Batched);
+        let got = auto.eval(&inputs, &mut TapeScratch::new()).unwrap();
+        assert_eq!(got.to_bits(), out[0].to_bits());
     }
 
     #[test]
@@ -652,5 +903,10 @@ mod tests {
         let empty = GroupTape::compile::<Tree>(&[]);
         assert!(empty.is_empty());
         assert!(empty.eval(&[], &mut [], &mut s).is_ok());
+        let batched = GroupTape::compile_with(&[tree("(+ x z)")], Kernel::Batched);
+        assert_eq!(
+            batched.eval(&[1.0], &mut out[..1], &mut s),
+            Err(TapeError::InputTooShort { needed: 3, got: 1 })
+        );
     }
 }

@@ -4,7 +4,7 @@
 mod common;
 
 use common::{random_inputs, random_tree, random_tree_of_size, Consts, Gen};
-use gp_core::tape::{GroupTape, Tape, TapeScratch};
+use gp_core::tape::{GroupTape, Kernel, Tape, TapeScratch};
 use gp_core::{Func, PrimitiveSet, Tree};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -17,26 +17,27 @@ fn same(a: f64, b: f64) -> bool {
 }
 
 fn check_group(rng: &mut ChaCha8Rng, trees: &[Tree], num_vars: usize, calls: usize) -> usize {
-    let tape = GroupTape::compile(trees);
     let refs: Vec<&Tree> = trees.iter().collect();
-    let tape_of_refs = GroupTape::compile(&refs);
+    let tapes = [
+        GroupTape::compile_with(trees, Kernel::Sequential),
+        GroupTape::compile_with(&refs, Kernel::Batched),
+        GroupTape::compile(trees),
+    ];
+    // One scratch for all tapes, as a worker thread would use it.
     let mut scratch = TapeScratch::new();
     let mut out = vec![0.0; trees.len()];
-    let mut out2 = vec![0.0; trees.len()];
     let mut nans = 0;
     for call in 0..calls {
         let inputs = random_inputs(rng, num_vars, call % 2 == 1);
-        tape.eval(&inputs, &mut out, &mut scratch).unwrap();
-        tape_of_refs.eval(&inputs, &mut out2, &mut scratch).unwrap();
-        for (k, t) in trees.iter().enumerate() {
-            let want = t.eval(&inputs);
-            assert!(
-                same(out[k], want),
-                "tree {k}: tape {:?} vs eval {want:?}",
-                out[k]
-            );
-            assert_eq!(out[k].to_bits(), out2[k].to_bits());
-            nans += usize::from(want.is_nan());
+        for tape in &tapes {
+            tape.eval(&inputs, &mut out, &mut scratch).unwrap();
+            for (k, t) in trees.iter().enumerate() {
+                let want = t.eval(&inputs);
+                let got = out[k];
+                let kernel = tape.kernel();
+                assert!(same(got, want), "{kernel:?} tree {k}: {got:?} vs {want:?}");
+                nans += usize::from(want.is_nan());
+            }
         }
     }
     nans
