@@ -22,8 +22,8 @@
 //!
 //! Symbols in leaf position are variables of the primitive set; the special words `inf`,
 //! `+inf`, `-inf`, `NaN` and `NaN:0x...` are constants unless the set has a variable of that
-//! name, which then wins (such a set cannot round-trip non-finite constants; the walker's
-//! names never collide). Variable names containing whitespace or parentheses cannot be written
+//! name, which then wins (such a set cannot round-trip non-finite constants; names like
+//! `r5y` or `n14` never collide). Variable names containing whitespace or parentheses cannot be written
 //! in this format at all.
 //!
 //! The parser is iterative (an explicit stack), so deeply nested input cannot overflow the call
@@ -236,7 +236,7 @@ pub fn parse(src: &str, prims: &PrimitiveSet) -> Result<Tree, ParseError> {
     parse_with(src, prims, &ParseOptions::default())
 }
 
-/// A lexical token with its byte offset.
+/// A lexical token (the lexer returns its byte offset alongside).
 #[derive(Clone, Copy, Debug)]
 enum Tok<'a> {
     Open,
@@ -255,9 +255,7 @@ impl<'a> Lexer<'a> {
         let rest = &self.src[self.pos..];
         let trimmed = rest.trim_start();
         let start = self.pos + (rest.len() - trimmed.len());
-        let mut chars = trimmed.chars();
-        let c = chars.next()?;
-        let tok = match c {
+        let tok = match trimmed.chars().next()? {
             '(' => {
                 self.pos = start + 1;
                 Tok::Open
@@ -374,8 +372,15 @@ pub fn parse_with(
                     Some(t) => (Some(t.0), t.1),
                     None => (None, src.len()),
                 };
+                // A function symbol wins over a variable of the same name here: after '(' only
+                // a function can stand.
                 let name = match ftok {
-                    Some(Tok::Atom(a)) if !looks_numeric(a) && !vars.contains_key(a) => a,
+                    Some(Tok::Atom(a))
+                        if Func::from_symbol(a).is_some()
+                            || !(looks_numeric(a) || vars.contains_key(a)) =>
+                    {
+                        a
+                    }
                     None => {
                         let (open_line, open_column) = line_col(src, at);
                         return Err(err(
@@ -883,6 +888,26 @@ mod tests {
         assert_eq!(to_sexpr(&t, &p), src);
         let open = "(".repeat(n);
         assert!(parse(&open, &p).is_err());
+    }
+
+    #[test]
+    fn a_variable_may_share_a_function_symbol() {
+        let p = PrimitiveSet::new(
+            vec!["H".into(), "x".into()],
+            PrimitiveSet::paper_functions(),
+            None,
+        );
+        let t = parse("(H (* H x))", &p).unwrap();
+        assert_eq!(
+            t.nodes().iter().map(|n| n.kind).collect::<Vec<_>>(),
+            vec![
+                NodeKind::Func(Func::H),
+                NodeKind::Func(Func::Mul),
+                NodeKind::Var(0),
+                NodeKind::Var(1)
+            ]
+        );
+        assert_eq!(to_sexpr(&t, &p), "(H (* H x))");
     }
 
     #[test]

@@ -92,3 +92,23 @@ fn tape_matches_tree_eval_on_large_unbalanced_trees() {
         }
     }
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(256))]
+
+    /// Any seed: a random group of every function and constant class, special inputs.
+    #[test]
+    fn tape_matches_tree_eval_for_any_seed(seed in proptest::prelude::any::<u64>()) {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let g = Gen {
+            num_vars: 20,
+            functions: Func::ALL.to_vec(),
+            max_depth: 7,
+            leaf_prob: 0.3,
+            const_prob: 0.3,
+            consts: Consts::Any,
+        };
+        let trees: Vec<Tree> = (0..12).map(|_| random_tree(&mut rng, &g)).collect();
+        check_group(&mut rng, &trees, 20, 4);
+    }
+}
