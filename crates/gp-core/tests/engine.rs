@@ -456,3 +456,50 @@ fn count_b(e: &Engine) -> usize {
         .filter(|n| n.kind == gp_core::NodeKind::Var(1))
         .count()
 }
+
+#[test]
+fn checkpoint_keeps_config_floats_bit_for_bit() {
+    // Values whose shortest decimal form needs 17 digits, or is subnormal.
+    // The last two are values serde_json's default (not float_roundtrip) parser reads back
+    // one ulp off.
+    let awkward: [f64; 7] = [
+        0.1 + 0.2,
+        1.0 / 3.0,
+        2.225_073_858_507_201e-308,
+        5e-324,
+        0.123_456_789_012_345_68,
+        0.981_845_338_734_477_7,
+        0.438_515_440_131_815_65,
+    ];
+    for (i, &x) in awkward.iter().enumerate() {
+        let c = GpConfig {
+            grow_function_prob: x.min(1.0),
+            internal_point_prob: 1.0 - x.min(1.0),
+            fitness_target: Some(-x * 1e10),
+            selection: Selection::OverselectLilgp {
+                cutoff: Some(x.min(1.0)),
+                proportion: 0.8,
+            },
+            ..config()
+        };
+        let e = Engine::new(c.clone(), prims(), i as u64).unwrap();
+        let back = Checkpoint::from_bytes(&e.checkpoint().to_bytes().unwrap()).unwrap();
+        let (a, b) = (
+            serde_json::to_value(&c).unwrap(),
+            serde_json::to_value(&back.config).unwrap(),
+        );
+        assert_eq!(a, b);
+        assert_eq!(
+            back.config.grow_function_prob.to_bits(),
+            c.grow_function_prob.to_bits()
+        );
+        assert_eq!(
+            back.config.internal_point_prob.to_bits(),
+            c.internal_point_prob.to_bits()
+        );
+        assert_eq!(
+            back.config.fitness_target.unwrap().to_bits(),
+            c.fitness_target.unwrap().to_bits()
+        );
+    }
+}
