@@ -153,8 +153,15 @@ pub struct PrimitiveSet {
 impl PrimitiveSet {
     /// A set over the named input variables with the given functions; every variable is a
     /// terminal, plus an ERC terminal when `erc_range` is `Some`. Weights are uniform.
-    pub fn new(var_names: Vec<String>, functions: Vec<Func>, erc_range: Option<(f64, f64)>) -> Self {
-        assert!(var_names.len() <= u16::MAX as usize, "too many input variables");
+    pub fn new(
+        var_names: Vec<String>,
+        functions: Vec<Func>,
+        erc_range: Option<(f64, f64)>,
+    ) -> Self {
+        assert!(
+            var_names.len() <= u16::MAX as usize,
+            "too many input variables"
+        );
         let mut terminals: Vec<Terminal> = (0..var_names.len() as u16).map(Terminal::Var).collect();
         if erc_range.is_some() {
             terminals.push(Terminal::Erc);
@@ -181,6 +188,9 @@ impl PrimitiveSet {
 
     /// Index of the input variable called `name`.
     pub fn var_index(&self, name: &str) -> Option<u16> {
-        self.var_names.iter().position(|n| n == name).map(|i| i as u16)
+        self.var_names
+            .iter()
+            .position(|n| n == name)
+            .map(|i| i as u16)
     }
 }

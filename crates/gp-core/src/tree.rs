@@ -327,8 +327,8 @@ mod tests {
     #[test]
     fn sizes_and_depth_of_small_tree() {
         // (+ (* x0 x1) (H x2))
-        let t = Tree::from_prefix(&[f(Func::Add), f(Func::Mul), v(0), v(1), f(Func::H), v(2)])
-            .unwrap();
+        let t =
+            Tree::from_prefix(&[f(Func::Add), f(Func::Mul), v(0), v(1), f(Func::H), v(2)]).unwrap();
         let sizes: Vec<u32> = t.nodes().iter().map(|n| n.size).collect();
         assert_eq!(sizes, vec![6, 3, 1, 1, 2, 1]);
         assert_eq!(t.depth(), 2);
@@ -348,13 +348,16 @@ mod tests {
             Tree::from_prefix(&[f(Func::Add), v(0)]),
             Err(TreeError::Incomplete(0))
         );
-        assert_eq!(Tree::from_prefix(&[v(0), v(1)]), Err(TreeError::Trailing(1)));
+        assert_eq!(
+            Tree::from_prefix(&[v(0), v(1)]),
+            Err(TreeError::Trailing(1))
+        );
     }
 
     #[test]
     fn replace_subtree_keeps_sizes_consistent() {
-        let t = Tree::from_prefix(&[f(Func::Add), f(Func::Mul), v(0), v(1), f(Func::H), v(2)])
-            .unwrap();
+        let t =
+            Tree::from_prefix(&[f(Func::Add), f(Func::Mul), v(0), v(1), f(Func::H), v(2)]).unwrap();
         let r = Tree::from_prefix(&[f(Func::K), f(Func::Sub), v(2), v(2)]).unwrap();
         let u = t.replace_subtree(2, r.nodes());
         u.validate(3).unwrap();
