@@ -4,6 +4,10 @@
 # Usage: scripts/symreg_rate.sh [extra symreg arguments, e.g. --selection koza]
 # Prints one line per seed (seed, solved, generations, seconds) and then the success rate and
 # the mean wall time per run (as measured by the example itself, excluding process start-up).
+#
+# Measured 2026-12-13 on the shared 2-core dev machine (defaults: Koza over-selection, no ERC):
+# solved 30/30, mean 0.009-0.014 s per run (mean 5.9 generations to solve; load-dependent).
+# `--selection tournament`: 30/30, 0.006 s. `--no-early-stop` (all 50 generations): 0.12 s.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release -q -p gp-core --example symreg

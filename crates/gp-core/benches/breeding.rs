@@ -2,6 +2,8 @@
 //! 1 000 groups of 12 trees over a 121-variable primitive set with `+ - * H K` and an ERC.
 //!
 //! Run: `cargo bench -p gp-core --bench breeding` (short measurement: the machine is shared).
+//! Measured 2026-12-13 on the shared 2-core dev machine: 2.7-3.4 ms per generation
+//! (population after 3 generations, about 143 000 nodes).
 
 // `criterion_group!` generates an undocumented public function.
 #![allow(missing_docs)]
