@@ -4,7 +4,8 @@
 //! Groups of 12 random trees over `+ - * H K` and 121 variables, with about 100, 300, 1000 and
 //! 3000 nodes in all. Criterion's throughput is in nodes per second; ns per node is its inverse.
 //! The inputs rotate through 64 random vectors so the predictor cannot learn one outcome of
-//! every `H` and `K`. Run: `cargo bench -p gp-core --bench group_eval`.
+//! every `H` and `K`. `compile_batched` measures compiling the group (its throughput figure is
+//! nodes compiled per second). Run: `cargo bench -p gp-core --bench group_eval`.
 
 // `criterion_group!` generates undocumented public functions.
 #![allow(missing_docs)]
@@ -86,6 +87,10 @@ fn bench_group_eval(c: &mut Criterion) {
                 })
             });
         }
+        // Compilation cost (per individual, amortised over 10^4-10^5 steps).
+        bench.bench_function(BenchmarkId::new("compile_batched", nodes), |b| {
+            b.iter(|| GroupTape::compile_with(black_box(&trees), Kernel::Batched))
+        });
         bench.bench_function(BenchmarkId::new("tree_eval", nodes), |b| {
             b.iter(|| {
                 step = step.wrapping_add(1);

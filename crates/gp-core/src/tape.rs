@@ -33,10 +33,11 @@
 //! but once the tape is longer than the branch predictor can learn, almost every dispatch
 //! mispredicts.
 //!
-//! Measured with `benches/group_eval.rs` (12 random trees over `+ - * H K`, 121 inputs; two runs
-//! on a shared 2-core machine), in ns per node at 100 / 300 / 1000 / 3000 nodes: batched
-//! 0.9-1.25 / 0.70-0.80 / 0.62 / 0.47-0.50, sequential 1.3 / 1.25-1.3 / 1.2-1.3 / 3.6-4.3,
-//! `Tree::eval` 2.7-4.5 / 2.8-3.7 / 2.7-3.7 / 4.8-5.4.
+//! Measured with `benches/group_eval.rs` (12 random trees over `+ - * H K`, 121 inputs; three
+//! runs on a shared 2-core machine), in ns per node at 100 / 300 / 1000 / 3000 nodes: batched
+//! 0.90-1.25 / 0.70-0.84 / 0.50-0.62 / 0.47-0.66, sequential 1.3-1.7 / 1.2-1.3 / 1.1-1.3 /
+//! 3.6-4.3, `Tree::eval` 2.7-4.5 / 2.8-3.7 / 2.7-3.7 / 4.4-5.4. Compiling costs about 30 ns per
+//! node (0.1 ms for 3000 nodes), less than a hundred evaluations.
 //!
 //! Inputs are bounds-checked per read (safe code only); their length is checked once per call,
 //! so a short input vector is an error, never a panic.
