@@ -39,7 +39,7 @@ pub struct BenchReport {
 pub fn bench_standing(model: &BodyModel, steps: usize) -> BenchReport {
     let steps = steps.max(1);
     let cfg = SimConfig::default();
-    let pd = PostureController::new(model, 800.0, 20.0, cfg.dt);
+    let pd = PostureController::new(model, 2000.0, 20.0, cfg.dt).balance(model, 2000.0, 1000.0);
     let mut st = SimState::with_config(model, cfg);
     let mut tau = vec![0.0; model.nv()];
     for _ in 0..2000 {

@@ -16,11 +16,12 @@ pub enum Divergence {
         /// Kinetic energy, J.
         kinetic: f64,
     },
-    /// A contact point sank deeper than `SimConfig::max_penetration` below the ground.
+    /// A contact point or a segment frame origin sank deeper than `SimConfig::max_penetration`
+    /// below the ground (the body fell through it).
     BelowGround {
-        /// Segment index of the deepest point.
+        /// Index of the segment found below the ground.
         segment: usize,
-        /// Its height, m (negative).
+        /// Height of the point found, m (negative).
         z: f64,
     },
 }
@@ -181,11 +182,17 @@ fn check(model: &BodyModel, st: &SimState) -> StepOutcome {
         return StepOutcome::Diverged(Divergence::EnergyBlowUp { kinetic: e.kinetic });
     }
     if st.config.contact {
+        let limit = -st.config.max_penetration;
         for pt in &model.contact_points {
             let b = pt.segment;
             let z = (st.xpos[b] + st.xrot[b] * pt.pos).z;
-            if z < -st.config.max_penetration {
+            if z < limit {
                 return StepOutcome::Diverged(Divergence::BelowGround { segment: b, z });
+            }
+        }
+        for (b, p) in st.xpos.iter().enumerate() {
+            if p.z < limit {
+                return StepOutcome::Diverged(Divergence::BelowGround { segment: b, z: p.z });
             }
         }
     }

@@ -264,6 +264,10 @@ impl SimState {
     /// by hand; `step` does this itself).
     pub fn refresh(&mut self, model: &BodyModel) {
         crate::kinematics::kinematics(model, self);
+        for (c, pt) in self.contacts.iter_mut().zip(model.contact_points.iter()) {
+            c.pos = self.xpos[pt.segment] + self.xrot[pt.segment] * pt.pos;
+            c.vel = crate::kinematics::point_velocity(&self.xvel[pt.segment], &c.pos);
+        }
         crate::sensors::sensors(model, self);
     }
 }
