@@ -199,7 +199,7 @@ fn bench(args: BenchArgs) -> Result<()> {
         let mut text = format!(
             "{} ({} DOF, dt {} ms, {} steps)\n  full step with contact: {:.3} us\n  \
              same step, contact off: {:.3} us\n  plain kinematics + ABA: {:.3} us\n  \
-             ratio full / ABA: {:.2}\n  vertical GRF / weight at the end: {:.4}",
+             ratio full / ABA: {:.2}\n  vertical GRF / weight at the end: {:.4}\n",
             report.model,
             report.nv,
             report.dt * 1e3,
