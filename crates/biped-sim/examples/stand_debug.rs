@@ -1,5 +1,6 @@
 //! Prints a standing trace (debug aid): time, COM, root height, contact flags, GRF, and at the
-//! end the joint angles and contact points.
+//! end the joint angles and contact points. Env: KP, KD (joint PD), KC, DC (ankle COM feedback),
+//! DT (time step, s), RK4 (set to use RK4); args: --planar, --t=SECONDS.
 use biped_sim::{step, BodyModel, PostureController, SimState};
 
 fn main() {

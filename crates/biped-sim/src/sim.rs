@@ -177,10 +177,6 @@ fn check(model: &BodyModel, st: &SimState) -> StepOutcome {
     if !finite {
         return StepOutcome::Diverged(Divergence::NonFinite);
     }
-    let e = sensors::energy(model, st);
-    if e.kinetic.is_nan() || e.kinetic > st.config.max_kinetic_energy {
-        return StepOutcome::Diverged(Divergence::EnergyBlowUp { kinetic: e.kinetic });
-    }
     if st.config.contact {
         let limit = -st.config.max_penetration;
         for pt in &model.contact_points {
@@ -195,6 +191,10 @@ fn check(model: &BodyModel, st: &SimState) -> StepOutcome {
                 return StepOutcome::Diverged(Divergence::BelowGround { segment: b, z: p.z });
             }
         }
+    }
+    let e = sensors::energy(model, st);
+    if e.kinetic.is_nan() || e.kinetic > st.config.max_kinetic_energy {
+        return StepOutcome::Diverged(Divergence::EnergyBlowUp { kinetic: e.kinetic });
     }
     StepOutcome::Ok
 }
