@@ -4,13 +4,13 @@
 //!
 //! Each joint DOF is one step of the recursion; several DOFs of one segment act as massless
 //! intermediate links (the segment's inertia sits on its last DOF). A free root is a 6-DOF joint
-//! solved with a 6x6 Cholesky factorisation. Gravity enters as an upward acceleration of the
+//! solved with a 6x6 Cholesky factorisation of its articulated inertia. Gravity enters as an upward acceleration of the
 //! world. Reads the kinematics buffers, `xfrc` and `qfrc_total`; writes `qacc`.
 
 use crate::model::{BodyModel, RootKind};
-use crate::spatial::cross_force;
+use crate::spatial::{bottom, cross_force, join, top};
 use crate::state::SimState;
-use nalgebra::{Matrix6, Vector6};
+use nalgebra::{Matrix6, Vector3, Vector6};
 
 /// Computes `qacc` from the generalized forces in `st.qfrc_total` and the external forces in
 /// `st.xfrc`. On a singular or non-finite system `qacc` becomes NaN (detected by the caller).
@@ -22,13 +22,13 @@ pub fn aba(model: &BodyModel, st: &mut SimState) {
     let mut root_ia = Matrix6::<f64>::zeros();
     let mut root_pa = Vector6::<f64>::zeros();
 
-    // Initialise: each segment's inertia and bias force on its last DOF (or the root).
-    for j in 0..n {
-        st.ia[j] = Matrix6::zeros();
-        st.pa[j] = Vector6::zeros();
-    }
+    // Initialise: each segment's inertia and bias force on its last DOF (or the root). The
+    // other DOFs of a segment are massless intermediate links with exactly one child, the next
+    // DOF, which assigns rather than adds its articulated inertia (no zeroing needed).
+    let mut kinetic = 0.0;
     for (b, seg) in model.segments.iter().enumerate() {
         let iv = st.xinertia[b] * st.xvel[b];
+        kinetic += 0.5 * st.xvel[b].dot(&iv);
         let bias = cross_force(&st.xvel[b], &iv) - st.xfrc[b];
         if seg.dofs.is_empty() {
             root_ia += st.xinertia[b];
@@ -39,6 +39,8 @@ pub fn aba(model: &BodyModel, st: &mut SimState) {
             st.pa[j] = bias;
         }
     }
+
+    st.kinetic_energy = kinetic;
 
     // Backward pass: articulated inertias and bias forces, leaves to root.
     for j in (0..n).rev() {
@@ -53,6 +55,10 @@ pub fn aba(model: &BodyModel, st: &mut SimState) {
         let ia_a = st.ia[j] - (u * dinv) * u.transpose();
         let pa_a = st.pa[j] + ia_a * st.dof_c[j] + u * (ub * dinv);
         match model.dofs[j].parent {
+            Some(p) if model.dofs[p].segment == model.dofs[j].segment => {
+                st.ia[p] = ia_a;
+                st.pa[p] = pa_a;
+            }
             Some(p) => {
                 st.ia[p] += ia_a;
                 st.pa[p] += pa_a;
@@ -67,15 +73,25 @@ pub fn aba(model: &BodyModel, st: &mut SimState) {
     // Root acceleration.
     let a_root = match model.root {
         RootKind::Free => {
-            let s = st.root_s;
-            let d6 = s.transpose() * root_ia * s;
-            let tau = Vector6::from_column_slice(&st.qfrc_total[0..6]);
-            let rhs = tau - s.transpose() * (root_pa + root_ia * (a_world + st.root_c));
-            match d6.cholesky() {
+            // S is invertible for a free joint, so S^T (IA a + pA) = tau gives
+            // a = IA^-1 (S^-T tau - pA) with one 6x6 Cholesky solve; then qdd = S^-1 (a - a_w - c).
+            // S = [[0, R], [1, p x R]]: S^-T tau = [R tau_rot + p x tau_lin; tau_lin].
+            let r = st.xrot[0];
+            let p = st.xpos[0];
+            let t = &st.qfrc_total;
+            let t_lin = Vector3::new(t[0], t[1], t[2]);
+            let t_rot = Vector3::new(t[3], t[4], t[5]);
+            let f = join(&(r * t_rot + p.cross(&t_lin)), &t_lin);
+            match root_ia.cholesky() {
                 Some(ch) => {
-                    let qdd = ch.solve(&rhs);
-                    st.qacc[0..6].copy_from_slice(qdd.as_slice());
-                    a_world + st.root_c + s * qdd
+                    let a = ch.solve(&(f - root_pa));
+                    let rel = a - a_world - st.root_c;
+                    let w = top(&rel);
+                    let v = bottom(&rel) - p.cross(&w);
+                    let w_local = r.transpose() * w;
+                    st.qacc[0..3].copy_from_slice(v.as_slice());
+                    st.qacc[3..6].copy_from_slice(w_local.as_slice());
+                    a
                 }
                 None => {
                     st.qacc.iter_mut().for_each(|x| *x = f64::NAN);

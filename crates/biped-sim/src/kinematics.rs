@@ -4,7 +4,7 @@
 //! A hinge DOF rotates about its axis through the segment frame origin; several DOFs of one
 //! segment compose in order, `R = R_parent * R(a1, q1) * R(a2, q2) ...` (MuJoCo's rule for several
 //! joints in one body). Writes `xpos`, `xrot`, `xvel`, `xcom`, `xinertia`, `dof_s`, `dof_c`,
-//! `root_s`, `root_c`.
+//! `root_c`.
 
 use crate::model::{BodyModel, DofKind, RootKind};
 use crate::spatial::{axis_rotation, cross_motion, join, spatial_inertia};
@@ -38,15 +38,8 @@ pub fn kinematics(model: &BodyModel, st: &mut SimState) {
                     let p = Vector3::new(q[0], q[1], q[2]);
                     let vp = Vector3::new(st.qvel[0], st.qvel[1], st.qvel[2]);
                     let w = r * Vector3::new(st.qvel[3], st.qvel[4], st.qvel[5]);
-                    // Columns: world translations, then rotations about the root's own axes
-                    // through its origin (MuJoCo's free-joint velocity convention).
-                    for k in 0..3 {
-                        let mut t = Vector6::zeros();
-                        t[3 + k] = 1.0;
-                        st.root_s.set_column(k, &t);
-                        let a: Vector3<f64> = r.column(k).into_owned();
-                        st.root_s.set_column(3 + k, &join(&a, &p.cross(&a)));
-                    }
+                    // Velocity-product term of the free joint's motion subspace (MuJoCo's
+                    // convention: world translations, rotations about the root's own axes).
                     st.root_c = join(&Vector3::zeros(), &vp.cross(&w));
                     (p, r, join(&w, &(vp + p.cross(&w))))
                 }

@@ -192,9 +192,11 @@ fn check(model: &BodyModel, st: &SimState) -> StepOutcome {
             }
         }
     }
-    let e = sensors::energy(model, st);
-    if e.kinetic.is_nan() || e.kinetic > st.config.max_kinetic_energy {
-        return StepOutcome::Diverged(Divergence::EnergyBlowUp { kinetic: e.kinetic });
+    // Kinetic energy from the step's force evaluation (one step behind the state: cheaper
+    // than recomputing, and a blow-up lasts longer than a step).
+    let kinetic = st.kinetic_energy;
+    if kinetic.is_nan() || kinetic > st.config.max_kinetic_energy {
+        return StepOutcome::Diverged(Divergence::EnergyBlowUp { kinetic });
     }
     StepOutcome::Ok
 }

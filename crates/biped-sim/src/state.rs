@@ -130,6 +130,9 @@ pub struct SimState {
     pub xfrc: Vec<Vector6<f64>>,
     /// Contact point states, one per `model.contact_points` (written by contact).
     pub contacts: Vec<ContactState>,
+    /// Kinetic energy at the last force evaluation (the start of the last step for Euler), J
+    /// (written by dynamics; used for the blow-up check).
+    pub kinetic_energy: f64,
     /// Outputs (written by sensors).
     pub sensors: Sensors,
     /// Per-stage timing (written by step when `config.timers`).
@@ -140,8 +143,6 @@ pub struct SimState {
     pub(crate) dof_s: Vec<Vector6<f64>>,
     /// Velocity-product acceleration of each joint DOF.
     pub(crate) dof_c: Vec<Vector6<f64>>,
-    /// Free root motion subspace (columns), world about the origin.
-    pub(crate) root_s: Matrix6<f64>,
     /// Free root velocity-product acceleration.
     pub(crate) root_c: Vector6<f64>,
     pub(crate) ia: Vec<Matrix6<f64>>,
@@ -192,6 +193,7 @@ impl SimState {
             xinertia: vec![Matrix6::zeros(); nb],
             xfrc: vec![Vector6::zeros(); nb],
             contacts: vec![ContactState::default(); model.contact_points.len()],
+            kinetic_energy: 0.0,
             sensors: Sensors {
                 joint_angle: vec![0.0; nd],
                 joint_velocity: vec![0.0; nd],
@@ -206,7 +208,6 @@ impl SimState {
             timers: StageTimers::default(),
             dof_s: vec![Vector6::zeros(); nd],
             dof_c: vec![Vector6::zeros(); nd],
-            root_s: Matrix6::identity(),
             root_c: Vector6::zeros(),
             ia: vec![Matrix6::zeros(); nd],
             pa: vec![Vector6::zeros(); nd],
