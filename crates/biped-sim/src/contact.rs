@@ -79,3 +79,65 @@ pub fn contact(model: &BodyModel, st: &mut SimState, commit: bool) {
         st.xfrc[b] += join(&p.cross(&force), &force);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::state::{SimConfig, SimState};
+
+    /// A 1 kg point-like body with one contact point at its origin.
+    fn one_point() -> BodyModel {
+        let src = "[model]\nname = \"pt\"\ngravity = 9.81\nroot = \"free\"\n\
+                   [contact]\nstiffness = 5e7\nexponent = 3.0\ndamping = 0.85\nfriction = 0.8\n\
+                   tangential_stiffness = 1e4\ntangential_damping = 100.0\n\
+                   [[segments]]\nname = \"p\"\nmass = 1.0\ninertia = [0.01, 0.01, 0.01]\n\
+                   com = [0.0, 0.0, 0.0]\nlength = 0.0\ncontacts = [[0.0, 0.0, 0.0]]\n";
+        BodyModel::from_toml_str(src, "pt.toml").unwrap()
+    }
+
+    fn at(model: &BodyModel, z: f64, vel: [f64; 3]) -> SimState {
+        let mut st = SimState::with_config(model, SimConfig::default());
+        st.qpos[2] = z;
+        st.qvel[0..3].copy_from_slice(&vel);
+        st.refresh(model);
+        st
+    }
+
+    #[test]
+    fn normal_force_follows_the_nonlinear_spring_damper_law() {
+        let m = one_point();
+        let mut st = at(&m, -0.01, [0.0, 0.0, -0.2]);
+        contact(&m, &mut st, true);
+        let expect = 5e7 * 1e-6 * (1.0 + 0.85 * 0.2);
+        assert!((st.contacts[0].force.z - expect).abs() < 1e-9);
+        assert!(st.contacts[0].active);
+        // Leaving fast: the damping term would pull; the force is clamped at zero.
+        let mut st = at(&m, -0.01, [0.0, 0.0, 2.0]);
+        contact(&m, &mut st, true);
+        assert_eq!(st.contacts[0].force, Vector3::zeros());
+        // Above the ground: nothing, and the anchor is forgotten.
+        let mut st = at(&m, 0.001, [0.0, 0.0, 0.0]);
+        contact(&m, &mut st, true);
+        assert!(!st.contacts[0].active && !st.contacts[0].anchored);
+    }
+
+    #[test]
+    fn friction_sticks_to_the_anchor_then_slips_on_the_cone() {
+        let m = one_point();
+        let mut st = at(&m, -0.01, [0.0, 0.0, 0.0]);
+        contact(&m, &mut st, true); // lands: anchor at (0, 0)
+        let f_n = 50.0;
+        // 2 mm from the anchor, at rest: spring force 20 N < mu F_n = 40 N, sticks.
+        st.qpos[0] = 0.002;
+        st.refresh(&m);
+        contact(&m, &mut st, true);
+        assert!((st.contacts[0].force.x + 20.0).abs() < 1e-9);
+        assert_eq!(st.contacts[0].anchor.x, 0.0);
+        // 10 mm: 100 N > 40 N, slips: force on the cone, anchor dragged to 4 mm behind.
+        st.qpos[0] = 0.010;
+        st.refresh(&m);
+        contact(&m, &mut st, true);
+        assert!((st.contacts[0].force.x + 0.8 * f_n).abs() < 1e-9);
+        assert!((st.contacts[0].anchor.x - (0.010 - 0.8 * f_n / 1e4)).abs() < 1e-12);
+    }
+}

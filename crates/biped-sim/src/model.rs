@@ -33,6 +33,31 @@
 //! keeps only the DOFs about ±y and replaces the free root by slide x, slide z, hinge y
 //! (3 + 11 = 14 DOF).
 
+//!
+//! ## Where the numbers come from (details and units in `models/body3d.toml`)
+//! - Masses and principal moments of inertia: the paper's Table 1 (total 64.78 kg). Table 1's
+//!   upper-torso moments (1.6193, 1.0876, 0.3785) violate the triangle inequality, which no rigid
+//!   body can have (the loader and MuJoCo reject them); the largest is lowered to 1.46.
+//! - Lengths and centres of mass: the extracted Table 1 lost those columns, so they follow
+//!   de Leva 1996 (J Biomech 29:1223, male) scaled to a 1.70 m person: thigh 0.4123 m (COM 0.1688
+//!   from the hip), shank 0.4238 m (COM 0.1890 from the knee), foot 0.2520 m (COM 0.111 from the
+//!   heel), upper arm 0.2751 m (COM 0.1588), forearm with hand 0.2626 m (COM 0.1773), lower torso
+//!   = LPT 0.1423 m (COM 0.0553 above the hips), upper torso = MPT + UPT + head 0.5756 m (COM
+//!   0.248 above the waist). Assumed: ankle height 0.08 m, heel 0.05 m behind and first
+//!   metatarsal head 0.14 m ahead of the ankle, hip centres ±0.085 m, shoulders 0.33 m above the
+//!   waist and ±0.175 m.
+//! - Passive moments: Anderson & Pandy double exponentials for hip flexion, knee and ankle
+//!   dorsiflexion (sign-converted), a generic soft limit (1 N m at the range limit, e-fold per
+//!   0.05 rad) elsewhere, plus linear damping 0.5-1 N m s/rad.
+//! - Contact: see [`ContactParams`] and `contact.rs` (Gerritsen normal force, Taga anchor
+//!   friction; Taga's tangential damping 1e3 N s/m is lowered to 100 because it is unstable with
+//!   explicit integration at 0.5 ms on the light feet).
+//!
+//! ## Known limitation
+//! Three hinges in sequence are singular (gimbal lock) when the middle angle is ±pi/2 (e.g. the
+//! shoulder abducted to the horizontal: flexion and rotation axes align); the mass matrix loses
+//! rank there and accelerations grow without bound, in MuJoCo as here.
+
 use nalgebra::Vector3;
 use serde::Deserialize;
 use std::path::Path;
@@ -754,4 +779,40 @@ fn build(raw: RawFile, origin: &str) -> Result<BodyModel, ModelError> {
     };
     link_dofs(&mut m);
     Ok(m)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn embedded_default_body_is_valid_and_depth_first() {
+        let m = BodyModel::from_toml_str(DEFAULT_BODY_TOML, "models/body3d.toml").unwrap();
+        // Every DOF's parent precedes it and belongs to the same or an ancestor segment.
+        for (j, d) in m.dofs.iter().enumerate() {
+            if let Some(p) = d.parent {
+                assert!(p < j);
+                let mut s = Some(d.segment);
+                while s.is_some_and(|s| s != m.dofs[p].segment) {
+                    s = m.segments[s.unwrap()].parent;
+                }
+                assert!(s.is_some(), "{}", d.name);
+            }
+        }
+    }
+
+    #[test]
+    fn planar_root_dofs_have_no_parent_and_children_attach_to_pitch() {
+        let p = BodyModel::planar();
+        let pitch = p.dof_index("root_pitch").unwrap();
+        assert_eq!(p.dofs[0].parent, None);
+        assert_eq!(
+            p.dofs[p.dof_index("hip_r_flex").unwrap()].parent,
+            Some(pitch)
+        );
+        assert_eq!(
+            p.dofs[p.dof_index("waist_flex").unwrap()].parent,
+            Some(pitch)
+        );
+    }
 }

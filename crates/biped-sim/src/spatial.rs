@@ -80,3 +80,40 @@ pub fn axis_rotation(axis: &Vector3<f64>, q: f64) -> Matrix3<f64> {
         c + t * z * z,
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{Rotation3, Unit};
+
+    #[test]
+    fn axis_rotation_matches_nalgebra() {
+        let axis = Vector3::new(0.3, -0.5, 0.8).normalize();
+        for q in [-2.0, -0.1, 0.0, 0.7, 3.0] {
+            let ours = axis_rotation(&axis, q);
+            let theirs = Rotation3::from_axis_angle(&Unit::new_normalize(axis), q).into_inner();
+            assert!((ours - theirs).norm() < 1e-14, "q {q}");
+        }
+    }
+
+    #[test]
+    fn spatial_inertia_gives_rigid_body_kinetic_energy() {
+        let (m, c) = (2.5, Vector3::new(0.3, -1.2, 0.7));
+        let ic = Matrix3::new(0.2, 0.01, 0.0, 0.01, 0.3, 0.02, 0.0, 0.02, 0.25);
+        let (w, v_origin) = (Vector3::new(0.4, -1.0, 2.0), Vector3::new(1.0, 0.5, -0.3));
+        let v_c = v_origin + w.cross(&c);
+        let expect = 0.5 * m * v_c.norm_squared() + 0.5 * w.dot(&(ic * w));
+        let v = join(&w, &v_origin);
+        let got = 0.5 * v.dot(&(spatial_inertia(m, &c, &ic) * v));
+        assert!((got - expect).abs() < 1e-12);
+    }
+
+    #[test]
+    fn cross_products_are_dual() {
+        // (v x m) . f = -m . (v x* f) for all v, m, f.
+        let v = Vector6::new(0.1, -0.4, 0.9, 1.5, -0.2, 0.3);
+        let m = Vector6::new(-0.7, 0.2, 0.5, 0.1, 1.1, -0.6);
+        let f = Vector6::new(0.3, 0.8, -0.2, -1.0, 0.4, 0.9);
+        assert!((cross_motion(&v, &m).dot(&f) + m.dot(&cross_force(&v, &f))).abs() < 1e-14);
+    }
+}
