@@ -9,7 +9,8 @@ mujoco.mj_forward, and prints the worst relative error
 max_i |qacc_ours - qacc_mj|_inf / max(|qacc_mj|_inf, 1).
 
 Setup once:  python3 -m venv /tmp/mjvenv && /tmp/mjvenv/bin/pip install mujoco numpy
-Run:         /tmp/mjvenv/bin/python scripts/compare_mujoco.py [--n 2000] [--planar] [--seed 1]
+Run:         /tmp/mjvenv/bin/python scripts/compare_mujoco.py [--n 2000] [--planar] [--seed 1] [--cli]
+(--cli goes through `evobiped model --mjcf FILE` and `evobiped forward --batch` instead.)
 Exit status 1 if the worst relative error exceeds --tol (default 1e-9).
 """
 import argparse
@@ -30,11 +31,18 @@ def tool(args, **kw):
     return subprocess.run(cmd, cwd=ROOT, check=True, **kw)
 
 
+def cli(args, **kw):
+    cmd = ["cargo", "run", "--quiet", "--release", "-p", "evobiped", "--"] + args
+    return subprocess.run(cmd, cwd=ROOT, check=True, **kw)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--n", type=int, default=2000)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--planar", action="store_true")
+    ap.add_argument("--cli", action="store_true",
+                    help="use `evobiped model --mjcf` and `evobiped forward --batch` instead of the example")
     ap.add_argument("--tol", type=float, default=1e-9)
     # Hinge angles are drawn in [-A, A]. Three hinges in sequence are singular (gimbal lock) when
     # the middle angle is +-pi/2: the mass matrix loses rank there and qacc grows without bound
@@ -45,7 +53,10 @@ def main():
 
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "body.xml")
-        tool(["mjcf", path] + extra)
+        if a.cli:
+            cli(["model", "--mjcf", path] + (["--body", "planar"] if a.planar else []))
+        else:
+            tool(["mjcf", path] + extra)
         m = mujoco.MjModel.from_xml_path(path)
     d = mujoco.MjData(m)
     free = m.jnt_type[0] == mujoco.mjtJoint.mjJNT_FREE
@@ -68,7 +79,11 @@ def main():
         json.dumps({"qpos": s[0].tolist(), "qvel": s[1].tolist(), "qfrc": s[2].tolist()}) + "\n"
         for s in states
     )
-    out = tool(["forward"] + extra, input=lines, capture_output=True, text=True).stdout.splitlines()
+    if a.cli:
+        fwd = ["forward", "--batch", "--no-contact", "--no-passive"] + (["--body", "planar"] if a.planar else [])
+        out = cli(fwd, input=lines, capture_output=True, text=True).stdout.splitlines()
+    else:
+        out = tool(["forward"] + extra, input=lines, capture_output=True, text=True).stdout.splitlines()
     assert len(out) == len(states), f"expected {len(states)} answers, got {len(out)}"
 
     worst, worst_i, worst_abs = 0.0, -1, 0.0
