@@ -26,7 +26,7 @@ fn main() {
         .unwrap_or(2000.0);
     let kd: f64 = std::env::var("KD")
         .map(|v| v.parse().unwrap())
-        .unwrap_or(50.0);
+        .unwrap_or(20.0);
     let mut pd = PostureController::new(&model, kp, kd, st.config.dt);
     let kc: f64 = std::env::var("KC")
         .map(|v| v.parse().unwrap())

@@ -8,7 +8,8 @@
 //!
 //! The damping gain of each DOF is capped at `0.5 D_j / dt` (`D_j` the DOF's articulated inertia
 //! in the reference posture) so that explicit integration of the damping stays stable for the
-//! light feet and forearms.
+//! light feet and forearms. The cap is per DOF and ignores the coupling between DOFs: on the
+//! default body at 0.5 ms, `kd` up to 20 N m s/rad is stable, 50 is not.
 
 use crate::model::BodyModel;
 use crate::state::{SimConfig, SimState};

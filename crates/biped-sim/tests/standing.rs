@@ -2,13 +2,14 @@
 //! for 10 s without drifting or sinking and carry exactly its weight. The controller: joint PD to
 //! the reference posture leaned over the feet, plus ankle feedback of the COM (posture.rs).
 
-use biped_sim::{step, BodyModel, PostureController, SimState, StepOutcome};
+use biped_sim::{step, BodyModel, Integrator, PostureController, SimState, StepOutcome};
 
 /// One logged step: time s, COM m, GRF N, root height m, foot contact flags.
 type Row = (f64, [f64; 3], [f64; 3], f64, [bool; 2]);
 
-fn stand(model: &BodyModel, seconds: f64) -> Vec<Row> {
+fn stand(model: &BodyModel, seconds: f64, integrator: Integrator) -> Vec<Row> {
     let mut st = SimState::new(model);
+    st.config.integrator = integrator;
     let pd =
         PostureController::new(model, 2000.0, 20.0, st.config.dt).balance(model, 2000.0, 1000.0);
     let mut tau = vec![0.0; model.nv()];
@@ -30,8 +31,8 @@ fn stand(model: &BodyModel, seconds: f64) -> Vec<Row> {
     log
 }
 
-fn check_standing(model: &BodyModel, seconds: f64) {
-    let log = stand(model, seconds);
+fn check_standing(model: &BodyModel, seconds: f64, integrator: Integrator) {
+    let log = stand(model, seconds, integrator);
     let weight = model.total_mass() * model.gravity;
     let settle = log.iter().position(|r| r.0 >= 2.0).unwrap();
     let (c_ref, z_ref) = (log[settle].1, log[settle].3);
@@ -73,10 +74,19 @@ fn check_standing(model: &BodyModel, seconds: f64) {
 
 #[test]
 fn body_stands_ten_seconds_without_drifting_or_sinking() {
-    check_standing(&BodyModel::default_3d(), 10.0);
+    check_standing(
+        &BodyModel::default_3d(),
+        10.0,
+        Integrator::SemiImplicitEuler,
+    );
 }
 
 #[test]
 fn planar_body_stands() {
-    check_standing(&BodyModel::planar(), 5.0);
+    check_standing(&BodyModel::planar(), 5.0, Integrator::SemiImplicitEuler);
+}
+
+#[test]
+fn body_stands_with_rk4() {
+    check_standing(&BodyModel::default_3d(), 4.0, Integrator::Rk4);
 }
