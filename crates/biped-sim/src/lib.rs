@@ -21,6 +21,8 @@
 //!   [`forward_mujoco_convention`]`(&model, qpos, qvel, qfrc, ForwardOptions) -> Result<Vec<f64>,
 //!   ForwardError>`, and [`forward_batch_json`] (JSON lines in, qacc JSON lines out).
 //! - Speed: [`bench_standing`]`(&model, steps) -> BenchReport`.
+//! - Test/baseline controller: [`PostureController`] (joint PD to the reference posture, optional
+//!   ankle COM feedback).
 //!
 //! ## Pipeline (one file per stage, see [`step`])
 //! kinematics -> contact -> passive -> dynamics (ABA) -> integrate -> kinematics + sensors.
