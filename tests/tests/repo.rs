@@ -14,8 +14,7 @@ fn ci_runs_exactly_the_readme_test_command() {
     let last = ci
         .lines()
         .map(str::trim)
-        .filter(|l| !l.is_empty() && !l.starts_with('#'))
-        .last()
+        .rfind(|l| !l.is_empty() && !l.starts_with('#'))
         .expect(".ci/run has a command");
     let readme = read("README.md");
     assert!(
@@ -28,7 +27,10 @@ fn ci_runs_exactly_the_readme_test_command() {
 fn architecture_names_every_workspace_crate() {
     let arch = read("ARCHITECTURE.md");
     for krate in ["gp-core", "biped-sim", "evobiped"] {
-        assert!(arch.contains(krate), "ARCHITECTURE.md does not mention {krate}");
+        assert!(
+            arch.contains(krate),
+            "ARCHITECTURE.md does not mention {krate}"
+        );
     }
     let changelog = read("CHANGELOG.md");
     assert!(changelog.contains("## "), "CHANGELOG.md has no sections");
