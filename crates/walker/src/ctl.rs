@@ -1,0 +1,477 @@
+//! The controller file (`.ctl`): the 12 feedback networks of a walker, and optionally the
+//! oscillator and evaluation parameters they were evolved with, in one text file that the GP
+//! writes and people read and edit.
+//!
+//! ## Format (version 1)
+//!
+//! ```text
+//! # evobiped controller v1                       <- `#` starts a comment, anywhere on a line
+//! # body: 3d; run seed 7, generation 120         <- provenance, free text
+//! #
+//! # f0 = 134.505*(r5y - r2y) - n2                <- the simplified infix formula, for people
+//! f0 = (- (* 134.5054 (- r5y r2y))
+//!         n2)                                    <- an expression may span several lines
+//! f2 = 0.0
+//! ...
+//! f22 = (H n11)
+//!
+//! [neural]                                       <- optional TOML tail, see below
+//! sigmoid = { gain = 1.0, range = 1.0 }
+//! [walk]
+//! seconds = 20.0
+//! ```
+//!
+//! - The **network section** comes first. Each network is a line `fN = EXPR`, `N` even (the
+//!   paper's numbering: `f_{2k}` is the feedback network of oscillator `k`; its extensor
+//!   neuron receives `-f_{2k}`), `0 <= N < 2 * oscillators` (`f0` ... `f22` for 12 oscillators).
+//!   Every network must be given exactly once, in any order.
+//! - `EXPR` is a lil-gp s-expression ([`gp_core::sexpr`]) over the walker's sensor names
+//!   (`n0`..`n23`, `ax_r`, `dr7y`, `s_l`, `gx`, ...) and numbers; functions `+ - * % H K sin
+//!   cos`. When a line leaves parentheses open, the expression continues on the next lines until
+//!   they balance. A continuation line that looks like a new network (`fN =`) or a section
+//!   header ends the expression, so a forgotten `)` is reported at its network, not later.
+//! - The **parameter tail** starts at the first line (outside an expression) whose first
+//!   non-blank character is `[`; everything from there on is TOML. Recognised tables are
+//!   `[neural]` (fields of `biped_sim::walk::NeuralModel`) and `[walk]` (fields of
+//!   `biped_sim::walk::WalkConfig`); the keys given override the walker's and the run's values,
+//!   keys not given keep them (tables merge key by key, arrays are replaced whole). Unknown
+//!   tables and keys are errors. Applying the tail is [`crate::params`]' job; this module only
+//!   finds it.
+//!
+//! Errors ([`CtlError`]) name the file, the line (and column, where there is one) and the
+//! reason. [`write_ctl`] followed by [`parse_ctl`] gives trees that are [`Tree::bit_eq`] to
+//! the written ones (constants round-trip bit for bit, NaN and infinities included).
+
+use gp_core::sexpr::{parse_with, to_sexpr, ParseErrorKind, ParseOptions};
+use gp_core::{Func, PrimitiveSet, Tree};
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// The first line [`write_ctl`] writes; marks the format version for people and tools.
+pub const CTL_MAGIC_COMMENT: &str = "# evobiped controller v1";
+
+/// A parsed controller file: one tree per oscillator, plus the raw parameter tail.
+#[derive(Clone, Debug)]
+pub struct Controller {
+    /// Network of oscillator `k` (the paper's `f_{2k}`) at index `k`; variables index the
+    /// sensor names the file was parsed against.
+    pub networks: Vec<Tree>,
+    /// The primitive set the networks were parsed with (the sensor names; every function).
+    pub prims: PrimitiveSet,
+    /// The TOML parameter tail, if the file has one.
+    pub params: Option<ParamsText>,
+    /// Where the file came from (its path, or a name given by the caller), for messages.
+    pub origin: String,
+}
+
+/// The TOML tail of a controller file, kept as text so that errors found when applying it can
+/// still name file lines.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ParamsText {
+    /// The TOML source, from the first `[` line to the end of the file.
+    pub text: String,
+    /// 1-based file line of the tail's first line.
+    pub first_line: usize,
+}
+
+impl ParamsText {
+    /// The file line of a byte offset into [`ParamsText::text`].
+    pub fn file_line(&self, offset: usize) -> usize {
+        let offset = offset.min(self.text.len());
+        self.first_line + self.text[..offset].matches('\n').count()
+    }
+
+    /// The file line of the header `[name]` (or `[name.` sub-table) in the tail, if present.
+    pub fn section_line(&self, name: &str) -> Option<usize> {
+        let exact = format!("[{name}]");
+        let sub = format!("[{name}.");
+        self.text
+            .lines()
+            .position(|l| {
+                let t = l.trim_start();
+                t.starts_with(&exact) || t.starts_with(&sub)
+            })
+            .map(|i| self.first_line + i)
+    }
+}
+
+/// A controller file error: where, and why.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{origin}:{line}{}: {kind}", column.map(|c| format!(":{c}")).unwrap_or_default())]
+pub struct CtlError {
+    /// The file (or the name given for the source).
+    pub origin: String,
+    /// 1-based line in the file.
+    pub line: usize,
+    /// 1-based column in characters, where a position is known.
+    pub column: Option<usize>,
+    /// What is wrong.
+    pub kind: CtlErrorKind,
+}
+
+/// The kinds of [`CtlError`].
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum CtlErrorKind {
+    /// The file could not be read.
+    #[error("cannot read controller file: {0}")]
+    Io(String),
+    /// Nothing but blank lines and comments.
+    #[error("empty controller file: expected {expected} networks `f0 = (...)` ... `f{last} = (...)`", last = 2 * (expected - 1))]
+    Empty {
+        /// Networks a controller needs.
+        expected: usize,
+    },
+    /// A line in the network section that is no `fN = ...`, comment or section header.
+    #[error("expected `fN = (...)`, a `#` comment or a `[section]` but found `{found}`")]
+    BadLine {
+        /// The line's text (trimmed, shortened).
+        found: String,
+    },
+    /// `fN` with `N` odd (extensor networks are not written: `f_{2k+1} = -f_{2k}`).
+    #[error("network f{number}: number is odd; only flexor networks f0, f2, ..., f{last} are written (the extensor gets -f_(2k))", last = 2 * (oscillators - 1))]
+    OddNetwork {
+        /// The number as written.
+        number: String,
+        /// Oscillators of the walker.
+        oscillators: usize,
+    },
+    /// `fN` with `N` beyond the last oscillator.
+    #[error("network f{number}: out of range; this walker has {oscillators} oscillators, networks f0 ... f{last}", last = 2 * (oscillators - 1))]
+    NetworkOutOfRange {
+        /// The number as written.
+        number: String,
+        /// Oscillators of the walker.
+        oscillators: usize,
+    },
+    /// The same network twice.
+    #[error("network f{number} given twice (first at line {first_line})")]
+    DuplicateNetwork {
+        /// The network number.
+        number: usize,
+        /// Line of the first definition.
+        first_line: usize,
+    },
+    /// Networks not given (the line is where the network section ends).
+    #[error("missing network{} {}", if missing.len() == 1 { "" } else { "s" }, missing.iter().map(|n| format!("f{n}")).collect::<Vec<_>>().join(", "))]
+    MissingNetworks {
+        /// Numbers of the missing networks.
+        missing: Vec<usize>,
+    },
+    /// A symbol in leaf position that is no sensor name.
+    #[error("network f{number}: unknown terminal `{name}`{}", hint.as_ref().map(|h| format!(" (did you mean `{h}`?)")).unwrap_or_default())]
+    UnknownTerminal {
+        /// The network number.
+        number: usize,
+        /// The symbol as written.
+        name: String,
+        /// The nearest sensor name, if one is close (gp-core's hint).
+        hint: Option<String>,
+    },
+    /// Any other s-expression error (parentheses, arity, bad number, unknown function, ...).
+    #[error("network f{number}: {reason}")]
+    MalformedExpression {
+        /// The network number.
+        number: usize,
+        /// gp-core's message.
+        reason: String,
+    },
+    /// The parameter tail is not valid TOML, has unknown keys or wrong types, or fails
+    /// validation.
+    #[error("bad parameter: {0}")]
+    BadParameter(String),
+}
+
+/// Read and parse a controller file against the walker's sensor names (see [`parse_ctl`]).
+pub fn read_ctl(
+    path: &Path,
+    sensor_names: &[String],
+    oscillators: usize,
+) -> Result<Controller, CtlError> {
+    let origin = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|e| CtlError {
+        origin: origin.clone(),
+        line: 1,
+        column: None,
+        kind: CtlErrorKind::Io(e.to_string()),
+    })?;
+    parse_ctl(&text, &origin, sensor_names, oscillators)
+}
+
+/// The primitive set controller files are parsed with: every sensor a variable, every function
+/// gp-core knows (a hand-written network may use `%`, `sin` or `cos` even though the paper's GP
+/// does not breed them). The ERC range is irrelevant for parsing and set to the default.
+pub fn ctl_primitives(sensor_names: &[String]) -> PrimitiveSet {
+    PrimitiveSet::new(sensor_names.to_vec(), Func::ALL.to_vec(), None)
+}
+
+/// One physical line of an expression: the file line and the character column where the
+/// expression text taken from it starts, so gp-core's positions map back to the file.
+#[derive(Clone, Copy, Debug)]
+struct Piece {
+    line: usize,
+    column0: usize,
+}
+
+/// A network's text being collected.
+struct Pending {
+    number: usize,
+    line: usize,
+    text: String,
+    pieces: Vec<Piece>,
+    depth: i64,
+}
+
+/// Parse controller text. `origin` names the source in errors; networks are parsed against
+/// `sensor_names`; `oscillators` is how many networks (`f0`, `f2`, ...) the file must hold.
+pub fn parse_ctl(
+    src: &str,
+    origin: &str,
+    sensor_names: &[String],
+    oscillators: usize,
+) -> Result<Controller, CtlError> {
+    let prims = ctl_primitives(sensor_names);
+    let fail = |line: usize, column: Option<usize>, kind: CtlErrorKind| CtlError {
+        origin: origin.to_string(),
+        line,
+        column,
+        kind,
+    };
+
+    let mut found: BTreeMap<usize, (usize, Tree)> = BTreeMap::new();
+    let mut pending: Option<Pending> = None;
+    let mut params = None;
+    let mut last_line = 0;
+    let mut saw_content = false;
+
+    let finish = |p: Pending, found: &mut BTreeMap<usize, (usize, Tree)>| -> Result<(), CtlError> {
+        let tree = parse_with(&p.text, &prims, &ParseOptions::default()).map_err(|e| {
+            // Map gp-core's line/column inside the collected text back to the file. Its line
+            // counts the pieces; a position past the last piece (end of input) stays on it.
+            let piece = p.pieces[(e.line - 1).min(p.pieces.len() - 1)];
+            let kind = match e.kind {
+                ParseErrorKind::UnknownVariable { name, hint } => CtlErrorKind::UnknownTerminal {
+                    number: p.number,
+                    name,
+                    hint,
+                },
+                ParseErrorKind::UnclosedParen {
+                    open_line,
+                    open_column,
+                } => {
+                    let open = p.pieces[(open_line - 1).min(p.pieces.len() - 1)];
+                    CtlErrorKind::MalformedExpression {
+                        number: p.number,
+                        reason: format!(
+                            "expected ')' but found the end of the expression (to close the '(' at line {}, column {})",
+                            open.line,
+                            open.column0 + open_column
+                        ),
+                    }
+                }
+                other => CtlErrorKind::MalformedExpression {
+                    number: p.number,
+                    reason: other.to_string(),
+                },
+            };
+            fail(piece.line, Some(piece.column0 + e.column), kind)
+        })?;
+        found.insert(p.number / 2, (p.line, tree));
+        Ok(())
+    };
+
+    for (i, raw) in src.split('\n').enumerate() {
+        let line_no = i + 1;
+        last_line = line_no;
+        let raw = raw.strip_suffix('\r').unwrap_or(raw);
+        // `#` starts a comment: sensor names and numbers never contain it.
+        let code = raw.split('#').next().unwrap_or("");
+        let trimmed = code.trim();
+        let header = parse_header(code);
+
+        if let Some(p) = pending.as_mut() {
+            // Inside an unbalanced expression: a new network or a section ends it (the parser
+            // then reports the unclosed parenthesis at the network that left it open).
+            if header.is_none() && !trimmed.starts_with('[') {
+                p.text.push('\n');
+                p.text.push_str(code);
+                p.pieces.push(Piece {
+                    line: line_no,
+                    column0: 0,
+                });
+                p.depth += paren_balance(code);
+                if p.depth <= 0 {
+                    finish(pending.take().expect("pending"), &mut found)?;
+                }
+                continue;
+            }
+            finish(pending.take().expect("pending"), &mut found)?;
+        }
+
+        if trimmed.is_empty() {
+            continue;
+        }
+        saw_content = true;
+        if trimmed.starts_with('[') {
+            // The TOML tail: this line and every line after it.
+            let start = src.split('\n').take(i).map(|l| l.len() + 1).sum::<usize>();
+            params = Some(ParamsText {
+                text: src[start.min(src.len())..].to_string(),
+                first_line: line_no,
+            });
+            break;
+        }
+        let Some((number, digits, expr_col)) = header else {
+            let mut shown: String = trimmed.chars().take(60).collect();
+            if trimmed.chars().count() > 60 {
+                shown.push_str("...");
+            }
+            return Err(fail(
+                line_no,
+                Some(1 + code.chars().count() - code.trim_start().chars().count()),
+                CtlErrorKind::BadLine { found: shown },
+            ));
+        };
+        // Range first: a huge number (saturated) is out of range whatever its parity.
+        if number >= 2 * oscillators as u64 {
+            return Err(fail(
+                line_no,
+                None,
+                CtlErrorKind::NetworkOutOfRange {
+                    number: digits,
+                    oscillators,
+                },
+            ));
+        }
+        if number % 2 == 1 {
+            return Err(fail(
+                line_no,
+                None,
+                CtlErrorKind::OddNetwork {
+                    number: digits,
+                    oscillators,
+                },
+            ));
+        }
+        let number = number as usize;
+        if let Some((first_line, _)) = found.get(&(number / 2)) {
+            return Err(fail(
+                line_no,
+                None,
+                CtlErrorKind::DuplicateNetwork {
+                    number,
+                    first_line: *first_line,
+                },
+            ));
+        }
+        let expr: String = code.chars().skip(expr_col).collect();
+        let p = Pending {
+            number,
+            line: line_no,
+            depth: paren_balance(&expr),
+            text: expr,
+            pieces: vec![Piece {
+                line: line_no,
+                column0: expr_col,
+            }],
+        };
+        if p.depth > 0 {
+            pending = Some(p);
+        } else {
+            finish(p, &mut found)?;
+        }
+    }
+    if let Some(p) = pending.take() {
+        finish(p, &mut found)?;
+    }
+    if !saw_content {
+        return Err(fail(
+            last_line.max(1),
+            None,
+            CtlErrorKind::Empty {
+                expected: oscillators,
+            },
+        ));
+    }
+    let missing: Vec<usize> = (0..oscillators)
+        .filter(|k| !found.contains_key(k))
+        .map(|k| 2 * k)
+        .collect();
+    if !missing.is_empty() {
+        let line = params.as_ref().map_or(last_line, |p| p.first_line);
+        return Err(fail(line, None, CtlErrorKind::MissingNetworks { missing }));
+    }
+    Ok(Controller {
+        networks: found.into_values().map(|(_, t)| t).collect(),
+        prims,
+        params,
+        origin: origin.to_string(),
+    })
+}
+
+/// `fN =` at the start of a line: the number `N`, its digits as written, and the character
+/// column just after `=`.
+/// Numbers too large for `u64` count as out of range through saturation.
+fn parse_header(code: &str) -> Option<(u64, String, usize)> {
+    let lead = code.chars().count() - code.trim_start().chars().count();
+    let rest = code.trim_start().strip_prefix('f')?;
+    let digits: String = rest.chars().take_while(|c| c.is_ascii_digit()).collect();
+    if digits.is_empty() {
+        return None;
+    }
+    let after = rest[digits.len()..].trim_start();
+    let after = after.strip_prefix('=')?;
+    let number = digits.parse::<u64>().unwrap_or(u64::MAX);
+    let col = code.chars().count() - after.chars().count();
+    debug_assert!(col > lead);
+    Some((number, digits, col))
+}
+
+/// `(` count minus `)` count.
+fn paren_balance(s: &str) -> i64 {
+    s.chars().fold(0, |d, c| match c {
+        '(' => d + 1,
+        ')' => d - 1,
+        _ => d,
+    })
+}
+
+/// Write a controller file: `header` lines as comments (provenance: who wrote it, from which
+/// run; each line gets a `# ` prefix), then for each network its simplified infix formula as a
+/// comment and its exact s-expression, then the optional TOML `params` tail verbatim.
+///
+/// `networks[k]` is oscillator `k`'s network, written as `f{2k}`; its variables index
+/// `prims.var_names` (the walker's sensor names).
+pub fn write_ctl(
+    networks: &[Tree],
+    prims: &PrimitiveSet,
+    header: &[String],
+    params: Option<&str>,
+) -> String {
+    let mut out = String::new();
+    out.push_str(CTL_MAGIC_COMMENT);
+    out.push('\n');
+    for h in header {
+        for l in h.lines() {
+            let _ = writeln!(out, "# {l}");
+        }
+    }
+    out.push_str("#\n# Networks: fN = lil-gp s-expression (exact); the comment above each is its simplified\n# infix formula, for reading only.\n");
+    for (k, tree) in networks.iter().enumerate() {
+        let _ = writeln!(
+            out,
+            "\n# f{} = {}",
+            2 * k,
+            gp_core::infix::to_infix_simplified(tree, prims)
+        );
+        let _ = writeln!(out, "f{} = {}", 2 * k, to_sexpr(tree, prims));
+    }
+    if let Some(p) = params {
+        out.push('\n');
+        out.push_str(p);
+        if !p.ends_with('\n') {
+            out.push('\n');
+        }
+    }
+    out
+}
