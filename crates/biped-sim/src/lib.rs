@@ -34,13 +34,17 @@ pub mod integrate;
 pub mod kinematics;
 pub mod mjcf;
 pub mod model;
+pub mod muscle;
+pub mod neural;
 pub mod passive;
 pub mod posture;
 pub mod sensors;
 pub mod sim;
 pub mod spatial;
 pub mod state;
+pub mod terminals;
 pub mod timers;
+pub mod walk;
 
 pub use bench::{bench_standing, BenchReport};
 pub use mjcf::{
@@ -49,8 +53,15 @@ pub use mjcf::{
 pub use model::{
     BodyModel, ContactParams, Dof, DofKind, ModelError, PassiveParams, RootKind, Segment, Side,
 };
+pub use muscle::{MuscleState, Musculature};
+pub use neural::{NeuralModel, NeuralState};
 pub use posture::PostureController;
 pub use sensors::{energy, momentum, Energy};
 pub use sim::{forward, step, Divergence, StepOutcome};
 pub use state::{ContactState, Integrator, Sensors, SimConfig, SimState};
+pub use terminals::{sensor_table, SensorInfo};
 pub use timers::StageTimers;
+pub use walk::{
+    bench_walk, simulate, EndReason, FallRules, Feedback, FitnessWeights, Frame, InitialPosture,
+    Recorder, StepRules, WalkConfig, WalkResult, Walker, ZeroFeedback,
+};

@@ -1,0 +1,800 @@
+//! Hill-type muscle-tendon units (Geyer & Herr 2010 curves, rigid tendon) and the walker's
+//! 32-muscle table ([`Musculature::default_walker`]).
+//!
+//! Each muscle turns the output of one neuron into joint torques:
+//!
+//! 1. excitation from the driving neuron's output `y`: `e = clamp(y / y_ref, a_min, 1)`
+//!    ([`ActivationMapping`]; default `y_ref = 6.2`, twice the free oscillator's peak output of
+//!    about 3.1 at `u0 = 5.5`, so a free-running burst peaks at 50 % activation, the order of
+//!    peak EMG in walking; `a_min = 0.01`, Geyer & Herr's minimum activation);
+//! 2. activation dynamics: `a' = (e - a) / tau_act` (first order, `tau_act` = 10 ms, explicit
+//!    Euler at the simulation step: `dt / tau_act = 0.05`, stable);
+//! 3. the muscle-tendon length change from the joint angles it spans, through its moment arms:
+//!    `dl = -sum_j int_{q_ref,j}^{q_j} r_j(q) dq` and `l' = -sum_j r_j(q_j) q_j'`; the moment arm
+//!    is constant or `r_max cos(q - q_max)` ([`ArmShape`]);
+//! 4. the fibre, with the tendon taken rigid: `l_ce = l_opt + rho dl` and `v_ce = rho l'`
+//!    (`rho` the pennation factor of Geyer & Herr, which scales fibre excursion; the muscle is at
+//!    its optimal length when every spanned joint is at its `q_ref`), force
+//!    `F = F_max (a f_L(l_ce) f_V(v_ce) + f_PE(l_ce))`. The rigid tendon is a documented
+//!    simplification: it removes the stiff fibre-length state, which at 0.5 ms would need
+//!    implicit integration;
+//! 5. joint torques `tau_j = r_j(q_j) F`: a positive moment arm means the muscle's pull turns
+//!    the joint in its positive direction (and the muscle shortens as the joint moves that way),
+//!    so `tau_j = -dl/dq_j F` (the torques do exactly the work `F` does on the muscle length).
+//!
+//! ## Numerical stabilisation of the force-velocity damping
+//! The slope of `f_V` at zero velocity (6 concentric, 19 eccentric with the default constants)
+//! makes an activated muscle a stiff damper: the soleus alone gives the light foot a damping of
+//! several hundred N m s/rad, far beyond what explicit integration at 0.5 ms can carry (the
+//! foot's articulated inertia is about 0.006 kg m^2, so the explicit limit is about 24 N m
+//! s/rad). The velocity-dependent part of the torque on each DOF, `tau_v,j = sum r_j (F - F_0)`
+//! with `F_0` the force at zero fibre velocity, is therefore applied as
+//! `tau_v,j / (1 + dt D_j / I_j)`, with `D_j = sum r_j^2 dF/dl'` the DOF's muscle damping and
+//! `I_j` its articulated inertia from the previous step's ABA: the implicit-Euler response of a
+//! damper on that inertia. Where `dt D_j / I_j` is small (the heavy joints, low activation) the
+//! torque is the plain Hill torque; the static force (force-length, passive element) is never
+//! changed.
+//!
+//! Curve constants (Geyer & Herr 2010; notes): force-length width `w = 0.56` with `f_L = 0.05` at
+//! `l_opt (1 +- w)`, eccentric force factor `N = 1.5`, shape factor `K = 5`; the parallel elastic
+//! element starts at `l_opt` and reaches `F_max` at `l_opt (1 + w)`.
+//!
+//! ## The 32 muscles (default walker)
+//!
+//! Neuron `2k` is the flexor and `2k + 1` the extensor of oscillator `k` (the oscillator table is
+//! in [`crate::walk`]). Moment arms in m, positive = turns the DOF in its positive sense (see
+//! the DOF table in [`crate::model`]: flexion, adduction, dorsiflexion, forward bend, bend right
+//! are positive). `cos(q_max)` means `r = r_max cos(q - q_max)`; `q_ref` (rad) is where the
+//! fibre is at `l_opt`. F_max in N, l_opt in m, v_max in l_opt/s, rho dimensionless.
+//!
+//! | # | muscle | driving neuron | DOF: r_max [m] (shape, q_ref) | F_max | l_opt | v_max | rho |
+//! |---|---|---|---|---|---|---|---|
+//! | 0 | iliopsoas_r | n2 hip_r_pitch flexor | hip_r_flex +0.08 (const, 0) | 2000 | 0.11 | 12 | 0.5 |
+//! | 1 | gluteus_max_r | n3 hip_r_pitch extensor | hip_r_flex -0.08 (const, 0.52) | 1500 | 0.11 | 12 | 0.5 |
+//! | 2 | hamstrings_r | n3 hip_r_pitch extensor | hip_r_flex -0.08 (const, 0.52); knee_r_flex +0.05 (cos 0, 0) | 3000 | 0.10 | 12 | 0.7 |
+//! | 3 | rectus_femoris_r | n5 knee_r extensor | hip_r_flex +0.08 (const, 0); knee_r_flex -0.06 (cos 0.26, 0.52) | 1200 | 0.08 | 12 | 0.7 |
+//! | 4 | vasti_r | n5 knee_r extensor | knee_r_flex -0.06 (cos 0.26, 0.96) | 6000 | 0.08 | 12 | 0.7 |
+//! | 5 | biceps_short_r | n4 knee_r flexor | knee_r_flex +0.04 (cos 1.05, 0.70) | 350 | 0.12 | 12 | 0.7 |
+//! | 6 | gastrocnemius_r | n7 ankle_r_pitch extensor | knee_r_flex +0.05 (cos 0.70, 0.26); ankle_r_dorsi -0.05 (cos -0.35, 0.17) | 1500 | 0.05 | 12 | 0.7 |
+//! | 7 | soleus_r | n7 ankle_r_pitch extensor | ankle_r_dorsi -0.05 (cos -0.35, 0.17) | 4000 | 0.04 | 6 | 0.5 |
+//! | 8 | tibialis_ant_r | n6 ankle_r_pitch flexor | ankle_r_dorsi +0.04 (cos 0.17, -0.35); ankle_r_inv +0.01 (const, 0) | 800 | 0.06 | 12 | 0.7 |
+//! | 9 | peroneus_r | n7 ankle_r_pitch extensor | ankle_r_dorsi -0.02 (const, 0); ankle_r_inv -0.02 (const, 0) | 1200 | 0.05 | 12 | 0.5 |
+//! | 10 | gluteus_med_r | n19 hip_r_roll extensor | hip_r_add -0.05 (const, 0) | 2000 | 0.07 | 12 | 0.7 |
+//! | 11 | adductors_r | n18 hip_r_roll flexor | hip_r_add +0.05 (const, 0) | 2000 | 0.10 | 12 | 0.7 |
+//! | 12-23 | the same for the left leg (`_l`) | hip_l_pitch n8/n9, knee_l n10/n11, ankle_l_pitch n12/n13, hip_l_roll n20/n21 | the `_l` DOFs, same numbers (the left DOF axes are mirrored, so the same signs act the same way) | | | | |
+//! | 24 | rectus_abdominis | n0 waist_pitch flexor | waist_flex +0.08 (const, 0) | 1000 | 0.30 | 12 | 1.0 |
+//! | 25 | erector_spinae | n1 waist_pitch extensor | waist_flex -0.05 (const, 0) | 2500 | 0.12 | 12 | 1.0 |
+//! | 26 | obliques_r | n16 waist_roll flexor | waist_bend +0.10 (const, 0) | 900 | 0.15 | 12 | 1.0 |
+//! | 27 | obliques_l | n17 waist_roll extensor | waist_bend -0.10 (const, 0) | 900 | 0.15 | 12 | 1.0 |
+//! | 28 | deltoid_ant_r | n14 shoulder_r_pitch flexor | shoulder_r_flex +0.03 (const, 0) | 1100 | 0.10 | 12 | 1.0 |
+//! | 29 | deltoid_post_r | n15 shoulder_r_pitch extensor | shoulder_r_flex -0.03 (const, 0) | 1000 | 0.10 | 12 | 1.0 |
+//! | 30 | deltoid_ant_l | n22 shoulder_l_pitch flexor | shoulder_l_flex +0.03 (const, 0) | 1100 | 0.10 | 12 | 1.0 |
+//! | 31 | deltoid_post_l | n23 shoulder_l_pitch extensor | shoulder_l_flex -0.03 (const, 0) | 1000 | 0.10 | 12 | 1.0 |
+//!
+//! Sources: the nine leg muscles' F_max, l_opt, v_max, rho and the moment arms (0.05-0.06 m at
+//! knee and ankle, 0.08 m at the hip) and reference angles follow Geyer & Herr 2010 (the notes'
+//! table), converted to this body's angles (their ankle angle 90 deg - dorsiflexion, knee and
+//! hip 180 deg - flexion): soleus q_max -20 deg, q_ref +10 deg; tibialis q_max +10 deg, q_ref
+//! -20 deg; vasti q_max 15 deg, q_ref 55 deg; gastrocnemius knee q_max 40 deg, q_ref 15 deg;
+//! hamstrings and gluteus q_ref 30 deg hip flexion; hip flexors 0. Assumed (not in Geyer & Herr;
+//! rounded from the OpenSim gait2392 model of Delp 1990 and the upper-limb model of Holzbaur
+//! 2005): peroneus (longus + brevis 754 + 435 N), gluteus medius (three parts, about 2045 N),
+//! adductors (about 2000 N), rectus abdominis, erector spinae and obliques (lumped trunk
+//! muscles), anterior deltoid (1143 N) and posterior deltoid with latissimus (lumped 1000 N);
+//! their moment arms are round anatomical magnitudes. Rectus femoris knee reference 30 deg and
+//! the short head of biceps femoris (q_max 60 deg, q_ref 40 deg) are assumed.
+//!
+//! Passive DOFs (no muscle): hip rotation, ankle inversion apart from tibialis/peroneus, waist
+//! twist, shoulder adduction and rotation, elbows; they keep the body's ligaments and damping.
+//! On the planar body the spans about non-sagittal DOFs are dropped (the DOF does not exist),
+//! so the hip-roll and waist-roll muscles act on nothing there.
+
+use crate::model::BodyModel;
+use crate::state::SimState;
+use serde::{Deserialize, Serialize};
+
+/// Shared curve constants.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct MuscleCurves {
+    /// Force-length width `w` (fraction of `l_opt`). Default 0.56.
+    pub width: f64,
+    /// Force-length value at `l_opt (1 +- width)`. Default 0.05.
+    pub c: f64,
+    /// Eccentric force enhancement: force at fast lengthening, in `F_max`. Default 1.5.
+    pub eccentric_factor: f64,
+    /// Force-velocity curvature `K`. Default 5.
+    pub shape_factor: f64,
+    /// Activation time constant, s. Default 0.01.
+    pub tau_activation: f64,
+}
+
+impl Default for MuscleCurves {
+    fn default() -> Self {
+        MuscleCurves {
+            width: 0.56,
+            c: 0.05,
+            eccentric_factor: 1.5,
+            shape_factor: 5.0,
+            tau_activation: 0.01,
+        }
+    }
+}
+
+impl MuscleCurves {
+    /// Active force-length factor at normalised fibre length `l = l_ce / l_opt` (1 at `l = 1`).
+    #[inline]
+    pub fn force_length(&self, l: f64) -> f64 {
+        let x = ((l - 1.0) / self.width).abs();
+        (self.c.ln() * x * x * x).exp()
+    }
+
+    /// Force-velocity factor at normalised fibre velocity `v = v_ce / (v_max l_opt)` (negative =
+    /// shortening). 1 at `v = 0`, 0 at `v = -1`, tending to `eccentric_factor + (N - 1) / (7.56
+    /// K)` for fast lengthening.
+    #[inline]
+    pub fn force_velocity(&self, v: f64) -> f64 {
+        let k = self.shape_factor;
+        let n = self.eccentric_factor;
+        if v < 0.0 {
+            // Concentric: (1 + v) / (1 - K v), clamped at 0 beyond v_max.
+            ((1.0 + v) / (1.0 - k * v)).max(0.0)
+        } else {
+            // Eccentric (Geyer & Herr 2010): N + (N - 1) (v - 1) / (7.56 K v + 1); continuous
+            // at 0 (it gives N - (N - 1) = 1).
+            n + (n - 1.0) * (v - 1.0) / (7.56 * k * v + 1.0)
+        }
+    }
+
+    /// Derivative of [`MuscleCurves::force_velocity`] with respect to `v`.
+    #[inline]
+    pub fn force_velocity_slope(&self, v: f64) -> f64 {
+        let k = self.shape_factor;
+        let n = self.eccentric_factor;
+        if v < 0.0 {
+            if v <= -1.0 {
+                0.0
+            } else {
+                let d = 1.0 - k * v;
+                (1.0 + k) / (d * d)
+            }
+        } else {
+            let d = 7.56 * k * v + 1.0;
+            (n - 1.0) * (1.0 + 7.56 * k) / (d * d)
+        }
+    }
+
+    /// Passive parallel elastic force factor at normalised fibre length `l`.
+    #[inline]
+    pub fn passive(&self, l: f64) -> f64 {
+        if l > 1.0 {
+            let x = (l - 1.0) / self.width;
+            x * x
+        } else {
+            0.0
+        }
+    }
+}
+
+/// How a neuron's output becomes a muscle excitation: `e = clamp(y / y_ref, min, 1)`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ActivationMapping {
+    /// Neuron output giving full excitation, dimensionless. Default 6.2 (twice the free
+    /// oscillator's peak output 3.1 at `u0 = 5.5`).
+    pub y_ref: f64,
+    /// Minimum excitation (and initial activation), dimensionless. Default 0.01.
+    pub min: f64,
+}
+
+impl Default for ActivationMapping {
+    fn default() -> Self {
+        ActivationMapping {
+            y_ref: 6.2,
+            min: 0.01,
+        }
+    }
+}
+
+impl ActivationMapping {
+    /// Excitation in `[min, 1]` for neuron output `y` (NaN gives `min`).
+    #[inline]
+    pub fn excitation(&self, y: f64) -> f64 {
+        let e = y / self.y_ref;
+        if e.is_nan() {
+            self.min
+        } else {
+            e.clamp(self.min, 1.0)
+        }
+    }
+}
+
+/// How a moment arm depends on the joint angle.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "snake_case")]
+pub enum ArmShape {
+    /// `r(q) = r_max`.
+    Constant,
+    /// `r(q) = r_max cos(q - q_max)`, `q_max` in rad.
+    Cosine {
+        /// Angle of the largest moment arm, rad.
+        q_max: f64,
+    },
+}
+
+/// One joint DOF a muscle spans.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Span {
+    /// DOF name in the body model (e.g. `knee_r_flex`).
+    pub dof: String,
+    /// Moment arm (its largest value for a cosine arm), m; the sign says which way the muscle
+    /// turns the DOF (positive = the DOF's positive sense).
+    pub r_max: f64,
+    /// Constant or cosine moment arm.
+    pub shape: ArmShape,
+    /// DOF angle at which this span contributes no length change (the fibre is at `l_opt` when
+    /// every span is at its `q_ref`), rad.
+    pub q_ref: f64,
+    /// Index of the DOF in the body ([`Musculature::resolve`]); `None` if the body lacks it
+    /// (the planar body's lateral DOFs).
+    #[serde(skip)]
+    pub index: Option<usize>,
+}
+
+impl Span {
+    /// Moment arm at angle `q` (rad), m.
+    #[inline]
+    pub fn arm(&self, q: f64) -> f64 {
+        match self.shape {
+            ArmShape::Constant => self.r_max,
+            ArmShape::Cosine { q_max } => self.r_max * (q - q_max).cos(),
+        }
+    }
+
+    /// Muscle-tendon length change (m) contributed by this span at angle `q`:
+    /// `-int_{q_ref}^{q} r(s) ds`.
+    #[inline]
+    pub fn length_change(&self, q: f64) -> f64 {
+        match self.shape {
+            ArmShape::Constant => -self.r_max * (q - self.q_ref),
+            ArmShape::Cosine { q_max } => {
+                -self.r_max * ((q - q_max).sin() - (self.q_ref - q_max).sin())
+            }
+        }
+    }
+}
+
+/// One muscle-tendon unit.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Muscle {
+    /// Unique name, e.g. `soleus_r`.
+    pub name: String,
+    /// Driving neuron (flexor of oscillator k is 2k, extensor 2k + 1).
+    pub neuron: usize,
+    /// Maximum isometric force, N.
+    pub f_max: f64,
+    /// Optimal fibre length, m.
+    pub l_opt: f64,
+    /// Maximum shortening velocity, l_opt/s.
+    pub v_max: f64,
+    /// Pennation factor `rho` (fibre excursion per muscle-tendon excursion), dimensionless.
+    pub rho: f64,
+    /// The DOFs spanned.
+    pub spans: Vec<Span>,
+}
+
+/// All muscles of a body with the shared constants. Immutable during a simulation.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Musculature {
+    /// Shared curve constants.
+    pub curves: MuscleCurves,
+    /// Neuron output to excitation.
+    pub activation: ActivationMapping,
+    /// The muscles.
+    pub muscles: Vec<Muscle>,
+}
+
+impl Default for Musculature {
+    fn default() -> Self {
+        Musculature::default_walker()
+    }
+}
+
+fn span(dof: &str, r_max: f64, shape: ArmShape, q_ref: f64) -> Span {
+    Span {
+        dof: dof.to_string(),
+        r_max,
+        shape,
+        q_ref,
+        index: None,
+    }
+}
+
+fn muscle(name: &str, neuron: usize, f: [f64; 4], spans: Vec<Span>) -> Muscle {
+    Muscle {
+        name: name.to_string(),
+        neuron,
+        f_max: f[0],
+        l_opt: f[1],
+        v_max: f[2],
+        rho: f[3],
+        spans,
+    }
+}
+
+impl Musculature {
+    /// The walker's 32 muscles (table in the module documentation), not yet resolved against a
+    /// body.
+    pub fn default_walker() -> Musculature {
+        use ArmShape::{Constant as C, Cosine};
+        let deg = std::f64::consts::PI / 180.0;
+        let cos = |d: f64| Cosine { q_max: d * deg };
+        let mut muscles = Vec::with_capacity(32);
+        // Legs: (side suffix, hip pitch oscillator, knee, ankle pitch, hip roll).
+        for (s, hip, knee, ankle, roll) in [("r", 1, 2, 3, 9), ("l", 4, 5, 6, 10)] {
+            let d = |n: &str| format!("{n}_{s}");
+            let hip_flex = format!("hip_{s}_flex");
+            let hip_add = format!("hip_{s}_add");
+            let knee_f = format!("knee_{s}_flex");
+            let dorsi = format!("ankle_{s}_dorsi");
+            let inv = format!("ankle_{s}_inv");
+            let (fl, ex) = (|k: usize| 2 * k, |k: usize| 2 * k + 1);
+            muscles.extend([
+                muscle(
+                    &d("iliopsoas"),
+                    fl(hip),
+                    [2000.0, 0.11, 12.0, 0.5],
+                    vec![span(&hip_flex, 0.08, C, 0.0)],
+                ),
+                muscle(
+                    &d("gluteus_max"),
+                    ex(hip),
+                    [1500.0, 0.11, 12.0, 0.5],
+                    vec![span(&hip_flex, -0.08, C, 30.0 * deg)],
+                ),
+                muscle(
+                    &d("hamstrings"),
+                    ex(hip),
+                    [3000.0, 0.10, 12.0, 0.7],
+                    vec![
+                        span(&hip_flex, -0.08, C, 30.0 * deg),
+                        span(&knee_f, 0.05, cos(0.0), 0.0),
+                    ],
+                ),
+                muscle(
+                    &d("rectus_femoris"),
+                    ex(knee),
+                    [1200.0, 0.08, 12.0, 0.7],
+                    vec![
+                        span(&hip_flex, 0.08, C, 0.0),
+                        span(&knee_f, -0.06, cos(15.0), 30.0 * deg),
+                    ],
+                ),
+                muscle(
+                    &d("vasti"),
+                    ex(knee),
+                    [6000.0, 0.08, 12.0, 0.7],
+                    vec![span(&knee_f, -0.06, cos(15.0), 55.0 * deg)],
+                ),
+                muscle(
+                    &d("biceps_short"),
+                    fl(knee),
+                    [350.0, 0.12, 12.0, 0.7],
+                    vec![span(&knee_f, 0.04, cos(60.0), 40.0 * deg)],
+                ),
+                muscle(
+                    &d("gastrocnemius"),
+                    ex(ankle),
+                    [1500.0, 0.05, 12.0, 0.7],
+                    vec![
+                        span(&knee_f, 0.05, cos(40.0), 15.0 * deg),
+                        span(&dorsi, -0.05, cos(-20.0), 10.0 * deg),
+                    ],
+                ),
+                muscle(
+                    &d("soleus"),
+                    ex(ankle),
+                    [4000.0, 0.04, 6.0, 0.5],
+                    vec![span(&dorsi, -0.05, cos(-20.0), 10.0 * deg)],
+                ),
+                muscle(
+                    &d("tibialis_ant"),
+                    fl(ankle),
+                    [800.0, 0.06, 12.0, 0.7],
+                    vec![
+                        span(&dorsi, 0.04, cos(10.0), -20.0 * deg),
+                        span(&inv, 0.01, C, 0.0),
+                    ],
+                ),
+                muscle(
+                    &d("peroneus"),
+                    ex(ankle),
+                    [1200.0, 0.05, 12.0, 0.5],
+                    vec![span(&dorsi, -0.02, C, 0.0), span(&inv, -0.02, C, 0.0)],
+                ),
+                muscle(
+                    &d("gluteus_med"),
+                    ex(roll),
+                    [2000.0, 0.07, 12.0, 0.7],
+                    vec![span(&hip_add, -0.05, C, 0.0)],
+                ),
+                muscle(
+                    &d("adductors"),
+                    fl(roll),
+                    [2000.0, 0.10, 12.0, 0.7],
+                    vec![span(&hip_add, 0.05, C, 0.0)],
+                ),
+            ]);
+        }
+        muscles.extend([
+            muscle(
+                "rectus_abdominis",
+                0,
+                [1000.0, 0.30, 12.0, 1.0],
+                vec![span("waist_flex", 0.08, C, 0.0)],
+            ),
+            muscle(
+                "erector_spinae",
+                1,
+                [2500.0, 0.12, 12.0, 1.0],
+                vec![span("waist_flex", -0.05, C, 0.0)],
+            ),
+            muscle(
+                "obliques_r",
+                16,
+                [900.0, 0.15, 12.0, 1.0],
+                vec![span("waist_bend", 0.10, C, 0.0)],
+            ),
+            muscle(
+                "obliques_l",
+                17,
+                [900.0, 0.15, 12.0, 1.0],
+                vec![span("waist_bend", -0.10, C, 0.0)],
+            ),
+            muscle(
+                "deltoid_ant_r",
+                14,
+                [1100.0, 0.10, 12.0, 1.0],
+                vec![span("shoulder_r_flex", 0.03, C, 0.0)],
+            ),
+            muscle(
+                "deltoid_post_r",
+                15,
+                [1000.0, 0.10, 12.0, 1.0],
+                vec![span("shoulder_r_flex", -0.03, C, 0.0)],
+            ),
+            muscle(
+                "deltoid_ant_l",
+                22,
+                [1100.0, 0.10, 12.0, 1.0],
+                vec![span("shoulder_l_flex", 0.03, C, 0.0)],
+            ),
+            muscle(
+                "deltoid_post_l",
+                23,
+                [1000.0, 0.10, 12.0, 1.0],
+                vec![span("shoulder_l_flex", -0.03, C, 0.0)],
+            ),
+        ]);
+        Musculature {
+            curves: MuscleCurves::default(),
+            activation: ActivationMapping::default(),
+            muscles,
+        }
+    }
+
+    /// Number of muscles.
+    pub fn len(&self) -> usize {
+        self.muscles.len()
+    }
+
+    /// True if there are no muscles.
+    pub fn is_empty(&self) -> bool {
+        self.muscles.is_empty()
+    }
+
+    /// Index of the muscle called `name`.
+    pub fn index(&self, name: &str) -> Option<usize> {
+        self.muscles.iter().position(|m| m.name == name)
+    }
+
+    /// Looks up every span's DOF in `body` (spans about DOFs the body lacks, such as the planar
+    /// body's lateral ones, get `None` and act on nothing) and checks the numbers. `neurons` is
+    /// the number of neurons available to drive the muscles.
+    pub fn resolve(&mut self, body: &BodyModel, neurons: usize) -> Result<(), String> {
+        let c = &self.curves;
+        for (name, v) in [
+            ("width", c.width),
+            ("c", c.c),
+            ("tau_activation", c.tau_activation),
+            ("shape_factor", c.shape_factor),
+            ("eccentric_factor", c.eccentric_factor),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(format!("muscles.curves.{name}: must be positive, got {v}"));
+            }
+        }
+        let a = &self.activation;
+        if !(a.y_ref.is_finite() && a.y_ref > 0.0) {
+            return Err(format!(
+                "muscles.activation.y_ref: must be positive, got {}",
+                a.y_ref
+            ));
+        }
+        if !(0.0..1.0).contains(&a.min) {
+            return Err(format!(
+                "muscles.activation.min: must be in [0, 1), got {}",
+                a.min
+            ));
+        }
+        for (i, m) in self.muscles.iter_mut().enumerate() {
+            if m.neuron >= neurons {
+                return Err(format!(
+                    "muscles[{i}] ({}).neuron: {} but there are {neurons} neurons",
+                    m.name, m.neuron
+                ));
+            }
+            for (name, v) in [
+                ("f_max", m.f_max),
+                ("l_opt", m.l_opt),
+                ("v_max", m.v_max),
+                ("rho", m.rho),
+            ] {
+                if !(v.is_finite() && v > 0.0) {
+                    return Err(format!(
+                        "muscles[{i}] ({}).{name}: must be positive, got {v}",
+                        m.name
+                    ));
+                }
+            }
+            for (k, s) in m.spans.iter_mut().enumerate() {
+                let finite = s.r_max.is_finite()
+                    && s.q_ref.is_finite()
+                    && match s.shape {
+                        ArmShape::Constant => true,
+                        ArmShape::Cosine { q_max } => q_max.is_finite(),
+                    };
+                if !finite {
+                    return Err(format!(
+                        "muscles[{i}] ({}).spans[{k}]: non-finite number",
+                        m.name
+                    ));
+                }
+                s.index = body.dof_index(&s.dof);
+                if s.index.is_none() && body.root == crate::model::RootKind::Free {
+                    return Err(format!(
+                        "muscles[{i}] ({}).spans[{k}].dof: the body has no DOF `{}`",
+                        m.name, s.dof
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Mutable muscle state and outputs, allocated once ([`MuscleState::new`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct MuscleState {
+    /// Activation per muscle, dimensionless in [0, 1] (written by [`muscles`]).
+    pub activation: Vec<f64>,
+    /// Muscle force per muscle, N (written by [`muscles`]).
+    pub force: Vec<f64>,
+    /// Normalised fibre length `l_ce / l_opt` per muscle (written by [`muscles`]).
+    pub fibre_length: Vec<f64>,
+    /// Muscle-tendon shortening velocity `-l'` per muscle, m/s (written by [`muscles`]).
+    pub shortening_velocity: Vec<f64>,
+    /// Positive mechanical work done by all muscles since the reset, J (written by [`muscles`]).
+    pub positive_work: f64,
+    /// Scratch per joint DOF: static torque, velocity torque, damping.
+    tau_static: Vec<f64>,
+    tau_vel: Vec<f64>,
+    damping: Vec<f64>,
+}
+
+impl MuscleState {
+    /// A state for `mus` on `body`, activations at the minimum.
+    pub fn new(mus: &Musculature, body: &BodyModel) -> MuscleState {
+        let n = mus.len();
+        let nd = body.dofs.len();
+        let mut s = MuscleState {
+            activation: vec![0.0; n],
+            force: vec![0.0; n],
+            fibre_length: vec![1.0; n],
+            shortening_velocity: vec![0.0; n],
+            positive_work: 0.0,
+            tau_static: vec![0.0; nd],
+            tau_vel: vec![0.0; nd],
+            damping: vec![0.0; nd],
+        };
+        s.reset(mus);
+        s
+    }
+
+    /// Activations back to the minimum, work to zero, without allocating.
+    pub fn reset(&mut self, mus: &Musculature) {
+        self.activation
+            .iter_mut()
+            .for_each(|a| *a = mus.activation.min);
+        self.force.iter_mut().for_each(|f| *f = 0.0);
+        self.positive_work = 0.0;
+    }
+}
+
+/// Muscle stage: advances activations one Euler step of `dt` (s) from the neuron outputs `y`,
+/// computes muscle forces from the body state `st`, and writes the joint torques into `tau`
+/// (length `body.nv()`; root entries set to zero). `mus` must be resolved against `body`.
+pub fn muscles(
+    mus: &Musculature,
+    body: &BodyModel,
+    st: &SimState,
+    y: &[f64],
+    ms: &mut MuscleState,
+    tau: &mut [f64],
+    dt: f64,
+) {
+    let (qo, vo) = (body.qpos_offset(), body.qvel_offset());
+    let c = &mus.curves;
+    ms.tau_static.iter_mut().for_each(|x| *x = 0.0);
+    ms.tau_vel.iter_mut().for_each(|x| *x = 0.0);
+    ms.damping.iter_mut().for_each(|x| *x = 0.0);
+    let k_act = dt / c.tau_activation;
+    let mut power = 0.0;
+    for (i, m) in mus.muscles.iter().enumerate() {
+        // 1-2. Excitation and activation dynamics.
+        let e = mus.activation.excitation(y[m.neuron]);
+        let a = ms.activation[i] + k_act * (e - ms.activation[i]);
+        ms.activation[i] = a;
+        // 3. Muscle-tendon length change and velocity from the spanned joints.
+        let mut dl = 0.0;
+        let mut ldot = 0.0;
+        for s in &m.spans {
+            if let Some(j) = s.index {
+                let q = st.qpos[qo + j];
+                dl += s.length_change(q);
+                ldot -= s.arm(q) * st.qvel[vo + j];
+            }
+        }
+        // 4. Fibre state and force (rigid tendon).
+        let l = 1.0 + m.rho * dl / m.l_opt;
+        let v = m.rho * ldot / (m.v_max * m.l_opt);
+        let fl = c.force_length(l);
+        let fpe = c.passive(l);
+        let f0 = m.f_max * (a * fl + fpe);
+        let f = m.f_max * (a * fl * c.force_velocity(v) + fpe);
+        // dF/dl' (N s/m): the muscle's damping along its own length.
+        let dfdl = m.f_max * a * fl * c.force_velocity_slope(v) * m.rho / (m.v_max * m.l_opt);
+        ms.force[i] = f;
+        ms.fibre_length[i] = l;
+        ms.shortening_velocity[i] = -ldot;
+        power += (f * -ldot).max(0.0);
+        // 5. Joint torques.
+        for s in &m.spans {
+            if let Some(j) = s.index {
+                let r = s.arm(st.qpos[qo + j]);
+                ms.tau_static[j] += r * f0;
+                ms.tau_vel[j] += r * (f - f0);
+                ms.damping[j] += r * r * dfdl;
+            }
+        }
+    }
+    ms.positive_work += power * dt;
+    tau[..vo].iter_mut().for_each(|x| *x = 0.0);
+    for j in 0..body.dofs.len() {
+        // Implicit-Euler response of the muscle damping on the DOF's articulated inertia
+        // (module doc); dinv is 0 before the first ABA, which leaves the plain torque.
+        let g = 1.0 + dt * ms.damping[j] * st.dinv[j];
+        tau[vo + j] = ms.tau_static[j] + ms.tau_vel[j] / g;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn force_length_known_points() {
+        let c = MuscleCurves::default();
+        assert_eq!(c.force_length(1.0), 1.0);
+        assert!((c.force_length(1.56) - 0.05).abs() < 1e-12);
+        assert!((c.force_length(0.44) - 0.05).abs() < 1e-12);
+        assert!(c.force_length(1.2) < 1.0 && c.force_length(1.2) > c.force_length(1.3));
+    }
+
+    #[test]
+    fn force_velocity_known_points() {
+        let c = MuscleCurves::default();
+        assert_eq!(c.force_velocity(0.0), 1.0);
+        assert_eq!(c.force_velocity(-1.0), 0.0);
+        assert_eq!(c.force_velocity(-2.0), 0.0);
+        // Half of v_max shortening: (1 - 0.5) / (1 + 2.5) = 1/7.
+        assert!((c.force_velocity(-0.5) - 1.0 / 7.0).abs() < 1e-15);
+        // Lengthening: continuous at 0, rising monotonically to N + (N - 1) / (7.56 K).
+        assert!((c.force_velocity(1e-9) - 1.0).abs() < 1e-6);
+        let limit = 1.5 + 0.5 / (7.56 * 5.0);
+        let mut prev = 1.0;
+        for v in [0.01, 0.1, 0.5, 1.0, 10.0] {
+            let f = c.force_velocity(v);
+            assert!(f > prev && f < limit, "f_V({v}) = {f}");
+            prev = f;
+        }
+        assert!((c.force_velocity(1e9) - limit).abs() < 1e-6);
+    }
+
+    #[test]
+    fn force_velocity_slope_matches_finite_difference() {
+        let c = MuscleCurves::default();
+        for v in [-0.9, -0.5, -0.1, -1e-3, 1e-3, 0.1, 0.5, 2.0] {
+            let h = 1e-7;
+            let fd = (c.force_velocity(v + h) - c.force_velocity(v - h)) / (2.0 * h);
+            let an = c.force_velocity_slope(v);
+            assert!(
+                (fd - an).abs() < 1e-5 * an.abs().max(1.0),
+                "v {v}: {fd} vs {an}"
+            );
+        }
+    }
+
+    #[test]
+    fn passive_element() {
+        let c = MuscleCurves::default();
+        assert_eq!(c.passive(0.9), 0.0);
+        assert_eq!(c.passive(1.0), 0.0);
+        assert!((c.passive(1.56) - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn activation_mapping_clamps() {
+        let a = ActivationMapping::default();
+        assert_eq!(a.excitation(0.0), 0.01);
+        assert_eq!(a.excitation(3.1), 0.5);
+        assert_eq!(a.excitation(100.0), 1.0);
+        assert_eq!(a.excitation(f64::NAN), 0.01);
+    }
+
+    #[test]
+    fn length_change_is_minus_the_integral_of_the_moment_arm() {
+        // tau = -dl/dq F: check the arm against a finite difference of the length change.
+        for shape in [ArmShape::Constant, ArmShape::Cosine { q_max: 0.3 }] {
+            let s = span("x", -0.05, shape, 0.2);
+            assert_eq!(s.length_change(0.2), 0.0);
+            for q in [-1.0, 0.0, 0.7, 1.5] {
+                let h = 1e-6;
+                let fd = -(s.length_change(q + h) - s.length_change(q - h)) / (2.0 * h);
+                assert!(
+                    (fd - s.arm(q)).abs() < 1e-9,
+                    "{shape:?} q {q}: {fd} vs {}",
+                    s.arm(q)
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn default_table_has_32_muscles_with_unique_names_and_valid_neurons() {
+        let mut m = Musculature::default_walker();
+        assert_eq!(m.len(), 32);
+        let mut names: Vec<_> = m.muscles.iter().map(|x| x.name.clone()).collect();
+        names.sort();
+        names.dedup();
+        assert_eq!(names.len(), 32);
+        let body = BodyModel::default_3d();
+        m.resolve(&body, 24).unwrap();
+        assert!(m
+            .muscles
+            .iter()
+            .all(|x| x.spans.iter().all(|s| s.index.is_some())));
+        // Every neuron drives at least one muscle.
+        for n in 0..24 {
+            assert!(
+                m.muscles.iter().any(|x| x.neuron == n),
+                "neuron {n} drives nothing"
+            );
+        }
+        let err = m.resolve(&body, 20).unwrap_err();
+        assert!(err.contains("neuron"), "{err}");
+    }
+}
