@@ -6,4 +6,26 @@
 //! - [`ctl`]: the controller file (`.ctl`), 12 feedback networks as s-expressions over the
 //!   walker's sensor names plus an optional TOML tail of parameters; reading, writing, errors
 //!   with file and line.
+//! - [`params`]: applying that tail (`[neural]`, `[muscles]`, `[initial]`, `[walk]`) to a
+//!   `Walker` and a `WalkConfig`.
+//! - [`feedback`]: [`TapeFeedback`], a compiled group of networks as the simulator's
+//!   `Feedback`.
+//! - [`problem`]: [`WalkProblem`], the GP problem (`evaluate(&Group) -> Evaluation`).
+//! - [`record`]: trajectory outputs as `Recorder`s, [`CsvRecorder`] and [`SvgRecorder`] (a
+//!   filmstrip drawn by [`svg`]).
+//!
+//! Invariant: this is the only crate that knows both trees and bodies; the sensor names of
+//! `Walker::sensor_names` are the variable names of every primitive set used here, in order.
+
 pub mod ctl;
+pub mod feedback;
+pub mod params;
+pub mod problem;
+pub mod record;
+pub mod svg;
+
+pub use ctl::{parse_ctl, read_ctl, write_ctl, Controller, CtlError, CtlErrorKind};
+pub use feedback::TapeFeedback;
+pub use params::{apply_params, tail_toml};
+pub use problem::{WalkProblem, WalkProblemError};
+pub use record::{CsvRecorder, SvgRecorder};

@@ -1,0 +1,158 @@
+//! [`WalkProblem`]: the walking GP problem. A group of 12 trees (one feedback network per
+//! oscillator) is compiled into a [`TapeFeedback`], the walker is simulated with it, and the
+//! walk's measures become a [`gp_core::Evaluation`].
+//!
+//! The problem is immutable after [`WalkProblem::new`], `Send + Sync` (rayon threads and MPI
+//! workers evaluate concurrently through `&self`) and deterministic: the simulation draws no
+//! random numbers, so the same group gives the same bits on every call, thread and machine
+//! running the same build (tested).
+
+use crate::feedback::TapeFeedback;
+use biped_sim::{simulate, Recorder, WalkConfig, WalkResult, Walker};
+use gp_core::{Evaluation, Group, PrimitiveSet};
+
+/// Why a [`WalkProblem`] could not be built.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum WalkProblemError {
+    /// Not one primitive set per oscillator.
+    #[error("expected {expected} primitive sets (one per oscillator) but found {found}")]
+    WrongNumberOfSets {
+        /// Oscillators of the walker.
+        expected: usize,
+        /// Sets given.
+        found: usize,
+    },
+    /// A primitive set whose variables are not the walker's sensors, in order: trees would read
+    /// the wrong sensor.
+    #[error("primitive set {position}: variables must be the walker's {expected} sensor names in order (found {found} names{})", first_difference.as_ref().map(|d| format!(", first difference: {d}")).unwrap_or_default())]
+    SensorMismatch {
+        /// Position of the set.
+        position: usize,
+        /// Number of walker sensors.
+        expected: usize,
+        /// Number of variables of the set.
+        found: usize,
+        /// The first differing name pair, if the lengths allow one.
+        first_difference: Option<String>,
+    },
+    /// The walk configuration failed its validation.
+    #[error("walk configuration: {0}")]
+    Config(String),
+}
+
+/// The walking problem: walker, walk configuration and the primitive set of each position.
+#[derive(Clone, Debug)]
+pub struct WalkProblem {
+    walker: Walker,
+    cfg: WalkConfig,
+    prims: Vec<PrimitiveSet>,
+}
+
+impl WalkProblem {
+    /// A problem over `walker` with `cfg`; `prims[k]` is the primitive set of position `k`
+    /// (oscillator `k`), whose variables must be `walker.sensor_names()` in order.
+    pub fn new(
+        walker: Walker,
+        cfg: WalkConfig,
+        prims: Vec<PrimitiveSet>,
+    ) -> Result<Self, WalkProblemError> {
+        cfg.validate().map_err(WalkProblemError::Config)?;
+        let expected = walker.num_oscillators();
+        if prims.len() != expected {
+            return Err(WalkProblemError::WrongNumberOfSets {
+                expected,
+                found: prims.len(),
+            });
+        }
+        let sensors = walker.sensor_names();
+        for (position, p) in prims.iter().enumerate() {
+            if p.var_names.as_slice() != sensors {
+                let first_difference = sensors
+                    .iter()
+                    .zip(p.var_names.iter())
+                    .find(|(a, b)| a != b)
+                    .map(|(a, b)| format!("sensor `{a}`, variable `{b}`"));
+                return Err(WalkProblemError::SensorMismatch {
+                    position,
+                    expected: sensors.len(),
+                    found: p.var_names.len(),
+                    first_difference,
+                });
+            }
+        }
+        Ok(WalkProblem { walker, cfg, prims })
+    }
+
+    /// The paper's primitive sets (Table 3) for `walker`: at each of its oscillators the
+    /// functions `+ - * H K` and every sensor plus an ephemeral random constant drawn from
+    /// `erc_range`, all terminals weighted equally. The sets share one name list.
+    pub fn paper_primitives(walker: &Walker, erc_range: (f64, f64)) -> Vec<PrimitiveSet> {
+        let set = PrimitiveSet::new(
+            walker.sensor_names().to_vec(),
+            PrimitiveSet::paper_functions(),
+            Some(erc_range),
+        );
+        vec![set; walker.num_oscillators()]
+    }
+
+    /// The primitive set of each position.
+    pub fn primitive_sets(&self) -> &[PrimitiveSet] {
+        &self.prims
+    }
+
+    /// The walker.
+    pub fn walker(&self) -> &Walker {
+        &self.walker
+    }
+
+    /// The walk configuration.
+    pub fn config(&self) -> &WalkConfig {
+        &self.cfg
+    }
+
+    /// Simulate the walker driven by `group`, optionally recording frames.
+    ///
+    /// A group that does not fit (not one tree per oscillator, or a tree reading a sensor the
+    /// walker lacks) makes the feedback fail on the first step; the simulator ends the walk and
+    /// says so in [`WalkResult::end`].
+    pub fn simulate_group(&self, group: &Group, recorder: Option<&mut dyn Recorder>) -> WalkResult {
+        let mut fb = TapeFeedback::new(&group.trees);
+        simulate(&self.walker, &self.cfg, &mut fb, recorder)
+    }
+
+    /// Evaluate `group`: fitness is the walk's fitness (the paper's `10 x distance + 100 x
+    /// steps` with the configured weights); success means at least `stop_after_steps` steps
+    /// (never, when that is 0); the scores are the walk's measures, see [`scores`].
+    pub fn evaluate(&self, group: &Group) -> Evaluation {
+        let r = self.simulate_group(group, None);
+        let success = self.cfg.stop_after_steps > 0 && r.steps >= self.cfg.stop_after_steps;
+        let mut e = Evaluation::new(r.fitness).with_success(success);
+        for (name, value) in scores(&r) {
+            e = e.with_score(name, value);
+        }
+        e
+    }
+}
+
+/// The measures of a walk as named numbers, in a fixed order: `distance` (m), `steps`, `time`
+/// (s simulated), `fell` (0 or 1), `speed` (m/s), `cadence` (steps/min), `stride_length` (m),
+/// `stride_period` (s), `step_width` (m), `energy` (J), and `time_to_fall` (s) only when it
+/// fell.
+pub fn scores(r: &WalkResult) -> Vec<(&'static str, f64)> {
+    let mut v = vec![
+        ("distance", r.distance),
+        ("steps", f64::from(r.steps)),
+        ("time", r.time),
+        ("fell", if r.fell { 1.0 } else { 0.0 }),
+        ("speed", r.speed),
+        ("cadence", r.cadence),
+        ("stride_length", r.stride_length),
+        ("stride_period", r.stride_period),
+        ("step_width", r.step_width),
+        ("energy", r.energy),
+    ];
+    if let Some(t) = r.time_to_fall {
+        v.push(("time_to_fall", t));
+    }
+    v
+}

@@ -1,0 +1,154 @@
+//! Trajectory outputs as [`Recorder`]s: [`CsvRecorder`] (a table of the walk) and
+//! [`SvgRecorder`] (a filmstrip of stick figures, [`crate::svg`]).
+//!
+//! Both build their output in memory, so the caller writes the file in one go (atomically)
+//! after the walk, and a failure leaves no partial file.
+
+use crate::svg::{render_filmstrip, FilmstripStyle, Pose};
+use biped_sim::model::{DofKind, RootKind};
+use biped_sim::{Frame, Recorder};
+use std::fmt::Write as _;
+
+/// A CSV table of the walk, one row per frame.
+///
+/// Columns (the header row gives each name with its unit in brackets): `time [s]`; every joint
+/// DOF angle in body order, `hip_r_flex [rad]`, ... (`[m]` for slides; the planar body's root
+/// slides and hinge are included); `contact_r [0/1]`, `contact_l [0/1]` (foot on the ground);
+/// `com_x [m]`, `com_y [m]`, `com_z [m]` (centre of mass, world); `pelvis_x [m]`,
+/// `pelvis_y [m]`, `pelvis_z [m]` (root segment origin); and one activation per muscle,
+/// `act_soleus_r [0-1]`, ... Numbers are printed exactly (shortest round-trip form).
+#[derive(Clone, Debug)]
+pub struct CsvRecorder {
+    interval: f64,
+    text: String,
+    rows: usize,
+}
+
+impl CsvRecorder {
+    /// A recorder taking a row every `interval` seconds (0: every 0.5 ms step).
+    pub fn new(interval: f64) -> CsvRecorder {
+        CsvRecorder {
+            interval,
+            text: String::new(),
+            rows: 0,
+        }
+    }
+
+    /// Rows recorded so far (without the header).
+    pub fn rows(&self) -> usize {
+        self.rows
+    }
+
+    /// The CSV text so far (empty before the first frame: the header needs the walker).
+    pub fn as_str(&self) -> &str {
+        &self.text
+    }
+
+    /// The CSV text.
+    pub fn into_string(self) -> String {
+        self.text
+    }
+
+    fn header(&mut self, frame: &Frame<'_>) {
+        let w = frame.walker;
+        let mut cols = vec!["time [s]".to_string()];
+        for d in &w.body.dofs {
+            let unit = match d.kind {
+                DofKind::Hinge => "rad",
+                DofKind::Slide => "m",
+            };
+            cols.push(format!("{} [{unit}]", d.name));
+        }
+        cols.extend(["contact_r [0/1]", "contact_l [0/1]"].map(String::from));
+        for p in ["com", "pelvis"] {
+            for a in ["x", "y", "z"] {
+                cols.push(format!("{p}_{a} [m]"));
+            }
+        }
+        for m in &w.muscles.muscles {
+            cols.push(format!("act_{} [0-1]", m.name));
+        }
+        self.text.push_str(&cols.join(","));
+        self.text.push('\n');
+    }
+}
+
+impl Recorder for CsvRecorder {
+    fn interval(&self) -> f64 {
+        self.interval
+    }
+
+    fn record(&mut self, frame: &Frame<'_>) {
+        if self.rows == 0 {
+            self.header(frame);
+        }
+        let st = frame.state;
+        let s = &mut self.text;
+        let _ = write!(s, "{}", frame.time);
+        for q in &st.sensors.joint_angle {
+            let _ = write!(s, ",{q}");
+        }
+        for c in st.sensors.foot_contact {
+            let _ = write!(s, ",{}", u8::from(c));
+        }
+        let pelvis = st.xpos.first().copied().unwrap_or_default();
+        for v in [st.sensors.com, pelvis] {
+            let _ = write!(s, ",{},{},{}", v.x, v.y, v.z);
+        }
+        for a in frame.activations {
+            let _ = write!(s, ",{a}");
+        }
+        s.push('\n');
+        self.rows += 1;
+    }
+}
+
+/// Collects stick-figure poses every `interval` seconds and renders them as an SVG filmstrip
+/// ([`crate::svg`]); the front view row is left out for a planar body.
+#[derive(Clone, Debug)]
+pub struct SvgRecorder {
+    interval: f64,
+    poses: Vec<Pose>,
+    planar: bool,
+    /// Layout of the picture.
+    pub style: FilmstripStyle,
+}
+
+impl SvgRecorder {
+    /// A recorder taking a pose every `interval` seconds (about 0.2-0.5 s reads well; each pose
+    /// is a figure about 100 pixels wide).
+    pub fn new(interval: f64) -> SvgRecorder {
+        SvgRecorder {
+            interval,
+            poses: Vec::new(),
+            planar: false,
+            style: FilmstripStyle::default(),
+        }
+    }
+
+    /// The poses recorded.
+    pub fn poses(&self) -> &[Pose] {
+        &self.poses
+    }
+
+    /// The SVG document, with `title` as its caption line.
+    pub fn render(&self, title: &str) -> String {
+        let style = FilmstripStyle {
+            front_view: self.style.front_view && !self.planar,
+            ..self.style.clone()
+        };
+        render_filmstrip(&self.poses, title, &style)
+    }
+}
+
+impl Recorder for SvgRecorder {
+    fn interval(&self) -> f64 {
+        self.interval
+    }
+
+    fn record(&mut self, frame: &Frame<'_>) {
+        self.planar = frame.walker.body.root == RootKind::Planar;
+        self.poses
+            .push(Pose::capture(&frame.walker.body, frame.state, frame.time));
+    }
+}

@@ -1,0 +1,180 @@
+//! The walking problem and the compiled feedback: bit-identity with the tree interpreter,
+//! determinism, NaN pass-through, construction errors and the scores. Walks are short (a
+//! fraction of a second) so the tests stay fast.
+
+use biped_sim::{simulate, Feedback, WalkConfig, Walker, ZeroFeedback};
+use gp_core::init::TreeBuilder;
+use gp_core::rng::{stream, Purpose};
+use gp_core::{Group, NodeKind, PrimitiveSet, Tree};
+use rand::Rng;
+use walker::{TapeFeedback, WalkProblem, WalkProblemError};
+
+fn short(seconds: f64) -> WalkConfig {
+    WalkConfig {
+        seconds,
+        ..WalkConfig::default()
+    }
+}
+
+fn random_group(prims: &[PrimitiveSet], seed: u64) -> Group {
+    let mut rng = stream(seed, 0, 0, Purpose::INIT);
+    Group::new(
+        prims
+            .iter()
+            .map(|p| TreeBuilder::new(p, 0.6).grow(&mut rng, 6))
+            .collect(),
+    )
+}
+
+#[test]
+fn tape_feedback_is_bit_identical_to_tree_eval() {
+    let w = Walker::default_3d();
+    let prims = WalkProblem::paper_primitives(&w, (-10.0, 10.0));
+    let mut rng = stream(5, 0, 0, Purpose::EVAL);
+    for seed in 0..40 {
+        let g = random_group(&prims, seed);
+        let mut fb = TapeFeedback::new(&g.trees);
+        let mut out = vec![0.0; g.len()];
+        for _ in 0..20 {
+            // Ordinary values, with the odd special one a diverging body could produce.
+            let sensors: Vec<f64> = (0..w.sensor_names().len())
+                .map(|_| match rng.random_range(0..40) {
+                    0 => f64::NAN,
+                    1 => f64::INFINITY,
+                    2 => -0.0,
+                    _ => rng.random_range(-3.0..3.0),
+                })
+                .collect();
+            fb.feedback(&sensors, &mut out).unwrap();
+            for (t, o) in g.trees.iter().zip(&out) {
+                assert_eq!(t.eval(&sensors).to_bits(), o.to_bits(), "seed {seed}");
+            }
+        }
+    }
+}
+
+#[test]
+fn nan_feedback_acts_as_no_feedback() {
+    // biped-sim's sigmoid maps NaN to 0: a NaN network is the same walk as a zero one.
+    let w = Walker::default_3d();
+    let cfg = short(0.3);
+    let nan = vec![Tree::leaf(NodeKind::Const(f64::NAN)); 12];
+    let a = simulate(&w, &cfg, &mut TapeFeedback::new(&nan), None);
+    let b = simulate(&w, &cfg, &mut ZeroFeedback, None);
+    assert_eq!(a.end, b.end);
+    assert_eq!(a.distance.to_bits(), b.distance.to_bits());
+    assert_eq!(a.energy.to_bits(), b.energy.to_bits());
+}
+
+#[test]
+fn evaluation_is_deterministic_across_calls_and_threads() {
+    let w = Walker::default_3d();
+    let prims = WalkProblem::paper_primitives(&w, (-1.0, 1.0));
+    let problem = WalkProblem::new(w, short(0.4), prims).unwrap();
+    let g = random_group(problem.primitive_sets(), 3);
+    let first = problem.evaluate(&g);
+    let again = problem.evaluate(&g);
+    let threaded = std::thread::scope(|s| s.spawn(|| problem.evaluate(&g)).join().unwrap());
+    for e in [&again, &threaded] {
+        assert_eq!(first.fitness.to_bits(), e.fitness.to_bits());
+        assert_eq!(first.scores.len(), e.scores.len());
+        for (k, v) in &first.scores {
+            assert_eq!(v.to_bits(), e.scores[k].to_bits(), "{k}");
+        }
+    }
+    for key in [
+        "distance",
+        "steps",
+        "time",
+        "fell",
+        "speed",
+        "stride_period",
+        "energy",
+    ] {
+        assert!(first.scores.contains_key(key), "{key}");
+    }
+    // The scores are the walk's measures.
+    let r = problem.simulate_group(&g, None);
+    assert_eq!(first.fitness.to_bits(), r.fitness.to_bits());
+    assert_eq!(first.scores["distance"].to_bits(), r.distance.to_bits());
+    assert_eq!(first.scores["time"], r.time);
+    assert_eq!(first.scores["fell"], if r.fell { 1.0 } else { 0.0 });
+}
+
+#[test]
+fn success_needs_the_configured_steps() {
+    let w = Walker::default_3d();
+    let prims = WalkProblem::paper_primitives(&w, (-1.0, 1.0));
+    let zero = Group::new(vec![Tree::leaf(NodeKind::Const(0.0)); 12]);
+    // 0.3 s is far too short for 8 steps.
+    let p = WalkProblem::new(w.clone(), short(0.3), prims.clone()).unwrap();
+    let e = p.evaluate(&zero);
+    assert!(!e.success);
+    assert!(e.scores["steps"] < 8.0);
+    // With no step target there is no success either (0 = never stop on steps).
+    let cfg = WalkConfig {
+        stop_after_steps: 0,
+        ..short(0.3)
+    };
+    assert!(
+        !WalkProblem::new(w, cfg, prims)
+            .unwrap()
+            .evaluate(&zero)
+            .success
+    );
+}
+
+#[test]
+fn a_group_that_does_not_fit_ends_the_walk_with_a_reason() {
+    let w = Walker::default_3d();
+    let prims = WalkProblem::paper_primitives(&w, (-1.0, 1.0));
+    let p = WalkProblem::new(w, short(0.3), prims).unwrap();
+    let eleven = Group::new(vec![Tree::leaf(NodeKind::Const(0.0)); 11]);
+    let r = p.simulate_group(&eleven, None);
+    assert_eq!(r.end.reason(), "diverged");
+    assert!(
+        r.end.detail().contains("output slice of length 11"),
+        "{}",
+        r.end
+    );
+    let far = Group::new(vec![Tree::leaf(NodeKind::Var(999)); 12]);
+    let r = p.simulate_group(&far, None);
+    assert!(r.end.detail().contains("at least 1000 inputs"), "{}", r.end);
+}
+
+#[test]
+fn construction_checks_sets_and_config() {
+    let w = Walker::default_3d();
+    let prims = WalkProblem::paper_primitives(&w, (-1.0, 1.0));
+    assert_eq!(prims.len(), 12);
+    assert_eq!(prims[0].num_vars(), w.sensor_names().len());
+    assert!(prims[0].terminals.contains(&gp_core::Terminal::Erc));
+    let err = WalkProblem::new(w.clone(), short(1.0), prims[..11].to_vec()).unwrap_err();
+    assert_eq!(
+        err,
+        WalkProblemError::WrongNumberOfSets {
+            expected: 12,
+            found: 11
+        }
+    );
+    let mut renamed = prims.clone();
+    let mut names = renamed[4].var_names.as_ref().clone();
+    names[1] = "bogus".into();
+    renamed[4].var_names = std::sync::Arc::new(names);
+    let err = WalkProblem::new(w.clone(), short(1.0), renamed).unwrap_err();
+    assert!(
+        err.to_string().starts_with("primitive set 4:") && err.to_string().contains("`bogus`"),
+        "{err}"
+    );
+    let err = WalkProblem::new(w, short(-1.0), prims).unwrap_err();
+    assert!(
+        matches!(err, WalkProblemError::Config(ref m) if m.contains("seconds")),
+        "{err}"
+    );
+}
+
+#[test]
+fn problem_is_send_and_sync() {
+    fn check<T: Send + Sync>() {}
+    check::<WalkProblem>();
+}
