@@ -27,6 +27,8 @@ enum Command {
     Forward(ForwardArgs),
     /// Microseconds per simulation step of the full body standing with contact.
     Bench(BenchArgs),
+    /// Evolve the 12 feedback networks on all cores of this machine (see also evobiped-master).
+    Evolve(evobiped::evolve::EvolveArgs),
 }
 
 /// Which built-in body to use.
@@ -107,6 +109,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Model(a) => model(a),
         Command::Forward(a) => forward(a),
         Command::Bench(a) => bench(a),
+        Command::Evolve(a) => evobiped::evolve::run_local(&a),
     }
 }
 

@@ -32,7 +32,8 @@ fn main() -> ExitCode {
 
 fn init_tracing(verbose: u8) {
     let default = match verbose {
-        0 => "warn",
+        // Evolution progress lines (when no progress bar is drawn) are info-level.
+        0 => "warn,evobiped::evolve=info",
         1 => "info",
         _ => "debug",
     };

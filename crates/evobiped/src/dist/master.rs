@@ -1,0 +1,266 @@
+//! Rank 0 of an MPI run: prepares the run exactly as `evobiped evolve` does, checks every
+//! worker, and evaluates each generation by handing groups out dynamically.
+//!
+//! Order of work: longest-expected first. The expected cost of a group is its total node count
+//! (the compiled feedback networks run every 0.5 ms step, and a large group costs as much as
+//! the physics or more); see the crate report for why the parent's time survived, the better
+//! estimate, is not available through `gp_core::Batch`. The order changes only how long a
+//! generation takes, never its results.
+
+use crate::dist::wire::{encode, Hello, Job, Kind, Message, Outcome, Ready};
+use crate::evolve::{drive, prepare, summary, EvolveArgs, RunEvaluator};
+use anyhow::{anyhow, bail, Result};
+use gp_core::{Batch, EvalError, Evaluation, Evaluator};
+use mpi::topology::SimpleCommunicator;
+use mpi::traits::*;
+use std::time::{Duration, Instant};
+
+/// Sleep between polls while waiting for a message: OpenMPI's blocking receive busy-polls a
+/// core, which on a machine running workers too takes CPU from them.
+const POLL: Duration = Duration::from_micros(50);
+
+/// Receive the next message from any rank, polling gently. Returns the bytes and the source.
+pub fn receive_any(world: &SimpleCommunicator) -> (Vec<u8>, i32) {
+    loop {
+        if let Some((msg, status)) = world.any_process().immediate_matched_probe() {
+            return (receive_matched(msg, &status), status.source_rank());
+        }
+        std::thread::sleep(POLL);
+    }
+}
+
+/// Receive a probed message of bytes into a vector of its size.
+pub fn receive_matched(
+    msg: mpi::point_to_point::Message,
+    status: &mpi::point_to_point::Status,
+) -> Vec<u8> {
+    let len = status.count(u8::equivalent_datatype()).max(0) as usize;
+    let mut bytes = vec![0u8; len];
+    msg.matched_receive_into(&mut bytes[..]);
+    bytes
+}
+
+/// Send `bytes` to every worker (ranks 1..size).
+fn send_all(world: &SimpleCommunicator, bytes: &[u8]) {
+    for r in 1..world.size() {
+        world.process_at_rank(r).send(bytes);
+    }
+}
+
+/// Broadcast a message from rank 0: its length, then its bytes.
+fn broadcast(world: &SimpleCommunicator, bytes: &[u8]) {
+    let root = world.process_at_rank(0);
+    let mut len = bytes.len() as u64;
+    root.broadcast_into(&mut len);
+    let mut buf = bytes.to_vec();
+    root.broadcast_into(&mut buf[..]);
+}
+
+/// Evaluates batches on the worker ranks.
+pub struct MpiEvaluator<'a> {
+    world: &'a SimpleCommunicator,
+    workers: usize,
+    depth: usize,
+    busy: Duration,
+    worker_seconds: f64,
+    jobs: u64,
+}
+
+impl<'a> MpiEvaluator<'a> {
+    /// Evaluate on ranks 1..size with `depth` jobs in flight per worker.
+    pub fn new(world: &'a SimpleCommunicator, depth: usize) -> MpiEvaluator<'a> {
+        MpiEvaluator {
+            world,
+            workers: world.size() as usize - 1,
+            depth: depth.max(1),
+            busy: Duration::ZERO,
+            worker_seconds: 0.0,
+            jobs: 0,
+        }
+    }
+
+    fn send_job(&mut self, rank: i32, batch: &Batch<'_>, slot: usize) {
+        let job = Job {
+            generation: batch.generation,
+            index: batch.indices[slot] as u64,
+            group: batch.groups[slot].clone(),
+        };
+        let bytes = encode(Kind::Job, slot as u64, &job);
+        self.world.process_at_rank(rank).send(&bytes[..]);
+    }
+}
+
+impl Evaluator for MpiEvaluator<'_> {
+    fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Vec<Evaluation>, EvalError> {
+        let n = batch.groups.len();
+        let start = Instant::now();
+        let mut waiting = Duration::ZERO;
+        let mut order: Vec<usize> = (0..n).collect();
+        // Stable sort: equal sizes keep index order, so the schedule is reproducible too.
+        order.sort_by_key(|&i| std::cmp::Reverse(batch.groups[i].total_nodes()));
+        let mut results: Vec<Option<Evaluation>> = vec![None; n];
+        let mut next = 0;
+        let mut pending = 0;
+        for _ in 0..self.depth {
+            for w in 1..=self.workers {
+                if next < n {
+                    self.send_job(w as i32, batch, order[next]);
+                    next += 1;
+                    pending += 1;
+                }
+            }
+        }
+        while pending > 0 {
+            let t = Instant::now();
+            let (bytes, source) = receive_any(self.world);
+            waiting += t.elapsed();
+            let msg = Message::parse(&bytes)
+                .and_then(|m| m.expect(Kind::Outcome))
+                .map_err(|e| EvalError(format!("from rank {source}: {e}")))?;
+            let slot = msg.job as usize;
+            let outcome: Outcome = msg
+                .payload()
+                .map_err(|e| EvalError(format!("from rank {source}: {e}")))?;
+            if slot >= n || results[slot].is_some() || outcome.generation != batch.generation {
+                return Err(EvalError(format!(
+                    "rank {source} answered job {slot} of generation {} (expected a pending job of generation {})",
+                    outcome.generation, batch.generation
+                )));
+            }
+            if let Some(f) = &outcome.failure {
+                tracing::warn!(
+                    "generation {} group {}: simulation panicked on rank {source} ({f}); scored as failed",
+                    batch.generation,
+                    batch.indices[slot]
+                );
+            }
+            self.worker_seconds += outcome.seconds;
+            results[slot] = Some(outcome.evaluation);
+            pending -= 1;
+            if next < n {
+                self.send_job(source, batch, order[next]);
+                next += 1;
+                pending += 1;
+            }
+        }
+        self.busy += start.elapsed().saturating_sub(waiting);
+        self.jobs += n as u64;
+        Ok(results
+            .into_iter()
+            .map(|r| r.expect("every job answered"))
+            .collect())
+    }
+}
+
+impl RunEvaluator for MpiEvaluator<'_> {
+    fn mode(&self) -> &'static str {
+        "mpi"
+    }
+    fn parallelism(&self) -> usize {
+        self.workers
+    }
+    fn take_timing(&mut self) -> serde_json::Map<String, serde_json::Value> {
+        let mut m = serde_json::Map::new();
+        let busy = std::mem::take(&mut self.busy).as_secs_f64();
+        let jobs = std::mem::take(&mut self.jobs);
+        m.insert("master_busy_seconds".into(), busy.into());
+        m.insert(
+            "master_us_per_eval".into(),
+            (if jobs > 0 {
+                busy * 1e6 / jobs as f64
+            } else {
+                0.0
+            })
+            .into(),
+        );
+        m.insert(
+            "worker_eval_seconds".into(),
+            std::mem::take(&mut self.worker_seconds).into(),
+        );
+        m
+    }
+}
+
+/// Check the workers' answers to the hello; the error names every rank that disagrees.
+fn gather_ready(world: &SimpleCommunicator, hash: u64) -> Result<()> {
+    let mut problems = Vec::new();
+    for _ in 1..world.size() {
+        let (bytes, source) = receive_any(world);
+        let ready: Result<Ready, _> = Message::parse(&bytes)
+            .and_then(|m| m.expect(Kind::Ready))
+            .and_then(|m| m.payload());
+        match ready {
+            Err(e) => problems.push(format!("rank {source}: {e}")),
+            Ok(r) if r.build_version != env!("CARGO_PKG_VERSION") => problems.push(format!(
+                "rank {source}: worker build {} but master build {}",
+                r.build_version,
+                env!("CARGO_PKG_VERSION")
+            )),
+            Ok(Ready {
+                error: Some(e), ..
+            }) => problems.push(format!("rank {source}: {e}")),
+            Ok(r) if r.config_hash != hash => problems.push(format!(
+                "rank {source}: configuration hash {:016x}, master {hash:016x} (the worker resolves the configuration differently: another build?)",
+                r.config_hash
+            )),
+            Ok(_) => {}
+        }
+    }
+    if problems.is_empty() {
+        Ok(())
+    } else {
+        bail!("workers refused the run:\n  {}", problems.join("\n  "))
+    }
+}
+
+/// `evobiped-master` on rank 0 (other ranks must call [`crate::dist::worker::run`]).
+pub fn run(world: &SimpleCommunicator, args: &EvolveArgs) -> Result<()> {
+    if world.size() < 2 {
+        bail!("evobiped-master needs at least 2 MPI ranks (rank 0 breeds, the others evaluate); use `evobiped evolve` on one machine without MPI");
+    }
+    let mut session = match prepare(args) {
+        Ok(s) => s,
+        Err(e) => {
+            // Release the workers waiting for the hello before reporting.
+            broadcast(world, &encode(Kind::Stop, 0, &()));
+            return Err(e);
+        }
+    };
+    let hello = Hello {
+        build_version: env!("CARGO_PKG_VERSION").to_string(),
+        config_toml: session.config.to_toml(),
+        config_hash: session.config.hash(),
+    };
+    broadcast(world, &encode(Kind::Hello, 0, &hello));
+    if let Err(e) = gather_ready(world, hello.config_hash) {
+        send_all(world, &encode(Kind::Stop, 0, &()));
+        return Err(e);
+    }
+    tracing::info!(
+        "master: {} workers, {} jobs in flight each",
+        world.size() - 1,
+        session.config.run.jobs_per_worker
+    );
+    let mut evaluator = MpiEvaluator::new(world, session.config.run.jobs_per_worker);
+    match drive(&mut session, &mut evaluator) {
+        Ok(t) => {
+            send_all(world, &encode(Kind::Stop, 0, &()));
+            println!("{}", summary(&session, t));
+            Ok(())
+        }
+        Err(e) => {
+            // Jobs may still be in flight; a clean shutdown could hang, so end the whole job.
+            // The checkpoint of the last finished generation is on disk.
+            eprintln!("error: {e:#}");
+            world.abort(1)
+        }
+    }
+}
+
+/// Initialise MPI for the master and worker binaries (the worker's evaluation thread never
+/// calls MPI, so `Funneled` suffices).
+pub fn init() -> Result<mpi::environment::Universe> {
+    let (universe, _) = mpi::initialize_with_threading(mpi::Threading::Funneled)
+        .ok_or_else(|| anyhow!("MPI could not be initialised (already initialised?)"))?;
+    Ok(universe)
+}

@@ -1,0 +1,52 @@
+//! Distributed evaluation over MPI: the master breeds, workers simulate.
+//!
+//! Only this module touches MPI. [`wire`] (the message format) is always compiled, so its
+//! round-trip test runs without an MPI library; [`master`] and [`worker`] need the `mpi`
+//! feature.
+//!
+//! Protocol: rank 0 broadcasts a `Hello` (build version, resolved configuration, its hash);
+//! every worker builds the walking problem from it and answers `Ready` (or the error that
+//! stops it), and the master refuses to start unless all agree. Per generation the master sorts
+//! the groups longest-expected first, keeps `run.jobs_per_worker` jobs in flight at every
+//! worker and hands the next job to whichever worker answers first (`any_process`). Results
+//! are placed by batch index, so they do not depend on which worker ran what. A worker
+//! evaluates on its own thread while its main thread keeps talking to the master, so a job
+//! sent while it is busy is taken at once and the master never waits on one worker.
+
+pub mod wire;
+
+#[cfg(feature = "mpi")]
+pub mod master;
+#[cfg(feature = "mpi")]
+pub mod worker;
+
+/// Logging for the MPI binaries, as `evobiped`'s: stderr, `EVOBIPED_LOG` or `-v`; progress
+/// lines of the run are shown by default.
+pub fn init_tracing(verbose: u8) {
+    let default = match verbose {
+        0 => "warn,evobiped::evolve=info",
+        1 => "info",
+        _ => "debug",
+    };
+    let filter = tracing_subscriber::EnvFilter::try_from_env("EVOBIPED_LOG")
+        .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new(default));
+    tracing_subscriber::fmt()
+        .with_env_filter(filter)
+        .with_writer(std::io::stderr)
+        .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
+        .init();
+}
+
+/// Print an error chain as `evobiped` does and turn the result into an exit code.
+pub fn exit(result: anyhow::Result<()>) -> std::process::ExitCode {
+    match result {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(err) => {
+            eprintln!("error: {err}");
+            for cause in err.chain().skip(1) {
+                eprintln!("  caused by: {cause}");
+            }
+            std::process::ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,523 @@
+//! Evolution end to end: configuration, run folder, engine, evaluation, progress.
+//!
+//! ```text
+//! prepare:  config (file, embedded quick.toml, or the run folder's on --resume)
+//!           -> walking problem -> engine (fresh, with frozen networks, or from the checkpoint)
+//! drive:    init / step one generation -> checkpoint, stats.jsonl, best.ctl, timings.jsonl
+//!           -> progress (bar on a terminal, tracing lines otherwise) -> until termination
+//! ```
+//!
+//! The same [`prepare`] and [`drive`] serve `evobiped evolve` (a [`LocalEvaluator`] on a
+//! thread pool) and the MPI master (`crate::dist::master`), so the two modes differ only in
+//! who evaluates. Evaluation is a pure function of the group and the configuration, and the
+//! engine derives all randomness from (seed, generation, index): a run's `stats.jsonl` and
+//! `best.ctl` are the same bit for bit whatever the thread or rank count, and a resumed run
+//! equals one that never stopped.
+
+use crate::runconfig::{network_position, Body, RunConfig, QUICK_TOML};
+use crate::rundir::RunDir;
+use anyhow::{anyhow, bail, Context, Result};
+use gp_core::{Batch, EvalError, Evaluation, Evaluator, Group, Termination};
+use gp_core::{Engine, PrimitiveSet};
+use std::io::IsTerminal;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::time::Instant;
+use walker::problem::WalkProblem;
+
+/// Options of `evobiped evolve` and `evobiped-master` (the same in both).
+#[derive(clap::Args, Debug, Clone, Default)]
+pub struct EvolveArgs {
+    /// Experiment configuration (TOML); default: the built-in configs/quick.toml.
+    #[arg(long, value_name = "FILE", conflicts_with = "resume")]
+    pub config: Option<PathBuf>,
+    /// Run seed (overrides `run.seed`).
+    #[arg(long, conflicts_with = "resume")]
+    pub seed: Option<u64>,
+    /// Run folder to create; default runs/<config name>-seed<seed>.
+    #[arg(long, value_name = "DIR", conflicts_with = "resume")]
+    pub out: Option<PathBuf>,
+    /// Continue the run in DIR from its last checkpoint (its own configuration is used).
+    #[arg(long, value_name = "DIR")]
+    pub resume: Option<PathBuf>,
+    /// Evaluation threads in local mode; default: all cores. Does not change results.
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    pub threads: Option<u64>,
+    /// Override a configuration key, e.g. `--set gp.population_size=50` (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE", conflicts_with = "resume")]
+    pub set: Vec<String>,
+}
+
+/// A prepared run: everything [`drive`] needs.
+pub struct Session {
+    /// The resolved configuration.
+    pub config: RunConfig,
+    /// The run folder.
+    pub dir: RunDir,
+    /// The engine (fresh or restored).
+    pub engine: Engine,
+    /// The walking problem, shared by the evaluation threads.
+    pub problem: Arc<WalkProblem>,
+    /// True when continuing from a checkpoint.
+    pub resumed: bool,
+}
+
+/// Build the walking problem a configuration describes (also what an MPI worker does).
+pub fn build_problem(cfg: &RunConfig) -> Result<WalkProblem> {
+    let walker = match cfg.problem.body {
+        Body::ThreeD => biped_sim::walk::Walker::default_3d(),
+        Body::Planar => biped_sim::walk::Walker::planar(),
+    };
+    let [lo, hi] = cfg.problem.erc_range;
+    let prims = WalkProblem::paper_primitives(&walker, (lo, hi));
+    WalkProblem::new(walker, cfg.walk.clone(), prims)
+        .map_err(|e| anyhow!("cannot build the walking problem: {e}"))
+}
+
+/// The evaluation of a group that could not be scored (its simulation panicked): NaN fitness,
+/// which ranks below every other, and the score `failed = 1`.
+pub fn failed_evaluation() -> Evaluation {
+    Evaluation::new(f64::NAN).with_score("failed", 1.0)
+}
+
+/// Evaluate one group, turning a panic into [`failed_evaluation`] and its message.
+pub fn guarded_evaluate(problem: &WalkProblem, group: &Group) -> (Evaluation, Option<String>) {
+    match catch_unwind(AssertUnwindSafe(|| problem.evaluate(group))) {
+        Ok(e) => (e, None),
+        Err(payload) => {
+            let msg = payload
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| payload.downcast_ref::<String>().cloned())
+                .unwrap_or_else(|| "non-string panic".to_string());
+            (failed_evaluation(), Some(msg))
+        }
+    }
+}
+
+fn read_fixed(cfg: &RunConfig, prims: &[PrimitiveSet]) -> Result<Vec<(usize, gp_core::Tree)>> {
+    let (Some(path), Some(names)) = (&cfg.problem.fixed_from, &cfg.problem.evolve) else {
+        return Ok(Vec::new());
+    };
+    let k = prims.len();
+    let mut evolved = vec![false; k];
+    for n in names {
+        let p = network_position(n, k).ok_or_else(|| {
+            anyhow!(
+                "invalid configuration: `problem.evolve`: `{n}` is not a network name (f0, f2, ... f{})",
+                2 * (k - 1)
+            )
+        })?;
+        evolved[p] = true;
+    }
+    let ctl = walker::ctl::read_ctl(path, &prims[0].var_names, k)
+        .with_context(|| format!("`problem.fixed_from` = {}", path.display()))?;
+    let mut out = Vec::new();
+    for (pos, tree) in ctl.networks.iter().enumerate() {
+        if evolved[pos] {
+            continue;
+        }
+        // Re-read the network against the position's own primitive set, so variable indices
+        // are those of the GP (the controller file names sensors, not indices).
+        let text = gp_core::sexpr::to_sexpr(tree, &ctl.prims);
+        let t = gp_core::sexpr::parse(&text, &prims[pos]).map_err(|e| {
+            anyhow!(
+                "{}: network f{} cannot be used as a fixed network: {e}",
+                path.display(),
+                2 * pos
+            )
+        })?;
+        out.push((pos, t));
+    }
+    Ok(out)
+}
+
+fn default_out(args: &EvolveArgs, seed: u64) -> PathBuf {
+    let name = args
+        .config
+        .as_deref()
+        .and_then(Path::file_stem)
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "quick".to_string());
+    PathBuf::from("runs").join(format!("{name}-seed{seed}"))
+}
+
+/// Resolve the configuration, open or create the run folder and build the engine. Nothing is
+/// written on an error.
+pub fn prepare(args: &EvolveArgs) -> Result<Session> {
+    if let Some(dir) = &args.resume {
+        let (rd, text) = RunDir::open(dir)?;
+        let origin = rd.path.join("config.toml").display().to_string();
+        let config = RunConfig::parse(&text, &origin, &[], &rd.path)?;
+        if config.to_toml() != text {
+            tracing::warn!(
+                "{origin}: this build resolves the configuration differently from the build that started the run (new or changed defaults); results may differ from an uninterrupted run"
+            );
+        }
+        let problem = build_problem(&config)?;
+        let engine = match rd.load_checkpoint()? {
+            Some(ck) => {
+                let p = rd.checkpoint_path();
+                if ck.config != config.gp {
+                    bail!(
+                        "{}: the checkpoint's [gp] settings differ from {origin}; refusing to resume",
+                        p.display()
+                    );
+                }
+                if ck.state.seed != config.run.seed {
+                    bail!(
+                        "{}: checkpoint seed {} but {origin} says {}; refusing to resume",
+                        p.display(),
+                        ck.state.seed,
+                        config.run.seed
+                    );
+                }
+                if ck.prims.len() != problem.primitive_sets().len()
+                    || ck
+                        .prims
+                        .iter()
+                        .zip(problem.primitive_sets())
+                        .any(|(a, b)| a.var_names != b.var_names || a.functions != b.functions)
+                {
+                    bail!(
+                        "{}: the checkpoint's primitive sets (sensors, functions) differ from this build's walker; refusing to resume",
+                        p.display()
+                    );
+                }
+                Engine::from_checkpoint(ck)
+                    .with_context(|| format!("{}: cannot restore the run", p.display()))?
+            }
+            None => fresh_engine(&config, &problem)?,
+        };
+        return Ok(Session {
+            config,
+            dir: rd,
+            engine,
+            problem: Arc::new(problem),
+            resumed: true,
+        });
+    }
+    let mut sets = args.set.clone();
+    if let Some(seed) = args.seed {
+        sets.push(format!("run.seed={seed}"));
+    }
+    let config = match &args.config {
+        Some(path) => RunConfig::load(path, &sets)?,
+        None => RunConfig::parse(
+            QUICK_TOML,
+            "built-in configs/quick.toml",
+            &sets,
+            Path::new("."),
+        )?,
+    };
+    let problem = build_problem(&config)?;
+    let engine = fresh_engine(&config, &problem)?;
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| default_out(args, config.run.seed));
+    let dir = RunDir::create(&out)?;
+    dir.write_start(&config.to_toml(), config.hash())?;
+    Ok(Session {
+        config,
+        dir,
+        engine,
+        problem: Arc::new(problem),
+        resumed: false,
+    })
+}
+
+fn fresh_engine(config: &RunConfig, problem: &WalkProblem) -> Result<Engine> {
+    let prims = problem.primitive_sets().to_vec();
+    let fixed = read_fixed(config, &prims)?;
+    let mut engine = Engine::new(config.gp.clone(), prims, config.run.seed)
+        .map_err(|e| anyhow!("cannot start the GP engine: {e}"))?;
+    for (pos, tree) in fixed {
+        engine
+            .freeze(pos, tree)
+            .map_err(|e| anyhow!("`problem.fixed_from`: {e}"))?;
+    }
+    Ok(engine)
+}
+
+/// An evaluator that also reports wall-clock figures for `timings.jsonl`.
+pub trait RunEvaluator: Evaluator {
+    /// `local` or `mpi`.
+    fn mode(&self) -> &'static str;
+    /// Threads (local) or worker ranks (MPI).
+    fn parallelism(&self) -> usize;
+    /// Figures gathered since the last call (e.g. the master's busy time), as JSON fields.
+    fn take_timing(&mut self) -> serde_json::Map<String, serde_json::Value>;
+}
+
+/// Local evaluation on a rayon pool, each group under [`guarded_evaluate`].
+pub struct LocalEvaluator {
+    problem: Arc<WalkProblem>,
+    pool: rayon::ThreadPool,
+    threads: usize,
+}
+
+impl LocalEvaluator {
+    /// A pool of `threads` threads (default: all cores).
+    pub fn new(problem: Arc<WalkProblem>, threads: Option<usize>) -> Result<LocalEvaluator> {
+        let threads = threads.unwrap_or_else(|| {
+            std::thread::available_parallelism()
+                .map(|n| n.get())
+                .unwrap_or(1)
+        });
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .thread_name(|i| format!("eval-{i}"))
+            .build()
+            .context("cannot start the evaluation thread pool")?;
+        Ok(LocalEvaluator {
+            problem,
+            pool,
+            threads,
+        })
+    }
+}
+
+impl Evaluator for LocalEvaluator {
+    fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Vec<Evaluation>, EvalError> {
+        use rayon::prelude::*;
+        let problem = &self.problem;
+        // par_iter().collect() keeps input order, so results never depend on scheduling.
+        Ok(self.pool.install(|| {
+            batch
+                .groups
+                .par_iter()
+                .zip(batch.indices.par_iter())
+                .map(|(g, &i)| {
+                    let (e, failure) = guarded_evaluate(problem, g);
+                    if let Some(msg) = failure {
+                        tracing::warn!(
+                            "generation {} group {i}: simulation panicked ({msg}); scored as failed",
+                            batch.generation
+                        );
+                    }
+                    e
+                })
+                .collect()
+        }))
+    }
+}
+
+impl RunEvaluator for LocalEvaluator {
+    fn mode(&self) -> &'static str {
+        "local"
+    }
+    fn parallelism(&self) -> usize {
+        self.threads
+    }
+    fn take_timing(&mut self) -> serde_json::Map<String, serde_json::Value> {
+        serde_json::Map::new()
+    }
+}
+
+/// The best group so far as controller file text (no wall-clock content).
+pub fn best_ctl(session: &Session) -> String {
+    let state = session.engine.state();
+    let prims = &session.engine.primitive_sets()[0];
+    let Some(best) = &state.best else {
+        return String::new();
+    };
+    let ev = &best.evaluation;
+    let score = |k: &str| {
+        ev.scores
+            .get(k)
+            .map(|v| format!("{v}"))
+            .unwrap_or_else(|| "-".into())
+    };
+    let body = match session.config.problem.body {
+        Body::ThreeD => "3d",
+        Body::Planar => "planar",
+    };
+    let header = vec![
+        format!("body: {body}"),
+        format!(
+            "best of evobiped evolve: seed {}, generation {}, fitness {}, steps {}, distance {} m",
+            state.seed,
+            best.generation,
+            ev.fitness,
+            score("steps"),
+            score("distance")
+        ),
+        format!("config hash {:016x}", session.config.hash()),
+    ];
+    let walk = toml::to_string(&session.config.walk).expect("walk settings serialize");
+    let tail = format!("[walk]\n{walk}");
+    walker::ctl::write_ctl(&best.group.trees, prims, &header, Some(&tail))
+}
+
+/// Progress display: a bar on a terminal, `tracing` lines otherwise.
+struct Progress {
+    bar: Option<indicatif::ProgressBar>,
+}
+
+impl Progress {
+    fn new(total: u64, at: u64) -> Progress {
+        if !std::io::stderr().is_terminal() {
+            return Progress { bar: None };
+        }
+        let bar = indicatif::ProgressBar::new(total);
+        bar.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{elapsed_precise} [{bar:30}] gen {pos}/{len} {msg} ETA {eta}",
+            )
+            .expect("valid template")
+            .progress_chars("=> "),
+        );
+        bar.set_position(at);
+        Progress { bar: Some(bar) }
+    }
+
+    fn update(&self, session: &Session) {
+        let s = session.engine.state();
+        let Some(stats) = s.history.last() else {
+            return;
+        };
+        let best = s
+            .best
+            .as_ref()
+            .map(|b| b.evaluation.fitness)
+            .unwrap_or(f64::NAN);
+        let steps = stats.best_scores.get("steps").copied().unwrap_or(f64::NAN);
+        let dist = stats
+            .best_scores
+            .get("distance")
+            .copied()
+            .unwrap_or(f64::NAN);
+        match &self.bar {
+            Some(bar) => {
+                bar.set_position(s.generation);
+                bar.set_message(format!(
+                    "evals {} best {best:.2} (this gen {:.2}, steps {steps}, {dist:.2} m)",
+                    s.evaluations_done, stats.best_fitness
+                ));
+            }
+            None => tracing::info!(
+                "generation {} evals {} best {best:.3} this generation {:.3} steps {steps} distance {dist:.3} mean {:.3}",
+                s.generation,
+                s.evaluations_done,
+                stats.best_fitness,
+                stats.mean_fitness
+            ),
+        }
+    }
+
+    fn finish(&self) {
+        if let Some(bar) = &self.bar {
+            bar.finish();
+        }
+    }
+}
+
+/// Run generations until a termination criterion holds, saving after each one.
+pub fn drive(session: &mut Session, evaluator: &mut dyn RunEvaluator) -> Result<Termination> {
+    let progress = Progress::new(
+        session.config.gp.generations,
+        session.engine.state().generation,
+    );
+    if session.engine.is_initialised() {
+        // Resumed: rewrite stats.jsonl and best.ctl from the checkpoint (a kill may have
+        // fallen between the checkpoint and them), leaving the checkpoint itself alone.
+        let ck = session.engine.checkpoint();
+        let stats: String = ck
+            .state
+            .history
+            .iter()
+            .map(|s| crate::rundir::stats_line(s) + "\n")
+            .collect();
+        crate::fsutil::write_atomic(&session.dir.path.join("stats.jsonl"), stats.as_bytes())?;
+        crate::fsutil::write_atomic(
+            &session.dir.path.join("best.ctl"),
+            best_ctl(session).as_bytes(),
+        )?;
+        tracing::info!(
+            "resuming {} after generation {}",
+            session.dir.path.display(),
+            session.engine.state().generation
+        );
+    }
+    loop {
+        if session.engine.is_initialised() {
+            if let Some(t) = session.engine.termination() {
+                progress.finish();
+                return Ok(t);
+            }
+        }
+        let t0 = Instant::now();
+        let before = session.engine.state().evaluations_done;
+        if session.engine.is_initialised() {
+            session.engine.step(evaluator)
+        } else {
+            session.engine.init(evaluator)
+        }
+        .map_err(|e| anyhow!("generation failed: {e}"))?;
+        let seconds = t0.elapsed().as_secs_f64();
+        let t1 = Instant::now();
+        session
+            .dir
+            .save_generation(&session.engine.checkpoint(), &best_ctl(session))?;
+        let save_seconds = t1.elapsed().as_secs_f64();
+        let s = session.engine.state();
+        let evaluated = s.evaluations_done - before;
+        let mut line = serde_json::Map::new();
+        line.insert("generation".into(), s.generation.into());
+        line.insert("mode".into(), evaluator.mode().into());
+        line.insert("parallelism".into(), evaluator.parallelism().into());
+        line.insert("evaluated".into(), evaluated.into());
+        line.insert("seconds".into(), seconds.into());
+        line.insert(
+            "evals_per_second".into(),
+            (evaluated as f64 / seconds.max(1e-9)).into(),
+        );
+        line.insert("save_seconds".into(), save_seconds.into());
+        line.extend(evaluator.take_timing());
+        session
+            .dir
+            .append_timing(&serde_json::Value::Object(line))?;
+        progress.update(session);
+    }
+}
+
+/// One-line summary of a finished run for standard output.
+pub fn summary(session: &Session, t: Termination) -> String {
+    let s = session.engine.state();
+    let best = s.best.as_ref();
+    let score = |k: &str| {
+        best.and_then(|b| b.evaluation.scores.get(k).copied())
+            .map(|v| format!("{v}"))
+            .unwrap_or_else(|| "-".into())
+    };
+    format!(
+        "{}: stopped after generation {} ({}); {} evaluations; best fitness {} (steps {}, distance {}) from generation {}; controller {}",
+        session.dir.path.display(),
+        s.generation,
+        match t {
+            Termination::Success => "a group walked the target steps",
+            Termination::FitnessTarget => "fitness target reached",
+            Termination::GenerationLimit => "generation limit",
+        },
+        s.evaluations_done,
+        best.map(|b| b.evaluation.fitness).unwrap_or(f64::NAN),
+        score("steps"),
+        score("distance"),
+        best.map(|b| b.generation).unwrap_or(0),
+        session.dir.path.join("best.ctl").display()
+    )
+}
+
+/// `evobiped evolve`: local mode on a thread pool.
+pub fn run_local(args: &EvolveArgs) -> Result<()> {
+    let mut session = prepare(args)?;
+    let mut evaluator = LocalEvaluator::new(
+        Arc::clone(&session.problem),
+        args.threads.map(|t| t as usize),
+    )?;
+    let t = drive(&mut session, &mut evaluator)?;
+    println!("{}", summary(&session, t));
+    Ok(())
+}

@@ -1,0 +1,319 @@
+//! The experiment configuration of an evolution run: one TOML file with four tables.
+//!
+//! ```toml
+//! [run]       # seed, jobs in flight per MPI worker
+//! [problem]   # body, ERC range, which networks evolve and where the fixed ones come from
+//! [gp]        # gp_core::GpConfig (Table 2 defaults)
+//! [walk]      # biped_sim::walk::WalkConfig (simulated seconds, stop after 8 steps, fitness)
+//! ```
+//!
+//! Every table and key is optional (missing ones take their defaults) and every unknown one is
+//! an error naming it. `--set key=value` overrides any key before parsing, with dotted keys
+//! into the TOML (`--set gp.population_size=50`, `--set walk.seconds=5`,
+//! `--set problem.body=planar`), as lil-gp's `-p name=value`; the value is read as a TOML
+//! value, and as a string if it is not one.
+//!
+//! The *resolved* configuration ([`RunConfig::to_toml`]) is canonical TOML: the run folder
+//! keeps it, the MPI master broadcasts it, and [`RunConfig::hash`] of it lets a worker prove
+//! it parsed the same settings.
+
+use anyhow::{anyhow, bail, Context, Result};
+use biped_sim::walk::WalkConfig;
+use gp_core::GpConfig;
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// The main-job default (`evobiped evolve` without `--config`): configs/quick.toml.
+pub const QUICK_TOML: &str = include_str!("../../../configs/quick.toml");
+
+/// Names of the four tables.
+const SECTIONS: [&str; 4] = ["run", "problem", "gp", "walk"];
+
+/// `[run]`: settings of the run itself (not of the GP or the walk).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RunSection {
+    /// Run seed; every random choice derives from it. Default 1. `--seed` overrides.
+    pub seed: u64,
+    /// Jobs kept in flight per MPI worker, so none idles on a round trip. Default 2. Does not
+    /// change results.
+    pub jobs_per_worker: usize,
+}
+
+impl Default for RunSection {
+    fn default() -> Self {
+        RunSection {
+            seed: 1,
+            jobs_per_worker: 2,
+        }
+    }
+}
+
+/// Which built-in body the walker uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Body {
+    /// The paper's 3D body.
+    #[default]
+    #[serde(rename = "3d")]
+    ThreeD,
+    /// The same body restricted to the sagittal plane (cheaper; for quick experiments).
+    Planar,
+}
+
+/// `[problem]`: what is evolved.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ProblemSection {
+    /// Built-in body, `"3d"` (default) or `"planar"`.
+    pub body: Body,
+    /// Range of the ephemeral random constants, `[low, high]`. Default `[-1.0, 1.0]`.
+    pub erc_range: [f64; 2],
+    /// Controller file the fixed (not evolved) networks come from; relative paths are relative
+    /// to the config file's folder. Required when `evolve` is given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fixed_from: Option<PathBuf>,
+    /// Networks that evolve, by controller name (`"f0"` = the waist oscillator's, ... `"f22"`);
+    /// the others are taken from `fixed_from` and frozen. Default: all twelve evolve.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub evolve: Option<Vec<String>>,
+}
+
+impl Default for ProblemSection {
+    fn default() -> Self {
+        ProblemSection {
+            body: Body::ThreeD,
+            erc_range: [-1.0, 1.0],
+            fixed_from: None,
+            evolve: None,
+        }
+    }
+}
+
+/// A whole experiment.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct RunConfig {
+    /// `[run]`.
+    pub run: RunSection,
+    /// `[problem]`.
+    pub problem: ProblemSection,
+    /// `[gp]`.
+    pub gp: GpConfig,
+    /// `[walk]`.
+    pub walk: WalkConfig,
+}
+
+/// Parse a network name `fN` (N even, below 2 x positions) into its position `N / 2`.
+pub fn network_position(name: &str, positions: usize) -> Option<usize> {
+    let n: usize = name.strip_prefix('f')?.parse().ok()?;
+    (n % 2 == 0 && n / 2 < positions && name == format!("f{n}")).then_some(n / 2)
+}
+
+/// Apply one `key=value` override to a TOML table.
+fn apply_set(table: &mut toml::Table, assignment: &str) -> Result<()> {
+    let (key, value) = assignment
+        .split_once('=')
+        .ok_or_else(|| anyhow!("--set {assignment}: expected key=value"))?;
+    let key = key.trim();
+    let value = value.trim();
+    let parts: Vec<&str> = key.split('.').collect();
+    if parts.len() < 2 || parts.iter().any(|p| p.is_empty()) {
+        bail!(
+            "--set {key}: expected a dotted key `section.name` with section one of {}",
+            SECTIONS.join(", ")
+        );
+    }
+    if !SECTIONS.contains(&parts[0]) {
+        bail!(
+            "--set {key}: unknown section `{}` (known: {})",
+            parts[0],
+            SECTIONS.join(", ")
+        );
+    }
+    let parsed = toml::from_str::<toml::Table>(&format!("v = {value}"))
+        .ok()
+        .and_then(|mut t| t.remove("v"))
+        .unwrap_or_else(|| toml::Value::String(value.to_string()));
+    let mut here = table;
+    for p in &parts[..parts.len() - 1] {
+        let entry = here
+            .entry(p.to_string())
+            .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+        here = entry
+            .as_table_mut()
+            .ok_or_else(|| anyhow!("--set {key}: `{p}` is not a table"))?;
+    }
+    here.insert(parts[parts.len() - 1].to_string(), parsed);
+    Ok(())
+}
+
+fn section<T: for<'de> Deserialize<'de> + Default>(
+    table: &mut toml::Table,
+    name: &str,
+) -> Result<T> {
+    match table.remove(name) {
+        None => Ok(T::default()),
+        Some(v @ toml::Value::Table(_)) => {
+            T::deserialize(v).map_err(|e| anyhow!("[{name}]: {}", e.message().trim()))
+        }
+        Some(_) => bail!("`{name}` must be a table [{name}]"),
+    }
+}
+
+impl RunConfig {
+    /// Parse TOML `text` (named `origin` in errors) with `--set` overrides; relative paths
+    /// resolve against `base_dir`. The result is validated.
+    pub fn parse(text: &str, origin: &str, sets: &[String], base_dir: &Path) -> Result<RunConfig> {
+        let mut table: toml::Table =
+            toml::from_str(text).with_context(|| format!("{origin}: invalid TOML"))?;
+        for s in sets {
+            apply_set(&mut table, s)?;
+        }
+        let from = if sets.is_empty() {
+            origin.to_string()
+        } else {
+            format!("{origin} with --set {}", sets.join(" "))
+        };
+        let mut cfg = RunConfig {
+            run: section(&mut table, "run").with_context(|| from.clone())?,
+            problem: section(&mut table, "problem").with_context(|| from.clone())?,
+            gp: section(&mut table, "gp").with_context(|| from.clone())?,
+            walk: section(&mut table, "walk").with_context(|| from.clone())?,
+        };
+        if let Some(name) = table.keys().next() {
+            bail!(
+                "{from}: unknown key or table `{name}` (known tables: {})",
+                SECTIONS.join(", ")
+            );
+        }
+        if let Some(p) = &cfg.problem.fixed_from {
+            if p.is_relative() {
+                cfg.problem.fixed_from = Some(base_dir.join(p));
+            }
+        }
+        cfg.validate().with_context(|| from.clone())?;
+        Ok(cfg)
+    }
+
+    /// Read a config file (see [`RunConfig::parse`]).
+    pub fn load(path: &Path, sets: &[String]) -> Result<RunConfig> {
+        let text = std::fs::read_to_string(path)
+            .with_context(|| format!("{}: cannot read config file", path.display()))?;
+        let base = path.parent().unwrap_or(Path::new("."));
+        RunConfig::parse(&text, &path.display().to_string(), sets, base)
+    }
+
+    /// Check every value; errors name the key.
+    pub fn validate(&self) -> Result<()> {
+        self.gp.validate().map_err(|e| {
+            anyhow!(
+                "invalid configuration: `gp.{}` {}",
+                e.field,
+                e.problem.trim()
+            )
+        })?;
+        self.walk
+            .validate()
+            .map_err(|e| anyhow!("invalid configuration: `walk.{e}`"))?;
+        let [lo, hi] = self.problem.erc_range;
+        if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+            bail!("invalid configuration: `problem.erc_range` must be [low, high] with finite low < high, got [{lo}, {hi}]");
+        }
+        if self.run.jobs_per_worker < 1 {
+            bail!("invalid configuration: `run.jobs_per_worker` must be >= 1");
+        }
+        match (&self.problem.evolve, &self.problem.fixed_from) {
+            (Some(_), None) => bail!(
+                "invalid configuration: `problem.evolve` needs `problem.fixed_from` (the controller file the other networks come from)"
+            ),
+            (None, Some(_)) => bail!(
+                "invalid configuration: `problem.fixed_from` is given but `problem.evolve` is not (say which networks evolve, e.g. evolve = [\"f0\"])"
+            ),
+            (Some(names), Some(_)) => {
+                if names.is_empty() {
+                    bail!("invalid configuration: `problem.evolve` must name at least one network");
+                }
+            }
+            (None, None) => {}
+        }
+        Ok(())
+    }
+
+    /// The canonical TOML text of the resolved configuration.
+    pub fn to_toml(&self) -> String {
+        toml::to_string(self).expect("a run configuration always serializes")
+    }
+
+    /// FNV-1a 64 of the canonical text (with this build's version), for master/worker checks.
+    pub fn hash(&self) -> u64 {
+        let text = format!("{}\n{}", env!("CARGO_PKG_VERSION"), self.to_toml());
+        gp_core::checkpoint::fnv1a64(text.as_bytes())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(text: &str, sets: &[&str]) -> Result<RunConfig> {
+        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        RunConfig::parse(text, "t.toml", &sets, Path::new("/cfg"))
+    }
+
+    fn err(text: &str, sets: &[&str]) -> String {
+        format!("{:#}", parse(text, sets).expect_err("should be rejected"))
+    }
+
+    #[test]
+    fn embedded_quick_config_parses_and_round_trips() {
+        let c = parse(QUICK_TOML, &[]).unwrap();
+        let back = parse(&c.to_toml(), &[]).unwrap();
+        assert_eq!(back, c);
+        assert_eq!(back.hash(), c.hash());
+    }
+
+    #[test]
+    fn set_overrides_and_errors_name_the_key() {
+        let c = parse(
+            "[gp]\npopulation_size = 10\n",
+            &["gp.population_size=50", "problem.body=planar", "run.seed=9"],
+        )
+        .unwrap();
+        assert_eq!(c.gp.population_size, 50);
+        assert_eq!(c.problem.body, Body::Planar);
+        assert_eq!(c.run.seed, 9);
+        assert_ne!(c.hash(), parse("", &[]).unwrap().hash());
+        assert!(err("", &["gp.populaton=5"]).contains("populaton"));
+        assert!(err("", &["gpx.a=5"]).contains("gpx"));
+        assert!(err("", &["gp.max_depth"]).contains("key=value"));
+        assert!(err("[gp]\nmutation_prob = -0.1\n", &[]).contains("gp.mutation_prob"));
+        assert!(err("[gp]\ncrossover_prob = 0.5\n", &[]).contains("gp.crossover_prob"));
+        assert!(err("", &["gp.max_depth=0"]).contains("gp.max_depth"));
+        assert!(err("[walk]\nsecondz = 3\n", &[]).contains("secondz"));
+        assert!(err("[extra]\n", &[]).contains("extra"));
+        assert!(err("[gp]\npopulation_size = \"x\"\n", &[]).contains("[gp]"));
+        assert!(err("[problem]\nevolve = [\"f0\"]\n", &[]).contains("fixed_from"));
+        assert!(err("[problem]\nerc_range = [1.0, -1.0]\n", &[]).contains("erc_range"));
+    }
+
+    #[test]
+    fn fixed_from_is_relative_to_the_config_folder() {
+        let c = parse(
+            "[problem]\nfixed_from = \"ref.ctl\"\nevolve = [\"f0\"]\n",
+            &[],
+        )
+        .unwrap();
+        assert_eq!(c.problem.fixed_from.unwrap(), Path::new("/cfg/ref.ctl"));
+    }
+
+    #[test]
+    fn network_names() {
+        assert_eq!(network_position("f0", 12), Some(0));
+        assert_eq!(network_position("f22", 12), Some(11));
+        assert_eq!(network_position("f1", 12), None);
+        assert_eq!(network_position("f24", 12), None);
+        assert_eq!(network_position("f02", 12), None);
+        assert_eq!(network_position("x", 12), None);
+    }
+}
