@@ -27,6 +27,8 @@ enum Command {
     Forward(ForwardArgs),
     /// Microseconds per simulation step of the full body standing with contact.
     Bench(BenchArgs),
+    /// Walk one controller file (.ctl) and print its gait measures; CSV and SVG outputs.
+    Simulate(crate::simulate::SimulateArgs),
     /// Evolve the 12 feedback networks on all cores of this machine (see also evobiped-master).
     Evolve(evobiped::evolve::EvolveArgs),
 }
@@ -109,6 +111,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Model(a) => model(a),
         Command::Forward(a) => forward(a),
         Command::Bench(a) => bench(a),
+        Command::Simulate(a) => crate::simulate::simulate(a),
         Command::Evolve(a) => evobiped::evolve::run_local(&a),
     }
 }
@@ -223,7 +226,7 @@ fn bench(args: BenchArgs) -> Result<()> {
 
 /// Write to standard output; a closed pipe (`evobiped model | head`) ends the output quietly
 /// instead of panicking as `print!` does.
-fn emit(text: &str) -> Result<()> {
+pub(crate) fn emit(text: &str) -> Result<()> {
     let mut out = std::io::stdout().lock();
     match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
         Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),

@@ -11,6 +11,7 @@
 
 mod cli;
 mod fsutil;
+mod simulate;
 
 use clap::Parser;
 use std::process::ExitCode;

@@ -131,13 +131,16 @@ impl SvgRecorder {
         &self.poses
     }
 
-    /// The SVG document, with `title` as its caption line.
+    /// The SVG document, with `title` as its caption line; at most `style.max_figures`
+    /// figures (every n-th pose when there are more).
     pub fn render(&self, title: &str) -> String {
         let style = FilmstripStyle {
             front_view: self.style.front_view && !self.planar,
             ..self.style.clone()
         };
-        render_filmstrip(&self.poses, title, &style)
+        let every = self.poses.len().div_ceil(style.max_figures.max(1)).max(1);
+        let shown: Vec<Pose> = self.poses.iter().step_by(every).cloned().collect();
+        render_filmstrip(&shown, title, &style)
     }
 }
 

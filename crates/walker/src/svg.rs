@@ -145,6 +145,9 @@ pub struct FilmstripStyle {
     pub panel_width: f64,
     /// Draw the front view row too (for the 3D body). Default true.
     pub front_view: bool,
+    /// Most figures per row; with more poses, [`crate::SvgRecorder::render`] draws every
+    /// second, third, ... one (always including the first). Default 40.
+    pub max_figures: usize,
 }
 
 impl Default for FilmstripStyle {
@@ -153,6 +156,7 @@ impl Default for FilmstripStyle {
             scale: 110.0,
             panel_width: 0.9,
             front_view: true,
+            max_figures: 40,
         }
     }
 }

@@ -1,0 +1,251 @@
+//! `evobiped simulate`: walk one controller file and report the gait measures, optionally with
+//! a CSV trajectory and an SVG filmstrip.
+//!
+//! Order of precedence for the walk settings: `WalkConfig`'s defaults, then the controller
+//! file's `[walk]` table, then `--seconds` / `--stop-after-steps`. Output files are built in
+//! memory and written atomically after the walk, so a failure leaves no partial file.
+
+use crate::cli::emit;
+use crate::fsutil::write_atomic;
+use anyhow::{Context, Result};
+use biped_sim::{Recorder, WalkConfig, WalkResult, Walker};
+use clap::{Args, ValueEnum};
+use std::path::PathBuf;
+use std::time::Instant;
+use walker::{CsvRecorder, SvgRecorder, TapeFeedback};
+
+/// Which built-in walker to simulate.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum WalkerBody {
+    /// The paper's 3D 12-segment body (29 DOF).
+    #[value(name = "3d")]
+    ThreeD,
+    /// The same body in the sagittal plane (lateral DOFs locked).
+    Planar,
+}
+
+/// Arguments of `evobiped simulate` (kept here, next to their only user, so the shared
+/// `cli.rs` only names them).
+#[derive(Args, Debug)]
+pub struct SimulateArgs {
+    /// Controller file (`.ctl`): networks f0 ... f22 as s-expressions, optional [neural] /
+    /// [muscles] / [initial] / [walk] TOML tail.
+    #[arg(long, value_name = "FILE")]
+    controller: PathBuf,
+    /// Built-in walker.
+    #[arg(long, value_enum, default_value = "3d")]
+    body: WalkerBody,
+    /// Time limit, s (overrides the file's [walk] seconds; default 20).
+    #[arg(long, value_name = "S")]
+    seconds: Option<f64>,
+    /// Stop after this many steps, 0 = never (overrides the file's [walk]; default 8, the
+    /// paper's termination criterion).
+    #[arg(long, value_name = "N")]
+    stop_after_steps: Option<u32>,
+    /// Print the measures as one JSON object.
+    #[arg(long)]
+    json: bool,
+    /// Write the trajectory as CSV to FILE.
+    #[arg(long, value_name = "FILE")]
+    csv: Option<PathBuf>,
+    /// Seconds between CSV rows (0 = every 0.5 ms step).
+    #[arg(long, value_name = "S", default_value_t = 0.01)]
+    csv_interval: f64,
+    /// Write a filmstrip of stick figures (side and front view) as SVG to FILE.
+    #[arg(long, value_name = "FILE")]
+    svg: Option<PathBuf>,
+    /// Seconds between figures of the filmstrip (at most 40 figures are drawn; longer walks
+    /// use every second, third, ... pose).
+    #[arg(long, value_name = "S", default_value_t = 0.25)]
+    svg_interval: f64,
+}
+
+/// Both recorders behind the simulator's single recorder slot.
+struct Both {
+    csv: Option<CsvRecorder>,
+    svg: Option<SvgRecorder>,
+    /// The smaller interval; each recorder is only fed at its own pace.
+    interval: f64,
+    next_csv: f64,
+    next_svg: f64,
+}
+
+impl Recorder for Both {
+    fn interval(&self) -> f64 {
+        self.interval
+    }
+
+    fn record(&mut self, frame: &biped_sim::Frame<'_>) {
+        // Tolerance for the accumulated frame times of the simulator.
+        const EPS: f64 = 1e-9;
+        if let Some(c) = self.csv.as_mut() {
+            if frame.time >= self.next_csv - EPS {
+                c.record(frame);
+                self.next_csv += c.interval().max(0.0);
+            }
+        }
+        if let Some(s) = self.svg.as_mut() {
+            if frame.time >= self.next_svg - EPS {
+                s.record(frame);
+                self.next_svg += s.interval().max(0.0);
+            }
+        }
+    }
+}
+
+/// Run `evobiped simulate`.
+pub fn simulate(args: SimulateArgs) -> Result<()> {
+    for (name, v) in [
+        ("--csv-interval", args.csv_interval),
+        ("--svg-interval", args.svg_interval),
+    ] {
+        if !(v.is_finite() && v >= 0.0) {
+            anyhow::bail!("{name}: must be a number >= 0 s, got {v}");
+        }
+    }
+    if args.svg_interval == 0.0 && args.svg.is_some() {
+        anyhow::bail!("--svg-interval: must be positive (a figure per 0.5 ms step is unreadable)");
+    }
+    let base = match args.body {
+        WalkerBody::ThreeD => Walker::default_3d(),
+        WalkerBody::Planar => Walker::planar(),
+    };
+    let ctl = walker::read_ctl(
+        &args.controller,
+        base.sensor_names(),
+        base.num_oscillators(),
+    )?;
+    let mut cfg = WalkConfig::default();
+    let walker = match &ctl.params {
+        Some(p) => walker::apply_params(p, &ctl.origin, &base, &mut cfg)?,
+        None => base,
+    };
+    if let Some(s) = args.seconds {
+        cfg.seconds = s;
+    }
+    if let Some(n) = args.stop_after_steps {
+        cfg.stop_after_steps = n;
+    }
+    cfg.validate()
+        .map_err(|e| anyhow::anyhow!("walk settings (--seconds or the file's [walk]): {e}"))?;
+
+    let mut rec = Both {
+        csv: args
+            .csv
+            .as_ref()
+            .map(|_| CsvRecorder::new(args.csv_interval)),
+        svg: args
+            .svg
+            .as_ref()
+            .map(|_| SvgRecorder::new(args.svg_interval)),
+        interval: match (&args.csv, &args.svg) {
+            (Some(_), Some(_)) => args.csv_interval.min(args.svg_interval),
+            (Some(_), None) => args.csv_interval,
+            _ => args.svg_interval,
+        },
+        next_csv: 0.0,
+        next_svg: 0.0,
+    };
+    let recording = rec.csv.is_some() || rec.svg.is_some();
+    let mut fb = TapeFeedback::new(&ctl.networks);
+    let t0 = Instant::now();
+    let result = biped_sim::simulate(
+        &walker,
+        &cfg,
+        &mut fb,
+        if recording {
+            Some(&mut rec as &mut dyn Recorder)
+        } else {
+            None
+        },
+    );
+    let wall = t0.elapsed().as_secs_f64();
+    let body_name = match args.body {
+        WalkerBody::ThreeD => "3d",
+        WalkerBody::Planar => "planar",
+    };
+
+    if let (Some(path), Some(c)) = (&args.csv, rec.csv.take()) {
+        write_atomic(path, c.into_string().as_bytes())?;
+    }
+    if let (Some(path), Some(s)) = (&args.svg, rec.svg.as_mut()) {
+        s.style.max_figures = 40;
+        let title = format!(
+            "{} ({body_name}): {:.2} m, {} steps in {:.2} s, {}",
+            file_name(&args.controller),
+            result.distance,
+            result.steps,
+            result.time,
+            result.end
+        );
+        write_atomic(path, s.render(&title).as_bytes())?;
+    }
+
+    if args.json {
+        let mut v = serde_json::to_value(&result).context("encoding the result")?;
+        if let Some(obj) = v.as_object_mut() {
+            obj.insert("controller".into(), ctl.origin.clone().into());
+            obj.insert("body".into(), body_name.into());
+            obj.insert("seconds_limit".into(), cfg.seconds.into());
+            obj.insert("wall_time_s".into(), wall.into());
+        }
+        emit(&format!("{v}\n"))?;
+    } else {
+        emit(&report(&ctl.origin, body_name, &cfg, &result, wall))?;
+    }
+    Ok(())
+}
+
+fn file_name(p: &std::path::Path) -> String {
+    p.file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| p.display().to_string())
+}
+
+/// The human-readable report: one measure per line, units spelt out.
+fn report(origin: &str, body: &str, cfg: &WalkConfig, r: &WalkResult, wall: f64) -> String {
+    let mut s = format!(
+        "controller      {origin} ({body} walker, limit {} s, stop after {} steps)\n",
+        cfg.seconds,
+        if cfg.stop_after_steps == 0 {
+            "no".to_string()
+        } else {
+            cfg.stop_after_steps.to_string()
+        }
+    );
+    let fall = r
+        .time_to_fall
+        .map(|t| format!("{t:.3} s"))
+        .unwrap_or_else(|| "did not fall".into());
+    let lines = [
+        ("end", r.end.to_string()),
+        ("distance", format!("{:.3} m", r.distance)),
+        ("steps", r.steps.to_string()),
+        ("fitness", format!("{:.3}", r.fitness)),
+        ("time", format!("{:.3} s", r.time)),
+        ("fell", format!("{} ({fall})", r.fell)),
+        ("speed", format!("{:.3} m/s", r.speed)),
+        ("cadence", format!("{:.1} steps/min", r.cadence)),
+        ("stride length", format!("{:.3} m", r.stride_length)),
+        ("stride period", format!("{:.3} s", r.stride_period)),
+        ("step width", format!("{:.3} m", r.step_width)),
+        (
+            "energy",
+            format!(
+                "{:.1} J (cost of transport {:.3})",
+                r.energy, r.cost_of_transport
+            ),
+        ),
+        (
+            "wall time",
+            format!(
+                "{wall:.3} s ({:.1} x real time)",
+                if wall > 0.0 { r.time / wall } else { 0.0 }
+            ),
+        ),
+    ];
+    for (k, v) in lines {
+        s.push_str(&format!("{k:<15} {v}\n"));
+    }
+    s
+}

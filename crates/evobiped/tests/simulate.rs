@@ -1,0 +1,236 @@
+//! End-to-end tests of `evobiped simulate`: real processes, hand-written controller files.
+//! Walks are short (at most a second of simulated time).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn evobiped(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_evobiped"))
+        .args(args)
+        .output()
+        .expect("run evobiped")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("evobiped-sim-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn write(dir: &Path, name: &str, text: &str) -> String {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p.to_str().unwrap().to_string()
+}
+
+/// A controller with every network 0 except those given, plus an optional tail.
+fn ctl(overrides: &[(usize, &str)], tail: &str) -> String {
+    let mut s = String::from("# hand-written test controller\n");
+    for k in 0..12 {
+        let n = 2 * k;
+        let expr = overrides
+            .iter()
+            .find(|(m, _)| *m == n)
+            .map_or("0", |(_, e)| e);
+        s.push_str(&format!("f{n} = {expr}\n"));
+    }
+    s.push_str(tail);
+    s
+}
+
+fn json(o: &Output) -> serde_json::Value {
+    assert!(o.status.success(), "{}", stderr(o));
+    serde_json::from_str(&stdout(o)).unwrap_or_else(|e| panic!("{e}: {}", stdout(o)))
+}
+
+#[test]
+fn zero_controller_walks_and_reports_json() {
+    let dir = scratch("zero");
+    let file = write(&dir, "zero.ctl", &ctl(&[], ""));
+    let v = json(&evobiped(&[
+        "simulate",
+        "--controller",
+        &file,
+        "--seconds",
+        "1",
+        "--json",
+    ]));
+    for key in [
+        "distance",
+        "steps",
+        "fitness",
+        "fell",
+        "time",
+        "speed",
+        "cadence",
+        "stride_length",
+        "stride_period",
+        "step_width",
+        "energy",
+        "end",
+    ] {
+        assert!(v.get(key).is_some(), "{key} missing in {v}");
+    }
+    let time = v["time"].as_f64().unwrap();
+    assert!(time > 0.0 && time <= 1.0 + 1e-9, "{time}");
+    assert!(v["end"]["reason"].is_string());
+    assert_eq!(v["body"], "3d");
+    // Fitness is the paper's 10 x distance + 100 x steps with the default weights (no time or
+    // energy terms).
+    let f = 10.0 * v["distance"].as_f64().unwrap() + 100.0 * v["steps"].as_f64().unwrap();
+    assert!((v["fitness"].as_f64().unwrap() - f).abs() < 1e-9, "{v}");
+    // The human-readable form names the same measures.
+    let o = evobiped(&["simulate", "--controller", &file, "--seconds", "1"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for word in ["distance", "steps", "fitness", "stride period", "wall time"] {
+        assert!(stdout(&o).contains(word), "{word}: {}", stdout(&o));
+    }
+}
+
+#[test]
+fn the_file_tail_and_the_command_line_set_the_walk() {
+    let dir = scratch("tail");
+    let file = write(
+        &dir,
+        "tail.ctl",
+        &ctl(&[(0, "(* 0.5 (- n0 n1))")], "\n[walk]\nseconds = 0.1\n"),
+    );
+    let v = json(&evobiped(&["simulate", "--controller", &file, "--json"]));
+    assert!(v["time"].as_f64().unwrap() <= 0.1 + 1e-9, "{v}");
+    assert_eq!(v["end"]["reason"], "time_limit");
+    let v = json(&evobiped(&[
+        "simulate",
+        "--controller",
+        &file,
+        "--json",
+        "--seconds",
+        "0.2",
+        "--body",
+        "planar",
+    ]));
+    assert_eq!(v["body"], "planar");
+    assert_eq!(v["seconds_limit"], 0.2);
+}
+
+/// Run on a bad file; expect failure with `file:line` and `needle` on stderr, and no panic.
+fn check_bad(name: &str, text: &str, line: usize, needle: &str) {
+    let dir = scratch(name);
+    let file = write(&dir, "bad.ctl", text);
+    let csv = dir.join("out.csv");
+    let o = evobiped(&[
+        "simulate",
+        "--controller",
+        &file,
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    let err = stderr(&o);
+    assert!(!o.status.success());
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(err.contains(&format!("bad.ctl:{line}")), "{err}");
+    assert!(err.contains(needle), "`{err}` lacks `{needle}`");
+    assert!(!csv.exists(), "no output file after a failure");
+}
+
+#[test]
+fn bad_controller_files_give_file_line_and_reason() {
+    check_bad(
+        "terminal",
+        &ctl(&[(4, "(+ r7y\n   (* 2.0 dr7yy))")], ""),
+        5,
+        "unknown terminal `dr7yy` (did you mean `dr7y`?)",
+    );
+    check_bad(
+        "missing",
+        "f0 = 0\nf2 = 0\n",
+        3,
+        "missing networks f4, f6, f8, f10, f12, f14, f16, f18, f20, f22",
+    );
+    check_bad(
+        "dup",
+        &format!("{}f6 = 1\n", ctl(&[], "")),
+        14,
+        "f6 given twice",
+    );
+    check_bad("odd", "f1 = 0\n", 1, "f1: number is odd");
+    check_bad("range", "f24 = 0\n", 1, "f24: out of range");
+    check_bad("paren", &ctl(&[(0, "(+ gx 1")], ""), 2, "f0: expected ')'");
+    check_bad("empty", "\n# nothing\n", 3, "empty controller file");
+    check_bad(
+        "param",
+        &ctl(&[], "\n[walk]\nseconds = 1.0\nsecond = 2\n"),
+        17,
+        "bad parameter: unknown field `second`",
+    );
+}
+
+#[test]
+fn unreadable_controller_is_an_error() {
+    let o = evobiped(&["simulate", "--controller", "/nonexistent/x.ctl"]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("/nonexistent/x.ctl"), "{}", stderr(&o));
+}
+
+#[test]
+fn csv_and_svg_outputs_have_header_and_svg_root() {
+    let dir = scratch("outputs");
+    let file = write(&dir, "zero.ctl", &ctl(&[], ""));
+    let csv = dir.join("walk.csv");
+    let svg = dir.join("walk.svg");
+    let o = evobiped(&[
+        "simulate",
+        "--controller",
+        &file,
+        "--seconds",
+        "0.3",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--svg",
+        svg.to_str().unwrap(),
+        "--svg-interval",
+        "0.1",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap();
+    assert!(header.starts_with("time [s],hip_r_flex [rad],"), "{header}");
+    for col in ["contact_r [0/1]", "com_x [m]", "act_soleus_r [0-1]"] {
+        assert!(header.contains(col), "{col} not in {header}");
+    }
+    let cols = header.split(',').count();
+    let rows: Vec<&str> = lines.collect();
+    // 0.01 s apart over at most 0.3 s, starting at 0.
+    assert!(rows.len() > 5 && rows.len() <= 31, "{} rows", rows.len());
+    assert!(rows.iter().all(|r| r.split(',').count() == cols));
+    assert!(rows[0].starts_with("0,"), "{}", rows[0]);
+    let pic = std::fs::read_to_string(&svg).unwrap();
+    assert!(pic.starts_with("<svg xmlns=\"http://www.w3.org/2000/svg\""));
+    assert!(pic.trim_end().ends_with("</svg>"));
+    assert!(pic.contains("front view") && pic.contains("t = 0.10 s"));
+    // The planar walker has no front view.
+    let o = evobiped(&[
+        "simulate",
+        "--controller",
+        &file,
+        "--seconds",
+        "0.2",
+        "--body",
+        "planar",
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(!std::fs::read_to_string(&svg)
+        .unwrap()
+        .contains("front view"));
+}

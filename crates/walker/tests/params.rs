@@ -1,0 +1,113 @@
+//! The controller file's TOML tail applied to a real walker: overrides merge key by key, and
+//! every bad parameter is reported with its file line.
+
+use biped_sim::{WalkConfig, Walker};
+use walker::ctl::{parse_ctl, write_ctl, CtlErrorKind};
+use walker::{apply_params, tail_toml, WalkProblem};
+
+/// A controller with all-zero networks and the given tail.
+fn ctl(tail: &str) -> String {
+    let mut s = String::from("# test\n");
+    for k in 0..12 {
+        s.push_str(&format!("f{} = 0\n", 2 * k));
+    }
+    s.push('\n');
+    s.push_str(tail);
+    s
+}
+
+fn apply(tail: &str) -> Result<(Walker, WalkConfig), walker::CtlError> {
+    let w = Walker::default_3d();
+    let c = parse_ctl(&ctl(tail), "t.ctl", w.sensor_names(), 12)?;
+    let mut cfg = WalkConfig::default();
+    let w = apply_params(c.params.as_ref().unwrap(), "t.ctl", &w, &mut cfg)?;
+    Ok((w, cfg))
+}
+
+/// The tail starts at file line 15 (comment, 12 networks, blank line).
+fn check_err(tail: &str, line: usize, needle: &str) {
+    let err = apply(tail).expect_err("expected an error");
+    let msg = err.to_string();
+    assert!(matches!(err.kind, CtlErrorKind::BadParameter(_)), "{msg}");
+    assert_eq!(err.line, line, "{msg}");
+    assert!(
+        msg.starts_with(&format!("t.ctl:{line}: bad parameter")),
+        "{msg}"
+    );
+    assert!(msg.contains(needle), "`{msg}` lacks `{needle}`");
+}
+
+#[test]
+fn keys_given_override_and_the_rest_keep_their_values() {
+    let (w, cfg) = apply(
+        "[walk]\nseconds = 3.5\n[walk.fitness]\nsteps = 50.0\n\n[neural.sigmoid]\ngain = 2.0\n",
+    )
+    .unwrap();
+    let d = WalkConfig::default();
+    assert_eq!(cfg.seconds, 3.5);
+    assert_eq!(cfg.fitness.steps, 50.0);
+    assert_eq!(cfg.fitness.distance, d.fitness.distance);
+    assert_eq!(cfg.stop_after_steps, d.stop_after_steps);
+    let base = Walker::default_3d();
+    assert_eq!(w.neural.sigmoid.gain, 2.0);
+    assert_eq!(w.neural.sigmoid.range, base.neural.sigmoid.range);
+    assert_eq!(w.neural.oscillators, base.neural.oscillators);
+    assert_eq!(w.muscles, base.muscles);
+}
+
+#[test]
+fn unknown_keys_and_tables_name_their_line() {
+    check_err(
+        "[walk]\nseconds = 3.0\nsecnods = 2.0\n",
+        17,
+        "unknown field `secnods`",
+    );
+    check_err(
+        "[walk]\nseconds = 3.0\n\n[neurall]\nx = 1\n",
+        18,
+        "unknown field `neurall`",
+    );
+    check_err(
+        "[walk.fitness]\ndistnce = 1.0\n",
+        16,
+        "unknown field `distnce`",
+    );
+}
+
+#[test]
+fn wrong_types_syntax_and_invalid_values_name_their_line() {
+    check_err("[walk]\nseconds = \"long\"\n", 16, "invalid type");
+    check_err("[walk]\nseconds = \n", 16, "");
+    check_err(
+        "[walk]\nstop_after_steps = 8\nseconds = -2.0\n",
+        15,
+        "seconds: must be positive",
+    );
+    check_err(
+        "[neural]\noscillators = [{ tau = 0.05 }]\n",
+        15,
+        "the walker needs 12 oscillators, got 1",
+    );
+}
+
+#[test]
+fn the_written_tail_reads_back_to_the_same_parameters() {
+    let w = Walker::default_3d();
+    let mut cfg = WalkConfig {
+        seconds: 7.25,
+        stop_after_steps: 4,
+        ..WalkConfig::default()
+    };
+    cfg.fitness.distance = 0.1 + 0.2; // Not exactly representable in short decimal.
+    let mut neural = w.neural.clone();
+    neural.oscillators[3].tau = 0.041;
+    let tail = tail_toml(&neural, &cfg).unwrap();
+    let prims = &WalkProblem::paper_primitives(&w, (-1.0, 1.0))[0];
+    let zero = vec![gp_core::Tree::leaf(gp_core::NodeKind::Const(0.0)); 12];
+    let text = write_ctl(&zero, prims, &["round trip".into()], Some(&tail));
+    let c = parse_ctl(&text, "rt.ctl", w.sensor_names(), 12).unwrap();
+    let mut read = WalkConfig::default();
+    let w2 = apply_params(c.params.as_ref().unwrap(), "rt.ctl", &w, &mut read).unwrap();
+    assert_eq!(read, cfg);
+    assert_eq!(w2.neural, neural);
+}
