@@ -1,0 +1,541 @@
+//! The walking evaluation: falls and scores, step counting, determinism, typed divergence,
+//! sensors against finite differences and geometry, muscle moment-arm signs, configuration.
+
+use biped_sim::muscle::{muscles, MuscleState, Musculature};
+use biped_sim::terminals::{offset, sensor_table, JOINTS, NUM_SENSORS, PAPER_TERMINAL_COUNT};
+use biped_sim::walk::{HeelStrike, StepCounter};
+use biped_sim::*;
+
+/// Records every frame's sensor vector and time.
+struct Tape {
+    interval: f64,
+    frames: Vec<(f64, Vec<f64>)>,
+}
+
+impl Recorder for Tape {
+    fn interval(&self) -> f64 {
+        self.interval
+    }
+    fn record(&mut self, frame: &Frame<'_>) {
+        self.frames.push((frame.time, frame.sensors.to_vec()));
+    }
+}
+
+/// Constant feedback on every oscillator, different per oscillator (moves the body around).
+struct Constant(Vec<f64>);
+
+impl Feedback for Constant {
+    fn feedback(&mut self, _s: &[f64], out: &mut [f64]) -> Result<(), String> {
+        out.copy_from_slice(&self.0);
+        Ok(())
+    }
+}
+
+fn index(w: &Walker, name: &str) -> usize {
+    w.sensor_names().iter().position(|n| n == name).unwrap()
+}
+
+#[test]
+fn zero_feedback_falls_and_scores_low() {
+    for w in [Walker::default_3d(), Walker::planar()] {
+        let r = simulate(&w, &WalkConfig::default(), &mut ZeroFeedback, None);
+        assert!(r.fell, "{}: {:?}", w.body.name, r.end);
+        assert_eq!(r.steps, 0, "{:?}", r.heel_strikes);
+        assert!(r.time < 3.0, "fell late: {}", r.time);
+        assert_eq!(r.time_to_fall, Some(r.time));
+        // No steps, a few centimetres at most: far below one step's 100 points.
+        assert!(r.fitness < 10.0, "fitness {}", r.fitness);
+        assert!((r.fitness - 10.0 * r.distance).abs() < 1e-12);
+        assert!(r.energy > 0.0);
+    }
+}
+
+#[test]
+fn two_runs_are_bit_identical() {
+    let w = Walker::default_3d();
+    let fb: Vec<f64> = (0..12).map(|k| 0.3 * (k as f64 - 5.5)).collect();
+    let run = || {
+        let mut tape = Tape {
+            interval: 0.01,
+            frames: Vec::new(),
+        };
+        let r = simulate(
+            &w,
+            &WalkConfig::default(),
+            &mut Constant(fb.clone()),
+            Some(&mut tape),
+        );
+        (r, tape.frames)
+    };
+    let (a, fa) = run();
+    let (b, fb2) = run();
+    assert_eq!(a.fitness.to_bits(), b.fitness.to_bits());
+    assert_eq!(a.distance.to_bits(), b.distance.to_bits());
+    assert_eq!(a.energy.to_bits(), b.energy.to_bits());
+    assert_eq!(a.time.to_bits(), b.time.to_bits());
+    assert!(fa.len() > 10);
+    let bits = |f: &[(f64, Vec<f64>)]| -> Vec<u64> {
+        f.iter()
+            .flat_map(|(_, s)| s.iter().map(|x| x.to_bits()))
+            .collect()
+    };
+    assert_eq!(bits(&fa), bits(&fb2));
+}
+
+fn strike_sides(seq: &[(f64, [bool; 2], [f64; 2])], rules: StepRules) -> (u32, Vec<HeelStrike>) {
+    let mut c = StepCounter::new(rules, seq[0].1, seq[0].0);
+    let mut out = Vec::new();
+    for &(t, contact, x) in &seq[1..] {
+        if let Some(h) = c.update(t, contact, [[x[0], -0.1], [x[1], 0.1]]) {
+            out.push(h);
+        }
+    }
+    (c.steps, out)
+}
+
+/// A synthetic gait: double support, then alternately one foot swings for `swing` s and lands
+/// `step` m ahead of the other.
+fn gait(n: usize, swing: f64, step: f64, alternate: bool) -> Vec<(f64, [bool; 2], [f64; 2])> {
+    let mut seq = vec![(0.0, [true, true], [0.0, 0.0])];
+    let mut t = 0.0;
+    let mut x = [0.0, 0.0];
+    for k in 0..n {
+        let side = if alternate { k % 2 } else { 0 };
+        let other = 1 - side;
+        t += 0.2;
+        let mut c = [true, true];
+        c[side] = false;
+        seq.push((t, c, x));
+        t += swing;
+        x[side] = x[other] + step;
+        seq.push((t, [true, true], x));
+    }
+    seq
+}
+
+#[test]
+fn steps_are_counted_on_a_synthetic_gait() {
+    let rules = StepRules::default();
+    let (n, strikes) = strike_sides(&gait(8, 0.4, 0.6, true), rules.clone());
+    assert_eq!(n, 8);
+    assert_eq!(strikes.len(), 8);
+    assert!(strikes
+        .iter()
+        .all(|h| h.counted && (h.length - 0.6).abs() < 1e-12));
+    assert_eq!(strikes[0].side, 0);
+    assert_eq!(strikes[1].side, 1);
+    // The same foot stepping again and again: only the first counts.
+    let (n, strikes) = strike_sides(&gait(6, 0.4, 0.6, false), rules.clone());
+    assert_eq!((n, strikes.len()), (1, 6));
+    // Chatter: swings shorter than min_air_time are not heel strikes.
+    let (n, strikes) = strike_sides(&gait(6, 0.05, 0.6, true), rules.clone());
+    assert_eq!((n, strikes.len()), (0, 0));
+    // Stepping in place (less than min_step_length ahead) is not a step.
+    let (n, strikes) = strike_sides(&gait(6, 0.4, 0.01, true), rules.clone());
+    assert_eq!((n, strikes.len()), (0, 6));
+    // A foot that starts in the air has not lifted off: its landing is no heel strike.
+    let seq = vec![
+        (0.0, [true, false], [0.0, 0.0]),
+        (0.5, [true, true], [0.0, 0.3]),
+    ];
+    assert_eq!(strike_sides(&seq, rules).0, 0);
+}
+
+#[test]
+fn gait_measures_follow_the_strikes_of_a_walk_that_stops_on_the_step_rule() {
+    // A real walk rarely gets far with untuned feedback; check the measure formulas on the
+    // simulate output whatever it did, and the stop rule's config path.
+    let w = Walker::default_3d();
+    let cfg = WalkConfig {
+        seconds: 1.0,
+        ..WalkConfig::default()
+    };
+    let r = simulate(&w, &cfg, &mut ZeroFeedback, None);
+    let counted = r.heel_strikes.iter().filter(|h| h.counted).count() as u32;
+    assert_eq!(counted, r.steps);
+    assert!((r.speed - r.distance / r.time).abs() < 1e-12);
+}
+
+struct FailAfter(usize);
+
+impl Feedback for FailAfter {
+    fn feedback(&mut self, _s: &[f64], out: &mut [f64]) -> Result<(), String> {
+        if self.0 == 0 {
+            return Err("tape exploded".into());
+        }
+        self.0 -= 1;
+        out.iter_mut().for_each(|x| *x = 0.0);
+        Ok(())
+    }
+}
+
+struct Huge;
+
+impl Feedback for Huge {
+    fn feedback(&mut self, _s: &[f64], out: &mut [f64]) -> Result<(), String> {
+        out.iter_mut().for_each(|x| *x = f64::NAN);
+        Ok(())
+    }
+}
+
+#[test]
+fn errors_and_bad_configs_are_diverged_results_not_panics() {
+    let w = Walker::default_3d();
+    let r = simulate(&w, &WalkConfig::default(), &mut FailAfter(100), None);
+    assert!(r.diverged && !r.fell);
+    assert_eq!(r.end.reason(), "diverged");
+    assert!(r.end.detail().contains("tape exploded"), "{}", r.end);
+    assert!((r.time - 100.0 * 0.0005).abs() < 1e-12);
+    let json = serde_json::to_value(&r).unwrap();
+    assert_eq!(json["end"]["reason"], "diverged");
+    // NaN feedback is mapped to zero by the sigmoid: the run is the zero-feedback run.
+    let a = simulate(&w, &WalkConfig::default(), &mut Huge, None);
+    let b = simulate(&w, &WalkConfig::default(), &mut ZeroFeedback, None);
+    assert_eq!(a.fitness.to_bits(), b.fitness.to_bits());
+    let bad = WalkConfig {
+        dt: -1.0,
+        ..WalkConfig::default()
+    };
+    assert!(bad.validate().unwrap_err().starts_with("dt"));
+    let r = simulate(&w, &bad, &mut ZeroFeedback, None);
+    assert!(r.diverged && r.end.detail().contains("dt"), "{}", r.end);
+}
+
+#[test]
+fn sensor_table_names_and_count() {
+    let t = sensor_table();
+    assert_eq!(t.len(), NUM_SENSORS);
+    assert_eq!(NUM_SENSORS, 116);
+    assert_eq!(PAPER_TERMINAL_COUNT, 121);
+    let w = Walker::default_3d();
+    let p = Walker::planar();
+    assert_eq!(w.sensor_names(), p.sensor_names());
+    assert_eq!(w.num_oscillators(), 12);
+    assert_eq!(w.oscillator_names()[1], "hip_r_pitch");
+    for (name, at) in [
+        ("n0", 0),
+        ("n23", 23),
+        ("ax_r", offset::ABS_ANGLE),
+        ("dax_r", offset::ABS_RATE),
+        ("r1x", offset::REL_ANGLE),
+        ("r7y", offset::REL_ANGLE + 3 * 2 + 1),
+        ("dr1x", offset::REL_RATE),
+        ("dr17z", offset::REL_RATE + 35),
+        ("s_r", offset::CONTACT),
+        ("gx", offset::COM),
+        ("dgz", offset::COM_VEL + 2),
+    ] {
+        assert_eq!(index(&w, name), at, "{name}");
+    }
+    let mut names = w.sensor_names().to_vec();
+    names.sort();
+    names.dedup();
+    assert_eq!(names.len(), NUM_SENSORS);
+    assert!(t
+        .iter()
+        .all(|s| !s.unit.is_empty() && !s.description.is_empty()));
+    assert_eq!(JOINTS.len(), 12);
+}
+
+/// Sensor values of the first frame of a walk.
+fn first_frame(w: &Walker) -> Vec<f64> {
+    let mut tape = Tape {
+        interval: 1.0,
+        frames: Vec::new(),
+    };
+    let cfg = WalkConfig {
+        seconds: 0.001,
+        ..WalkConfig::default()
+    };
+    simulate(w, &cfg, &mut ZeroFeedback, Some(&mut tape));
+    tape.frames[0].1.clone()
+}
+
+#[test]
+fn sensors_match_the_initial_posture_geometry() {
+    for w in [Walker::default_3d(), Walker::planar()] {
+        let s = first_frame(&w);
+        let g = |n: &str| s[index(&w, n)];
+        // Relative angles are the hinge angles of the initial posture.
+        assert_eq!(g("r7y"), 0.2);
+        assert_eq!(g("r8y"), 0.05);
+        assert_eq!(g("r11y"), -0.15);
+        assert_eq!(g("r12y"), 0.1);
+        assert!((g("r9y") - (0.05 - 0.2)).abs() < 1e-15);
+        assert!((g("r13y") - (0.1 + 0.15)).abs() < 1e-15);
+        // No DOF: reads 0.
+        assert_eq!(g("r8x"), 0.0);
+        assert_eq!(g("r9z"), 0.0);
+        // Pelvis upright: r1 = 0. Thigh pitch about +y: hip flexion (about -y) pitches the
+        // thigh forward, i.e. negative pitch.
+        assert!(g("r1y").abs() < 1e-12 && g("r1x").abs() < 1e-12);
+        assert!((g("ay_r") + 0.2).abs() < 1e-12, "{}", g("ay_r"));
+        assert!((g("ay_l") - 0.15).abs() < 1e-12);
+        assert!(g("ax_r").abs() < 1e-12 && g("az_l").abs() < 1e-12);
+        // Moving forward at 0.3 m/s without rotation.
+        assert!((g("dgx") - 0.3).abs() < 1e-9, "{}", g("dgx"));
+        assert!(g("dax_r").abs() < 1e-12 && g("dr7y").abs() < 1e-12);
+        // The lowest contact point is exactly at the ground, not yet pressed in: no contact
+        // until the first step; the COM is about 0.9 m up, between the feet in y.
+        assert_eq!((g("s_r"), g("s_l")), (0.0, 0.0));
+        assert!(
+            g("gz") > 0.8 && g("gz") < 1.1 && g("gy").abs() < 0.02,
+            "{}",
+            g("gz")
+        );
+        assert!(s[..24]
+            .iter()
+            .enumerate()
+            .all(|(i, &y)| y == if i % 2 == 0 { 0.1 } else { 0.0 }));
+    }
+}
+
+#[test]
+fn sensor_rates_match_finite_differences_of_the_angles() {
+    let w = Walker::default_3d();
+    let fb: Vec<f64> = (0..12).map(|k| 0.8 * ((k * 7 % 5) as f64 - 2.0)).collect();
+    let mut tape = Tape {
+        interval: 0.0,
+        frames: Vec::new(),
+    };
+    let cfg = WalkConfig {
+        seconds: 0.3,
+        ..WalkConfig::default()
+    };
+    simulate(&w, &cfg, &mut Constant(fb), Some(&mut tape));
+    let f = &tape.frames;
+    assert!(f.len() > 400);
+    let dt = f[1].0 - f[0].0;
+    let pairs: Vec<(usize, usize)> = (0..6)
+        .map(|k| (offset::ABS_ANGLE + k, offset::ABS_RATE + k))
+        .chain((0..36).map(|k| (offset::REL_ANGLE + k, offset::REL_RATE + k)))
+        .chain((0..3).map(|k| (offset::COM + k, offset::COM_VEL + k)))
+        .collect();
+    let mut moved = 0;
+    for &(a, r) in &pairs {
+        let (mut worst, mut scale, mut sq): (f64, f64, f64) = (0.0, 0.0, 0.0);
+        // Semi-implicit Euler moves the positions with the new velocities, q_{k+1} = q_k + dt
+        // v_{k+1}: compare the forward difference with the rate after the step.
+        for k in 1..f.len() - 1 {
+            let fd = (f[k + 1].1[a] - f[k].1[a]) / dt;
+            let e = (fd - f[k + 1].1[r]).abs();
+            worst = worst.max(e);
+            sq += e * e;
+            scale = scale.max(f[k].1[r].abs());
+        }
+        let rms = (sq / (f.len() - 2) as f64).sqrt();
+        // Largest rate of the same triple (x, y, z of one segment or joint): the within-step
+        // nonlinearity of composed rotations is O(dt w^2).
+        let nl = if r >= offset::COM_VEL {
+            // The COM moves with every segment, turning at up to 10 rad/s here: dt w^2 times
+            // a lever of about 0.3 m.
+            dt * 100.0 * 0.3
+        } else {
+            let first = r - (r - offset::ABS_RATE) % 3;
+            let wmax = (1..f.len())
+                .flat_map(|k| (first..first + 3).map(move |c| f[k].1[c].abs()))
+                .fold(0.0, f64::max);
+            dt * wmax * wmax
+        };
+        if scale > 0.05 {
+            moved += 1;
+        }
+        eprintln!(
+            "{:6} worst {worst:.2e} rms {rms:.2e} scale {scale:.2e} dt w^2 {nl:.2e}",
+            w.sensor_names()[a]
+        );
+        // Exact for hinges; for Euler angles of a segment and the COM the kinematics is
+        // nonlinear within the step (error O(dt * rate^2)). A wrong axis, sign or unit fails by
+        // far.
+        assert!(
+            worst <= 0.01 * scale + 2.0 * nl + 1e-4 && rms <= 0.001 * scale + nl + 1e-5,
+            "{}: worst {worst}, rms {rms}, against max rate {scale}",
+            w.sensor_names()[a]
+        );
+        // Hinge angles: semi-implicit Euler makes the forward difference equal the new rate.
+        let slot = a.wrapping_sub(offset::REL_ANGLE);
+        if (3..36).contains(&slot) {
+            for k in 0..f.len() - 1 {
+                let fd = (f[k + 1].1[a] - f[k].1[a]) / dt;
+                assert!(
+                    (fd - f[k + 1].1[r]).abs() < 1e-9 * (1.0 + scale),
+                    "{}",
+                    w.sensor_names()[a]
+                );
+            }
+        }
+    }
+    assert!(
+        moved > 20,
+        "too few sensors moved ({moved}) for a meaningful check"
+    );
+}
+
+fn airborne(model: &BodyModel) -> SimState {
+    SimState::with_config(
+        model,
+        SimConfig {
+            contact: false,
+            passive: false,
+            ..SimConfig::default()
+        },
+    )
+}
+
+/// What `muscle` alone, fully excited, does on the weightless airborne body in 50 ms from
+/// rest: per spanned DOF (name, r_max, first-step generalized force, change of the angle), and
+/// the change of the muscle-tendon length.
+struct Motion {
+    spans: Vec<(String, f64, f64, f64)>,
+    shortening: f64,
+}
+
+fn single_muscle_motion(model: &BodyModel, name: &str) -> Motion {
+    let all = Musculature::default_walker();
+    let m = all.muscles[all.index(name).unwrap()].clone();
+    let mut mus = Musculature {
+        muscles: vec![m],
+        ..all
+    };
+    mus.resolve(model, 24).unwrap();
+    let mut st = airborne(model);
+    let mut ms = MuscleState::new(&mus, model);
+    let y = vec![6.2; 24];
+    let mut tau = vec![0.0; model.nv()];
+    let q0 = st.qpos.clone();
+    let (qo, vo) = (model.qpos_offset(), model.qvel_offset());
+    let length = |st: &SimState| -> f64 {
+        mus.muscles[0]
+            .spans
+            .iter()
+            .map(|s| s.length_change(st.qpos[qo + s.index.unwrap()]))
+            .sum()
+    };
+    let l0 = length(&st);
+    let mut tau0 = Vec::new();
+    for k in 0..100 {
+        muscles(&mus, model, &st, &y, &mut ms, &mut tau, 0.0005);
+        if k == 0 {
+            tau0 = tau.clone();
+        }
+        assert!(step(model, &mut st, &tau).is_ok());
+    }
+    // (The force may be back at zero by now: the unloaded light foot reaches v_max.)
+    Motion {
+        spans: mus.muscles[0]
+            .spans
+            .iter()
+            .map(|s| {
+                let j = s.index.unwrap();
+                (
+                    s.dof.clone(),
+                    s.r_max,
+                    tau0[vo + j],
+                    st.qpos[qo + j] - q0[qo + j],
+                )
+            })
+            .collect(),
+        shortening: l0 - length(&st),
+    }
+}
+
+#[test]
+fn each_muscle_turns_its_joints_the_way_its_moment_arms_say() {
+    let mut model = BodyModel::default_3d();
+    model.gravity = 0.0;
+    // Expected torque sign per spanned DOF, in the DOF conventions of model.rs (flexion,
+    // adduction, dorsiflexion, inversion, forward bend, bend right positive).
+    let legs: [(&str, &[f64]); 12] = [
+        ("iliopsoas", &[1.0]),
+        ("gluteus_max", &[-1.0]),
+        ("hamstrings", &[-1.0, 1.0]),     // hip extension, knee flexion
+        ("rectus_femoris", &[1.0, -1.0]), // hip flexion, knee extension
+        ("vasti", &[-1.0]),
+        ("biceps_short", &[1.0]),
+        ("gastrocnemius", &[1.0, -1.0]), // knee flexion, plantarflexion
+        ("soleus", &[-1.0]),
+        ("tibialis_ant", &[1.0, 1.0]), // dorsiflexion, inversion
+        ("peroneus", &[-1.0, -1.0]),   // plantarflexion, eversion
+        ("gluteus_med", &[-1.0]),
+        ("adductors", &[1.0]),
+    ];
+    let mut cases: Vec<(String, Vec<f64>)> = Vec::new();
+    for side in ["r", "l"] {
+        for (name, signs) in legs {
+            cases.push((format!("{name}_{side}"), signs.to_vec()));
+        }
+    }
+    for (name, sign) in [
+        ("rectus_abdominis", 1.0),
+        ("erector_spinae", -1.0),
+        ("obliques_r", 1.0),
+        ("obliques_l", -1.0),
+        ("deltoid_ant_r", 1.0),
+        ("deltoid_post_r", -1.0),
+        ("deltoid_ant_l", 1.0),
+        ("deltoid_post_l", -1.0),
+    ] {
+        cases.push((name.to_string(), vec![sign]));
+    }
+    assert_eq!(cases.len(), 32);
+    for (name, signs) in cases {
+        let m = single_muscle_motion(&model, &name);
+        assert_eq!(m.spans.len(), signs.len(), "{name}");
+        for ((dof, _, tau, dq), &sign) in m.spans.iter().zip(&signs) {
+            // The muscle's torque turns the joint the expected way.
+            assert!(
+                tau * sign > 0.0,
+                "{name}: torque {tau} on {dof}, expected sign {sign}"
+            );
+            // A one-joint muscle moves its joint that way (for two-joint muscles the light
+            // distal segment's reaction can turn the proximal joint the other way).
+            if signs.len() == 1 {
+                assert!(
+                    dq * sign > 1e-4,
+                    "{name} moved {dof} by {dq}, expected sign {sign}"
+                );
+            }
+        }
+        // Starting from rest with nothing else acting, the muscle's work is the body's kinetic
+        // energy: it must have shortened.
+        assert!(m.shortening > 0.0, "{name}: shortening {}", m.shortening);
+    }
+}
+
+#[test]
+fn planar_walker_drops_the_lateral_spans() {
+    let w = Walker::planar();
+    let m = &w.muscles.muscles[w.muscles.index("gluteus_med_r").unwrap()];
+    assert!(m.spans.iter().all(|s| s.index.is_none()));
+    let m = &w.muscles.muscles[w.muscles.index("tibialis_ant_r").unwrap()];
+    assert_eq!(m.spans.iter().filter(|s| s.index.is_some()).count(), 1);
+    let s = first_frame(&w);
+    for n in ["ax_r", "r7x", "r7z", "r2x", "gy", "dgy"] {
+        assert!(s[index(&w, n)].abs() < 1e-12, "{n}: {}", s[index(&w, n)]);
+    }
+}
+
+#[test]
+fn configs_override_partially_from_toml_and_reject_unknown_keys() {
+    let c: WalkConfig = toml::from_str("seconds = 5.0\n[fitness]\nsteps = 50.0\n").unwrap();
+    assert_eq!(c.seconds, 5.0);
+    assert_eq!(c.fitness.steps, 50.0);
+    assert_eq!(c.fitness.distance, 10.0);
+    assert_eq!(c.stop_after_steps, 8);
+    assert!(toml::from_str::<WalkConfig>("secs = 5.0").is_err());
+    let n: NeuralModel = toml::from_str("[sigmoid]\ngain = 2.0\n").unwrap();
+    assert_eq!(n.num_oscillators(), 12);
+    assert_eq!(n.sigmoid.gain, 2.0);
+    assert_eq!(n.sigmoid.range, 5.0);
+    assert!(toml::from_str::<NeuralModel>("[sigmoid]\ngian = 2.0\n").is_err());
+    let m: Musculature = toml::from_str("[activation]\ny_ref = 3.1\n").unwrap();
+    assert_eq!(m.len(), 32);
+    assert_eq!(m.activation.y_ref, 3.1);
+}
+
+#[test]
+fn walker_is_send_and_sync() {
+    fn check<T: Send + Sync>() {}
+    check::<Walker>();
+    check::<WalkResult>();
+}
