@@ -28,11 +28,13 @@ struct TypedTail {
     walk: Option<WalkConfig>,
 }
 
-/// The tail [`tail_toml`] writes.
+/// The tail [`tail_toml`] writes; absent parts are left out.
 #[derive(Serialize)]
 struct TailOut<'a> {
-    neural: &'a NeuralModel,
-    walk: &'a WalkConfig,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    neural: Option<&'a NeuralModel>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    walk: Option<&'a WalkConfig>,
 }
 
 /// Apply `params` (from the file `origin`) to `walker` and `cfg`: the walker with the tail's
@@ -119,10 +121,15 @@ fn merge(base: &mut toml::Value, over: &toml::Value) {
     }
 }
 
-/// The oscillator and walk parameters as a controller-file tail (`[neural]` and `[walk]`
-/// tables), so a file written by the GP reproduces its walk without the run's configuration
-/// (muscles and initial posture are left out: they are long and rarely changed; a run that
-/// changes them should append its own `[muscles]` / `[initial]` tables).
-pub fn tail_toml(neural: &NeuralModel, cfg: &WalkConfig) -> Result<String, String> {
-    toml::to_string(&TailOut { neural, walk: cfg }).map_err(|e| e.to_string())
+/// Parameters as a controller-file tail: a `[neural]` table (with its `[[neural.oscillators]]`
+/// and sub-tables) and/or a `[walk]` table (with `[walk.fitness]`, `[walk.fall]`,
+/// `[walk.steps]`), so a file written by the GP reproduces its walk without the run's
+/// configuration. Use this rather than `toml::to_string(&cfg)` under a `[walk]` line: that
+/// would write the sub-tables as top-level `[fitness]`, `[fall]`, which the parser rejects.
+/// Muscles and initial posture are not offered: they are long and rarely changed.
+pub fn tail_toml(
+    neural: Option<&NeuralModel>,
+    walk: Option<&WalkConfig>,
+) -> Result<String, String> {
+    toml::to_string(&TailOut { neural, walk }).map_err(|e| e.to_string())
 }

@@ -101,7 +101,8 @@ fn the_written_tail_reads_back_to_the_same_parameters() {
     cfg.fitness.distance = 0.1 + 0.2; // Not exactly representable in short decimal.
     let mut neural = w.neural.clone();
     neural.oscillators[3].tau = 0.041;
-    let tail = tail_toml(&neural, &cfg).unwrap();
+    let tail = tail_toml(Some(&neural), Some(&cfg)).unwrap();
+    assert!(tail.contains("[walk.fitness]"), "{tail}");
     let prims = &WalkProblem::paper_primitives(&w, (-1.0, 1.0))[0];
     let zero = vec![gp_core::Tree::leaf(gp_core::NodeKind::Const(0.0)); 12];
     let text = write_ctl(&zero, prims, &["round trip".into()], Some(&tail));
@@ -110,4 +111,24 @@ fn the_written_tail_reads_back_to_the_same_parameters() {
     let w2 = apply_params(c.params.as_ref().unwrap(), "rt.ctl", &w, &mut read).unwrap();
     assert_eq!(read, cfg);
     assert_eq!(w2.neural, neural);
+    // The walk alone, as `evobiped evolve` writes it into best.ctl.
+    let tail = tail_toml(None, Some(&cfg)).unwrap();
+    assert!(!tail.contains("[neural"), "{tail}");
+    let text = write_ctl(&zero, prims, &[], Some(&tail));
+    let c = parse_ctl(&text, "rt.ctl", w.sensor_names(), 12).unwrap();
+    let mut read = WalkConfig::default();
+    apply_params(c.params.as_ref().unwrap(), "rt.ctl", &w, &mut read).unwrap();
+    assert_eq!(read, cfg);
+}
+
+#[test]
+fn walk_config_serialized_under_a_bare_walk_line_is_rejected() {
+    // `[walk]` + toml::to_string(&cfg) puts the sub-tables at the top level: the parser names
+    // the first of them, so such a file is caught, not silently misread.
+    let tail = format!(
+        "[walk]\n{}",
+        toml::to_string(&WalkConfig::default()).unwrap()
+    );
+    let err = apply(&tail).unwrap_err();
+    assert!(err.to_string().contains("unknown field `fitness`"), "{err}");
 }
