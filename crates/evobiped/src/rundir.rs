@@ -121,9 +121,10 @@ impl RunDir {
         if !p.exists() {
             return Ok(None);
         }
+        // The error already names the file and the problem; say what happens to it.
         Checkpoint::load(&p)
             .map(Some)
-            .with_context(|| "refusing to resume (the file is left as it is)".to_string())
+            .map_err(|e| anyhow::anyhow!("{e}; refusing to resume (the file is left as it is)"))
     }
 
     /// Save a finished generation: checkpoint, then statistics, then the best controller.

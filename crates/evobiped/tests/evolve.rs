@@ -1,0 +1,436 @@
+//! `evobiped evolve` end to end on the walking evaluation: the run folder, bit-exact
+//! reproducibility across thread counts, resume after SIGKILL, damaged checkpoints, bad input,
+//! and evolving one network with the others fixed from a controller file.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+const BIN: &str = env!("CARGO_BIN_EXE_evobiped");
+
+fn configs() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs")
+}
+
+/// A fresh, empty scratch folder for one test.
+fn scratch(name: &str) -> PathBuf {
+    let p = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("evolve-{name}"));
+    let _ = std::fs::remove_dir_all(&p);
+    std::fs::create_dir_all(&p).unwrap();
+    p
+}
+
+fn evolve(args: &[&str]) -> Output {
+    Command::new(BIN)
+        .arg("evolve")
+        .args(args)
+        .env("EVOBIPED_LOG", "warn")
+        .output()
+        .expect("run evobiped")
+}
+
+fn ok(out: &Output) {
+    assert!(
+        out.status.success(),
+        "evobiped failed: {}\n{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+/// The run's stderr, checked to be a failure.
+fn fails(out: &Output) -> String {
+    assert!(
+        !out.status.success(),
+        "expected failure, got success: {}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+fn read(p: &Path) -> String {
+    std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
+fn smoke() -> String {
+    configs().join("smoke.toml").display().to_string()
+}
+
+#[test]
+fn smoke_run_writes_the_run_folder_and_is_independent_of_threads() {
+    let dir = scratch("smoke");
+    let (a, b) = (dir.join("t1"), dir.join("t2"));
+    let cfg = smoke();
+    ok(&evolve(&[
+        "--config",
+        &cfg,
+        "--out",
+        a.to_str().unwrap(),
+        "--threads",
+        "1",
+    ]));
+    ok(&evolve(&[
+        "--config",
+        &cfg,
+        "--out",
+        b.to_str().unwrap(),
+        "--threads",
+        "2",
+    ]));
+    for f in [
+        "run.json",
+        "config.toml",
+        "checkpoint.bin",
+        "stats.jsonl",
+        "best.ctl",
+        "timings.jsonl",
+    ] {
+        assert!(a.join(f).is_file(), "{f} missing");
+    }
+    let stats = read(&a.join("stats.jsonl"));
+    let lines: Vec<serde_json::Value> = stats
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    // smoke.toml: generations = 3, so generations 0..=3 unless a group walked 8 steps.
+    assert!(!lines.is_empty() && lines.len() <= 4);
+    for (g, l) in lines.iter().enumerate() {
+        assert_eq!(l["generation"], g as u64);
+        for key in [
+            "best_fitness",
+            "best_steps",
+            "best_distance",
+            "mean_fitness",
+            "mean_size",
+        ] {
+            assert!(l[key].is_number(), "{key} in {l}");
+        }
+        assert_eq!(l["positions"].as_array().unwrap().len(), 12);
+    }
+    // Same bits whatever the thread count; only the timings differ.
+    assert_eq!(stats, read(&b.join("stats.jsonl")));
+    assert_eq!(read(&a.join("best.ctl")), read(&b.join("best.ctl")));
+    assert_eq!(read(&a.join("config.toml")), read(&b.join("config.toml")));
+    // best.ctl is a controller file for the walker's sensors, and its best fitness is the
+    // maximum over the statistics.
+    let walker = biped_sim::walk::Walker::planar();
+    let ctl = walker::ctl::parse_ctl(
+        &read(&a.join("best.ctl")),
+        "best.ctl",
+        walker.sensor_names(),
+        walker.num_oscillators(),
+    )
+    .unwrap();
+    assert_eq!(ctl.networks.len(), 12);
+    let best = lines
+        .iter()
+        .map(|l| l["best_fitness"].as_f64().unwrap())
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert!(read(&a.join("best.ctl")).contains(&format!("fitness {best}")));
+}
+
+#[test]
+fn resume_after_sigkill_equals_an_uninterrupted_run() {
+    let dir = scratch("resume");
+    let cfg = smoke();
+    let sets = [
+        "--set",
+        "gp.population_size=24",
+        "--set",
+        "gp.generations=8",
+        "--set",
+        "walk.seconds=1.0",
+    ];
+    let whole = dir.join("whole");
+    let mut args = vec!["--config", cfg.as_str(), "--out", whole.to_str().unwrap()];
+    args.extend(sets);
+    ok(&evolve(&args));
+    let total = read(&whole.join("stats.jsonl")).lines().count();
+    assert!(total >= 4, "the run should last several generations");
+
+    let cut = dir.join("cut");
+    let mut args = vec![
+        "evolve",
+        "--config",
+        cfg.as_str(),
+        "--out",
+        cut.to_str().unwrap(),
+    ];
+    args.extend(sets);
+    let mut child = Command::new(BIN)
+        .args(&args)
+        .env("EVOBIPED_LOG", "warn")
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    // Kill it (SIGKILL) as soon as two generations are saved: it is then inside the next one.
+    let start = Instant::now();
+    loop {
+        let done = std::fs::read_to_string(cut.join("stats.jsonl"))
+            .map(|s| s.lines().count())
+            .unwrap_or(0);
+        if done >= 2 {
+            break;
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "run made no progress"
+        );
+        std::thread::sleep(Duration::from_millis(2));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    let partial = read(&cut.join("stats.jsonl")).lines().count();
+    assert!(partial < total, "the run finished before it was killed");
+    // A new run into the same folder is refused; --resume continues it.
+    let again = evolve(&["--config", &cfg, "--out", cut.to_str().unwrap()]);
+    assert!(fails(&again).contains("already holds a run"));
+    ok(&evolve(&["--resume", cut.to_str().unwrap()]));
+    assert_eq!(
+        read(&cut.join("stats.jsonl")),
+        read(&whole.join("stats.jsonl"))
+    );
+    assert_eq!(read(&cut.join("best.ctl")), read(&whole.join("best.ctl")));
+    assert_eq!(
+        std::fs::read(cut.join("checkpoint.bin")).unwrap(),
+        std::fs::read(whole.join("checkpoint.bin")).unwrap()
+    );
+}
+
+#[test]
+fn damaged_or_foreign_checkpoints_are_refused_and_left_alone() {
+    let dir = scratch("damaged");
+    let run = dir.join("run");
+    ok(&evolve(&[
+        "--config",
+        &smoke(),
+        "--out",
+        run.to_str().unwrap(),
+    ]));
+    let ck = run.join("checkpoint.bin");
+    let good = std::fs::read(&ck).unwrap();
+    let stats = read(&run.join("stats.jsonl"));
+    let check = |bytes: Vec<u8>, expect: &str| {
+        std::fs::write(&ck, &bytes).unwrap();
+        let err = fails(&evolve(&["--resume", run.to_str().unwrap()]));
+        assert!(err.contains(expect), "expected `{expect}` in: {err}");
+        assert!(err.contains("checkpoint.bin"), "file not named: {err}");
+        assert_eq!(
+            std::fs::read(&ck).unwrap(),
+            bytes,
+            "checkpoint was overwritten"
+        );
+        assert_eq!(read(&run.join("stats.jsonl")), stats);
+    };
+    let mut flipped = good.clone();
+    let mid = good.len() / 2;
+    flipped[mid] ^= 0x40;
+    check(flipped, "checksum");
+    check(good[..good.len() - 100].to_vec(), "truncated");
+    let mut other_version = good.clone();
+    other_version[16..20].copy_from_slice(&99u32.to_le_bytes());
+    check(other_version, "version 99");
+    check(b"not a checkpoint at all, just text".to_vec(), "magic");
+}
+
+#[test]
+fn bad_input_is_named_and_writes_nothing() {
+    let dir = scratch("bad");
+    let out = dir.join("out");
+    let o = out.to_str().unwrap();
+    let cfg = smoke();
+    let write = |name: &str, text: &str| {
+        let p = dir.join(name);
+        std::fs::write(&p, text).unwrap();
+        p.display().to_string()
+    };
+    let cases: Vec<(Vec<String>, &str)> = vec![
+        (
+            vec![
+                "--config".into(),
+                write("a.toml", "[gp]\npopulaton_size = 5\n"),
+            ],
+            "populaton_size",
+        ),
+        (
+            vec![
+                "--config".into(),
+                write("b.toml", "[gp]\nmutation_prob = -0.1\n"),
+            ],
+            "gp.mutation_prob",
+        ),
+        (
+            vec![
+                "--config".into(),
+                write("c.toml", "[gp]\ncrossover_prob = 0.5\n"),
+            ],
+            "gp.crossover_prob",
+        ),
+        (
+            vec![
+                "--config".into(),
+                cfg.clone(),
+                "--set".into(),
+                "gp.max_depth=0".into(),
+            ],
+            "gp.max_depth",
+        ),
+        (
+            vec![
+                "--config".into(),
+                cfg.clone(),
+                "--set".into(),
+                "gp.populaton=3".into(),
+            ],
+            "populaton",
+        ),
+        (
+            vec![
+                "--config".into(),
+                cfg.clone(),
+                "--set".into(),
+                "walk.seconds=-1".into(),
+            ],
+            "walk.seconds",
+        ),
+        (
+            vec![
+                "--config".into(),
+                cfg.clone(),
+                "--set".into(),
+                "wlak.seconds=1".into(),
+            ],
+            "wlak",
+        ),
+        (
+            vec!["--config".into(), write("d.toml", "[walk]\nsecs = 2\n")],
+            "secs",
+        ),
+        (vec!["--config".into(), write("e.toml", "[gp\n")], "e.toml"),
+        (
+            vec![
+                "--config".into(),
+                dir.join("missing.toml").display().to_string(),
+            ],
+            "missing.toml",
+        ),
+        (
+            vec![
+                "--config".into(),
+                write(
+                    "f.toml",
+                    "[problem]\nfixed_from = \"nope.ctl\"\nevolve = [\"f0\"]\n",
+                ),
+            ],
+            "nope.ctl",
+        ),
+        (
+            vec![
+                "--config".into(),
+                write(
+                    "g.toml",
+                    "[problem]\nfixed_from = \"x.ctl\"\nevolve = [\"f1\"]\n",
+                ),
+            ],
+            "f1",
+        ),
+    ];
+    for (args, expect) in cases {
+        let mut a: Vec<&str> = args.iter().map(String::as_str).collect();
+        a.extend(["--out", o]);
+        let err = fails(&evolve(&a));
+        assert!(
+            err.contains(expect),
+            "{args:?}: expected `{expect}` in: {err}"
+        );
+        assert!(!err.contains("panicked"), "{err}");
+        assert!(!out.exists(), "{args:?} created the run folder");
+    }
+    let err = fails(&evolve(&[
+        "--resume",
+        dir.join("nothing").to_str().unwrap(),
+    ]));
+    assert!(
+        err.contains("nothing") && err.contains("run folder"),
+        "{err}"
+    );
+    // --resume takes the run's own configuration.
+    let err = fails(&evolve(&["--resume", o, "--config", &cfg]));
+    assert!(err.contains("--config"), "{err}");
+}
+
+#[test]
+fn builtin_default_is_quick_toml() {
+    let dir = scratch("default");
+    let out = dir.join("run");
+    ok(&evolve(&[
+        "--out",
+        out.to_str().unwrap(),
+        "--set",
+        "gp.population_size=4",
+        "--set",
+        "gp.generations=0",
+        "--set",
+        "walk.seconds=0.2",
+    ]));
+    let resolved: toml::Table = toml::from_str(&read(&out.join("config.toml"))).unwrap();
+    let quick: toml::Table = toml::from_str(&read(&configs().join("quick.toml"))).unwrap();
+    assert_eq!(resolved["gp"]["max_depth"], quick["gp"]["max_depth"]);
+    assert_eq!(resolved["problem"]["body"], quick["problem"]["body"]);
+    assert_eq!(resolved["gp"]["population_size"].as_integer(), Some(4));
+    assert_eq!(read(&out.join("stats.jsonl")).lines().count(), 1);
+}
+
+#[test]
+fn one_network_evolves_the_others_come_from_the_controller_file() {
+    let dir = scratch("fixed");
+    let walker = biped_sim::walk::Walker::planar();
+    let names = walker.sensor_names();
+    // Eleven fixed networks of our own; f0 is a placeholder the GP replaces.
+    let mut text = String::from("# test reference\n");
+    for k in 0..12 {
+        let expr = match k {
+            0 => "0.0".to_string(),
+            _ => format!("(* {}.25 {})", k, names[(7 * k) % names.len()]),
+        };
+        text.push_str(&format!("f{} = {expr}\n", 2 * k));
+    }
+    std::fs::create_dir_all(dir.join("sub")).unwrap();
+    std::fs::write(dir.join("sub/ref.ctl"), &text).unwrap();
+    let cfg = dir.join("sub/waist.toml");
+    std::fs::write(
+        &cfg,
+        "[problem]\nbody = \"planar\"\nfixed_from = \"ref.ctl\"\nevolve = [\"f0\"]\n\
+         [gp]\npopulation_size = 8\ngenerations = 2\nmax_depth = 5\ninit_depth_max = 3\n\
+         [walk]\nseconds = 0.3\n",
+    )
+    .unwrap();
+    let out = dir.join("run");
+    ok(&evolve(&[
+        "--config",
+        cfg.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]));
+    let parse = |src: &str, origin: &str| {
+        walker::ctl::parse_ctl(src, origin, names, walker.num_oscillators()).unwrap()
+    };
+    let reference = parse(&text, "ref.ctl");
+    let best = parse(&read(&out.join("best.ctl")), "best.ctl");
+    for k in 1..12 {
+        assert!(
+            best.networks[k].bit_eq(&reference.networks[k]),
+            "f{} was not kept fixed",
+            2 * k
+        );
+    }
+    // Only position 0 varies in the population.
+    let last: serde_json::Value =
+        serde_json::from_str(read(&out.join("stats.jsonl")).lines().last().unwrap()).unwrap();
+    let positions = last["positions"].as_array().unwrap();
+    for p in &positions[1..] {
+        assert_eq!(p["distinct"].as_f64().unwrap(), 1.0 / 8.0);
+    }
+    assert!(positions[0]["distinct"].as_f64().unwrap() > 1.0 / 8.0);
+}
