@@ -346,8 +346,9 @@ pub fn best_ctl(session: &Session) -> String {
         ),
         format!("config hash {:016x}", session.config.hash()),
     ];
-    let walk = toml::to_string(&session.config.walk).expect("walk settings serialize");
-    let tail = format!("[walk]\n{walk}");
+    // The [walk] tail makes the file reproduce its walk without the run's configuration.
+    let tail = walker::params::tail_toml(None, Some(&session.config.walk))
+        .expect("walk settings serialize");
     walker::ctl::write_ctl(&best.group.trees, prims, &header, Some(&tail))
 }
 

@@ -127,6 +127,16 @@ fn smoke_run_writes_the_run_folder_and_is_independent_of_threads() {
         .map(|l| l["best_fitness"].as_f64().unwrap())
         .fold(f64::NEG_INFINITY, f64::max);
     assert!(read(&a.join("best.ctl")).contains(&format!("fitness {best}")));
+    // `evobiped simulate` walks best.ctl (its [walk] tail carries the run's walk settings) to
+    // the same fitness.
+    let sim = Command::new(BIN)
+        .args(["simulate", "--body", "planar", "--json", "--controller"])
+        .arg(a.join("best.ctl"))
+        .output()
+        .unwrap();
+    ok(&sim);
+    let walked: serde_json::Value = serde_json::from_slice(&sim.stdout).unwrap();
+    assert_eq!(walked["fitness"].as_f64().unwrap(), best);
 }
 
 #[test]
