@@ -8,7 +8,10 @@
 //! bit-identical to evaluating each tree with [`Tree::eval`] (tape invariant, tested here too).
 //!
 //! Non-finite outputs are passed on unchanged: what a NaN or an infinite feedback means is the
-//! simulator's decision, not this crate's (`biped_sim::neural::Sigmoid::apply`: `sig(NaN) = 0`, so a NaN network output acts as no feedback for that step; `sig(+-inf) = +-range`; the walk then goes on). This is tested below so that a change there is noticed here.
+//! simulator's decision, not this crate's. Today biped-sim's `neural::Sigmoid::apply` maps
+//! `sig(NaN) = 0`, so a NaN network output acts as no feedback for that step, and
+//! `sig(+-inf) = +-range`; the walk goes on either way. `tests/problem.rs`
+//! (`nan_feedback_acts_as_no_feedback`) pins this, so a change there is noticed here.
 
 use biped_sim::Feedback;
 use gp_core::tape::{GroupTape, TapeScratch};
