@@ -21,5 +21,11 @@ fn main() {
             "{name}: {} steps: walk {:.3} us/step, body step {:.3} us/step, neuro-muscular + sensors {:.3} us/step, ratio walk/body {:.3}",
             b.steps, b.us_per_step_walk, b.us_per_body_step, b.us_per_neuromuscular, b.ratio
         );
+        let stages: Vec<String> = b
+            .stages_us
+            .iter()
+            .map(|(n, t)| format!("{n} {t:.3}"))
+            .collect();
+        println!("{name}: stages (us/step, timed run): {}", stages.join(", "));
     }
 }

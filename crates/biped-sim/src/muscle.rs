@@ -26,8 +26,10 @@
 //! The slope of `f_V` at zero velocity (6 concentric, 19 eccentric with the default constants)
 //! makes an activated muscle a stiff damper: the soleus alone gives the light foot a damping of
 //! several hundred N m s/rad, far beyond what explicit integration at 0.5 ms can carry (the
-//! foot's articulated inertia is about 0.006 kg m^2, so the explicit limit is about 24 N m
-//! s/rad). The velocity-dependent part of the torque on each DOF, `tau_v,j = sum r_j (F - F_0)`
+//! foot's articulated inertia is about 0.007 kg m^2, so the explicit limit is about 29 N m
+//! s/rad; explicitly integrated, fully co-activated ankle muscles make the airborne foot chatter
+//! at about 1.8 rad/s instead of resting, the force-velocity saturation bounding the
+//! instability; test `muscle_damping_on_the_light_foot_needs_the_implicit_factor`). The velocity-dependent part of the torque on each DOF, `tau_v,j = sum r_j (F - F_0)`
 //! with `F_0` the force at zero fibre velocity, is therefore applied as
 //! `tau_v,j / (1 + dt D_j / I_j)`, with `D_j = sum r_j^2 dF/dl'` the DOF's muscle damping and
 //! `I_j` its articulated inertia from the previous step's ABA: the implicit-Euler response of a
@@ -125,8 +127,14 @@ impl MuscleCurves {
     /// Active force-length factor at normalised fibre length `l = l_ce / l_opt` (1 at `l = 1`).
     #[inline]
     pub fn force_length(&self, l: f64) -> f64 {
+        self.force_length_ln_c(l, self.c.ln())
+    }
+
+    /// [`MuscleCurves::force_length`] with `ln(c)` computed by the caller (once per stage).
+    #[inline]
+    pub fn force_length_ln_c(&self, l: f64, ln_c: f64) -> f64 {
         let x = ((l - 1.0) / self.width).abs();
-        (self.c.ln() * x * x * x).exp()
+        (ln_c * x * x * x).exp()
     }
 
     /// Force-velocity factor at normalised fibre velocity `v = v_ce / (v_max l_opt)` (negative =
@@ -143,6 +151,28 @@ impl MuscleCurves {
             // Eccentric (Geyer & Herr 2010): N + (N - 1) (v - 1) / (7.56 K v + 1); continuous
             // at 0 (it gives N - (N - 1) = 1).
             n + (n - 1.0) * (v - 1.0) / (7.56 * k * v + 1.0)
+        }
+    }
+
+    /// [`MuscleCurves::force_velocity`] and [`MuscleCurves::force_velocity_slope`] together
+    /// (one division shared).
+    #[inline]
+    pub fn force_velocity_and_slope(&self, v: f64) -> (f64, f64) {
+        let k = self.shape_factor;
+        let n = self.eccentric_factor;
+        if v < 0.0 {
+            if v <= -1.0 {
+                (0.0, 0.0)
+            } else {
+                let inv = 1.0 / (1.0 - k * v);
+                ((1.0 + v) * inv, (1.0 + k) * inv * inv)
+            }
+        } else {
+            let inv = 1.0 / (7.56 * k * v + 1.0);
+            (
+                n + (n - 1.0) * (v - 1.0) * inv,
+                (n - 1.0) * (1.0 + 7.56 * k) * inv * inv,
+            )
         }
     }
 
@@ -240,6 +270,9 @@ pub struct Span {
     /// (the planar body's lateral DOFs).
     #[serde(skip)]
     pub index: Option<usize>,
+    /// `sin(q_ref - q_max)` for a cosine arm, cached by [`Musculature::resolve`].
+    #[serde(skip)]
+    sin_ref: f64,
 }
 
 impl Span {
@@ -249,6 +282,19 @@ impl Span {
         match self.shape {
             ArmShape::Constant => self.r_max,
             ArmShape::Cosine { q_max } => self.r_max * (q - q_max).cos(),
+        }
+    }
+
+    /// Length change and moment arm at `q` in one evaluation (one `sin_cos`): `(dl, r)`, m.
+    /// Needs the span resolved ([`Musculature::resolve`]).
+    #[inline]
+    pub fn eval(&self, q: f64) -> (f64, f64) {
+        match self.shape {
+            ArmShape::Constant => (-self.r_max * (q - self.q_ref), self.r_max),
+            ArmShape::Cosine { q_max } => {
+                let (sn, cs) = (q - q_max).sin_cos();
+                (-self.r_max * (sn - self.sin_ref), self.r_max * cs)
+            }
         }
     }
 
@@ -295,6 +341,9 @@ pub struct Musculature {
     pub activation: ActivationMapping,
     /// The muscles.
     pub muscles: Vec<Muscle>,
+    /// Apply the velocity-dependent torque through the implicit-damping factor (module doc).
+    /// Default true; false gives the plain explicit Hill torque (unstable on the light feet).
+    pub stabilize_damping: bool,
 }
 
 impl Default for Musculature {
@@ -304,12 +353,24 @@ impl Default for Musculature {
 }
 
 fn span(dof: &str, r_max: f64, shape: ArmShape, q_ref: f64) -> Span {
-    Span {
+    let mut s = Span {
         dof: dof.to_string(),
         r_max,
         shape,
         q_ref,
         index: None,
+        sin_ref: 0.0,
+    };
+    s.cache();
+    s
+}
+
+impl Span {
+    fn cache(&mut self) {
+        self.sin_ref = match self.shape {
+            ArmShape::Constant => 0.0,
+            ArmShape::Cosine { q_max } => (self.q_ref - q_max).sin(),
+        };
     }
 }
 
@@ -483,6 +544,7 @@ impl Musculature {
             curves: MuscleCurves::default(),
             activation: ActivationMapping::default(),
             muscles,
+            stabilize_damping: true,
         }
     }
 
@@ -564,6 +626,7 @@ impl Musculature {
                     ));
                 }
                 s.index = body.dof_index(&s.dof);
+                s.cache();
                 if s.index.is_none() && body.root == crate::model::RootKind::Free {
                     return Err(format!(
                         "muscles[{i}] ({}).spans[{k}].dof: the body has no DOF `{}`",
@@ -589,6 +652,10 @@ pub struct MuscleState {
     pub shortening_velocity: Vec<f64>,
     /// Positive mechanical work done by all muscles since the reset, J (written by [`muscles`]).
     pub positive_work: f64,
+    /// Scratch: each span's moment arm this step (m), muscle by muscle, and where each
+    /// muscle's spans start in it.
+    arm: Vec<f64>,
+    span_start: Vec<usize>,
     /// Scratch per joint DOF: static torque, velocity torque, damping.
     tau_static: Vec<f64>,
     tau_vel: Vec<f64>,
@@ -606,6 +673,16 @@ impl MuscleState {
             fibre_length: vec![1.0; n],
             shortening_velocity: vec![0.0; n],
             positive_work: 0.0,
+            arm: vec![0.0; mus.muscles.iter().map(|m| m.spans.len()).sum()],
+            span_start: mus
+                .muscles
+                .iter()
+                .scan(0, |acc, m| {
+                    let start = *acc;
+                    *acc += m.spans.len();
+                    Some(start)
+                })
+                .collect(),
             tau_static: vec![0.0; nd],
             tau_vel: vec![0.0; nd],
             damping: vec![0.0; nd],
@@ -642,6 +719,8 @@ pub fn muscles(
     ms.tau_vel.iter_mut().for_each(|x| *x = 0.0);
     ms.damping.iter_mut().for_each(|x| *x = 0.0);
     let k_act = dt / c.tau_activation;
+    let ln_c = c.c.ln();
+    let m_start = &ms.span_start;
     let mut power = 0.0;
     for (i, m) in mus.muscles.iter().enumerate() {
         // 1-2. Excitation and activation dynamics.
@@ -651,30 +730,32 @@ pub fn muscles(
         // 3. Muscle-tendon length change and velocity from the spanned joints.
         let mut dl = 0.0;
         let mut ldot = 0.0;
-        for s in &m.spans {
+        let arms = &mut ms.arm[m_start[i]..m_start[i] + m.spans.len()];
+        for (s, arm) in m.spans.iter().zip(arms.iter_mut()) {
             if let Some(j) = s.index {
-                let q = st.qpos[qo + j];
-                dl += s.length_change(q);
-                ldot -= s.arm(q) * st.qvel[vo + j];
+                let (d, r) = s.eval(st.qpos[qo + j]);
+                dl += d;
+                ldot -= r * st.qvel[vo + j];
+                *arm = r;
             }
         }
         // 4. Fibre state and force (rigid tendon).
         let l = 1.0 + m.rho * dl / m.l_opt;
         let v = m.rho * ldot / (m.v_max * m.l_opt);
-        let fl = c.force_length(l);
+        let fl = c.force_length_ln_c(l, ln_c);
         let fpe = c.passive(l);
         let f0 = m.f_max * (a * fl + fpe);
-        let f = m.f_max * (a * fl * c.force_velocity(v) + fpe);
+        let (fv, slope) = c.force_velocity_and_slope(v);
+        let f = m.f_max * (a * fl * fv + fpe);
         // dF/dl' (N s/m): the muscle's damping along its own length.
-        let dfdl = m.f_max * a * fl * c.force_velocity_slope(v) * m.rho / (m.v_max * m.l_opt);
+        let dfdl = m.f_max * a * fl * slope * m.rho / (m.v_max * m.l_opt);
         ms.force[i] = f;
         ms.fibre_length[i] = l;
         ms.shortening_velocity[i] = -ldot;
         power += (f * -ldot).max(0.0);
         // 5. Joint torques.
-        for s in &m.spans {
+        for (s, &r) in m.spans.iter().zip(&ms.arm[m_start[i]..]) {
             if let Some(j) = s.index {
-                let r = s.arm(st.qpos[qo + j]);
                 ms.tau_static[j] += r * f0;
                 ms.tau_vel[j] += r * (f - f0);
                 ms.damping[j] += r * r * dfdl;
@@ -686,7 +767,11 @@ pub fn muscles(
     for j in 0..body.dofs.len() {
         // Implicit-Euler response of the muscle damping on the DOF's articulated inertia
         // (module doc); dinv is 0 before the first ABA, which leaves the plain torque.
-        let g = 1.0 + dt * ms.damping[j] * st.dinv[j];
+        let g = if mus.stabilize_damping {
+            1.0 + dt * ms.damping[j] * st.dinv[j]
+        } else {
+            1.0
+        };
         tau[vo + j] = ms.tau_static[j] + ms.tau_vel[j] / g;
     }
 }
@@ -731,6 +816,8 @@ mod tests {
             let h = 1e-7;
             let fd = (c.force_velocity(v + h) - c.force_velocity(v - h)) / (2.0 * h);
             let an = c.force_velocity_slope(v);
+            let (f2, s2) = c.force_velocity_and_slope(v);
+            assert!((f2 - c.force_velocity(v)).abs() < 1e-15 && (s2 - an).abs() < 1e-12);
             assert!(
                 (fd - an).abs() < 1e-5 * an.abs().max(1.0),
                 "v {v}: {fd} vs {an}"

@@ -658,6 +658,33 @@ pub struct WalkBenchReport {
     pub us_per_neuromuscular: f64,
     /// `us_per_step_walk / us_per_body_step`.
     pub ratio: f64,
+    /// Mean time per step of each stage in the timed run (sensors, feedback, neural, muscles,
+    /// body, gait), microseconds (clock reads add about 0.03 us each).
+    pub stages_us: Vec<(String, f64)>,
+}
+
+/// Stage names of [`WalkBenchReport::stages_us`].
+const STAGES: [&str; 6] = ["sensors", "feedback", "neural", "muscles", "body", "gait"];
+
+/// Per-stage wall-clock accumulators (s) and the step count.
+#[derive(Default)]
+struct Timers {
+    stage: [f64; 6],
+    steps: usize,
+    last: Option<Instant>,
+}
+
+impl Timers {
+    #[inline]
+    fn lap(t: &mut Option<&mut Timers>, stage: usize) {
+        if let Some(t) = t.as_deref_mut() {
+            let now = Instant::now();
+            if let Some(last) = t.last {
+                t.stage[stage] += (now - last).as_secs_f64();
+            }
+            t.last = Some(now);
+        }
+    }
 }
 
 /// Runs one walk (module doc). Never panics on a bad controller: a NaN sensor, a feedback error
@@ -685,21 +712,23 @@ pub fn bench_walk(walker: &Walker, steps: usize) -> WalkBenchReport {
         total += (r.time / cfg.dt).round() as usize;
     }
     let us_walk = t0.elapsed().as_secs_f64() * 1e6 / total as f64;
-    let mut timed = 0usize;
-    let mut body_s = 0.0;
-    while timed < steps.max(1) {
-        let mut t = (0.0, 0usize);
+    let mut t = Timers::default();
+    while t.steps < steps.max(1) {
         run(walker, &cfg, &mut ZeroFeedback, None, Some(&mut t));
-        body_s += t.0;
-        timed += t.1;
     }
-    let us_body = body_s * 1e6 / timed as f64;
+    let per = |x: f64| x * 1e6 / t.steps as f64;
+    let us_body = per(t.stage[4]);
     WalkBenchReport {
         steps: total,
         us_per_step_walk: us_walk,
         us_per_body_step: us_body,
         us_per_neuromuscular: us_walk - us_body,
         ratio: us_walk / us_body,
+        stages_us: STAGES
+            .iter()
+            .zip(t.stage)
+            .map(|(n, x)| (n.to_string(), per(x)))
+            .collect(),
     }
 }
 
@@ -708,7 +737,7 @@ fn run(
     cfg: &WalkConfig,
     fb: &mut dyn Feedback,
     mut rec: Option<&mut dyn Recorder>,
-    mut timing: Option<&mut (f64, usize)>,
+    mut timing: Option<&mut Timers>,
 ) -> WalkResult {
     let body = &walker.body;
     let mut st = SimState::with_config(
@@ -757,6 +786,10 @@ fn run(
     let mut end = EndReason::TimeLimit;
     let mut fall_time = None;
     for _ in 0..n_steps {
+        if let Some(t) = timing.as_deref_mut() {
+            t.last = Some(Instant::now());
+            t.steps += 1;
+        }
         // 1. Sensors.
         walker.layout.fill(body, &st, &neurons.y, &mut sensors);
         if let Some(i) = sensors.iter().position(|x| !x.is_finite()) {
@@ -779,13 +812,16 @@ fn run(
                 next_frame += r.interval().max(0.0);
             }
         }
+        Timers::lap(&mut timing, 0);
         // 2. Feedback networks.
         if let Err(e) = fb.feedback(&sensors, &mut f) {
             end = EndReason::Diverged(format!("feedback: {e}"));
             break;
         }
+        Timers::lap(&mut timing, 1);
         // 3. Neural oscillators.
         neural::step(&walker.neural, &mut neurons, &f, cfg.dt);
+        Timers::lap(&mut timing, 2);
         // 4. Muscles.
         muscle::muscles(
             &walker.muscles,
@@ -797,16 +833,9 @@ fn run(
             cfg.dt,
         );
         // 5. Body.
-        let outcome = match timing.as_deref_mut() {
-            Some(t) => {
-                let t0 = Instant::now();
-                let o = crate::sim::step(body, &mut st, &tau);
-                t.0 += t0.elapsed().as_secs_f64();
-                t.1 += 1;
-                o
-            }
-            None => crate::sim::step(body, &mut st, &tau),
-        };
+        Timers::lap(&mut timing, 3);
+        let outcome = crate::sim::step(body, &mut st, &tau);
+        Timers::lap(&mut timing, 4);
         match outcome {
             StepOutcome::Ok => {}
             StepOutcome::Diverged(d) => {
@@ -842,6 +871,7 @@ fn run(
             .iter()
             .filter(|h| h.counted && h.time <= st.time - cfg.steps.confirm_time)
             .count() as u32;
+        Timers::lap(&mut timing, 5);
         if cfg.stop_after_steps > 0 && confirmed >= cfg.stop_after_steps {
             end = EndReason::Steps;
             break;

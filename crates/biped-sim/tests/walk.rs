@@ -539,3 +539,66 @@ fn walker_is_send_and_sync() {
     check::<Walker>();
     check::<WalkResult>();
 }
+
+/// Co-contraction of the ankle muscles on the airborne foot (gravity off): returns the largest
+/// ankle rate over the last 0.2 s of 0.5 s, or None if the body step diverged.
+fn ankle_cocontraction(stabilize: bool) -> Option<f64> {
+    let mut model = BodyModel::default_3d();
+    model.gravity = 0.0;
+    let all = Musculature::default_walker();
+    let pick = ["soleus_r", "tibialis_ant_r", "gastrocnemius_r"];
+    let mut mus = Musculature {
+        muscles: all
+            .muscles
+            .iter()
+            .filter(|m| pick.contains(&m.name.as_str()))
+            .cloned()
+            .collect(),
+        stabilize_damping: stabilize,
+        ..all
+    };
+    mus.resolve(&model, 24).unwrap();
+    let mut st = SimState::with_config(
+        &model,
+        SimConfig {
+            contact: false,
+            ..SimConfig::default()
+        },
+    );
+    let mut ms = MuscleState::new(&mus, &model);
+    let y = vec![6.2; 24];
+    let mut tau = vec![0.0; model.nv()];
+    let j = model.qvel_offset() + model.dof_index("ankle_r_dorsi").unwrap();
+    let mut peak: f64 = 0.0;
+    for k in 0..1000 {
+        muscles(&mus, &model, &st, &y, &mut ms, &mut tau, 0.0005);
+        if !step(&model, &mut st, &tau).is_ok() {
+            return None;
+        }
+        // After the initial swing to the muscles' equilibrium (0.3 s).
+        if k >= 600 {
+            peak = peak.max(st.qvel[j].abs());
+        }
+    }
+    Some(peak)
+}
+
+#[test]
+fn muscle_damping_on_the_light_foot_needs_the_implicit_factor() {
+    // The regression this guards: explicit force-velocity damping of fully activated ankle
+    // muscles (over 100 N m s/rad) on the foot's 0.007 kg m^2 is unstable at 0.5 ms; the
+    // saturation of the force-velocity curve bounds it to a chatter (measured: 1.8 rad/s
+    // explicit, 0.012 rad/s stabilised, where the foot should be at rest).
+    let stable = ankle_cocontraction(true).expect("stabilised run diverged");
+    assert!(
+        stable < 0.1,
+        "stabilised ankle still moves at {stable} rad/s"
+    );
+    match ankle_cocontraction(false) {
+        None => {}
+        Some(peak) => assert!(
+            peak > 10.0 * stable,
+            "explicit run stayed calm: {peak} vs {stable}"
+        ),
+    }
+}
