@@ -31,6 +31,8 @@ enum Command {
     Simulate(crate::simulate::SimulateArgs),
     /// Evolve the 12 feedback networks on all cores of this machine (see also evobiped-master).
     Evolve(evobiped::evolve::EvolveArgs),
+    /// Tune the constants of a fixed-structure controller file with CMA-ES (structure kept).
+    Tune(crate::tune::TuneArgs),
 }
 
 /// Which built-in body to use.
@@ -113,6 +115,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Bench(a) => bench(a),
         Command::Simulate(a) => crate::simulate::simulate(a),
         Command::Evolve(a) => evobiped::evolve::run_local(&a),
+        Command::Tune(a) => crate::tune::run(a),
     }
 }
 

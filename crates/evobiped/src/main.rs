@@ -12,6 +12,7 @@
 mod cli;
 mod fsutil;
 mod simulate;
+mod tune;
 
 use clap::Parser;
 use std::process::ExitCode;

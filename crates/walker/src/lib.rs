@@ -13,6 +13,7 @@
 //! - [`problem`]: [`WalkProblem`], the GP problem (`evaluate(&Group) -> Evaluation`).
 //! - [`record`]: trajectory outputs as `Recorder`s, [`CsvRecorder`] and [`SvgRecorder`] (a
 //!   filmstrip drawn by [`svg`]).
+//! - [`tune`]: CMA-ES over the constants of a fixed-structure controller (`evobiped tune`).
 //!
 //! Invariant: this is the only crate that knows both trees and bodies; the sensor names of
 //! `Walker::sensor_names` are the variable names of every primitive set used here, in order.
@@ -23,6 +24,7 @@ pub mod params;
 pub mod problem;
 pub mod record;
 pub mod svg;
+pub mod tune;
 
 pub use ctl::{parse_ctl, read_ctl, write_ctl, Controller, CtlError, CtlErrorKind};
 pub use feedback::TapeFeedback;

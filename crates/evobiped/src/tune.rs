@@ -1,0 +1,246 @@
+//! `evobiped tune`: CMA-ES over the numeric constants of a fixed-structure controller file
+//! (the hand-designed networks keep every node; only `Const` leaves and the `--params` numbers
+//! of the TOML tail change), with the evaluations spread over a rayon pool. The library part
+//! (coding, objective, CMA-ES) is `walker::tune`.
+//!
+//! Output: the best controller, written atomically with a provenance header (structure file,
+//! body, seed, evaluations, best fitness and its walk) and the structure file's tail (with the
+//! tuned tail numbers, if any); one JSON line per generation on `--log FILE` or standard error.
+//! Results depend only on the arguments, not on `--threads`.
+
+use crate::fsutil::write_atomic;
+use anyhow::{bail, Context, Result};
+use biped_sim::{WalkConfig, Walker};
+use clap::{Args, ValueEnum};
+use rayon::prelude::*;
+use std::io::Write;
+use std::path::PathBuf;
+use std::time::Instant;
+use walker::tune::{self, CmaesOptions, Objective, TuneSpace};
+
+/// Which built-in walker to tune on.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TuneBody {
+    /// The paper's 3D 12-segment body.
+    #[value(name = "3d")]
+    ThreeD,
+    /// The same body in the sagittal plane.
+    Planar,
+}
+
+/// Arguments of `evobiped tune`.
+#[derive(Args, Debug)]
+pub struct TuneArgs {
+    /// The structure: a controller file whose constants are the starting point.
+    #[arg(long, value_name = "FILE")]
+    controller: PathBuf,
+    /// Where to write the best controller.
+    #[arg(long, value_name = "FILE")]
+    out: PathBuf,
+    /// Built-in walker.
+    #[arg(long, value_enum, default_value = "planar")]
+    body: TuneBody,
+    /// Run seed.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Generations.
+    #[arg(long, default_value_t = 30)]
+    generations: usize,
+    /// Candidates per generation (0 = CMA-ES default 4 + 3 ln n).
+    #[arg(long, default_value_t = 0)]
+    population: usize,
+    /// Initial step size, relative to each number (|value|, at least --min-scale).
+    #[arg(long, default_value_t = 0.2)]
+    sigma: f64,
+    /// Smallest coding scale, for constants at or near zero.
+    #[arg(long, default_value_t = 0.5)]
+    min_scale: f64,
+    /// Simulated seconds per evaluation (the walk runs this long unless it falls).
+    #[arg(long, default_value_t = 8.0)]
+    seconds: f64,
+    /// Worker threads (default: all cores). Results do not depend on it.
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Also tune these numbers of the TOML tail (dotted paths, array elements by index), e.g.
+    /// `neural.oscillators.1.tau,initial.forward_speed`.
+    #[arg(long, value_delimiter = ',', value_name = "PATH,...")]
+    params: Vec<String>,
+    /// Tune only the constants of these oscillators' networks (0-11), e.g. `0,1,2,3,4,5,6,7,11`
+    /// for the sagittal ones; default all.
+    #[arg(long, value_delimiter = ',', value_name = "K,...")]
+    networks: Option<Vec<usize>>,
+    /// Objective: lower end of the speed band, m/s.
+    #[arg(long, default_value_t = 0.8)]
+    speed_min: f64,
+    /// Objective: upper end of the speed band, m/s.
+    #[arg(long, default_value_t = 1.4)]
+    speed_max: f64,
+    /// Objective: stride period target, s.
+    #[arg(long, default_value_t = 1.0)]
+    period: f64,
+    /// Objective: reward per simulated second before a fall.
+    #[arg(long, default_value_t = 50.0)]
+    survival: f64,
+    /// Per-generation JSON lines to FILE (default: standard error).
+    #[arg(long, value_name = "FILE")]
+    log: Option<PathBuf>,
+}
+
+/// Run `evobiped tune`.
+pub fn run(args: TuneArgs) -> Result<()> {
+    if !(args.seconds.is_finite() && args.seconds > 0.0) {
+        bail!("--seconds: must be positive, got {}", args.seconds);
+    }
+    if !(args.sigma.is_finite() && args.sigma > 0.0) {
+        bail!("--sigma: must be positive, got {}", args.sigma);
+    }
+    if args.population == 1 {
+        bail!("--population: needs at least 2 candidates (or 0 for the default)");
+    }
+    let base = match args.body {
+        TuneBody::ThreeD => Walker::default_3d(),
+        TuneBody::Planar => Walker::planar(),
+    };
+    let body_name = match args.body {
+        TuneBody::ThreeD => "3d",
+        TuneBody::Planar => "planar",
+    };
+    let ctl = walker::read_ctl(
+        &args.controller,
+        base.sensor_names(),
+        base.num_oscillators(),
+    )?;
+    // The tail is checked once here, so a bad file is an error and not a run of INVALIDs.
+    let mut check_cfg = WalkConfig::default();
+    if let Some(p) = &ctl.params {
+        walker::apply_params(p, &ctl.origin, &base, &mut check_cfg)?;
+    }
+    let space = TuneSpace::new(&ctl, args.networks.as_deref(), &args.params, args.min_scale)
+        .map_err(anyhow::Error::msg)?;
+    if space.dim() == 0 {
+        bail!(
+            "{}: nothing to tune (no constants in the chosen networks, no --params)",
+            ctl.origin
+        );
+    }
+    let objective = Objective {
+        survival: args.survival,
+        speed_min: args.speed_min,
+        speed_max: args.speed_max,
+        period_target: args.period,
+        ..Objective::default()
+    };
+    let cfg = WalkConfig {
+        seconds: args.seconds,
+        ..WalkConfig::default()
+    };
+    let opts = CmaesOptions {
+        seed: args.seed,
+        population: args.population,
+        sigma: args.sigma,
+        generations: args.generations,
+    };
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.threads.unwrap_or(0))
+        .build()
+        .context("building the thread pool")?;
+    let eval = |ys: &[Vec<f64>]| -> Vec<f64> {
+        pool.install(|| {
+            ys.par_iter()
+                .map(|y| tune::evaluate(&base, &cfg, &objective, &space.decode(y)).0)
+                .collect()
+        })
+    };
+    let mut log_out: Box<dyn Write> = match &args.log {
+        Some(p) => Box::new(
+            std::fs::File::create(p).with_context(|| format!("{}: cannot create", p.display()))?,
+        ),
+        None => Box::new(std::io::stderr()),
+    };
+    let t0 = Instant::now();
+    let mut log_err = None;
+    let outcome = tune::run(space.dim(), &opts, &eval, &mut |line| {
+        let mut v = serde_json::to_value(line).expect("a log line serialises");
+        if let Some(o) = v.as_object_mut() {
+            o.insert("wall_s".into(), t0.elapsed().as_secs_f64().into());
+        }
+        if let Err(e) = writeln!(log_out, "{v}").and_then(|()| log_out.flush()) {
+            log_err.get_or_insert(e);
+        }
+    });
+    if let Some(e) = log_err {
+        return Err(e).context("writing the tuning log");
+    }
+    let wall = t0.elapsed().as_secs_f64();
+
+    let best = space.decode(&outcome.best_y);
+    let (fitness, walk) = tune::evaluate(&base, &cfg, &objective, &best);
+    let walk_line = match &walk {
+        Some(r) => format!(
+            "{:.2} m, {} steps in {:.2} s ({}), {:.3} m/s, stride period {:.3} s",
+            r.distance, r.steps, r.time, r.end, r.speed, r.stride_period
+        ),
+        None => "not simulated".into(),
+    };
+    let changed: Vec<String> = space
+        .slots
+        .iter()
+        .zip(space.values(&outcome.best_y))
+        .zip(&space.x0)
+        .filter(|((_, v), x0)| v.to_bits() != x0.to_bits())
+        .map(|((s, v), x0)| format!("{} {x0} -> {v}", s.name()))
+        .collect();
+    let mut header = vec![
+        format!(
+            "tuned by `evobiped tune` from {} (structure kept; {} numbers tuned: Const leaves{})",
+            ctl.origin,
+            space.dim(),
+            if args.params.is_empty() {
+                String::new()
+            } else {
+                format!(" and tail {}", args.params.join(", "))
+            }
+        ),
+        format!(
+            "body {body_name}, seed {}, {} generations x {} candidates, sigma {}, {} s walks, \
+             {} evaluations, {wall:.1} s wall",
+            args.seed,
+            args.generations,
+            cmaes_lambda(space.dim(), &opts),
+            args.sigma,
+            args.seconds,
+            outcome.evaluations
+        ),
+        format!(
+            "tuning fitness: start {:.3}, best {:.3} (objective: walk fitness + {} per s \
+             survived - per s penalties for speed outside [{}, {}] m/s and stride period off {} s)",
+            outcome.start_fitness,
+            fitness,
+            args.survival,
+            args.speed_min,
+            args.speed_max,
+            args.period
+        ),
+        format!("best walk ({} s): {walk_line}", args.seconds),
+    ];
+    if !changed.is_empty() && changed.len() <= 200 {
+        header.push("changed numbers (structure file -> tuned):".into());
+        header.extend(changed.iter().map(|c| format!("  {c}")));
+    }
+    let text = walker::write_ctl(&best.networks, &ctl.prims, &header, best.tail.as_deref());
+    write_atomic(&args.out, text.as_bytes())?;
+    eprintln!(
+        "wrote {} (fitness {:.3}, start {:.3}; {} evaluations in {:.1} s)",
+        args.out.display(),
+        fitness,
+        outcome.start_fitness,
+        outcome.evaluations,
+        wall
+    );
+    Ok(())
+}
+
+/// The population size CMA-ES uses for these options (for the header).
+fn cmaes_lambda(dim: usize, opts: &CmaesOptions) -> usize {
+    tune::Cmaes::new(vec![0.0; dim], opts).lambda()
+}

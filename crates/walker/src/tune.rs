@@ -1,0 +1,684 @@
+//! Tuning the numeric constants of a fixed-structure controller: CMA-ES over the constants of
+//! the 12 feedback networks (and optionally named parameters of the file's TOML tail), as Hase
+//! and Yamazaki tuned their hand-designed networks. The structure (which sensors, which
+//! products, which functions) is never changed: only `Const` leaves and the named tail numbers
+//! move.
+//!
+//! ## Pieces
+//! - [`TuneSpace`]: what is tuned. Each tuned number `v_i` is coded as `v_i = x0_i + s_i y_i`
+//!   with `x0_i` its value in the structure file and `s_i = max(|x0_i|, min_scale)`, so CMA-ES
+//!   works on `y` (start 0, step size `sigma` = relative change) and a sign flip is reachable.
+//! - [`Objective`]: the walk's own fitness ([`biped_sim::WalkResult::fitness`], the paper's
+//!   `10 x distance + 100 x steps` unless the tail changes the weights) plus the tuning terms
+//!   documented there (survival time, a speed band, a stride-period target).
+//! - [`Cmaes`]: a compact CMA-ES (Hansen 2016, "The CMA Evolution Strategy: A Tutorial":
+//!   weighted recombination, cumulative step-size adaptation, rank-one and rank-mu covariance
+//!   update) that maximises.
+//! - [`run`]: the generation loop; the caller supplies the batch evaluator (the CLI spreads it
+//!   over a rayon pool), so this crate stays free of threads.
+//!
+//! ## Determinism
+//! Candidate `i` of generation `g` is drawn from `gp_core::rng::stream(seed, g, i, TUNE)`, the
+//! evaluation is a pure function of the candidate, and all updates run serially in candidate
+//! order (ties broken by index). So a run gives the same bits for a seed whatever the number of
+//! threads or the order in which the batch was evaluated (tested).
+
+use crate::ctl::{Controller, ParamsText};
+use biped_sim::{simulate, WalkConfig, WalkResult, Walker};
+use gp_core::rng::{stream, Purpose};
+use gp_core::{Node, NodeKind, Tree};
+use nalgebra::{DMatrix, DVector, SymmetricEigen};
+use rand::Rng;
+use serde::Serialize;
+
+/// The random-stream purpose of the tuner's samples (distinct from the GP engine's).
+pub const TUNE: Purpose = Purpose(7 << 32);
+
+/// One tuned number: a constant leaf of a network or a number in the parameter tail.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Slot {
+    /// `Const` leaf at node index `node` of network `network`.
+    Const {
+        /// Oscillator (network) index.
+        network: usize,
+        /// Node index in the network's prefix order.
+        node: usize,
+    },
+    /// A number in the TOML tail, by dotted path (`neural.oscillators.1.tau`; array elements
+    /// by index).
+    Param(String),
+}
+
+impl Slot {
+    /// A short name for logs: `f2[5]` (network f2, node 5) or the dotted path.
+    pub fn name(&self) -> String {
+        match self {
+            Slot::Const { network, node } => format!("f{}[{node}]", 2 * network),
+            Slot::Param(p) => p.clone(),
+        }
+    }
+}
+
+/// What is tuned, and how a coded vector `y` becomes a controller.
+#[derive(Clone, Debug)]
+pub struct TuneSpace {
+    networks: Vec<Tree>,
+    tail: Option<toml::Table>,
+    tail_text: Option<String>,
+    /// The tuned numbers, in coding order.
+    pub slots: Vec<Slot>,
+    /// Their values in the structure file.
+    pub x0: Vec<f64>,
+    /// Their coding scales `s_i`.
+    pub scale: Vec<f64>,
+}
+
+/// A decoded candidate: networks and the tail text to apply.
+#[derive(Clone, Debug)]
+pub struct Candidate {
+    /// The networks with the candidate's constants.
+    pub networks: Vec<Tree>,
+    /// The tail (TOML) with the candidate's parameters; the structure file's text verbatim when
+    /// no tail parameter is tuned.
+    pub tail: Option<String>,
+}
+
+impl TuneSpace {
+    /// The space of `ctl`: every `Const` leaf of the networks listed in `networks` (all when
+    /// `None`), then the tail numbers named in `params` (each must exist and be a number).
+    /// `min_scale` is the smallest coding scale (for constants at or near 0).
+    pub fn new(
+        ctl: &Controller,
+        networks: Option<&[usize]>,
+        params: &[String],
+        min_scale: f64,
+    ) -> Result<TuneSpace, String> {
+        if !(min_scale.is_finite() && min_scale > 0.0) {
+            return Err(format!("min_scale: must be positive, got {min_scale}"));
+        }
+        let mut slots = Vec::new();
+        let mut x0 = Vec::new();
+        for (k, tree) in ctl.networks.iter().enumerate() {
+            if let Some(only) = networks {
+                if !only.contains(&k) {
+                    continue;
+                }
+            }
+            for (i, n) in tree.nodes().iter().enumerate() {
+                if let NodeKind::Const(c) = n.kind {
+                    slots.push(Slot::Const {
+                        network: k,
+                        node: i,
+                    });
+                    x0.push(c);
+                }
+            }
+        }
+        if let Some(only) = networks {
+            if let Some(bad) = only.iter().find(|&&k| k >= ctl.networks.len()) {
+                return Err(format!(
+                    "networks: oscillator {bad} does not exist (0..{})",
+                    ctl.networks.len()
+                ));
+            }
+        }
+        let tail: Option<toml::Table> = match &ctl.params {
+            Some(p) => Some(
+                toml::from_str(&p.text)
+                    .map_err(|e| format!("{}: parameter tail: {}", ctl.origin, e.message()))?,
+            ),
+            None => None,
+        };
+        for p in params {
+            let table = tail
+                .as_ref()
+                .ok_or_else(|| format!("--params {p}: the controller file has no TOML tail"))?;
+            let v = get_path(table, p)?;
+            slots.push(Slot::Param(p.clone()));
+            x0.push(v);
+        }
+        let scale = x0.iter().map(|v| v.abs().max(min_scale)).collect();
+        Ok(TuneSpace {
+            networks: ctl.networks.clone(),
+            tail,
+            tail_text: ctl.params.as_ref().map(|p| p.text.clone()),
+            slots,
+            x0,
+            scale,
+        })
+    }
+
+    /// Number of tuned numbers.
+    pub fn dim(&self) -> usize {
+        self.slots.len()
+    }
+
+    /// The values `x0 + s y`.
+    pub fn values(&self, y: &[f64]) -> Vec<f64> {
+        self.x0
+            .iter()
+            .zip(&self.scale)
+            .zip(y)
+            .map(|((x, s), y)| x + s * y)
+            .collect()
+    }
+
+    /// The controller coded by `y`.
+    pub fn decode(&self, y: &[f64]) -> Candidate {
+        let values = self.values(y);
+        let mut nodes: Vec<Vec<Node>> = self.networks.iter().map(|t| t.nodes().to_vec()).collect();
+        let mut tail = self.tail.clone();
+        let mut any_param = false;
+        for (slot, v) in self.slots.iter().zip(&values) {
+            match slot {
+                Slot::Const { network, node } => {
+                    nodes[*network][*node].kind = NodeKind::Const(*v);
+                }
+                Slot::Param(p) => {
+                    any_param = true;
+                    if let Some(t) = tail.as_mut() {
+                        // The path was checked in `new`, so this cannot fail.
+                        let _ = set_path(t, p, *v);
+                    }
+                }
+            }
+        }
+        let networks = nodes
+            .into_iter()
+            .map(|n| Tree::from_nodes(n).expect("only constant values changed"))
+            .collect();
+        let tail = if any_param {
+            tail.map(|t| toml::to_string(&t).expect("a TOML table serialises"))
+        } else {
+            self.tail_text.clone()
+        };
+        Candidate { networks, tail }
+    }
+}
+
+/// The number at a dotted path of a TOML table (`a.b.3.c`: array elements by index).
+pub fn get_path(table: &toml::Table, path: &str) -> Result<f64, String> {
+    let mut cur: &toml::Value = &toml::Value::Table(table.clone());
+    for part in path.split('.') {
+        cur = match cur {
+            toml::Value::Table(t) => t.get(part),
+            toml::Value::Array(a) => part.parse::<usize>().ok().and_then(|i| a.get(i)),
+            _ => None,
+        }
+        .ok_or_else(|| format!("--params {path}: `{part}` not found in the TOML tail"))?;
+    }
+    match cur.clone() {
+        toml::Value::Float(f) => Ok(f),
+        toml::Value::Integer(i) => Ok(i as f64),
+        other => Err(format!(
+            "--params {path}: not a number (a {})",
+            other.type_str()
+        )),
+    }
+}
+
+/// Sets the number at a dotted path (it must exist).
+pub fn set_path(table: &mut toml::Table, path: &str, v: f64) -> Result<(), String> {
+    let parts: Vec<&str> = path.split('.').collect();
+    let mut cur: &mut toml::Value = table
+        .get_mut(parts[0])
+        .ok_or_else(|| format!("{path}: not found"))?;
+    for part in &parts[1..] {
+        cur = match cur {
+            toml::Value::Table(t) => t.get_mut(*part),
+            toml::Value::Array(a) => part.parse::<usize>().ok().and_then(|i| a.get_mut(i)),
+            _ => None,
+        }
+        .ok_or_else(|| format!("{path}: not found"))?;
+    }
+    *cur = toml::Value::Float(v);
+    Ok(())
+}
+
+/// The tuning objective (maximised):
+///
+/// `F = walk fitness + survival * T - T * (speed_penalty * d_speed + period_penalty * d_period)`
+///
+/// with `T` the simulated time before the walk ended (the walk runs `seconds` with no stop
+/// rule), `d_speed` how far the mean speed lies outside `[speed_min, speed_max]` (m/s) and
+/// `d_period = |stride period - period_target|` (s; 0 while fewer than 3 counted steps give no
+/// stride period). The penalties are per simulated second so that they weigh the same at every
+/// walk length as the reward they correct (about 100 per step plus 10 per metre).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Objective {
+    /// Reward per simulated second, before a fall. Default 50.
+    pub survival: f64,
+    /// Lower end of the speed band, m/s. Default 0.8.
+    pub speed_min: f64,
+    /// Upper end of the speed band, m/s. Default 1.4.
+    pub speed_max: f64,
+    /// Penalty per second and per m/s outside the band. Default 200.
+    pub speed_penalty: f64,
+    /// Stride period target, s. Default 1.0.
+    pub period_target: f64,
+    /// Penalty per second and per second of stride-period error. Default 200.
+    pub period_penalty: f64,
+}
+
+impl Default for Objective {
+    fn default() -> Self {
+        Objective {
+            survival: 50.0,
+            speed_min: 0.8,
+            speed_max: 1.4,
+            speed_penalty: 200.0,
+            period_target: 1.0,
+            period_penalty: 200.0,
+        }
+    }
+}
+
+impl Objective {
+    /// The tuning fitness of a walk.
+    pub fn score(&self, r: &WalkResult) -> f64 {
+        let t = r.time;
+        let d_speed = if r.speed < self.speed_min {
+            self.speed_min - r.speed
+        } else if r.speed > self.speed_max {
+            r.speed - self.speed_max
+        } else {
+            0.0
+        };
+        let d_period = if r.stride_period > 0.0 {
+            (r.stride_period - self.period_target).abs()
+        } else {
+            0.0
+        };
+        let f = r.fitness + self.survival * t
+            - t * (self.speed_penalty * d_speed + self.period_penalty * d_period);
+        if f.is_finite() {
+            f
+        } else {
+            INVALID
+        }
+    }
+}
+
+/// The fitness of a candidate that cannot be simulated (invalid tail) or gives a non-finite
+/// score: far below any walk, yet finite so logs stay valid JSON.
+pub const INVALID: f64 = -1e12;
+
+/// Simulate one candidate on `walker` (the structure file's tail is applied per candidate, so
+/// pass the built-in walker) with `cfg`; the fitness and the walk (None if the tail was
+/// invalid).
+pub fn evaluate(
+    walker: &Walker,
+    cfg: &WalkConfig,
+    objective: &Objective,
+    cand: &Candidate,
+) -> (f64, Option<WalkResult>) {
+    let mut cfg = cfg.clone();
+    let seconds = cfg.seconds;
+    let w = match &cand.tail {
+        Some(text) => {
+            let p = ParamsText {
+                text: text.clone(),
+                first_line: 1,
+            };
+            match crate::params::apply_params(&p, "candidate", walker, &mut cfg) {
+                Ok(w) => w,
+                Err(_) => return (INVALID, None),
+            }
+        }
+        None => walker.clone(),
+    };
+    // The tuner decides the walk length and runs without the step stop rule.
+    cfg.seconds = seconds;
+    cfg.stop_after_steps = 0;
+    let mut fb = crate::TapeFeedback::new(&cand.networks);
+    let r = simulate(&w, &cfg, &mut fb, None);
+    (objective.score(&r), Some(r))
+}
+
+/// CMA-ES settings.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CmaesOptions {
+    /// Run seed.
+    pub seed: u64,
+    /// Offspring per generation (lambda); 0 = `4 + floor(3 ln n)`.
+    pub population: usize,
+    /// Initial step size (in coded units: relative change of each number).
+    pub sigma: f64,
+    /// Generations.
+    pub generations: usize,
+}
+
+/// CMA-ES state (maximising). Hansen's tutorial, default strategy parameters.
+#[derive(Clone, Debug)]
+pub struct Cmaes {
+    n: usize,
+    lambda: usize,
+    mu: usize,
+    weights: Vec<f64>,
+    mueff: f64,
+    cc: f64,
+    cs: f64,
+    c1: f64,
+    cmu: f64,
+    damps: f64,
+    chin: f64,
+    seed: u64,
+    /// Current mean (coded units).
+    pub mean: DVector<f64>,
+    /// Current step size.
+    pub sigma: f64,
+    c: DMatrix<f64>,
+    b: DMatrix<f64>,
+    d: DVector<f64>,
+    pc: DVector<f64>,
+    ps: DVector<f64>,
+    /// Generations told so far.
+    pub generation: u64,
+    eigen_gen: u64,
+}
+
+impl Cmaes {
+    /// A new search in `n` dimensions around `mean`.
+    pub fn new(mean: Vec<f64>, opts: &CmaesOptions) -> Cmaes {
+        let n = mean.len().max(1);
+        let nf = n as f64;
+        let lambda = if opts.population >= 2 {
+            opts.population
+        } else {
+            4 + (3.0 * nf.ln()).floor() as usize
+        };
+        let mu = lambda / 2;
+        let raw: Vec<f64> = (0..mu)
+            .map(|i| ((lambda as f64 + 1.0) / 2.0).ln() - ((i + 1) as f64).ln())
+            .collect();
+        let sum: f64 = raw.iter().sum();
+        let weights: Vec<f64> = raw.iter().map(|w| w / sum).collect();
+        let mueff = 1.0 / weights.iter().map(|w| w * w).sum::<f64>();
+        let cc = (4.0 + mueff / nf) / (nf + 4.0 + 2.0 * mueff / nf);
+        let cs = (mueff + 2.0) / (nf + mueff + 5.0);
+        let c1 = 2.0 / ((nf + 1.3).powi(2) + mueff);
+        let cmu = (1.0 - c1).min(2.0 * (mueff - 2.0 + 1.0 / mueff) / ((nf + 2.0).powi(2) + mueff));
+        let damps = 1.0 + 2.0 * (0.0f64).max(((mueff - 1.0) / (nf + 1.0)).sqrt() - 1.0) + cs;
+        let chin = nf.sqrt() * (1.0 - 1.0 / (4.0 * nf) + 1.0 / (21.0 * nf * nf));
+        let mut mean = mean;
+        mean.resize(n, 0.0);
+        Cmaes {
+            n,
+            lambda,
+            mu,
+            weights,
+            mueff,
+            cc,
+            cs,
+            c1,
+            cmu,
+            damps,
+            chin,
+            seed: opts.seed,
+            mean: DVector::from_vec(mean),
+            sigma: opts.sigma,
+            c: DMatrix::identity(n, n),
+            b: DMatrix::identity(n, n),
+            d: DVector::from_element(n, 1.0),
+            pc: DVector::zeros(n),
+            ps: DVector::zeros(n),
+            generation: 0,
+            eigen_gen: 0,
+        }
+    }
+
+    /// Offspring per generation.
+    pub fn lambda(&self) -> usize {
+        self.lambda
+    }
+
+    /// The candidates of the current generation: `mean + sigma B D z`, `z` from the derived
+    /// stream of (seed, generation, index).
+    pub fn ask(&self) -> Vec<Vec<f64>> {
+        (0..self.lambda)
+            .map(|i| {
+                let mut rng = stream(self.seed, self.generation, i as u64, TUNE);
+                let z = DVector::from_iterator(self.n, (0..self.n).map(|_| normal(&mut rng)));
+                let y = &self.b * self.d.component_mul(&z);
+                (&self.mean + y * self.sigma).iter().copied().collect()
+            })
+            .collect()
+    }
+
+    /// Update from the fitness of each candidate of [`Cmaes::ask`] (same order; higher is
+    /// better, NaN worst).
+    pub fn tell(&mut self, xs: &[Vec<f64>], fitness: &[f64]) {
+        let n = self.n;
+        let mut order: Vec<usize> = (0..xs.len()).collect();
+        let key = |i: usize| {
+            if fitness[i].is_nan() {
+                f64::NEG_INFINITY
+            } else {
+                fitness[i]
+            }
+        };
+        order.sort_by(|&a, &b| key(b).total_cmp(&key(a)).then(a.cmp(&b)));
+        let old = self.mean.clone();
+        let mut mean = DVector::zeros(n);
+        for (w, &i) in self.weights.iter().zip(&order) {
+            mean += DVector::from_column_slice(&xs[i]) * *w;
+        }
+        self.mean = mean;
+        let step = (&self.mean - &old) / self.sigma;
+        // C^(-1/2) step = B D^-1 B^T step.
+        let inv_sqrt = {
+            let bt = self.b.transpose() * &step;
+            let scaled =
+                DVector::from_iterator(n, bt.iter().zip(self.d.iter()).map(|(v, d)| v / d));
+            &self.b * scaled
+        };
+        self.ps =
+            &self.ps * (1.0 - self.cs) + inv_sqrt * (self.cs * (2.0 - self.cs) * self.mueff).sqrt();
+        let g = (self.generation + 1) as f64;
+        let ps_norm = self.ps.norm();
+        let hsig = ps_norm / (1.0 - (1.0 - self.cs).powf(2.0 * g)).sqrt() / self.chin
+            < 1.4 + 2.0 / (n as f64 + 1.0);
+        let hs = if hsig { 1.0 } else { 0.0 };
+        self.pc = &self.pc * (1.0 - self.cc)
+            + &step * (hs * (self.cc * (2.0 - self.cc) * self.mueff).sqrt());
+        let mut rank_mu = DMatrix::zeros(n, n);
+        for (w, &i) in self.weights.iter().zip(&order).take(self.mu) {
+            let y = (DVector::from_column_slice(&xs[i]) - &old) / self.sigma;
+            rank_mu += &y * y.transpose() * *w;
+        }
+        let delta = (1.0 - hs) * self.cc * (2.0 - self.cc);
+        self.c = &self.c * (1.0 - self.c1 - self.cmu)
+            + (&self.pc * self.pc.transpose() + &self.c * delta) * self.c1
+            + rank_mu * self.cmu;
+        self.sigma *= ((self.cs / self.damps) * (ps_norm / self.chin - 1.0)).exp();
+        self.sigma = self.sigma.min(1e6);
+        self.generation += 1;
+        // Eigendecomposition every few generations (the tutorial's lazy update).
+        let every = (1.0 / ((self.c1 + self.cmu) * n as f64 * 10.0)).max(1.0) as u64;
+        if self.generation - self.eigen_gen >= every {
+            self.eigen_gen = self.generation;
+            let sym = (&self.c + self.c.transpose()) * 0.5;
+            let e = SymmetricEigen::new(sym);
+            self.b = e.eigenvectors;
+            self.d = e.eigenvalues.map(|v| v.max(1e-20).sqrt());
+            self.c = &self.b * DMatrix::from_diagonal(&self.d.map(|d| d * d)) * self.b.transpose();
+        }
+    }
+}
+
+/// A standard normal number (Box-Muller; one draw of two uniforms per number, so the stream
+/// position of every coordinate is fixed).
+fn normal(rng: &mut impl Rng) -> f64 {
+    let u1: f64 = 1.0 - rng.random::<f64>();
+    let u2: f64 = rng.random::<f64>();
+    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+}
+
+/// One generation's log line.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct GenerationLog {
+    /// Generation, from 0.
+    pub generation: usize,
+    /// Evaluations so far (this generation included).
+    pub evaluations: usize,
+    /// Best fitness of this generation.
+    pub best: f64,
+    /// Mean fitness of this generation.
+    pub mean: f64,
+    /// Best fitness so far.
+    pub best_so_far: f64,
+    /// Step size after the update.
+    pub sigma: f64,
+}
+
+/// The result of [`run`].
+#[derive(Clone, Debug)]
+pub struct TuneOutcome {
+    /// The best coded vector found (the structure file itself, `y = 0`, counts: it is evaluated
+    /// first).
+    pub best_y: Vec<f64>,
+    /// Its fitness.
+    pub best_fitness: f64,
+    /// Fitness of the structure file as given.
+    pub start_fitness: f64,
+    /// Evaluations, the start included.
+    pub evaluations: usize,
+    /// One entry per generation.
+    pub log: Vec<GenerationLog>,
+}
+
+/// Run CMA-ES for `opts.generations` generations from `y = 0`. `eval` scores a batch of coded
+/// vectors (in order; it may evaluate them in parallel); `on_generation` sees each log line as
+/// it happens.
+pub fn run(
+    dim: usize,
+    opts: &CmaesOptions,
+    eval: &dyn Fn(&[Vec<f64>]) -> Vec<f64>,
+    on_generation: &mut dyn FnMut(&GenerationLog),
+) -> TuneOutcome {
+    let start = vec![0.0; dim];
+    let start_fitness = eval(std::slice::from_ref(&start))[0];
+    let mut best_y = start;
+    let mut best_fitness = start_fitness;
+    let mut evaluations = 1;
+    let mut es = Cmaes::new(vec![0.0; dim], opts);
+    let mut log = Vec::with_capacity(opts.generations);
+    for g in 0..opts.generations {
+        let xs = es.ask();
+        let fs = eval(&xs);
+        evaluations += xs.len();
+        let mut gen_best = f64::NEG_INFINITY;
+        let mut sum = 0.0;
+        for (x, &f) in xs.iter().zip(&fs) {
+            sum += f;
+            if f > gen_best {
+                gen_best = f;
+            }
+            if f > best_fitness {
+                best_fitness = f;
+                best_y = x.clone();
+            }
+        }
+        es.tell(&xs, &fs);
+        let line = GenerationLog {
+            generation: g,
+            evaluations,
+            best: gen_best,
+            mean: sum / fs.len() as f64,
+            best_so_far: best_fitness,
+            sigma: es.sigma,
+        };
+        on_generation(&line);
+        log.push(line);
+    }
+    TuneOutcome {
+        best_y,
+        best_fitness,
+        start_fitness,
+        evaluations,
+        log,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn opts(seed: u64, generations: usize) -> CmaesOptions {
+        CmaesOptions {
+            seed,
+            population: 0,
+            sigma: 0.5,
+            generations,
+        }
+    }
+
+    /// Maximising minus a function.
+    fn batch(f: fn(&[f64]) -> f64) -> impl Fn(&[Vec<f64>]) -> Vec<f64> {
+        move |xs: &[Vec<f64>]| xs.iter().map(|x| -f(x)).collect()
+    }
+
+    fn shifted_sphere(x: &[f64]) -> f64 {
+        x.iter()
+            .enumerate()
+            .map(|(i, v)| (v - 1.0 - 0.1 * i as f64).powi(2))
+            .sum()
+    }
+
+    fn rosenbrock(x: &[f64]) -> f64 {
+        x.windows(2)
+            .map(|w| 100.0 * (w[1] - w[0] * w[0]).powi(2) + (1.0 - w[0]).powi(2))
+            .sum()
+    }
+
+    #[test]
+    fn converges_on_a_shifted_sphere() {
+        let out = run(8, &opts(1, 150), &batch(shifted_sphere), &mut |_| {});
+        assert!(out.best_fitness > -1e-8, "best {}", out.best_fitness);
+        for (i, v) in out.best_y.iter().enumerate() {
+            assert!((v - 1.0 - 0.1 * i as f64).abs() < 1e-3, "x[{i}] = {v}");
+        }
+    }
+
+    #[test]
+    fn converges_on_rosenbrock() {
+        let out = run(5, &opts(3, 600), &batch(rosenbrock), &mut |_| {});
+        assert!(out.best_fitness > -1e-6, "best {}", out.best_fitness);
+        for v in &out.best_y {
+            assert!((v - 1.0).abs() < 1e-2, "{v}");
+        }
+    }
+
+    #[test]
+    fn same_seed_same_bits_whatever_the_evaluation_order() {
+        let forward = batch(rosenbrock);
+        // Evaluates the batch back to front, as another thread schedule might.
+        let backward = |xs: &[Vec<f64>]| {
+            let mut out = vec![0.0; xs.len()];
+            for i in (0..xs.len()).rev() {
+                out[i] = -rosenbrock(&xs[i]);
+            }
+            out
+        };
+        let a = run(4, &opts(9, 30), &forward, &mut |_| {});
+        let b = run(4, &opts(9, 30), &backward, &mut |_| {});
+        assert_eq!(a.best_y, b.best_y);
+        assert_eq!(a.log, b.log);
+        let c = run(4, &opts(10, 30), &forward, &mut |_| {});
+        assert_ne!(a.best_y, c.best_y, "another seed explores differently");
+    }
+
+    #[test]
+    fn tail_paths_read_and_write_numbers() {
+        let mut t: toml::Table = toml::from_str(
+            "[neural]\noscillators = [{ tau = 0.05 }, { tau = 0.025 }]\n[initial]\nforward_speed = 1\n",
+        )
+        .unwrap();
+        assert_eq!(get_path(&t, "neural.oscillators.1.tau").unwrap(), 0.025);
+        assert_eq!(get_path(&t, "initial.forward_speed").unwrap(), 1.0);
+        assert!(get_path(&t, "neural.oscillators.2.tau").is_err());
+        assert!(get_path(&t, "neural.oscillators").is_err());
+        set_path(&mut t, "neural.oscillators.0.tau", 0.07).unwrap();
+        assert_eq!(get_path(&t, "neural.oscillators.0.tau").unwrap(), 0.07);
+    }
+}
