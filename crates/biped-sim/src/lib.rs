@@ -24,8 +24,17 @@
 //! - Test/baseline controller: [`PostureController`] (joint PD to the reference posture, optional
 //!   ankle COM feedback).
 //!
+//! - Walking evaluation ([`walk`]): [`Walker::default_3d`] / [`Walker::planar`] (body + the
+//!   32-muscle [`Musculature`] + the 12-oscillator [`NeuralModel`] + [`InitialPosture`]),
+//!   [`simulate`]`(&walker, &WalkConfig, &mut dyn Feedback, Option<&mut dyn Recorder>) ->
+//!   WalkResult` (fitness, distance, steps, gait measures, typed [`EndReason`]),
+//!   [`bench_walk`]. Oscillator table in [`walk`], muscle table in [`muscle`], sensor (GP
+//!   terminal) table in [`terminals`] ([`sensor_table`]).
+//!
 //! ## Pipeline (one file per stage, see [`step`])
 //! kinematics -> contact -> passive -> dynamics (ABA) -> integrate -> kinematics + sensors.
+//! A walking step wraps it: terminals (sensor vector) -> feedback -> neural -> muscle -> step
+//! -> gait checks (see [`walk`]).
 
 pub mod bench;
 pub mod contact;

@@ -49,7 +49,7 @@
 //! are positive). `cos(q_max)` means `r = r_max cos(q - q_max)`; `q_ref` (rad) is where the
 //! fibre is at `l_opt`. F_max in N, l_opt in m, v_max in l_opt/s, rho dimensionless.
 //!
-//! | # | muscle | driving neuron | DOF: r_max [m] (shape, q_ref) | F_max | l_opt | v_max | rho |
+//! | # | muscle | driving neuron | DOF: r_max in m (shape, q_ref) | F_max | l_opt | v_max | rho |
 //! |---|---|---|---|---|---|---|---|
 //! | 0 | iliopsoas_r | n2 hip_r_pitch flexor | hip_r_flex +0.08 (const, 0) | 2000 | 0.11 | 12 | 0.5 |
 //! | 1 | gluteus_max_r | n3 hip_r_pitch extensor | hip_r_flex -0.08 (const, 0.52) | 1500 | 0.11 | 12 | 0.5 |

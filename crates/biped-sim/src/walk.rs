@@ -53,9 +53,11 @@
 //! Neurons start at the network's standard start (flexors `u = 0.1`), activations at the
 //! minimum.
 
-use crate::model::BodyModel;
-use crate::muscle::{self, MuscleState, Musculature};
-use crate::neural::{self, NeuralModel, NeuralState};
+pub use crate::model::BodyModel;
+pub use crate::muscle::Musculature;
+use crate::muscle::{self, MuscleState};
+pub use crate::neural::NeuralModel;
+use crate::neural::{self, NeuralState};
 use crate::state::{SimConfig, SimState};
 use crate::terminals::{sensor_table, SensorLayout, NUM_SENSORS};
 use crate::{model::RootKind, sim::StepOutcome};

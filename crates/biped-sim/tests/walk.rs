@@ -602,3 +602,54 @@ fn muscle_damping_on_the_light_foot_needs_the_implicit_factor() {
         ),
     }
 }
+
+#[test]
+fn each_fall_rule_fires_and_without_them_the_body_sinks_as_a_diverged_result() {
+    let w = Walker::default_3d();
+    let only = |fall: FallRules| WalkConfig {
+        seconds: 5.0,
+        fall,
+        ..WalkConfig::default()
+    };
+    let off = FallRules {
+        min_pelvis_height: f64::NEG_INFINITY,
+        max_trunk_tilt: f64::INFINITY,
+        non_foot_contact: false,
+    };
+    let r = simulate(&w, &WalkConfig::default(), &mut ZeroFeedback, None);
+    assert!(r.end.detail().starts_with("pelvis at"), "{}", r.end);
+    let r = simulate(
+        &w,
+        &only(FallRules {
+            non_foot_contact: true,
+            ..off.clone()
+        }),
+        &mut ZeroFeedback,
+        None,
+    );
+    assert!(
+        r.fell && r.end.detail().contains("touched the ground"),
+        "{}",
+        r.end
+    );
+    let r = simulate(
+        &w,
+        &only(FallRules {
+            max_trunk_tilt: 0.3,
+            ..off.clone()
+        }),
+        &mut ZeroFeedback,
+        None,
+    );
+    assert!(
+        r.fell && r.end.detail().starts_with("trunk tilted"),
+        "{}",
+        r.end
+    );
+    // No fall rule: the collapsed body (contact only on the feet) sinks through the ground and
+    // the body step reports it; the walk ends as diverged, scored, without a panic.
+    let r = simulate(&w, &only(off), &mut ZeroFeedback, None);
+    assert!(r.diverged && !r.fell, "{}", r.end);
+    assert!(r.end.detail().contains("BelowGround"), "{}", r.end);
+    assert!(r.fitness.is_finite());
+}
