@@ -447,7 +447,8 @@ impl WalkConfig {
     }
 }
 
-/// A simulation observer, called at the start and then every `interval()` seconds.
+/// A simulation observer, called at the start, then every `interval()` seconds, and once more
+/// with the final state (unless that was just recorded).
 pub trait Recorder {
     /// Seconds between frames; 0 = every step.
     fn interval(&self) -> f64;
@@ -784,6 +785,7 @@ fn run(
     };
     let mut counter = StepCounter::new(cfg.steps.clone(), st.sensors.foot_contact, 0.0);
     let mut next_frame = 0.0;
+    let mut last_frame = f64::NEG_INFINITY;
     let n_steps = (cfg.seconds / cfg.dt).round() as u64;
     let mut end = EndReason::TimeLimit;
     let mut fall_time = None;
@@ -812,6 +814,7 @@ fn run(
                     neurons: &neurons.y,
                 });
                 next_frame += r.interval().max(0.0);
+                last_frame = st.time;
             }
         }
         Timers::lap(&mut timing, 0);
@@ -877,6 +880,20 @@ fn run(
         if cfg.stop_after_steps > 0 && confirmed >= cfg.stop_after_steps {
             end = EndReason::Steps;
             break;
+        }
+    }
+    // A last frame with the final state, so a recording shows the end (the fall).
+    if let Some(r) = rec.as_deref_mut() {
+        if st.time > last_frame {
+            walker.layout.fill(body, &st, &neurons.y, &mut sensors);
+            r.record(&Frame {
+                time: st.time,
+                walker,
+                state: &st,
+                sensors: &sensors,
+                activations: &ms.activation,
+                neurons: &neurons.y,
+            });
         }
     }
     finish(

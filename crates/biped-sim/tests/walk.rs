@@ -74,6 +74,8 @@ fn two_runs_are_bit_identical() {
     assert_eq!(a.energy.to_bits(), b.energy.to_bits());
     assert_eq!(a.time.to_bits(), b.time.to_bits());
     assert!(fa.len() > 10);
+    // The last frame is the final state.
+    assert_eq!(fa.last().unwrap().0, a.time);
     let bits = |f: &[(f64, Vec<f64>)]| -> Vec<u64> {
         f.iter()
             .flat_map(|(_, s)| s.iter().map(|x| x.to_bits()))
@@ -142,9 +144,9 @@ fn steps_are_counted_on_a_synthetic_gait() {
 }
 
 #[test]
-fn gait_measures_follow_the_strikes_of_a_walk_that_stops_on_the_step_rule() {
-    // A real walk rarely gets far with untuned feedback; check the measure formulas on the
-    // simulate output whatever it did, and the stop rule's config path.
+fn walk_result_measures_are_consistent_with_its_heel_strikes() {
+    // Untuned feedback does not walk; check that the result's counts and speed agree with its
+    // own heel-strike list whatever it did.
     let w = Walker::default_3d();
     let cfg = WalkConfig {
         seconds: 1.0,
@@ -652,4 +654,103 @@ fn each_fall_rule_fires_and_without_them_the_body_sinks_as_a_diverged_result() {
     assert!(r.diverged && !r.fell, "{}", r.end);
     assert!(r.end.detail().contains("BelowGround"), "{}", r.end);
     assert!(r.fitness.is_finite());
+}
+
+/// A scripted kinematic gait on the planar body: the pelvis moves forward at 0.5 m/s, the hips
+/// swing +-0.3 rad in antiphase with a 1 s stride, the swing knee flexes by 0.8 sin(pi s) over
+/// the half-cycle s, the feet stay flat, and the pelvis height puts the stance foot 1 mm into
+/// the ground (the swing foot lands when it comes down to the stance foot's level, with the
+/// knee still bent and the shank vertical, about 0.1 s before the half-cycle ends). Contact comes from
+/// the real contact stage; the step counter sees its flags and the real ankle positions.
+#[test]
+fn steps_are_counted_on_a_scripted_gait_with_real_contact_detection() {
+    let model = BodyModel::planar();
+    let mut st = SimState::new(&model);
+    let dof = |n: &str| model.dof_index(n).unwrap();
+    let (hr, kr, ar) = (dof("hip_r_flex"), dof("knee_r_flex"), dof("ankle_r_dorsi"));
+    let (hl, kl, al) = (dof("hip_l_flex"), dof("knee_l_flex"), dof("ankle_l_dorsi"));
+    let (rx, rz) = (dof("root_x"), dof("root_z"));
+    let foot = [
+        model.segment_index("foot_r").unwrap(),
+        model.segment_index("foot_l").unwrap(),
+    ];
+    let side_of = |i: usize| match model.contact_points[i].side {
+        Some(Side::Right) => 0,
+        Some(Side::Left) => 1,
+        None => 2,
+    };
+    let pi = std::f64::consts::PI;
+    let dt = 0.0005;
+    let mut counter: Option<StepCounter> = None;
+    let mut strikes = Vec::new();
+    for k in 0..=8000 {
+        let t = k as f64 * dt;
+        // Half-cycle s in [0, 1): the right leg swings in the first half of each stride.
+        let half = (2.0 * t).floor() as i64;
+        let s = 2.0 * t - half as f64;
+        let swing_right = half % 2 == 0;
+        let knee = 0.8 * (pi * s).sin();
+        let (knee_r, knee_l) = if swing_right {
+            (knee, 0.0)
+        } else {
+            (0.0, knee)
+        };
+        // The swing leg's hip goes from -0.3 to +0.3 rad during its half-cycle.
+        let hip_r = -0.3 * (2.0 * pi * t).cos();
+        st.qpos.iter_mut().for_each(|q| *q = 0.0);
+        st.qpos[rx] = 0.5 * t;
+        st.qpos[hr] = hip_r;
+        st.qpos[hl] = -hip_r;
+        st.qpos[kr] = knee_r;
+        st.qpos[kl] = knee_l;
+        st.qpos[ar] = knee_r - hip_r;
+        st.qpos[al] = knee_l + hip_r;
+        st.refresh(&model);
+        let stance = if swing_right { 1 } else { 0 };
+        let low = st
+            .contacts
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| side_of(*i) == stance)
+            .map(|(_, c)| c.pos.z)
+            .fold(f64::INFINITY, f64::min);
+        st.qpos[rz] = -low - 0.001;
+        st.refresh(&model);
+        forward(&model, &mut st, true);
+        let mut contact = [false; 2];
+        for (i, c) in st.contacts.iter().enumerate() {
+            if side_of(i) < 2 && c.active {
+                contact[side_of(i)] = true;
+            }
+        }
+        let ankle = [
+            [st.xpos[foot[0]].x, st.xpos[foot[0]].y],
+            [st.xpos[foot[1]].x, st.xpos[foot[1]].y],
+        ];
+        match counter.as_mut() {
+            None => counter = Some(StepCounter::new(StepRules::default(), contact, t)),
+            Some(c) => {
+                if let Some(h) = c.update(t, contact, ankle) {
+                    strikes.push(h);
+                }
+            }
+        }
+    }
+    let c = counter.unwrap();
+    // Eight half-cycles in 4 s, each ending with the swing foot landing ahead: 8 steps,
+    // alternating, right first, in the second half of each half-cycle; same-foot strikes are a
+    // stride (0.5 m, 1 s) apart.
+    assert_eq!(c.steps, 8, "{strikes:?}");
+    assert!(strikes.iter().all(|h| h.counted), "{strikes:?}");
+    for (i, h) in strikes.iter().enumerate() {
+        assert_eq!(h.side, i % 2, "{strikes:?}");
+        let end = 0.5 * (i + 1) as f64;
+        assert!(h.time > end - 0.25 && h.time <= end, "{strikes:?}");
+        assert!(h.length > 0.1 && h.length < 0.55, "{strikes:?}");
+        if i >= 2 {
+            let prev = &strikes[i - 2];
+            assert!((h.x - prev.x - 0.5).abs() < 1e-3, "{strikes:?}");
+            assert!((h.time - prev.time - 1.0).abs() < 1e-3, "{strikes:?}");
+        }
+    }
 }
