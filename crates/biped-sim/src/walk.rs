@@ -883,7 +883,7 @@ fn run(
         }
     }
     // A last frame with the final state, so a recording shows the end (the fall).
-    if let Some(r) = rec.as_deref_mut() {
+    if let Some(r) = rec {
         if st.time > last_frame {
             walker.layout.fill(body, &st, &neurons.y, &mut sensors);
             r.record(&Frame {
