@@ -61,7 +61,10 @@ pub struct MpiEvaluator<'a> {
     world: &'a SimpleCommunicator,
     workers: usize,
     depth: usize,
+    /// Master CPU time per batch: encoding jobs, decoding outcomes, bookkeeping.
     busy: Duration,
+    /// Time blocked in `send` (a large job waits until the worker's main thread takes it).
+    sending: Duration,
     worker_seconds: f64,
     jobs: u64,
 }
@@ -74,6 +77,7 @@ impl<'a> MpiEvaluator<'a> {
             workers: world.size() as usize - 1,
             depth: depth.max(1),
             busy: Duration::ZERO,
+            sending: Duration::ZERO,
             worker_seconds: 0.0,
             jobs: 0,
         }
@@ -86,7 +90,9 @@ impl<'a> MpiEvaluator<'a> {
             group: batch.groups[slot].clone(),
         };
         let bytes = encode(Kind::Job, slot as u64, &job);
+        let t = Instant::now();
         self.world.process_at_rank(rank).send(&bytes[..]);
+        self.sending += t.elapsed();
     }
 }
 
@@ -94,6 +100,7 @@ impl Evaluator for MpiEvaluator<'_> {
     fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Vec<Evaluation>, EvalError> {
         let n = batch.groups.len();
         let start = Instant::now();
+        let sending_before = self.sending;
         let mut waiting = Duration::ZERO;
         let mut order: Vec<usize> = (0..n).collect();
         // Stable sort: equal sizes keep index order, so the schedule is reproducible too.
@@ -143,7 +150,8 @@ impl Evaluator for MpiEvaluator<'_> {
                 pending += 1;
             }
         }
-        self.busy += start.elapsed().saturating_sub(waiting);
+        let sent = self.sending - sending_before;
+        self.busy += start.elapsed().saturating_sub(waiting + sent);
         self.jobs += n as u64;
         Ok(results
             .into_iter()
@@ -164,6 +172,10 @@ impl RunEvaluator for MpiEvaluator<'_> {
         let busy = std::mem::take(&mut self.busy).as_secs_f64();
         let jobs = std::mem::take(&mut self.jobs);
         m.insert("master_busy_seconds".into(), busy.into());
+        m.insert(
+            "master_send_seconds".into(),
+            std::mem::take(&mut self.sending).as_secs_f64().into(),
+        );
         m.insert(
             "master_us_per_eval".into(),
             (if jobs > 0 {
