@@ -127,13 +127,14 @@ impl MuscleCurves {
     /// Active force-length factor at normalised fibre length `l = l_ce / l_opt` (1 at `l = 1`).
     #[inline]
     pub fn force_length(&self, l: f64) -> f64 {
-        self.force_length_ln_c(l, self.c.ln())
+        self.force_length_ln_c(l, self.c.ln(), 1.0 / self.width)
     }
 
-    /// [`MuscleCurves::force_length`] with `ln(c)` computed by the caller (once per stage).
+    /// [`MuscleCurves::force_length`] with `ln(c)` and `1 / width` computed by the caller
+    /// (once per stage).
     #[inline]
-    pub fn force_length_ln_c(&self, l: f64, ln_c: f64) -> f64 {
-        let x = ((l - 1.0) / self.width).abs();
+    pub fn force_length_ln_c(&self, l: f64, ln_c: f64, inv_width: f64) -> f64 {
+        let x = ((l - 1.0) * inv_width).abs();
         (ln_c * x * x * x).exp()
     }
 
@@ -656,6 +657,9 @@ pub struct MuscleState {
     /// muscle's spans start in it.
     arm: Vec<f64>,
     span_start: Vec<usize>,
+    /// Per muscle: `rho / l_opt` (1/m), `rho / (v_max l_opt)` (s/m), `F_max rho / (v_max
+    /// l_opt)` (N s/m), so the stage does not divide.
+    coef: Vec<[f64; 3]>,
     /// Scratch per joint DOF: static torque, velocity torque, damping.
     tau_static: Vec<f64>,
     tau_vel: Vec<f64>,
@@ -681,6 +685,14 @@ impl MuscleState {
                     let start = *acc;
                     *acc += m.spans.len();
                     Some(start)
+                })
+                .collect(),
+            coef: mus
+                .muscles
+                .iter()
+                .map(|m| {
+                    let kv = m.rho / (m.v_max * m.l_opt);
+                    [m.rho / m.l_opt, kv, m.f_max * kv]
                 })
                 .collect(),
             tau_static: vec![0.0; nd],
@@ -720,6 +732,7 @@ pub fn muscles(
     ms.damping.iter_mut().for_each(|x| *x = 0.0);
     let k_act = dt / c.tau_activation;
     let ln_c = c.c.ln();
+    let inv_width = 1.0 / c.width;
     let m_start = &ms.span_start;
     let mut power = 0.0;
     for (i, m) in mus.muscles.iter().enumerate() {
@@ -740,15 +753,16 @@ pub fn muscles(
             }
         }
         // 4. Fibre state and force (rigid tendon).
-        let l = 1.0 + m.rho * dl / m.l_opt;
-        let v = m.rho * ldot / (m.v_max * m.l_opt);
-        let fl = c.force_length_ln_c(l, ln_c);
+        let [kl, kv, kd] = ms.coef[i];
+        let l = 1.0 + kl * dl;
+        let v = kv * ldot;
+        let fl = c.force_length_ln_c(l, ln_c, inv_width);
         let fpe = c.passive(l);
         let f0 = m.f_max * (a * fl + fpe);
         let (fv, slope) = c.force_velocity_and_slope(v);
         let f = m.f_max * (a * fl * fv + fpe);
         // dF/dl' (N s/m): the muscle's damping along its own length.
-        let dfdl = m.f_max * a * fl * slope * m.rho / (m.v_max * m.l_opt);
+        let dfdl = kd * a * fl * slope;
         ms.force[i] = f;
         ms.fibre_length[i] = l;
         ms.shortening_velocity[i] = -ldot;

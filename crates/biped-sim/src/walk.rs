@@ -246,7 +246,7 @@ impl Walker {
     pub fn initial_state(&self, st: &mut SimState) {
         let body = &self.body;
         st.reset(body);
-        let (qo, vo) = (body.qpos_offset(), body.qvel_offset());
+        let qo = body.qpos_offset();
         for (name, v) in &self.initial.angles {
             if let Some(j) = body.dof_index(name) {
                 st.qpos[qo + j] = *v;
@@ -288,7 +288,6 @@ impl Walker {
             }
             RootKind::Fixed => {}
         }
-        let _ = vo;
         st.refresh(body);
     }
 }
@@ -661,8 +660,8 @@ pub struct WalkBenchReport {
     pub us_per_neuromuscular: f64,
     /// `us_per_step_walk / us_per_body_step`.
     pub ratio: f64,
-    /// Mean time per step of each stage in the timed run (sensors, feedback, neural, muscles,
-    /// body, gait), microseconds (clock reads add about 0.03 us each).
+    /// Mean time per step of each stage in the timed runs (sensors, feedback, neural, muscles,
+    /// body, gait; best of 5), microseconds (clock reads add about 0.03 us each).
     pub stages_us: Vec<(String, f64)>,
 }
 
@@ -702,25 +701,36 @@ pub fn simulate(
 }
 
 /// Times walks with zero feedback until at least `steps` steps ran: the whole simulation per
-/// step against the body step alone.
+/// step against the body step alone. Each figure is the best of 5 repetitions (the machine is
+/// shared; the minimum is the least disturbed).
 pub fn bench_walk(walker: &Walker, steps: usize) -> WalkBenchReport {
     let cfg = WalkConfig {
         stop_after_steps: 0,
         ..WalkConfig::default()
     };
     let mut total = 0usize;
-    let t0 = Instant::now();
-    while total < steps.max(1) {
-        let r = run(walker, &cfg, &mut ZeroFeedback, None, None);
-        total += (r.time / cfg.dt).round() as usize;
+    let mut us_walk = f64::INFINITY;
+    for _ in 0..5 {
+        let mut n = 0usize;
+        let t0 = Instant::now();
+        while n < steps.max(1) {
+            let r = run(walker, &cfg, &mut ZeroFeedback, None, None);
+            n += (r.time / cfg.dt).round() as usize;
+        }
+        us_walk = us_walk.min(t0.elapsed().as_secs_f64() * 1e6 / n as f64);
+        total = n;
     }
-    let us_walk = t0.elapsed().as_secs_f64() * 1e6 / total as f64;
-    let mut t = Timers::default();
-    while t.steps < steps.max(1) {
-        run(walker, &cfg, &mut ZeroFeedback, None, Some(&mut t));
+    let mut stages = [f64::INFINITY; 6];
+    for _ in 0..5 {
+        let mut t = Timers::default();
+        while t.steps < steps.max(1) {
+            run(walker, &cfg, &mut ZeroFeedback, None, Some(&mut t));
+        }
+        for (best, x) in stages.iter_mut().zip(t.stage) {
+            *best = best.min(x * 1e6 / t.steps as f64);
+        }
     }
-    let per = |x: f64| x * 1e6 / t.steps as f64;
-    let us_body = per(t.stage[4]);
+    let us_body = stages[4];
     WalkBenchReport {
         steps: total,
         us_per_step_walk: us_walk,
@@ -729,8 +739,8 @@ pub fn bench_walk(walker: &Walker, steps: usize) -> WalkBenchReport {
         ratio: us_walk / us_body,
         stages_us: STAGES
             .iter()
-            .zip(t.stage)
-            .map(|(n, x)| (n.to_string(), per(x)))
+            .zip(stages)
+            .map(|(n, x)| (n.to_string(), x))
             .collect(),
     }
 }
