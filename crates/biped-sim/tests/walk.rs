@@ -754,3 +754,37 @@ fn steps_are_counted_on_a_scripted_gait_with_real_contact_detection() {
         }
     }
 }
+
+#[test]
+fn initial_posture_puts_both_flat_feet_at_the_ground() {
+    for w in [Walker::default_3d(), Walker::planar()] {
+        let mut st = SimState::new(&w.body);
+        w.initial_state(&mut st);
+        let mut low = [f64::INFINITY; 2];
+        let mut high = [f64::NEG_INFINITY; 2];
+        for (c, p) in st.contacts.iter().zip(&w.body.contact_points) {
+            let side = match p.side {
+                Some(Side::Right) => 0,
+                _ => 1,
+            };
+            low[side] = low[side].min(c.pos.z);
+            high[side] = high[side].max(c.pos.z);
+        }
+        let lowest = low[0].min(low[1]);
+        assert!(lowest.abs() < 1e-12, "{lowest}");
+        for s in 0..2 {
+            // Flat: heel and toe points at one height; the two feet within 1 cm of each other.
+            assert!(
+                high[s] - low[s] < 1e-9,
+                "foot {s} not flat: {} .. {}",
+                low[s],
+                high[s]
+            );
+            assert!(
+                low[s] - lowest < 0.01,
+                "foot {s} {} m above the ground",
+                low[s]
+            );
+        }
+    }
+}
