@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Evaluations per second of evolution runs on this machine: local mode (1 and 2 threads) and
 # under mpirun with 1, 2 and 3 workers (-np 2, 3, 4), the parallel efficiency against one
-# worker and the master's own CPU time per evaluation (encode, decode, bookkeeping) and its time
-# blocked in send, both from timings.jsonl.
+# worker and the master's own CPU time per evaluation (encode, decode, bookkeeping) and the part
+# of it spent posting the non-blocking sends, both from timings.jsonl.
 # A benchmark, not a test: figures depend on the machine and its load.
 #
 #   scripts/bench_evolve.sh [CONFIG] [extra evolve options...]

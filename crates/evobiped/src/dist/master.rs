@@ -63,7 +63,7 @@ pub struct MpiEvaluator<'a> {
     depth: usize,
     /// Master CPU time per batch: encoding jobs, decoding outcomes, bookkeeping.
     busy: Duration,
-    /// Time blocked in `send` (a large job waits until the worker's main thread takes it).
+    /// Time spent posting the non-blocking job sends (part of `busy`).
     sending: Duration,
     worker_seconds: f64,
     jobs: u64,
@@ -82,76 +82,109 @@ impl<'a> MpiEvaluator<'a> {
             jobs: 0,
         }
     }
+}
 
-    fn send_job(&mut self, rank: i32, batch: &Batch<'_>, slot: usize) {
-        let job = Job {
-            generation: batch.generation,
-            index: batch.indices[slot] as u64,
-            group: batch.groups[slot].clone(),
-        };
-        let bytes = encode(Kind::Job, slot as u64, &job);
-        let t = Instant::now();
-        self.world.process_at_rank(rank).send(&bytes[..]);
-        self.sending += t.elapsed();
-    }
+/// A protocol violation in the middle of a generation (a bug or a foreign process): jobs are in
+/// flight, so the only safe way out is to end the whole job; the last checkpoint is on disk.
+fn protocol_failure(world: &SimpleCommunicator, problem: String) -> ! {
+    eprintln!("error: MPI protocol: {problem}");
+    world.abort(3)
 }
 
 impl Evaluator for MpiEvaluator<'_> {
     fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Vec<Evaluation>, EvalError> {
         let n = batch.groups.len();
         let start = Instant::now();
-        let sending_before = self.sending;
         let mut waiting = Duration::ZERO;
         let mut order: Vec<usize> = (0..n).collect();
         // Stable sort: equal sizes keep index order, so the schedule is reproducible too.
         order.sort_by_key(|&i| std::cmp::Reverse(batch.groups[i].total_nodes()));
+        // Every job is encoded before the first send so that sends can be non-blocking (the
+        // buffers outlive the request scope below): the master never waits for a worker to
+        // take a job, only for results.
+        let messages: Vec<Vec<u8>> = order
+            .iter()
+            .map(|&slot| {
+                let job = Job {
+                    generation: batch.generation,
+                    index: batch.indices[slot] as u64,
+                    group: batch.groups[slot].clone(),
+                };
+                encode(Kind::Job, slot as u64, &job)
+            })
+            .collect();
+        let world = self.world;
         let mut results: Vec<Option<Evaluation>> = vec![None; n];
-        let mut next = 0;
-        let mut pending = 0;
-        for _ in 0..self.depth {
-            for w in 1..=self.workers {
+        let mut worker_seconds = 0.0;
+        let sending = mpi::request::scope(|scope| {
+            let mut requests = Vec::with_capacity(n);
+            let mut sending = Duration::ZERO;
+            let mut next = 0;
+            let mut send = |rank: i32, next: &mut usize| {
+                let t = Instant::now();
+                requests.push(
+                    world
+                        .process_at_rank(rank)
+                        .immediate_send(scope, &messages[*next][..]),
+                );
+                sending += t.elapsed();
+                *next += 1;
+            };
+            let mut pending = 0;
+            for _ in 0..self.depth {
+                for w in 1..=self.workers {
+                    if next < n {
+                        send(w as i32, &mut next);
+                        pending += 1;
+                    }
+                }
+            }
+            while pending > 0 {
+                let t = Instant::now();
+                let (bytes, source) = receive_any(world);
+                waiting += t.elapsed();
+                let msg = Message::parse(&bytes)
+                    .and_then(|m| m.expect(Kind::Outcome))
+                    .unwrap_or_else(|e| {
+                        protocol_failure(world, format!("from rank {source}: {e}"))
+                    });
+                let slot = msg.job as usize;
+                let outcome: Outcome = msg.payload().unwrap_or_else(|e| {
+                    protocol_failure(world, format!("from rank {source}: {e}"))
+                });
+                if slot >= n || results[slot].is_some() || outcome.generation != batch.generation {
+                    protocol_failure(
+                        world,
+                        format!(
+                            "rank {source} answered job {slot} of generation {} (expected a pending job of generation {})",
+                            outcome.generation, batch.generation
+                        ),
+                    );
+                }
+                if let Some(f) = &outcome.failure {
+                    tracing::warn!(
+                        "generation {} group {}: simulation panicked on rank {source} ({f}); scored as failed",
+                        batch.generation,
+                        batch.indices[slot]
+                    );
+                }
+                worker_seconds += outcome.seconds;
+                results[slot] = Some(outcome.evaluation);
+                pending -= 1;
                 if next < n {
-                    self.send_job(w as i32, batch, order[next]);
-                    next += 1;
+                    send(source, &mut next);
                     pending += 1;
                 }
             }
-        }
-        while pending > 0 {
-            let t = Instant::now();
-            let (bytes, source) = receive_any(self.world);
-            waiting += t.elapsed();
-            let msg = Message::parse(&bytes)
-                .and_then(|m| m.expect(Kind::Outcome))
-                .map_err(|e| EvalError(format!("from rank {source}: {e}")))?;
-            let slot = msg.job as usize;
-            let outcome: Outcome = msg
-                .payload()
-                .map_err(|e| EvalError(format!("from rank {source}: {e}")))?;
-            if slot >= n || results[slot].is_some() || outcome.generation != batch.generation {
-                return Err(EvalError(format!(
-                    "rank {source} answered job {slot} of generation {} (expected a pending job of generation {})",
-                    outcome.generation, batch.generation
-                )));
+            // Every job was answered, so every send has completed; this only frees them.
+            for r in requests {
+                r.wait();
             }
-            if let Some(f) = &outcome.failure {
-                tracing::warn!(
-                    "generation {} group {}: simulation panicked on rank {source} ({f}); scored as failed",
-                    batch.generation,
-                    batch.indices[slot]
-                );
-            }
-            self.worker_seconds += outcome.seconds;
-            results[slot] = Some(outcome.evaluation);
-            pending -= 1;
-            if next < n {
-                self.send_job(source, batch, order[next]);
-                next += 1;
-                pending += 1;
-            }
-        }
-        let sent = self.sending - sending_before;
-        self.busy += start.elapsed().saturating_sub(waiting + sent);
+            sending
+        });
+        self.sending += sending;
+        self.worker_seconds += worker_seconds;
+        self.busy += start.elapsed().saturating_sub(waiting);
         self.jobs += n as u64;
         Ok(results
             .into_iter()
