@@ -83,7 +83,12 @@ pub fn failed_evaluation() -> Evaluation {
 
 /// Evaluate one group, turning a panic into [`failed_evaluation`] and its message.
 pub fn guarded_evaluate(problem: &WalkProblem, group: &Group) -> (Evaluation, Option<String>) {
-    match catch_unwind(AssertUnwindSafe(|| problem.evaluate(group))) {
+    guarded(|| problem.evaluate(group))
+}
+
+/// Run an evaluation, turning a panic into [`failed_evaluation`] and the panic's message.
+pub fn guarded(evaluate: impl FnOnce() -> Evaluation) -> (Evaluation, Option<String>) {
+    match catch_unwind(AssertUnwindSafe(evaluate)) {
         Ok(e) => (e, None),
         Err(payload) => {
             let msg = payload
@@ -521,4 +526,21 @@ pub fn run_local(args: &EvolveArgs) -> Result<()> {
     let t = drive(&mut session, &mut evaluator)?;
     println!("{}", summary(&session, t));
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_panicking_evaluation_is_scored_as_failed() {
+        let (e, failure) = guarded(|| Evaluation::new(3.0));
+        assert_eq!((e.fitness, failure), (3.0, None));
+        let (e, failure) = guarded(|| panic!("simulation blew up at step {}", 7));
+        assert!(e.fitness.is_nan());
+        assert_eq!(e.scores["failed"], 1.0);
+        assert_eq!(failure.as_deref(), Some("simulation blew up at step 7"));
+        let (_, failure) = guarded(|| std::panic::panic_any(5u8));
+        assert_eq!(failure.as_deref(), Some("non-string panic"));
+    }
 }

@@ -1,6 +1,7 @@
 //! MPI runs under `mpirun` (feature `mpi`): `-np 2` and `-np 3` give the same statistics and
 //! best controller as local mode, an MPMD launch of master and workers does too, and a bad
-//! configuration ends every rank with the key named instead of hanging.
+//! configuration ends every rank with the key named instead of hanging, and a job whose worker
+//! rank is killed mid-run resumes from its checkpoint to the uninterrupted result.
 #![cfg(feature = "mpi")]
 
 use std::path::{Path, PathBuf};
@@ -159,4 +160,100 @@ fn a_bad_configuration_stops_every_rank_with_the_key_named() {
     ]);
     assert!(!r.status.success());
     assert!(String::from_utf8_lossy(&r.stderr).contains("at least 2"));
+}
+
+#[test]
+fn a_killed_mpi_job_resumes_from_its_checkpoint_to_the_uninterrupted_result() {
+    let dir = scratch("killed");
+    let cfg = smoke();
+    let sets = [
+        "--set",
+        "gp.population_size=16",
+        "--set",
+        "gp.generations=12",
+        "--set",
+        "walk.seconds=1.0",
+    ];
+    let whole = dir.join("whole");
+    let out = Command::new(LOCAL)
+        .args(["evolve", "--config", &cfg, "--out", whole.to_str().unwrap()])
+        .args(sets)
+        .env("EVOBIPED_LOG", "warn")
+        .output()
+        .unwrap();
+    ok(&out);
+    let total = read(&whole.join("stats.jsonl")).lines().count();
+
+    let cut = dir.join("cut");
+    let mut child = Command::new("mpirun")
+        .args([
+            "--mca",
+            "btl",
+            "self,vader",
+            "--mca",
+            "oob_tcp_if_include",
+            "lo",
+        ])
+        .args([
+            "-np",
+            "3",
+            MASTER,
+            "--config",
+            &cfg,
+            "--out",
+            cut.to_str().unwrap(),
+        ])
+        .args(sets)
+        .env("OMPI_ALLOW_RUN_AS_ROOT", "1")
+        .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+        .env("OMPI_MCA_rmaps_base_oversubscribe", "1")
+        .env("EVOBIPED_LOG", "warn")
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let start = std::time::Instant::now();
+    while std::fs::read_to_string(cut.join("stats.jsonl"))
+        .map(|s| s.lines().count())
+        .unwrap_or(0)
+        < 2
+    {
+        assert!(start.elapsed().as_secs() < 60, "MPI run made no progress");
+        std::thread::sleep(std::time::Duration::from_millis(2));
+    }
+    // A worker rank dies (SIGKILL); mpirun then ends the whole job.
+    let worker = rank_pid(child.id(), 1).expect("rank 1 of the job");
+    let status = Command::new("kill")
+        .args(["-KILL", &worker.to_string()])
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let status = child.wait().unwrap();
+    assert!(!status.success(), "mpirun should report the dead rank");
+    let partial = read(&cut.join("stats.jsonl")).lines().count();
+    assert!(partial < total, "the job finished before it was killed");
+    let out = Command::new(LOCAL)
+        .args(["evolve", "--resume", cut.to_str().unwrap()])
+        .output()
+        .unwrap();
+    ok(&out);
+    assert_eq!(
+        read(&cut.join("stats.jsonl")),
+        read(&whole.join("stats.jsonl"))
+    );
+    assert_eq!(read(&cut.join("best.ctl")), read(&whole.join("best.ctl")));
+}
+
+/// The process id of rank `rank` among the children of `mpirun` (from their environment).
+fn rank_pid(mpirun: u32, rank: u32) -> Option<u32> {
+    let children =
+        std::fs::read_to_string(format!("/proc/{mpirun}/task/{mpirun}/children")).ok()?;
+    children.split_whitespace().find_map(|c| {
+        let env = std::fs::read(format!("/proc/{c}/environ")).ok()?;
+        let want = format!("OMPI_COMM_WORLD_RANK={rank}");
+        env.split(|&b| b == 0)
+            .any(|kv| kv == want.as_bytes())
+            .then(|| c.parse().ok())
+            .flatten()
+    })
 }
