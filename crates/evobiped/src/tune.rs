@@ -16,7 +16,7 @@ use rayon::prelude::*;
 use std::io::Write;
 use std::path::PathBuf;
 use std::time::Instant;
-use walker::tune::{self, CmaesOptions, Objective, TuneSpace};
+use walker::tune::{self, CmaesOptions, Objective, SpaceOptions, TuneSpace};
 
 /// Which built-in walker to tune on.
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -62,9 +62,14 @@ pub struct TuneArgs {
     #[arg(long)]
     threads: Option<usize>,
     /// Also tune these numbers of the TOML tail (dotted paths, array elements by index), e.g.
-    /// `neural.oscillators.1.tau,initial.forward_speed`.
+    /// `neural.oscillators.1.tau+neural.oscillators.4.tau,initial.forward_speed` (`+` ties paths
+    /// to one value).
     #[arg(long, value_delimiter = ',', value_name = "PATH,...")]
     params: Vec<String>,
+    /// Tie mirror networks: `A:B` makes oscillator B's constants copies of A's (same shape
+    /// required), e.g. `1:4,2:5,3:6,7:11` for a symmetric gait.
+    #[arg(long, value_delimiter = ',', value_name = "A:B,...")]
+    tie: Vec<String>,
     /// Tune only the constants of these oscillators' networks (0-11), e.g. `0,1,2,3,4,5,6,7,11`
     /// for the sagittal ones; default all.
     #[arg(long, value_delimiter = ',', value_name = "K,...")]
@@ -78,6 +83,12 @@ pub struct TuneArgs {
     /// Objective: stride period target, s.
     #[arg(long, default_value_t = 1.0)]
     period: f64,
+    /// Objective: penalty per simulated second and per m/s outside the speed band.
+    #[arg(long, default_value_t = 200.0)]
+    speed_penalty: f64,
+    /// Objective: penalty per simulated second and per second of stride-period error.
+    #[arg(long, default_value_t = 200.0)]
+    period_penalty: f64,
     /// Objective: reward per simulated second before a fall.
     #[arg(long, default_value_t = 50.0)]
     survival: f64,
@@ -115,8 +126,27 @@ pub fn run(args: TuneArgs) -> Result<()> {
     if let Some(p) = &ctl.params {
         walker::apply_params(p, &ctl.origin, &base, &mut check_cfg)?;
     }
-    let space = TuneSpace::new(&ctl, args.networks.as_deref(), &args.params, args.min_scale)
-        .map_err(anyhow::Error::msg)?;
+    let ties = args
+        .tie
+        .iter()
+        .map(|t| {
+            let (a, b) = t
+                .split_once(':')
+                .with_context(|| format!("--tie {t}: expected A:B"))?;
+            Ok((a.trim().parse()?, b.trim().parse()?))
+        })
+        .collect::<Result<Vec<(usize, usize)>>>()
+        .context("--tie: oscillator numbers")?;
+    let space = TuneSpace::new(
+        &ctl,
+        &SpaceOptions {
+            networks: args.networks.clone(),
+            params: args.params.clone(),
+            ties: ties.clone(),
+            min_scale: args.min_scale,
+        },
+    )
+    .map_err(anyhow::Error::msg)?;
     if space.dim() == 0 {
         bail!(
             "{}: nothing to tune (no constants in the chosen networks, no --params)",
@@ -128,7 +158,8 @@ pub fn run(args: TuneArgs) -> Result<()> {
         speed_min: args.speed_min,
         speed_max: args.speed_max,
         period_target: args.period,
-        ..Objective::default()
+        speed_penalty: args.speed_penalty,
+        period_penalty: args.period_penalty,
     };
     let cfg = WalkConfig {
         seconds: args.seconds,
@@ -192,13 +223,18 @@ pub fn run(args: TuneArgs) -> Result<()> {
         .collect();
     let mut header = vec![
         format!(
-            "tuned by `evobiped tune` from {} (structure kept; {} numbers tuned: Const leaves{})",
+            "tuned by `evobiped tune` from {} (structure kept; {} numbers tuned: Const leaves{}{})",
             ctl.origin,
             space.dim(),
             if args.params.is_empty() {
                 String::new()
             } else {
                 format!(" and tail {}", args.params.join(", "))
+            },
+            if ties.is_empty() {
+                String::new()
+            } else {
+                format!("; ties {}", args.tie.join(","))
             }
         ),
         format!(
@@ -213,12 +249,15 @@ pub fn run(args: TuneArgs) -> Result<()> {
         ),
         format!(
             "tuning fitness: start {:.3}, best {:.3} (objective: walk fitness + {} per s \
-             survived - per s penalties for speed outside [{}, {}] m/s and stride period off {} s)",
+             survived - {} per s and m/s outside [{}, {}] m/s - {} per s and s of stride \
+             period off {} s)",
             outcome.start_fitness,
             fitness,
             args.survival,
+            args.speed_penalty,
             args.speed_min,
             args.speed_max,
+            args.period_penalty,
             args.period
         ),
         format!("best walk ({} s): {walk_line}", args.seconds),

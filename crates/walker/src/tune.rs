@@ -34,7 +34,8 @@ use serde::Serialize;
 /// The random-stream purpose of the tuner's samples (distinct from the GP engine's).
 pub const TUNE: Purpose = Purpose(7 << 32);
 
-/// One tuned number: a constant leaf of a network or a number in the parameter tail.
+/// One tuned number: a constant leaf of a network (with the leaves tied to it) or a number in
+/// the parameter tail (possibly at several tied paths).
 #[derive(Clone, Debug, PartialEq)]
 pub enum Slot {
     /// `Const` leaf at node index `node` of network `network`.
@@ -43,20 +44,51 @@ pub enum Slot {
         network: usize,
         /// Node index in the network's prefix order.
         node: usize,
+        /// Leaves `(network, node)` tied to this one (the mirror network of a `--tie`): they
+        /// take the same value.
+        copies: Vec<(usize, usize)>,
     },
-    /// A number in the TOML tail, by dotted path (`neural.oscillators.1.tau`; array elements
-    /// by index).
-    Param(String),
+    /// Numbers in the TOML tail, by dotted path (`neural.oscillators.1.tau`; array elements by
+    /// index); several paths are tied (all set to the value of the first).
+    Param(Vec<String>),
 }
 
 impl Slot {
-    /// A short name for logs: `f2[5]` (network f2, node 5) or the dotted path.
+    /// A short name for logs: `f2[5]` (network f2, node 5; `=f8[5]` for a tied copy) or the
+    /// dotted path(s) joined by `+`.
     pub fn name(&self) -> String {
         match self {
-            Slot::Const { network, node } => format!("f{}[{node}]", 2 * network),
-            Slot::Param(p) => p.clone(),
+            Slot::Const {
+                network,
+                node,
+                copies,
+            } => {
+                let mut s = format!("f{}[{node}]", 2 * network);
+                for (k, i) in copies {
+                    s.push_str(&format!("=f{}[{i}]", 2 * k));
+                }
+                s
+            }
+            Slot::Param(p) => p.join("+"),
         }
     }
+}
+
+/// What [`TuneSpace::new`] tunes.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct SpaceOptions {
+    /// Tune only the constants of these oscillators' networks (all when `None`).
+    pub networks: Option<Vec<usize>>,
+    /// Tail numbers to tune: each entry one dotted path, or several joined by `+` that share one
+    /// value (e.g. the two hips' `tau`).
+    pub params: Vec<String>,
+    /// Pairs `(a, b)` of mirror networks whose constants are tied: network `b` must have the
+    /// same shape as `a` with its constants at the same nodes (the left leg's copy of the
+    /// right's formula with the sensors swapped); its constants take `a`'s values, and it is
+    /// tuned only through `a`. The tie holds from the start: `b`'s constants are set to `a`'s.
+    pub ties: Vec<(usize, usize)>,
+    /// Smallest coding scale (for constants at or near 0). Default used by the CLI: 0.5.
+    pub min_scale: f64,
 }
 
 /// What is tuned, and how a coded vector `y` becomes a controller.
@@ -84,42 +116,80 @@ pub struct Candidate {
 }
 
 impl TuneSpace {
-    /// The space of `ctl`: every `Const` leaf of the networks listed in `networks` (all when
-    /// `None`), then the tail numbers named in `params` (each must exist and be a number).
-    /// `min_scale` is the smallest coding scale (for constants at or near 0).
-    pub fn new(
-        ctl: &Controller,
-        networks: Option<&[usize]>,
-        params: &[String],
-        min_scale: f64,
-    ) -> Result<TuneSpace, String> {
+    /// The space of `ctl` ([`SpaceOptions`]): every `Const` leaf of the chosen networks (tied
+    /// mirror networks through their first network), then the tail numbers named in
+    /// `params` (each must exist and be a number).
+    pub fn new(ctl: &Controller, opts: &SpaceOptions) -> Result<TuneSpace, String> {
+        let min_scale = opts.min_scale;
         if !(min_scale.is_finite() && min_scale > 0.0) {
             return Err(format!("min_scale: must be positive, got {min_scale}"));
         }
-        let mut slots = Vec::new();
-        let mut x0 = Vec::new();
-        for (k, tree) in ctl.networks.iter().enumerate() {
-            if let Some(only) = networks {
-                if !only.contains(&k) {
-                    continue;
+        let n = ctl.networks.len();
+        let chosen = |k: usize| opts.networks.as_ref().is_none_or(|o| o.contains(&k));
+        if let Some(only) = &opts.networks {
+            if let Some(bad) = only.iter().find(|&&k| k >= n) {
+                return Err(format!(
+                    "networks: oscillator {bad} does not exist (0..{n})"
+                ));
+            }
+        }
+        let mut networks = ctl.networks.clone();
+        let mut tied_to: Vec<Option<usize>> = vec![None; n];
+        for &(a, b) in &opts.ties {
+            if a >= n || b >= n || a == b {
+                return Err(format!(
+                    "tie {a}:{b}: needs two different oscillators below {n}"
+                ));
+            }
+            if tied_to[b].is_some() || tied_to[a].is_some() {
+                return Err(format!(
+                    "tie {a}:{b}: a network can be in one tie only, as its copy"
+                ));
+            }
+            let (ta, tb) = (&networks[a], &networks[b]);
+            let same_shape = ta.len() == tb.len()
+                && ta.nodes().iter().zip(tb.nodes()).all(|(x, y)| {
+                    x.size == y.size
+                        && match (x.kind, y.kind) {
+                            (NodeKind::Const(_), NodeKind::Const(_)) => true,
+                            (NodeKind::Func(f), NodeKind::Func(g)) => f == g,
+                            (NodeKind::Var(_), NodeKind::Var(_)) => true,
+                            _ => false,
+                        }
+                });
+            if !same_shape {
+                return Err(format!(
+                    "tie {a}:{b}: networks f{} and f{} differ in shape (functions, leaves \
+                     or constant positions)",
+                    2 * a,
+                    2 * b
+                ));
+            }
+            let mut nodes = tb.nodes().to_vec();
+            for (i, x) in ta.nodes().iter().enumerate() {
+                if let NodeKind::Const(c) = x.kind {
+                    nodes[i].kind = NodeKind::Const(c);
                 }
             }
-            for (i, n) in tree.nodes().iter().enumerate() {
-                if let NodeKind::Const(c) = n.kind {
+            networks[b] = Tree::from_nodes(nodes).expect("only constants changed");
+            tied_to[b] = Some(a);
+        }
+        let mut slots = Vec::new();
+        let mut x0 = Vec::new();
+        for (k, tree) in networks.iter().enumerate() {
+            if !chosen(k) || tied_to[k].is_some() {
+                continue;
+            }
+            let mirrors: Vec<usize> = (0..n).filter(|&b| tied_to[b] == Some(k)).collect();
+            for (i, node) in tree.nodes().iter().enumerate() {
+                if let NodeKind::Const(c) = node.kind {
                     slots.push(Slot::Const {
                         network: k,
                         node: i,
+                        copies: mirrors.iter().map(|&b| (b, i)).collect(),
                     });
                     x0.push(c);
                 }
-            }
-        }
-        if let Some(only) = networks {
-            if let Some(bad) = only.iter().find(|&&k| k >= ctl.networks.len()) {
-                return Err(format!(
-                    "networks: oscillator {bad} does not exist (0..{})",
-                    ctl.networks.len()
-                ));
             }
         }
         let tail: Option<toml::Table> = match &ctl.params {
@@ -129,17 +199,21 @@ impl TuneSpace {
             ),
             None => None,
         };
-        for p in params {
+        for p in &opts.params {
             let table = tail
                 .as_ref()
                 .ok_or_else(|| format!("--params {p}: the controller file has no TOML tail"))?;
-            let v = get_path(table, p)?;
-            slots.push(Slot::Param(p.clone()));
+            let paths: Vec<String> = p.split('+').map(|s| s.trim().to_string()).collect();
+            let v = get_path(table, &paths[0])?;
+            for q in &paths[1..] {
+                get_path(table, q)?;
+            }
+            slots.push(Slot::Param(paths));
             x0.push(v);
         }
         let scale = x0.iter().map(|v| v.abs().max(min_scale)).collect();
         Ok(TuneSpace {
-            networks: ctl.networks.clone(),
+            networks,
             tail,
             tail_text: ctl.params.as_ref().map(|p| p.text.clone()),
             slots,
@@ -171,14 +245,23 @@ impl TuneSpace {
         let mut any_param = false;
         for (slot, v) in self.slots.iter().zip(&values) {
             match slot {
-                Slot::Const { network, node } => {
+                Slot::Const {
+                    network,
+                    node,
+                    copies,
+                } => {
                     nodes[*network][*node].kind = NodeKind::Const(*v);
+                    for &(k, i) in copies {
+                        nodes[k][i].kind = NodeKind::Const(*v);
+                    }
                 }
-                Slot::Param(p) => {
+                Slot::Param(paths) => {
                     any_param = true;
                     if let Some(t) = tail.as_mut() {
-                        // The path was checked in `new`, so this cannot fail.
-                        let _ = set_path(t, p, *v);
+                        for p in paths {
+                            // The paths were checked in `new`, so this cannot fail.
+                            let _ = set_path(t, p, *v);
+                        }
                     }
                 }
             }
@@ -680,5 +763,47 @@ mod tests {
         assert!(get_path(&t, "neural.oscillators").is_err());
         set_path(&mut t, "neural.oscillators.0.tau", 0.07).unwrap();
         assert_eq!(get_path(&t, "neural.oscillators.0.tau").unwrap(), 0.07);
+    }
+
+    #[test]
+    fn space_ties_mirror_networks_and_keeps_the_structure() {
+        let names: Vec<String> = ["a", "b"].iter().map(|s| s.to_string()).collect();
+        let src = "f0 = (+ (* 2.0 a) 0.5)\nf2 = (+ (* 7.0 b) 9.0)\nf4 = (* a b)\n\
+                   [neural]\nsigmoid = { gain = 1.0 }\n";
+        let ctl = crate::parse_ctl(src, "test", &names, 3).unwrap();
+        let opts = SpaceOptions {
+            networks: None,
+            params: vec!["neural.sigmoid.gain".into()],
+            ties: vec![(0, 1)],
+            min_scale: 0.5,
+        };
+        let space = TuneSpace::new(&ctl, &opts).unwrap();
+        // f0's two constants (f2 tied to them), f4 has none, one tail number.
+        assert_eq!(space.dim(), 3);
+        assert_eq!(space.x0, vec![2.0, 0.5, 1.0]);
+        assert_eq!(space.scale, vec![2.0, 0.5, 1.0]);
+        let c = space.decode(&[0.5, 1.0, -0.25]);
+        let consts = |t: &Tree| -> Vec<f64> {
+            t.nodes()
+                .iter()
+                .filter_map(|n| match n.kind {
+                    NodeKind::Const(c) => Some(c),
+                    _ => None,
+                })
+                .collect()
+        };
+        assert_eq!(consts(&c.networks[0]), vec![3.0, 1.0]);
+        assert_eq!(consts(&c.networks[1]), vec![3.0, 1.0], "the tied copy");
+        for (k, t) in c.networks.iter().enumerate() {
+            assert_eq!(t.len(), ctl.networks[k].len());
+        }
+        let tail: toml::Table = toml::from_str(c.tail.as_deref().unwrap()).unwrap();
+        assert_eq!(get_path(&tail, "neural.sigmoid.gain").unwrap(), 0.75);
+        // Networks of different shape cannot be tied.
+        let bad = SpaceOptions {
+            ties: vec![(0, 2)],
+            ..opts
+        };
+        assert!(TuneSpace::new(&ctl, &bad).is_err());
     }
 }
