@@ -35,7 +35,8 @@ run() { # name, command...
 run local-t1 "$BIN/evobiped" evolve --threads 1
 run local-t2 "$BIN/evobiped" evolve --threads 2
 for w in 1 2 3; do
-  run "mpi-w$w" mpirun -np $((w + 1)) "$BIN/evobiped-master"
+  # --bind-to none: on a shared 2-core machine a rank pinned to a busy core cannot move.
+  run "mpi-w$w" mpirun --bind-to none -np $((w + 1)) "$BIN/evobiped-master"
 done
 
 # Every run must give the same statistics: the benchmark doubles as a consistency check.

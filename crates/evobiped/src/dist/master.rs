@@ -15,17 +15,15 @@ use mpi::topology::SimpleCommunicator;
 use mpi::traits::*;
 use std::time::{Duration, Instant};
 
-/// Sleep between polls while waiting for a message: OpenMPI's blocking receive busy-polls a
-/// core, which on a machine running workers too takes CPU from them.
-const POLL: Duration = Duration::from_micros(50);
-
-/// Receive the next message from any rank, polling gently. Returns the bytes and the source.
+/// Receive the next message from any rank, polling gently (see [`crate::dist::Backoff`]).
+/// Returns the bytes and the source.
 pub fn receive_any(world: &SimpleCommunicator) -> (Vec<u8>, i32) {
+    let mut backoff = crate::dist::Backoff::new();
     loop {
         if let Some((msg, status)) = world.any_process().immediate_matched_probe() {
             return (receive_matched(msg, &status), status.source_rank());
         }
-        std::thread::sleep(POLL);
+        backoff.wait();
     }
 }
 

@@ -15,6 +15,35 @@
 
 pub mod wire;
 
+/// Sleeps between polls for messages, doubling from 10 us to 500 us while nothing happens and
+/// starting short again after each message. OpenMPI's blocking receive busy-polls a core, which
+/// on a machine that also runs workers (or a worker's own evaluation thread) takes CPU from
+/// the simulations; with two jobs in flight per worker the added latency is hidden behind the
+/// queued job.
+#[cfg(feature = "mpi")]
+pub(crate) struct Backoff(u64);
+
+#[cfg(feature = "mpi")]
+impl Backoff {
+    const MIN_US: u64 = 10;
+    const MAX_US: u64 = 500;
+
+    pub(crate) fn new() -> Backoff {
+        Backoff(Self::MIN_US)
+    }
+
+    /// Something arrived: poll soon again.
+    pub(crate) fn reset(&mut self) {
+        self.0 = Self::MIN_US;
+    }
+
+    /// Nothing arrived: sleep, then wait longer next time.
+    pub(crate) fn wait(&mut self) {
+        std::thread::sleep(std::time::Duration::from_micros(self.0));
+        self.0 = (self.0 * 2).min(Self::MAX_US);
+    }
+}
+
 #[cfg(feature = "mpi")]
 pub mod master;
 #[cfg(feature = "mpi")]

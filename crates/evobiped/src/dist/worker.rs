@@ -16,10 +16,7 @@ use mpi::traits::*;
 use std::path::Path;
 use std::sync::mpsc;
 use std::sync::Arc;
-use std::time::{Duration, Instant};
-
-/// Sleep between polls when there is nothing to do (see `master::POLL`).
-const POLL: Duration = Duration::from_micros(100);
+use std::time::Instant;
 
 /// Serve the master until it sends `Stop`.
 pub fn run(world: &SimpleCommunicator) -> Result<()> {
@@ -90,6 +87,7 @@ pub fn run(world: &SimpleCommunicator) -> Result<()> {
     });
     let evaluator = evaluator.transpose()?;
 
+    let mut backoff = crate::dist::Backoff::new();
     loop {
         let mut idle = true;
         while let Ok(bytes) = out_rx.try_recv() {
@@ -113,7 +111,9 @@ pub fn run(world: &SimpleCommunicator) -> Result<()> {
             }
         }
         if idle {
-            std::thread::sleep(POLL);
+            backoff.wait();
+        } else {
+            backoff.reset();
         }
     }
     drop(job_tx);
