@@ -188,9 +188,16 @@ impl RunConfig {
             );
         }
         if let Some(p) = &cfg.problem.fixed_from {
-            if p.is_relative() {
-                cfg.problem.fixed_from = Some(base_dir.join(p));
-            }
+            // Made absolute, so the resolved configuration means the same file wherever it is
+            // read again (the run folder on --resume, an MPI worker's working directory).
+            let joined = base_dir.join(p);
+            let abs = std::path::absolute(&joined).with_context(|| {
+                format!(
+                    "{from}: `problem.fixed_from` {}: bad path",
+                    joined.display()
+                )
+            })?;
+            cfg.problem.fixed_from = Some(abs);
         }
         cfg.validate().with_context(|| from.clone())?;
         Ok(cfg)
@@ -305,6 +312,18 @@ mod tests {
         )
         .unwrap();
         assert_eq!(c.problem.fixed_from.unwrap(), Path::new("/cfg/ref.ctl"));
+        // A relative config folder gives an absolute path, so the resolved text means the
+        // same file from any folder and re-parses to the same hash (MPI workers check it).
+        let text = "[problem]\nfixed_from = \"ref.ctl\"\nevolve = [\"f0\"]\n";
+        let c = RunConfig::parse(text, "t.toml", &[], Path::new("configs")).unwrap();
+        let p = c.problem.fixed_from.clone().unwrap();
+        assert!(
+            p.is_absolute() && p.ends_with("configs/ref.ctl"),
+            "{}",
+            p.display()
+        );
+        let again = RunConfig::parse(&c.to_toml(), "again", &[], Path::new("elsewhere")).unwrap();
+        assert_eq!(again.hash(), c.hash());
     }
 
     #[test]

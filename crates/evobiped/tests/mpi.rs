@@ -257,3 +257,69 @@ fn rank_pid(mpirun: u32, rank: u32) -> Option<u32> {
             .flatten()
     })
 }
+
+#[test]
+fn fixed_networks_from_a_relative_config_path_work_under_mpi() {
+    let dir = scratch("fixed");
+    let walker = biped_sim::walk::Walker::planar();
+    let names = walker.sensor_names();
+    let mut text = String::new();
+    for k in 0..12 {
+        text.push_str(&format!(
+            "f{} = (* 0.5 {})\n",
+            2 * k,
+            names[(5 * k) % names.len()]
+        ));
+    }
+    std::fs::create_dir_all(dir.join("cfg")).unwrap();
+    std::fs::write(dir.join("cfg/ref.ctl"), &text).unwrap();
+    std::fs::write(
+        dir.join("cfg/waist.toml"),
+        "[problem]\nbody = \"planar\"\nfixed_from = \"ref.ctl\"\nevolve = [\"f0\", \"f2\"]\n\
+         [gp]\npopulation_size = 8\ngenerations = 2\nmax_depth = 5\ninit_depth_max = 3\n\
+         [walk]\nseconds = 0.3\n",
+    )
+    .unwrap();
+    // Both runs from the scratch folder with a relative --config, as a user would type it.
+    let local = Command::new(LOCAL)
+        .current_dir(&dir)
+        .args(["evolve", "--config", "cfg/waist.toml", "--out", "local"])
+        .env("EVOBIPED_LOG", "warn")
+        .output()
+        .unwrap();
+    ok(&local);
+    let out = Command::new("mpirun")
+        .current_dir(&dir)
+        .args([
+            "--mca",
+            "btl",
+            "self,vader",
+            "--mca",
+            "oob_tcp_if_include",
+            "lo",
+        ])
+        .args([
+            "-np",
+            "3",
+            MASTER,
+            "--config",
+            "cfg/waist.toml",
+            "--out",
+            "mpi",
+        ])
+        .env("OMPI_ALLOW_RUN_AS_ROOT", "1")
+        .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+        .env("OMPI_MCA_rmaps_base_oversubscribe", "1")
+        .env("EVOBIPED_LOG", "warn")
+        .output()
+        .unwrap();
+    ok(&out);
+    assert_eq!(
+        read(&dir.join("mpi/stats.jsonl")),
+        read(&dir.join("local/stats.jsonl"))
+    );
+    assert_eq!(
+        read(&dir.join("mpi/best.ctl")),
+        read(&dir.join("local/best.ctl"))
+    );
+}
