@@ -17,8 +17,8 @@
 use crate::runconfig::{network_position, Body, RunConfig, QUICK_TOML};
 use crate::rundir::RunDir;
 use anyhow::{anyhow, bail, Context, Result};
+use gp_core::Engine;
 use gp_core::{Batch, EvalError, Evaluation, Evaluator, Group, Termination};
-use gp_core::{Engine, PrimitiveSet};
 use std::io::IsTerminal;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
@@ -61,14 +61,76 @@ pub struct Session {
     pub problem: Arc<WalkProblem>,
     /// True when continuing from a checkpoint.
     pub resumed: bool,
+    /// Text of the controller file the fixed networks and walker parameters come from
+    /// (`problem.fixed_from`; on resume the run folder's copy `fixed.ctl`).
+    pub fixed_ctl: Option<String>,
 }
 
-/// Build the walking problem a configuration describes (also what an MPI worker does).
-pub fn build_problem(cfg: &RunConfig) -> Result<WalkProblem> {
-    let walker = match cfg.problem.body {
+/// Name of the copy of `problem.fixed_from` kept in the run folder.
+pub const FIXED_CTL: &str = "fixed.ctl";
+
+/// Hash of everything a worker needs to agree on: the canonical configuration (with the build
+/// version) and the fixed controller's text.
+pub fn run_hash(cfg: &RunConfig, fixed_ctl: Option<&str>) -> u64 {
+    let text = format!(
+        "{:016x}\n{}",
+        cfg.hash(),
+        fixed_ctl.unwrap_or("(no fixed controller)")
+    );
+    gp_core::checkpoint::fnv1a64(text.as_bytes())
+}
+
+/// Read the controller file `problem.fixed_from` names, if any.
+fn read_fixed_text(cfg: &RunConfig) -> Result<Option<String>> {
+    let Some(path) = &cfg.problem.fixed_from else {
+        return Ok(None);
+    };
+    std::fs::read_to_string(path).map(Some).with_context(|| {
+        format!(
+            "`problem.fixed_from` = {}: cannot read the controller file",
+            path.display()
+        )
+    })
+}
+
+/// Parse the fixed controller's text against `walker`'s sensors.
+fn parse_fixed(
+    cfg: &RunConfig,
+    text: &str,
+    walker: &biped_sim::walk::Walker,
+) -> Result<walker::ctl::Controller> {
+    let origin = cfg
+        .problem
+        .fixed_from
+        .as_ref()
+        .map(|p| p.display().to_string())
+        .unwrap_or_else(|| FIXED_CTL.to_string());
+    walker::ctl::parse_ctl(
+        text,
+        &origin,
+        walker.sensor_names(),
+        walker.num_oscillators(),
+    )
+    .with_context(|| format!("`problem.fixed_from` = {origin}"))
+}
+
+/// Build the walking problem a configuration describes (also what an MPI worker does). With a
+/// fixed controller, its parameter tail (`[neural]`, `[muscles]`, `[initial]`) configures the
+/// walker, since the fixed networks were designed for those oscillators; its `[walk]` table is
+/// ignored (the run's `[walk]` defines the experiment).
+pub fn build_problem(cfg: &RunConfig, fixed_ctl: Option<&str>) -> Result<WalkProblem> {
+    let mut walker = match cfg.problem.body {
         Body::ThreeD => biped_sim::walk::Walker::default_3d(),
         Body::Planar => biped_sim::walk::Walker::planar(),
     };
+    if let Some(text) = fixed_ctl {
+        let ctl = parse_fixed(cfg, text, &walker)?;
+        if let Some(params) = &ctl.params {
+            let mut ignored = cfg.walk.clone();
+            walker = walker::params::apply_params(params, &ctl.origin, &walker, &mut ignored)
+                .with_context(|| "`problem.fixed_from`: its parameter tail".to_string())?;
+        }
+    }
     let [lo, hi] = cfg.problem.erc_range;
     let prims = WalkProblem::paper_primitives(&walker, (lo, hi));
     WalkProblem::new(walker, cfg.walk.clone(), prims)
@@ -101,10 +163,15 @@ pub fn guarded(evaluate: impl FnOnce() -> Evaluation) -> (Evaluation, Option<Str
     }
 }
 
-fn read_fixed(cfg: &RunConfig, prims: &[PrimitiveSet]) -> Result<Vec<(usize, gp_core::Tree)>> {
-    let (Some(path), Some(names)) = (&cfg.problem.fixed_from, &cfg.problem.evolve) else {
+fn read_fixed(
+    cfg: &RunConfig,
+    fixed_ctl: Option<&str>,
+    problem: &WalkProblem,
+) -> Result<Vec<(usize, gp_core::Tree)>> {
+    let (Some(text), Some(names)) = (fixed_ctl, &cfg.problem.evolve) else {
         return Ok(Vec::new());
     };
+    let prims = problem.primitive_sets();
     let k = prims.len();
     let mut evolved = vec![false; k];
     for n in names {
@@ -116,8 +183,7 @@ fn read_fixed(cfg: &RunConfig, prims: &[PrimitiveSet]) -> Result<Vec<(usize, gp_
         })?;
         evolved[p] = true;
     }
-    let ctl = walker::ctl::read_ctl(path, &prims[0].var_names, k)
-        .with_context(|| format!("`problem.fixed_from` = {}", path.display()))?;
+    let ctl = parse_fixed(cfg, text, problem.walker())?;
     let mut out = Vec::new();
     for (pos, tree) in ctl.networks.iter().enumerate() {
         if evolved[pos] {
@@ -129,7 +195,7 @@ fn read_fixed(cfg: &RunConfig, prims: &[PrimitiveSet]) -> Result<Vec<(usize, gp_
         let t = gp_core::sexpr::parse(&text, &prims[pos]).map_err(|e| {
             anyhow!(
                 "{}: network f{} cannot be used as a fixed network: {e}",
-                path.display(),
+                ctl.origin,
                 2 * pos
             )
         })?;
@@ -160,7 +226,19 @@ pub fn prepare(args: &EvolveArgs) -> Result<Session> {
                 "{origin}: this build resolves the configuration differently from the build that started the run (new or changed defaults); results may differ from an uninterrupted run"
             );
         }
-        let problem = build_problem(&config)?;
+        let fixed_ctl = match &config.problem.fixed_from {
+            None => None,
+            Some(_) => {
+                let p = rd.path.join(FIXED_CTL);
+                Some(std::fs::read_to_string(&p).with_context(|| {
+                    format!(
+                        "{}: cannot read the run's copy of the fixed controller",
+                        p.display()
+                    )
+                })?)
+            }
+        };
+        let problem = build_problem(&config, fixed_ctl.as_deref())?;
         let engine = match rd.load_checkpoint()? {
             Some(ck) => {
                 let p = rd.checkpoint_path();
@@ -193,7 +271,7 @@ pub fn prepare(args: &EvolveArgs) -> Result<Session> {
                 Engine::from_checkpoint(ck)
                     .with_context(|| format!("{}: cannot restore the run", p.display()))?
             }
-            None => fresh_engine(&config, &problem)?,
+            None => fresh_engine(&config, fixed_ctl.as_deref(), &problem)?,
         };
         return Ok(Session {
             config,
@@ -201,6 +279,7 @@ pub fn prepare(args: &EvolveArgs) -> Result<Session> {
             engine,
             problem: Arc::new(problem),
             resumed: true,
+            fixed_ctl,
         });
     }
     let mut sets = args.set.clone();
@@ -216,26 +295,36 @@ pub fn prepare(args: &EvolveArgs) -> Result<Session> {
             Path::new("."),
         )?,
     };
-    let problem = build_problem(&config)?;
-    let engine = fresh_engine(&config, &problem)?;
+    let fixed_ctl = read_fixed_text(&config)?;
+    let problem = build_problem(&config, fixed_ctl.as_deref())?;
+    let engine = fresh_engine(&config, fixed_ctl.as_deref(), &problem)?;
     let out = args
         .out
         .clone()
         .unwrap_or_else(|| default_out(args, config.run.seed));
     let dir = RunDir::create(&out)?;
-    dir.write_start(&config.to_toml(), config.hash())?;
+    if let Some(text) = &fixed_ctl {
+        // The run's own copy: a resumed run must not depend on the original file staying put.
+        crate::fsutil::write_atomic(&dir.path.join(FIXED_CTL), text.as_bytes())?;
+    }
+    dir.write_start(&config.to_toml(), run_hash(&config, fixed_ctl.as_deref()))?;
     Ok(Session {
         config,
         dir,
         engine,
         problem: Arc::new(problem),
         resumed: false,
+        fixed_ctl,
     })
 }
 
-fn fresh_engine(config: &RunConfig, problem: &WalkProblem) -> Result<Engine> {
+fn fresh_engine(
+    config: &RunConfig,
+    fixed_ctl: Option<&str>,
+    problem: &WalkProblem,
+) -> Result<Engine> {
     let prims = problem.primitive_sets().to_vec();
-    let fixed = read_fixed(config, &prims)?;
+    let fixed = read_fixed(config, fixed_ctl, problem)?;
     let mut engine = Engine::new(config.gp.clone(), prims, config.run.seed)
         .map_err(|e| anyhow!("cannot start the GP engine: {e}"))?;
     for (pos, tree) in fixed {
@@ -349,12 +438,34 @@ pub fn best_ctl(session: &Session) -> String {
             score("steps"),
             score("distance")
         ),
-        format!("config hash {:016x}", session.config.hash()),
+        format!(
+            "run hash {:016x}",
+            run_hash(&session.config, session.fixed_ctl.as_deref())
+        ),
     ];
-    // The [walk] tail makes the file reproduce its walk without the run's configuration.
-    let tail = walker::params::tail_toml(None, Some(&session.config.walk))
+    walker::ctl::write_ctl(&best.group.trees, prims, &header, Some(&best_tail(session)))
+}
+
+/// The parameter tail of `best.ctl`, so the file reproduces its walk without the run's
+/// configuration: the fixed controller's tail (its `[neural]`, `[muscles]`, `[initial]`
+/// tables, which configured the walker) with the run's `[walk]` in place of its own.
+fn best_tail(session: &Session) -> String {
+    let walk = walker::params::tail_toml(None, Some(&session.config.walk))
         .expect("walk settings serialize");
-    walker::ctl::write_ctl(&best.group.trees, prims, &header, Some(&tail))
+    let fixed_tail = session.fixed_ctl.as_deref().and_then(|text| {
+        parse_fixed(&session.config, text, session.problem.walker())
+            .ok()
+            .and_then(|c| c.params)
+    });
+    let Some(fixed_tail) = fixed_tail else {
+        return walk;
+    };
+    // Both parsed when the run started, so they parse again.
+    let mut table: toml::Table = toml::from_str(&fixed_tail.text).expect("checked tail");
+    let walk: toml::Table = toml::from_str(&walk).expect("written tail");
+    table.remove("walk");
+    table.extend(walk);
+    toml::to_string(&table).expect("a TOML table serializes")
 }
 
 /// Progress display: a bar on a terminal, `tracing` lines otherwise.

@@ -26,6 +26,9 @@ use std::path::{Path, PathBuf};
 /// The main-job default (`evobiped evolve` without `--config`): configs/quick.toml.
 pub const QUICK_TOML: &str = include_str!("../../../configs/quick.toml");
 
+/// Oscillators (networks) of both built-in walkers: `f0` ... `f22`.
+pub const OSCILLATORS: usize = 12;
+
 /// Names of the four tables.
 const SECTIONS: [&str; 4] = ["run", "problem", "gp", "walk"];
 
@@ -240,6 +243,14 @@ impl RunConfig {
             (Some(names), Some(_)) => {
                 if names.is_empty() {
                     bail!("invalid configuration: `problem.evolve` must name at least one network");
+                }
+                for n in names {
+                    if network_position(n, OSCILLATORS).is_none() {
+                        bail!(
+                            "invalid configuration: `problem.evolve`: `{n}` is not a network name (f0, f2, ... f{})",
+                            2 * (OSCILLATORS - 1)
+                        );
+                    }
                 }
             }
             (None, None) => {}

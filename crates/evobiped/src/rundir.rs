@@ -3,6 +3,7 @@
 //! ```text
 //! DIR/run.json         marker: format, build version, config hash (written once)
 //! DIR/config.toml      the resolved configuration (written once; `--resume` reads it)
+//! DIR/fixed.ctl        copy of `problem.fixed_from`, if the run has fixed networks (written once)
 //! DIR/checkpoint.bin   gp-core checkpoint of the last finished generation
 //! DIR/stats.jsonl      one JSON object per generation (from the checkpoint's history)
 //! DIR/best.ctl         the best group so far, a controller file for `evobiped simulate`

@@ -406,6 +406,8 @@ fn one_network_evolves_the_others_come_from_the_controller_file() {
         };
         text.push_str(&format!("f{} = {expr}\n", 2 * k));
     }
+    // The fixed controller's tail configures the walker the networks were made for.
+    text.push_str("\n[initial]\nforward_speed = 0.3\n");
     std::fs::create_dir_all(dir.join("sub")).unwrap();
     std::fs::write(dir.join("sub/ref.ctl"), &text).unwrap();
     let cfg = dir.join("sub/waist.toml");
@@ -435,6 +437,31 @@ fn one_network_evolves_the_others_come_from_the_controller_file() {
             2 * k
         );
     }
+    // The run keeps its own copy of the fixed controller (for --resume), and best.ctl carries
+    // its [initial] table plus the run's [walk], so `evobiped simulate` reproduces the walk.
+    assert_eq!(read(&out.join("fixed.ctl")), text);
+    let best_text = read(&out.join("best.ctl"));
+    assert!(
+        best_text.contains("[initial]") && best_text.contains("[walk]"),
+        "{best_text}"
+    );
+    let sim = Command::new(BIN)
+        .args(["simulate", "--body", "planar", "--json", "--controller"])
+        .arg(out.join("best.ctl"))
+        .output()
+        .unwrap();
+    ok(&sim);
+    let walked: serde_json::Value = serde_json::from_slice(&sim.stdout).unwrap();
+    let stats = read(&out.join("stats.jsonl"));
+    let best_fitness = stats
+        .lines()
+        .map(|l| {
+            serde_json::from_str::<serde_json::Value>(l).unwrap()["best_fitness"]
+                .as_f64()
+                .unwrap()
+        })
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert_eq!(walked["fitness"].as_f64().unwrap(), best_fitness);
     // Only position 0 varies in the population.
     let last: serde_json::Value =
         serde_json::from_str(read(&out.join("stats.jsonl")).lines().last().unwrap()).unwrap();

@@ -271,6 +271,8 @@ fn fixed_networks_from_a_relative_config_path_work_under_mpi() {
             names[(5 * k) % names.len()]
         ));
     }
+    // Workers get the walker parameters of the tail from the master, not from the file.
+    text.push_str("\n[initial]\nforward_speed = 0.3\n");
     std::fs::create_dir_all(dir.join("cfg")).unwrap();
     std::fs::write(dir.join("cfg/ref.ctl"), &text).unwrap();
     std::fs::write(

@@ -272,7 +272,8 @@ pub fn run(world: &SimpleCommunicator, args: &EvolveArgs) -> Result<()> {
     let hello = Hello {
         build_version: env!("CARGO_PKG_VERSION").to_string(),
         config_toml: session.config.to_toml(),
-        config_hash: session.config.hash(),
+        fixed_ctl: session.fixed_ctl.clone(),
+        config_hash: crate::evolve::run_hash(&session.config, session.fixed_ctl.as_deref()),
     };
     broadcast(world, &encode(Kind::Hello, 0, &hello));
     if let Err(e) = gather_ready(world, hello.config_hash) {

@@ -66,7 +66,9 @@ pub struct Hello {
     pub build_version: String,
     /// The resolved run configuration, canonical TOML.
     pub config_toml: String,
-    /// Hash of `config_toml` (see `RunConfig::hash`).
+    /// Text of the fixed controller (`problem.fixed_from`), which also configures the walker.
+    pub fixed_ctl: Option<String>,
+    /// Hash of both (see `crate::evolve::run_hash`).
     pub config_hash: u64,
 }
 
@@ -75,7 +77,8 @@ pub struct Hello {
 pub struct Ready {
     /// `CARGO_PKG_VERSION` of the worker's build.
     pub build_version: String,
-    /// Hash of the configuration as the worker parsed and re-serialized it.
+    /// Hash of the configuration as the worker parsed and re-serialized it, with the fixed
+    /// controller's text.
     pub config_hash: u64,
     /// Why the worker cannot work (bad configuration, problem construction failed), if so.
     pub error: Option<String>,
@@ -285,6 +288,7 @@ mod tests {
         let hello = Hello {
             build_version: "0.1.0".into(),
             config_toml: "[gp]\npopulation_size = 4\n".into(),
+            fixed_ctl: Some("f0 = 1.5\n".into()),
             config_hash: 0xdead_beef,
         };
         let back: Hello = Message::parse(&encode(Kind::Hello, 0, &hello))

@@ -8,7 +8,7 @@
 //! evaluation (`crate::evolve::guarded_evaluate`); the worker goes on.
 
 use crate::dist::wire::{encode, Hello, Job, Kind, Message, Outcome, Ready};
-use crate::evolve::{build_problem, guarded_evaluate};
+use crate::evolve::{build_problem, guarded_evaluate, run_hash};
 use crate::runconfig::RunConfig;
 use anyhow::{bail, Context, Result};
 use mpi::topology::SimpleCommunicator;
@@ -143,6 +143,6 @@ fn setup(m: &Message<'_>) -> Result<(walker::problem::WalkProblem, u64)> {
         &[],
         Path::new("."),
     )?;
-    let problem = build_problem(&cfg)?;
-    Ok((problem, cfg.hash()))
+    let problem = build_problem(&cfg, hello.fixed_ctl.as_deref())?;
+    Ok((problem, run_hash(&cfg, hello.fixed_ctl.as_deref())))
 }
