@@ -8,7 +8,7 @@ use std::process::ExitCode;
 
 /// Evolve under MPI: rank 0 breeds, the other ranks simulate.
 #[derive(Parser, Debug)]
-#[command(version, about)]
+#[command(version)]
 struct Cli {
     /// More log output on stderr (-v info, -vv debug); `EVOBIPED_LOG` overrides.
     #[arg(short, long, action = clap::ArgAction::Count)]

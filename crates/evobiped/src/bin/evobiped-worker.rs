@@ -7,7 +7,7 @@ use std::process::ExitCode;
 
 /// Evaluate walking simulations for an `evobiped-master` (rank 0) under MPI.
 #[derive(Parser, Debug)]
-#[command(version, about)]
+#[command(version)]
 struct Cli {
     /// More log output on stderr (-v info, -vv debug); `EVOBIPED_LOG` overrides.
     #[arg(short, long, action = clap::ArgAction::Count)]
