@@ -16,6 +16,13 @@ pub enum Divergence {
         /// Kinetic energy, J.
         kinetic: f64,
     },
+    /// A generalized velocity exceeded `SimConfig::max_speed` after the step.
+    SpeedBlowUp {
+        /// Index into qvel.
+        dof: usize,
+        /// The velocity, rad/s or m/s.
+        speed: f64,
+    },
     /// A contact point or a segment frame origin sank deeper than `SimConfig::max_penetration`
     /// below the ground (the body fell through it).
     BelowGround {
@@ -176,6 +183,15 @@ fn check(model: &BodyModel, st: &SimState) -> StepOutcome {
         .all(|x| x.is_finite());
     if !finite {
         return StepOutcome::Diverged(Divergence::NonFinite);
+    }
+    // Checked on the new state: a huge finite torque can blow the state up within one step,
+    // which the energy check below (one step behind) would only see on the next step, after
+    // the caller has already read the blown-up positions.
+    if let Some(dof) = st.qvel.iter().position(|v| v.abs() > st.config.max_speed) {
+        return StepOutcome::Diverged(Divergence::SpeedBlowUp {
+            dof,
+            speed: st.qvel[dof],
+        });
     }
     if st.config.contact {
         let limit = -st.config.max_penetration;

@@ -32,6 +32,11 @@ pub struct SimConfig {
     pub timers: bool,
     /// Kinetic energy above which a step counts as diverged, J. Default 1e5.
     pub max_kinetic_energy: f64,
+    /// Largest magnitude of any generalized velocity (rad/s or m/s) after a step before the
+    /// step counts as diverged. Default 1e3: no body segment turns at a thousand radians per
+    /// second, while a single step under a huge (but finite) torque can reach any speed before
+    /// the one-step-behind energy check sees it.
+    pub max_speed: f64,
     /// Contact-point depth below the ground at which a step counts as diverged (body fell
     /// through the ground), m; checked only with contact on. Default 0.1.
     pub max_penetration: f64,
@@ -46,6 +51,7 @@ impl Default for SimConfig {
             passive: true,
             timers: false,
             max_kinetic_energy: 1e5,
+            max_speed: 1e3,
             max_penetration: 0.1,
         }
     }

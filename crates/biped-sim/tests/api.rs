@@ -28,10 +28,29 @@ fn bad_torques_are_rejected_without_simulating() {
     assert_eq!(st.time, 0.0);
 }
 
+/// Found by evolution on the 3D body: a random controller drove a joint far past its range, the
+/// passive exponential moment produced a huge but finite torque, and within one step the body
+/// flew to x = 3e150 m while the step still reported Ok (the energy check is one step behind),
+/// so the walk scored a distance of 3e150 m.
+#[test]
+fn huge_finite_torque_blows_up_within_one_step_and_is_caught() {
+    let (model, mut st) = free_flight();
+    let mut tau = vec![0.0; model.nv()];
+    tau[10] = 1e12;
+    match step(&model, &mut st, &tau) {
+        StepOutcome::Diverged(Divergence::SpeedBlowUp { speed, .. }) => {
+            assert!(speed.abs() > 1e3)
+        }
+        other => panic!("expected SpeedBlowUp, got {other:?}"),
+    }
+}
+
 #[test]
 fn divergence_is_a_typed_outcome() {
     let (model, mut st) = free_flight();
     let tau = vec![0.0; model.nv()];
+    // With the speed check out of the way, the energy check catches it.
+    st.config.max_speed = f64::INFINITY;
     st.qvel[6..].iter_mut().for_each(|v| *v = 1e4);
     assert!(matches!(
         step(&model, &mut st, &tau),
