@@ -40,11 +40,12 @@ f14 = (* 1.0 (- ay_r ay_l))
 f16 = (- (* -2.0 (+ r1x r2x)) (* 0.3 (+ dr1x dr2x)))
 
 # right hip roll: stance: abductor holds the pelvis level (pelvis roll and rate); swing:
-# place the foot by the lateral COM velocity, with a small tonic abduction.
-f18 = (+ (* s_r (+ (* 3.0 r1x) (* 0.3 dr1x))) (* (- 1.0 s_r) (- (* 2.0 dgy) 0.3)))
+# servo the thigh's absolute roll ax_r (knee towards the left +) to a target: slightly
+# abducted, moved with the lateral COM velocity (foot placement, the lateral Raibert rule).
+f18 = (+ (* s_r (+ (* 3.0 r1x) (* 0.3 dr1x))) (* (- 1.0 s_r) (* 3.0 (- (- (* 0.3 dgy) 0.05) ax_r))))
 
 # left hip roll: the mirror of f18 (lateral signs flipped).
-f20 = (+ (* s_l (- (* -3.0 r1x) (* 0.3 dr1x))) (* (- 1.0 s_l) (- (* -2.0 dgy) 0.3)))
+f20 = (+ (* s_l (- (* -3.0 r1x) (* 0.3 dr1x))) (* (- 1.0 s_l) (* 3.0 (- (- ax_l 0.05) (* 0.3 dgy)))))
 
 # left shoulder: the mirror of f14.
 f22 = (* 1.0 (- ay_l ay_r))
@@ -54,7 +55,9 @@ f22 = (* 1.0 (- ay_l ay_r))
 forward_speed = 0.8
 
 # Oscillators (Taga 1991): hips tau 0.05 s / tau' 0.6 s, knees and ankles 0.025 / 0.3, the rest the
-# walker's defaults (about 1 s per cycle). Connections (Taga): -1 between the left and right hip
+# walker's defaults (about 1 s per cycle); the lateral ones (waist roll, hip rolls) with a low tonic
+# input u0 = 2 (amplitude is proportional to u0), so that their free rhythm does not swamp the
+# balance feedback (with u0 = 5.5 it throws the 3D body sideways within 0.7 s). Connections (Taga): -1 between the left and right hip
 # neurons of the same type; from the same-side hip onto knee and ankle, -1 from the hip extensor
 # onto their flexors and from the hip flexor onto their extensors (so the knee and ankle follow the
 # hip: swing = flexion, stance = extension).
@@ -68,9 +71,9 @@ oscillators = [
   { tau = 0.025, tau_prime = 0.3, beta = 2.5, u0 = 5.5, w = 2.0 },
   { tau = 0.025, tau_prime = 0.3, beta = 2.5, u0 = 5.5, w = 2.0 },
   { tau = 0.0444, tau_prime = 0.533, beta = 2.5, u0 = 5.5, w = 2.0 },
-  { tau = 0.0444, tau_prime = 0.533, beta = 2.5, u0 = 5.5, w = 2.0 },
-  { tau = 0.0444, tau_prime = 0.533, beta = 2.5, u0 = 5.5, w = 2.0 },
-  { tau = 0.0444, tau_prime = 0.533, beta = 2.5, u0 = 5.5, w = 2.0 },
+  { tau = 0.0444, tau_prime = 0.533, beta = 2.5, u0 = 2.0, w = 2.0 },
+  { tau = 0.0444, tau_prime = 0.533, beta = 2.5, u0 = 2.0, w = 2.0 },
+  { tau = 0.0444, tau_prime = 0.533, beta = 2.5, u0 = 2.0, w = 2.0 },
   { tau = 0.0444, tau_prime = 0.533, beta = 2.5, u0 = 5.5, w = 2.0 },
 ]
 [[neural.connections]]

@@ -40,6 +40,10 @@ pub struct TuneArgs {
     /// Built-in walker.
     #[arg(long, value_enum, default_value = "planar")]
     body: TuneBody,
+    /// A body model file (TOML) for the walker (the default muscles and network); overrides
+    /// --body. For trying model changes before they become the defaults.
+    #[arg(long, value_name = "FILE")]
+    model: Option<PathBuf>,
     /// Run seed.
     #[arg(long, default_value_t = 1)]
     seed: u64,
@@ -108,13 +112,23 @@ pub fn run(args: TuneArgs) -> Result<()> {
     if args.population == 1 {
         bail!("--population: needs at least 2 candidates (or 0 for the default)");
     }
-    let base = match args.body {
-        TuneBody::ThreeD => Walker::default_3d(),
-        TuneBody::Planar => Walker::planar(),
-    };
-    let body_name = match args.body {
-        TuneBody::ThreeD => "3d",
-        TuneBody::Planar => "planar",
+    let (base, body_name) = match &args.model {
+        Some(path) => {
+            let body = biped_sim::BodyModel::from_toml_file(path)?;
+            let w = Walker::new(
+                body,
+                biped_sim::Musculature::default_walker(),
+                biped_sim::NeuralModel::uniform(12),
+                biped_sim::InitialPosture::default(),
+            )
+            .map_err(anyhow::Error::msg)
+            .with_context(|| format!("{}: building the walker", path.display()))?;
+            (w, path.display().to_string())
+        }
+        None => match args.body {
+            TuneBody::ThreeD => (Walker::default_3d(), "3d".to_string()),
+            TuneBody::Planar => (Walker::planar(), "planar".to_string()),
+        },
     };
     let ctl = walker::read_ctl(
         &args.controller,

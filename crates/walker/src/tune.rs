@@ -326,7 +326,8 @@ pub fn set_path(table: &mut toml::Table, path: &str, v: f64) -> Result<(), Strin
 /// rule), `d_speed` how far the mean speed lies outside `[speed_min, speed_max]` (m/s) and
 /// `d_period = |stride period - period_target|` (s; 0 while fewer than 3 counted steps give no
 /// stride period). The penalties are per simulated second so that they weigh the same at every
-/// walk length as the reward they correct (about 100 per step plus 10 per metre).
+/// walk length as the reward they correct (about 100 per step plus 10 per metre). A diverged
+/// walk, or one further than `1 m + 5 m/s x T`, scores [`INVALID`].
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Objective {
     /// Reward per simulated second, before a fall. Default 50.
@@ -360,6 +361,11 @@ impl Objective {
     /// The tuning fitness of a walk.
     pub fn score(&self, r: &WalkResult) -> f64 {
         let t = r.time;
+        // A walk that diverged, or whose distance is physically impossible (a numerical blow-up
+        // the simulator did not catch, as seen in 3D: 1e27 m in one step), must not win.
+        if r.diverged || !r.distance.is_finite() || r.distance.abs() > 1.0 + 5.0 * t {
+            return INVALID;
+        }
         let d_speed = if r.speed < self.speed_min {
             self.speed_min - r.speed
         } else if r.speed > self.speed_max {

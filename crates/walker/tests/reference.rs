@@ -12,7 +12,7 @@ use walker::{apply_params, read_ctl, Controller, TapeFeedback};
 /// Measured with the committed controller (see the module doc); the tolerances below allow for
 /// small model changes, not for a different gait.
 const MEASURED_PLANAR_STEPS: u32 = 40;
-const MEASURED_PLANAR_DISTANCE_M: f64 = 21.146;
+const MEASURED_PLANAR_DISTANCE_M: f64 = 27.089;
 
 fn config(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
