@@ -1,0 +1,147 @@
+//! End-to-end tests of `evobiped tune`: a short run on the reference structure gives the same
+//! controller and log whatever the thread count, keeps every network's shape, and bad
+//! arguments are errors that write nothing.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn evobiped(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_evobiped"))
+        .args(args)
+        .output()
+        .expect("run evobiped")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("evobiped-tune-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn structure() -> String {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../configs/reference-structure.ctl")
+        .to_str()
+        .unwrap()
+        .to_string()
+}
+
+/// Runs a 3-generation tune with `threads` threads; returns (controller text, log without the
+/// wall-clock field).
+fn short_run(dir: &std::path::Path, threads: &str) -> (String, Vec<String>) {
+    let out = dir.join(format!("t{threads}.ctl"));
+    let log = dir.join(format!("t{threads}.jsonl"));
+    let o = evobiped(&[
+        "tune",
+        "--controller",
+        &structure(),
+        "--out",
+        out.to_str().unwrap(),
+        "--body",
+        "planar",
+        "--seconds",
+        "0.5",
+        "--generations",
+        "3",
+        "--population",
+        "6",
+        "--seed",
+        "11",
+        "--tie",
+        "1:4,2:5,3:6,7:11",
+        "--networks",
+        "0,1,2,3,7",
+        "--params",
+        "initial.forward_speed",
+        "--threads",
+        threads,
+        "--log",
+        log.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&out).unwrap();
+    // The header records the wall time; everything else must match.
+    let text: String = text
+        .lines()
+        .filter(|l| !l.contains(" s wall"))
+        .collect::<Vec<_>>()
+        .join("\n");
+    let lines = std::fs::read_to_string(&log)
+        .unwrap()
+        .lines()
+        .map(|l| {
+            let mut v: serde_json::Value = serde_json::from_str(l).unwrap();
+            v.as_object_mut().unwrap().remove("wall_s");
+            v.to_string()
+        })
+        .collect();
+    (text, lines)
+}
+
+#[test]
+fn tune_is_deterministic_whatever_the_thread_count_and_keeps_the_structure() {
+    let dir = scratch("det");
+    let (a, log_a) = short_run(&dir, "1");
+    let (b, log_b) = short_run(&dir, "2");
+    assert_eq!(log_a.len(), 3);
+    assert_eq!(log_a, log_b);
+    assert_eq!(a, b);
+    // Same networks shape as the structure: every line `fN = ...` has the same symbols once
+    // the numbers are blanked out.
+    let shape = |text: &str| -> Vec<String> {
+        text.lines()
+            .filter(|l| l.starts_with('f') && l.contains(" = "))
+            .map(|l| {
+                l.split_whitespace()
+                    .map(|t| {
+                        let core = t.trim_matches(|c| c == '(' || c == ')');
+                        if core.parse::<f64>().is_ok() {
+                            t.replace(core, "#")
+                        } else {
+                            t.to_string()
+                        }
+                    })
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            })
+            .collect()
+    };
+    let original = std::fs::read_to_string(structure()).unwrap();
+    assert_eq!(shape(&a), shape(&original));
+    assert!(a.contains("tuned by `evobiped tune`"), "{a}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn bad_tune_arguments_are_errors_and_write_nothing() {
+    let dir = scratch("bad");
+    let out = dir.join("never.ctl");
+    for extra in [
+        vec!["--params", "neural.nothing_here"],
+        vec!["--tie", "1:2"],
+        vec!["--networks", "12"],
+        vec!["--seconds", "0"],
+    ] {
+        let s = structure();
+        let mut args = vec![
+            "tune",
+            "--controller",
+            &s,
+            "--out",
+            out.to_str().unwrap(),
+            "--generations",
+            "1",
+        ];
+        args.extend(extra.iter().copied());
+        let o = evobiped(&args);
+        assert!(!o.status.success(), "{extra:?} should fail");
+        assert!(
+            String::from_utf8_lossy(&o.stderr).contains("error"),
+            "{extra:?}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        assert!(!out.exists(), "{extra:?} wrote {}", out.display());
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
