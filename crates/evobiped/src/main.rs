@@ -1,8 +1,11 @@
 //! `evobiped`: the command-line front end.
 //!
-//! Subcommands (each a module of its own in `cmd/`):
-//! - `model`: load (or take the default) body model, check it, export it as MuJoCo MJCF or as
-//!   the TOML model file.
+//! Subcommands (arguments and dispatch in `cli.rs`):
+//! - `evolve`: the GP on the walking evaluation, on all cores (library: `evolve`, `runconfig`,
+//!   `rundir`); `evobiped-master`/`evobiped-worker` run the same under MPI.
+//! - `simulate`: one walk of a controller file: measures, CSV trajectory, SVG filmstrip.
+//! - `tune`: CMA-ES over the constants of a fixed-structure controller.
+//! - `model`: check a body model and export it as MuJoCo MJCF.
 //! - `forward`: generalized accelerations for one state, in MuJoCo's conventions, as JSON.
 //! - `bench`: microseconds per simulation step of the full body, against a baseline.
 //!
@@ -10,7 +13,8 @@
 //! the process exits non-zero; nothing here panics on bad input.
 
 mod cli;
-mod fsutil;
+// The library's module, so `crate::fsutil` names the same code in the binary and the library.
+use evobiped::fsutil;
 mod simulate;
 mod tune;
 
@@ -19,32 +23,6 @@ use std::process::ExitCode;
 
 fn main() -> ExitCode {
     let args = cli::Cli::parse();
-    init_tracing(args.verbose);
-    match cli::run(args) {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(err) => {
-            eprintln!("error: {err}");
-            for cause in err.chain().skip(1) {
-                eprintln!("  caused by: {cause}");
-            }
-            ExitCode::FAILURE
-        }
-    }
-}
-
-fn init_tracing(verbose: u8) {
-    let default = match verbose {
-        // Evolution progress lines (when no progress bar is drawn) are info-level.
-        0 => "warn,evobiped::evolve=info",
-        1 => "info",
-        _ => "debug",
-    };
-    let filter = tracing_subscriber::EnvFilter::try_from_env("EVOBIPED_LOG")
-        .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new(default));
-    tracing_subscriber::fmt()
-        .with_env_filter(filter)
-        .with_writer(std::io::stderr)
-        // No colour codes in log files and pipes (evolve's progress lines end up there).
-        .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
-        .init();
+    evobiped::init_tracing(args.verbose);
+    evobiped::exit(cli::run(args))
 }

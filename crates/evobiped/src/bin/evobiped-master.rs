@@ -19,7 +19,7 @@ struct Cli {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    evobiped::dist::init_tracing(cli.verbose);
+    evobiped::init_tracing(cli.verbose);
     let result = evobiped::dist::master::init().and_then(|universe| {
         let world = universe.world();
         if mpi::traits::Communicator::rank(&world) == 0 {
@@ -28,5 +28,5 @@ fn main() -> ExitCode {
             evobiped::dist::worker::run(&world)
         }
     });
-    evobiped::dist::exit(result)
+    evobiped::exit(result)
 }

@@ -16,10 +16,10 @@ struct Cli {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    evobiped::dist::init_tracing(cli.verbose);
+    evobiped::init_tracing(cli.verbose);
     let result = evobiped::dist::master::init().and_then(|universe| {
         let world = universe.world();
         evobiped::dist::worker::run(&world)
     });
-    evobiped::dist::exit(result)
+    evobiped::exit(result)
 }

@@ -48,34 +48,3 @@ impl Backoff {
 pub mod master;
 #[cfg(feature = "mpi")]
 pub mod worker;
-
-/// Logging for the MPI binaries, as `evobiped`'s: stderr, `EVOBIPED_LOG` or `-v`; progress
-/// lines of the run are shown by default.
-pub fn init_tracing(verbose: u8) {
-    let default = match verbose {
-        0 => "warn,evobiped::evolve=info",
-        1 => "info",
-        _ => "debug",
-    };
-    let filter = tracing_subscriber::EnvFilter::try_from_env("EVOBIPED_LOG")
-        .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new(default));
-    tracing_subscriber::fmt()
-        .with_env_filter(filter)
-        .with_writer(std::io::stderr)
-        .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
-        .init();
-}
-
-/// Print an error chain as `evobiped` does and turn the result into an exit code.
-pub fn exit(result: anyhow::Result<()>) -> std::process::ExitCode {
-    match result {
-        Ok(()) => std::process::ExitCode::SUCCESS,
-        Err(err) => {
-            eprintln!("error: {err}");
-            for cause in err.chain().skip(1) {
-                eprintln!("  caused by: {cause}");
-            }
-            std::process::ExitCode::FAILURE
-        }
-    }
-}
