@@ -1,40 +1,14 @@
 //! End-to-end tests of the `evobiped` command line: real processes, real files.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+mod common;
 
-fn evobiped(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_evobiped"))
-        .args(args)
-        .output()
-        .expect("run evobiped")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-/// A fresh scratch directory for one test.
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("evobiped-cli-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p
-}
+use common::{evobiped, scratch, stderr, stdout, write, EVOBIPED};
+use std::path::Path;
+use std::process::{Command, Stdio};
 
 #[test]
 fn model_exports_mjcf_with_every_segment_and_joint() {
-    let dir = scratch("mjcf");
+    let dir = scratch("cli-mjcf");
     let file = dir.join("body.xml");
     let o = evobiped(&["model", "--mjcf", file.to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
@@ -76,14 +50,14 @@ fn unwritable_output_is_an_error_and_leaves_no_file() {
 
 #[test]
 fn bad_model_file_names_file_field_and_reason() {
-    let dir = scratch("badmodel");
+    let dir = scratch("cli-badmodel");
     let good = include_str!("../../biped-sim/models/body3d.toml");
     // Make the first mass negative.
     let idx = good.find("mass = ").expect("model file has masses");
     let end = idx + good[idx..].find('\n').unwrap();
     let bad = format!("{}mass = -6.5{}", &good[..idx], &good[end..]);
     let file = write(&dir, "bad.toml", &bad);
-    let o = evobiped(&["model", "--model", file.to_str().unwrap()]);
+    let o = evobiped(&["model", "--model", &file]);
     assert!(!o.status.success());
     let err = stderr(&o);
     assert!(err.contains("bad.toml") && err.contains("mass"), "{err}");
@@ -102,15 +76,9 @@ fn airborne_state() -> serde_json::Value {
 fn forward_at_rest_in_the_air_is_free_fall() {
     // Uniform gravity on a free articulated body at rest causes no internal forces: every
     // segment falls at g, so the root accelerates at -g along z and no joint accelerates.
-    let dir = scratch("forward");
+    let dir = scratch("cli-forward");
     let file = write(&dir, "state.json", &airborne_state().to_string());
-    let o = evobiped(&[
-        "forward",
-        "--state",
-        file.to_str().unwrap(),
-        "--no-contact",
-        "--no-passive",
-    ]);
+    let o = evobiped(&["forward", "--state", &file, "--no-contact", "--no-passive"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
     let qacc: Vec<f64> = serde_json::from_value(v["qacc"].clone()).unwrap();
@@ -123,7 +91,7 @@ fn forward_at_rest_in_the_air_is_free_fall() {
 
 #[test]
 fn forward_batch_answers_line_by_line() {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_evobiped"))
+    let mut child = Command::new(EVOBIPED)
         .args(["forward", "--batch", "--no-contact", "--no-passive"])
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
@@ -145,7 +113,7 @@ fn forward_batch_answers_line_by_line() {
 
 #[test]
 fn bad_state_files_are_clear_errors() {
-    let dir = scratch("badstate");
+    let dir = scratch("cli-badstate");
     let cases = [
         ("truncated.json", "{\"qpos\": [1, 2", "line"),
         ("missing.json", "{\"qpos\": [1, 2]}", "qvel"),
@@ -162,7 +130,7 @@ fn bad_state_files_are_clear_errors() {
     ];
     for (name, text, needle) in cases {
         let file = write(&dir, name, text);
-        let o = evobiped(&["forward", "--state", file.to_str().unwrap()]);
+        let o = evobiped(&["forward", "--state", &file]);
         let err = stderr(&o);
         assert!(!o.status.success(), "{name} accepted");
         assert!(err.contains(name) && err.contains(needle), "{name}: {err}");

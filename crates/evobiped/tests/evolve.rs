@@ -2,23 +2,13 @@
 //! reproducibility across thread counts, resume after SIGKILL, damaged checkpoints, bad input,
 //! and evolving one network with the others fixed from a controller file.
 
-use std::path::{Path, PathBuf};
+mod common;
+
+use common::{configs, fails, ok, read, scratch, smoke};
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
 const BIN: &str = env!("CARGO_BIN_EXE_evobiped");
-
-fn configs() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs")
-}
-
-/// A fresh, empty scratch folder for one test.
-fn scratch(name: &str) -> PathBuf {
-    let p = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("evolve-{name}"));
-    let _ = std::fs::remove_dir_all(&p);
-    std::fs::create_dir_all(&p).unwrap();
-    p
-}
 
 fn evolve(args: &[&str]) -> Output {
     Command::new(BIN)
@@ -29,36 +19,9 @@ fn evolve(args: &[&str]) -> Output {
         .expect("run evobiped")
 }
 
-fn ok(out: &Output) {
-    assert!(
-        out.status.success(),
-        "evobiped failed: {}\n{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-}
-
-/// The run's stderr, checked to be a failure.
-fn fails(out: &Output) -> String {
-    assert!(
-        !out.status.success(),
-        "expected failure, got success: {}",
-        String::from_utf8_lossy(&out.stdout)
-    );
-    String::from_utf8_lossy(&out.stderr).into_owned()
-}
-
-fn read(p: &Path) -> String {
-    std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
-}
-
-fn smoke() -> String {
-    configs().join("smoke.toml").display().to_string()
-}
-
 #[test]
 fn smoke_run_writes_the_run_folder_and_is_independent_of_threads() {
-    let dir = scratch("smoke");
+    let dir = scratch("evolve-smoke");
     let (a, b) = (dir.join("t1"), dir.join("t2"));
     let cfg = smoke();
     ok(&evolve(&[
@@ -141,7 +104,7 @@ fn smoke_run_writes_the_run_folder_and_is_independent_of_threads() {
 
 #[test]
 fn resume_after_sigkill_equals_an_uninterrupted_run() {
-    let dir = scratch("resume");
+    let dir = scratch("evolve-resume");
     let cfg = smoke();
     let sets = [
         "--set",
@@ -210,7 +173,7 @@ fn resume_after_sigkill_equals_an_uninterrupted_run() {
 
 #[test]
 fn damaged_or_foreign_checkpoints_are_refused_and_left_alone() {
-    let dir = scratch("damaged");
+    let dir = scratch("evolve-damaged");
     let run = dir.join("run");
     ok(&evolve(&[
         "--config",
@@ -246,7 +209,7 @@ fn damaged_or_foreign_checkpoints_are_refused_and_left_alone() {
 
 #[test]
 fn bad_input_is_named_and_writes_nothing() {
-    let dir = scratch("bad");
+    let dir = scratch("evolve-bad");
     let out = dir.join("out");
     let o = out.to_str().unwrap();
     let cfg = smoke();
@@ -372,7 +335,7 @@ fn bad_input_is_named_and_writes_nothing() {
 
 #[test]
 fn builtin_default_is_quick_toml() {
-    let dir = scratch("default");
+    let dir = scratch("evolve-default");
     let out = dir.join("run");
     ok(&evolve(&[
         "--out",
@@ -394,7 +357,7 @@ fn builtin_default_is_quick_toml() {
 
 #[test]
 fn one_network_evolves_the_others_come_from_the_controller_file() {
-    let dir = scratch("fixed");
+    let dir = scratch("evolve-fixed");
     let walker = biped_sim::walk::Walker::planar();
     let names = walker.sensor_names();
     // Eleven fixed networks of our own; f0 is a placeholder the GP replaces.

@@ -4,26 +4,15 @@
 //! rank is killed mid-run resumes from its checkpoint to the uninterrupted result.
 #![cfg(feature = "mpi")]
 
-use std::path::{Path, PathBuf};
+mod common;
+
+use common::{ok, read, scratch, smoke};
+use std::path::Path;
 use std::process::{Command, Output};
 
 const MASTER: &str = env!("CARGO_BIN_EXE_evobiped-master");
 const WORKER: &str = env!("CARGO_BIN_EXE_evobiped-worker");
 const LOCAL: &str = env!("CARGO_BIN_EXE_evobiped");
-
-fn smoke() -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../configs/smoke.toml")
-        .display()
-        .to_string()
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let p = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("mpi-{name}"));
-    let _ = std::fs::remove_dir_all(&p);
-    std::fs::create_dir_all(&p).unwrap();
-    p
-}
 
 /// `mpirun` on loopback only, as root, oversubscribed (the 2-core CI machine).
 fn mpirun(args: &[&str]) -> Output {
@@ -46,22 +35,9 @@ fn mpirun(args: &[&str]) -> Output {
         .expect("mpirun (OpenMPI) must be installed for the mpi feature's tests")
 }
 
-fn ok(out: &Output) {
-    assert!(
-        out.status.success(),
-        "run failed: {}\n{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-}
-
-fn read(p: &Path) -> String {
-    std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
-}
-
 #[test]
 fn mpi_runs_equal_local_mode_for_any_rank_count() {
-    let dir = scratch("equal");
+    let dir = scratch("mpi-equal");
     let cfg = smoke();
     // A few more groups than smoke.toml, so every worker gets several jobs per generation.
     let sets = ["--set", "gp.population_size=12"];
@@ -126,7 +102,7 @@ fn mpi_runs_equal_local_mode_for_any_rank_count() {
 
 #[test]
 fn a_bad_configuration_stops_every_rank_with_the_key_named() {
-    let dir = scratch("bad");
+    let dir = scratch("mpi-bad");
     let cfg = smoke();
     let out = dir.join("run");
     let r = mpirun(&[
@@ -164,7 +140,7 @@ fn a_bad_configuration_stops_every_rank_with_the_key_named() {
 
 #[test]
 fn a_killed_mpi_job_resumes_from_its_checkpoint_to_the_uninterrupted_result() {
-    let dir = scratch("killed");
+    let dir = scratch("mpi-killed");
     let cfg = smoke();
     let sets = [
         "--set",
@@ -260,7 +236,7 @@ fn rank_pid(mpirun: u32, rank: u32) -> Option<u32> {
 
 #[test]
 fn fixed_networks_from_a_relative_config_path_work_under_mpi() {
-    let dir = scratch("fixed");
+    let dir = scratch("mpi-fixed");
     let walker = biped_sim::walk::Walker::planar();
     let names = walker.sensor_names();
     let mut text = String::new();

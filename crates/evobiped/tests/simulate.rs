@@ -1,36 +1,10 @@
 //! End-to-end tests of `evobiped simulate`: real processes, hand-written controller files.
 //! Walks are short (at most a second of simulated time).
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-fn evobiped(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_evobiped"))
-        .args(args)
-        .output()
-        .expect("run evobiped")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("evobiped-sim-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn write(dir: &Path, name: &str, text: &str) -> String {
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p.to_str().unwrap().to_string()
-}
+use common::{evobiped, scratch, stderr, stdout, write};
+use std::process::Output;
 
 /// A controller with every network 0 except those given, plus an optional tail.
 fn ctl(overrides: &[(usize, &str)], tail: &str) -> String {
@@ -54,7 +28,7 @@ fn json(o: &Output) -> serde_json::Value {
 
 #[test]
 fn zero_controller_walks_and_reports_json() {
-    let dir = scratch("zero");
+    let dir = scratch("sim-zero");
     let file = write(&dir, "zero.ctl", &ctl(&[], ""));
     let v = json(&evobiped(&[
         "simulate",
@@ -98,7 +72,7 @@ fn zero_controller_walks_and_reports_json() {
 
 #[test]
 fn the_file_tail_and_the_command_line_set_the_walk() {
-    let dir = scratch("tail");
+    let dir = scratch("sim-tail");
     let file = write(
         &dir,
         "tail.ctl",
@@ -123,7 +97,7 @@ fn the_file_tail_and_the_command_line_set_the_walk() {
 
 /// Run on a bad file; expect failure with `file:line` and `needle` on stderr, and no panic.
 fn check_bad(name: &str, text: &str, line: usize, needle: &str) {
-    let dir = scratch(name);
+    let dir = scratch(&format!("sim-{name}"));
     let file = write(&dir, "bad.ctl", text);
     let csv = dir.join("out.csv");
     let o = evobiped(&[
@@ -182,7 +156,7 @@ fn unreadable_controller_is_an_error() {
 
 #[test]
 fn csv_and_svg_outputs_have_header_and_svg_root() {
-    let dir = scratch("outputs");
+    let dir = scratch("sim-outputs");
     let file = write(&dir, "zero.ctl", &ctl(&[], ""));
     let csv = dir.join("walk.csv");
     let svg = dir.join("walk.svg");

@@ -1,0 +1,78 @@
+//! Helpers shared by the end-to-end tests of the evobiped binaries (each test file uses a
+//! subset, hence the `dead_code` allowance).
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// The `evobiped` binary under test.
+pub const EVOBIPED: &str = env!("CARGO_BIN_EXE_evobiped");
+
+/// Run `evobiped` with `args`, logging at warn level.
+pub fn evobiped(args: &[&str]) -> Output {
+    Command::new(EVOBIPED)
+        .args(args)
+        .env("EVOBIPED_LOG", "warn")
+        .output()
+        .expect("run evobiped")
+}
+
+/// Standard output as text.
+pub fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// Standard error as text.
+pub fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// Assert the process succeeded, showing its output if not.
+pub fn ok(out: &Output) {
+    assert!(
+        out.status.success(),
+        "run failed: {}\n{}",
+        stdout(out),
+        stderr(out)
+    );
+}
+
+/// Assert the process failed; its standard error.
+pub fn fails(out: &Output) -> String {
+    assert!(
+        !out.status.success(),
+        "expected failure, got success: {}",
+        stdout(out)
+    );
+    stderr(out)
+}
+
+/// A fresh, empty scratch folder for one test (names must be unique across test files).
+pub fn scratch(name: &str) -> PathBuf {
+    let p = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&p);
+    std::fs::create_dir_all(&p).unwrap();
+    p
+}
+
+/// Write `text` to `dir/name`; the path as a string, ready for a command line.
+pub fn write(dir: &Path, name: &str, text: &str) -> String {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p.to_str().unwrap().to_string()
+}
+
+/// Read a file that must exist.
+pub fn read(p: &Path) -> String {
+    std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
+/// The repository's configs/ folder.
+pub fn configs() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs")
+}
+
+/// Path of configs/smoke.toml, the CI-sized experiment.
+pub fn smoke() -> String {
+    configs().join("smoke.toml").display().to_string()
+}
