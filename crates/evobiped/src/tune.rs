@@ -93,6 +93,9 @@ pub struct TuneArgs {
     /// Objective: penalty per simulated second and per second of stride-period error.
     #[arg(long, default_value_t = 200.0)]
     period_penalty: f64,
+    /// Objective: penalty per joule of positive muscle work (0 = off).
+    #[arg(long, default_value_t = 0.0)]
+    energy_penalty: f64,
     /// Objective: reward per simulated second before a fall.
     #[arg(long, default_value_t = 50.0)]
     survival: f64,
@@ -174,6 +177,7 @@ pub fn run(args: TuneArgs) -> Result<()> {
         period_target: args.period,
         speed_penalty: args.speed_penalty,
         period_penalty: args.period_penalty,
+        energy_penalty: args.energy_penalty,
     };
     let cfg = WalkConfig {
         seconds: args.seconds,
@@ -273,6 +277,10 @@ pub fn run(args: TuneArgs) -> Result<()> {
             args.speed_max,
             args.period_penalty,
             args.period
+        ),
+        format!(
+            "energy penalty {} per J of positive muscle work",
+            args.energy_penalty
         ),
         format!("best walk ({} s): {walk_line}", args.seconds),
     ];

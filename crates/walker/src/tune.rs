@@ -320,13 +320,17 @@ pub fn set_path(table: &mut toml::Table, path: &str, v: f64) -> Result<(), Strin
 
 /// The tuning objective (maximised):
 ///
-/// `F = walk fitness + survival * T - T * (speed_penalty * d_speed + period_penalty * d_period)`
+/// ```text
+/// F = walk fitness + survival T - T (speed_penalty d_speed + period_penalty d_period)
+///     - energy_penalty E
+/// ```
 ///
 /// with `T` the simulated time before the walk ended (the walk runs `seconds` with no stop
-/// rule), `d_speed` how far the mean speed lies outside `[speed_min, speed_max]` (m/s) and
+/// rule), `d_speed` how far the mean speed lies outside `[speed_min, speed_max]` (m/s),
 /// `d_period = |stride period - period_target|` (s; 0 while fewer than 3 counted steps give no
-/// stride period). The penalties are per simulated second so that they weigh the same at every
-/// walk length as the reward they correct (about 100 per step plus 10 per metre). A diverged
+/// stride period) and `E` the muscles' positive work (J). The speed and period penalties are
+/// per simulated second so that they weigh the same at every walk length as the reward they
+/// correct (about 100 per step plus 10 per metre). A diverged
 /// walk, or one further than `1 m + 5 m/s x T`, scores [`INVALID`].
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Objective {
@@ -342,6 +346,8 @@ pub struct Objective {
     pub period_target: f64,
     /// Penalty per second and per second of stride-period error. Default 200.
     pub period_penalty: f64,
+    /// Penalty per joule of positive muscle work. Default 0.
+    pub energy_penalty: f64,
 }
 
 impl Default for Objective {
@@ -353,6 +359,7 @@ impl Default for Objective {
             speed_penalty: 200.0,
             period_target: 1.0,
             period_penalty: 200.0,
+            energy_penalty: 0.0,
         }
     }
 }
@@ -379,7 +386,8 @@ impl Objective {
             0.0
         };
         let f = r.fitness + self.survival * t
-            - t * (self.speed_penalty * d_speed + self.period_penalty * d_period);
+            - t * (self.speed_penalty * d_speed + self.period_penalty * d_period)
+            - self.energy_penalty * r.energy;
         if f.is_finite() {
             f
         } else {
