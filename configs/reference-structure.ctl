@@ -50,6 +50,11 @@ f20 = (+ (* s_l (- (* -3.0 r1x) (* 0.3 dr1x))) (* (- 1.0 s_l) (* 3.0 (- (- ax_l 
 # left shoulder: the mirror of f14.
 f22 = (* 1.0 (- ay_l ay_r))
 
+# `evobiped simulate` walks the whole time limit (20 s) instead of stopping at the paper's 8 steps;
+# the tuner sets its own walk length and never stops at a step count.
+[walk]
+stop_after_steps = 0
+
 # Start: the walker's default posture at a walking speed.
 [initial]
 forward_speed = 0.8

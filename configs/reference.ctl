@@ -1,6 +1,6 @@
 # evobiped controller v1
 # tuned by `evobiped tune` from configs/reference-tuning/planar2.ctl (structure kept; 23 numbers tuned: Const leaves and tail initial.forward_speed; ties 1:4,2:5,3:6,7:11)
-# body planar, seed 1, 40 generations x 20 candidates, sigma 0.1, 20 s walks, 801 evaluations, 23.4 s wall
+# body planar, seed 1, 40 generations x 20 candidates, sigma 0.1, 20 s walks, 801 evaluations, 24.3 s wall
 # tuning fitness: start 2934.150, best 5159.571 (objective: walk fitness + 50 per s survived - 1000 per s and m/s outside [0.8, 1.4] m/s - 1500 per s and s of stride period off 1 s)
 # energy penalty 0 per J of positive muscle work
 # best walk (20 s): 27.09 m, 40 steps in 20.00 s (time_limit: time limit reached), 1.354 m/s, stride period 0.996 s
@@ -214,3 +214,6 @@ tau = 0.0444
 tau_prime = 0.533
 u0 = 5.5
 w = 2.0
+
+[walk]
+stop_after_steps = 0

@@ -1,6 +1,6 @@
 # evobiped controller v1
 # tuned by `evobiped tune` from configs/reference-tuning/planar3.ctl (structure kept; 39 numbers tuned: Const leaves and tail initial.forward_speed, neural.oscillators.8.u0, neural.oscillators.9.u0+neural.oscillators.10.u0; ties 1:4,2:5,3:6,7:11)
-# body 3d, seed 3, 100 generations x 32 candidates, sigma 0.25, 5 s walks, 3201 evaluations, 19.8 s wall
+# body 3d, seed 3, 100 generations x 32 candidates, sigma 0.25, 5 s walks, 3201 evaluations, 20.1 s wall
 # tuning fitness: start 175.507, best 507.993 (objective: walk fitness + 100 per s survived - 200 per s and m/s outside [0.8, 1.4] m/s - 1500 per s and s of stride period off 1 s)
 # energy penalty 0 per J of positive muscle work
 # best walk (5 s): 2.85 m, 3 steps in 2.21 s (fell: pelvis at 0.650 m, below 0.65 m), 1.291 m/s, stride period 1.012 s
@@ -230,3 +230,6 @@ tau = 0.0444
 tau_prime = 0.533
 u0 = 5.5
 w = 2.0
+
+[walk]
+stop_after_steps = 0

@@ -1,6 +1,6 @@
 # evobiped controller v1
 # tuned by `evobiped tune` from configs/reference-structure.ctl (structure kept; 23 numbers tuned: Const leaves and tail initial.forward_speed; ties 1:4,2:5,3:6,7:11)
-# body planar, seed 3, 120 generations x 20 candidates, sigma 0.3, 8 s walks, 2401 evaluations, 9.7 s wall
+# body planar, seed 3, 120 generations x 20 candidates, sigma 0.3, 8 s walks, 2401 evaluations, 9.8 s wall
 # tuning fitness: start -77.364, best 1629.478 (objective: walk fitness + 50 per s survived - 200 per s and m/s outside [0.8, 1.4] m/s - 1500 per s and s of stride period off 1 s)
 # energy penalty 0 per J of positive muscle work
 # best walk (8 s): 8.71 m, 17 steps in 8.00 s (time_limit: time limit reached), 1.088 m/s, stride period 0.954 s
@@ -214,3 +214,6 @@ tau = 0.0444
 tau_prime = 0.533
 u0 = 5.5
 w = 2.0
+
+[walk]
+stop_after_steps = 0
