@@ -2,26 +2,13 @@
 //! controller and log whatever the thread count, keeps every network's shape, and bad
 //! arguments are errors that write nothing.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+mod common;
 
-fn evobiped(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_evobiped"))
-        .args(args)
-        .output()
-        .expect("run evobiped")
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("evobiped-tune-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use common::{configs, evobiped, scratch, stderr};
 
 fn structure() -> String {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../configs/reference-structure.ctl")
+    configs()
+        .join("reference-structure.ctl")
         .to_str()
         .unwrap()
         .to_string()
@@ -59,7 +46,7 @@ fn short_run(dir: &std::path::Path, threads: &str) -> (String, Vec<String>) {
         "--log",
         log.to_str().unwrap(),
     ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(o.status.success(), "{}", stderr(&o));
     let text = std::fs::read_to_string(&out).unwrap();
     // The header records the wall time; everything else must match.
     let text: String = text
@@ -81,7 +68,7 @@ fn short_run(dir: &std::path::Path, threads: &str) -> (String, Vec<String>) {
 
 #[test]
 fn tune_is_deterministic_whatever_the_thread_count_and_keeps_the_structure() {
-    let dir = scratch("det");
+    let dir = scratch("tune-det");
     let (a, log_a) = short_run(&dir, "1");
     let (b, log_b) = short_run(&dir, "2");
     assert_eq!(log_a.len(), 3);
@@ -115,7 +102,7 @@ fn tune_is_deterministic_whatever_the_thread_count_and_keeps_the_structure() {
 
 #[test]
 fn bad_tune_arguments_are_errors_and_write_nothing() {
-    let dir = scratch("bad");
+    let dir = scratch("tune-bad");
     let out = dir.join("never.ctl");
     for extra in [
         vec!["--params", "neural.nothing_here"],
@@ -136,11 +123,7 @@ fn bad_tune_arguments_are_errors_and_write_nothing() {
         args.extend(extra.iter().copied());
         let o = evobiped(&args);
         assert!(!o.status.success(), "{extra:?} should fail");
-        assert!(
-            String::from_utf8_lossy(&o.stderr).contains("error"),
-            "{extra:?}: {}",
-            String::from_utf8_lossy(&o.stderr)
-        );
+        assert!(stderr(&o).contains("error"), "{extra:?}: {}", stderr(&o));
         assert!(!out.exists(), "{extra:?} wrote {}", out.display());
     }
     let _ = std::fs::remove_dir_all(&dir);
