@@ -14,23 +14,30 @@ const MASTER: &str = env!("CARGO_BIN_EXE_evobiped-master");
 const WORKER: &str = env!("CARGO_BIN_EXE_evobiped-worker");
 const LOCAL: &str = env!("CARGO_BIN_EXE_evobiped");
 
-/// `mpirun` on loopback only, as root, oversubscribed (the 2-core CI machine).
+/// `mpirun` on loopback only, as root, oversubscribed (the 2-core CI machine), with `args`
+/// appended; the caller adds what it needs (working directory, pipes) and runs it.
+fn mpirun_command(args: &[&str]) -> Command {
+    let mut cmd = Command::new("mpirun");
+    cmd.args([
+        "--mca",
+        "btl",
+        "self,vader",
+        "--mca",
+        "oob_tcp_if_include",
+        "lo",
+    ])
+    .args(args)
+    .env("OMPI_ALLOW_RUN_AS_ROOT", "1")
+    .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+    .env("OMPI_MCA_rmaps_base_oversubscribe", "1")
+    .env("OMPI_MCA_btl_tcp_if_include", "lo")
+    .env("EVOBIPED_LOG", "warn");
+    cmd
+}
+
+/// [`mpirun_command`], run to completion.
 fn mpirun(args: &[&str]) -> Output {
-    Command::new("mpirun")
-        .args([
-            "--mca",
-            "btl",
-            "self,vader",
-            "--mca",
-            "oob_tcp_if_include",
-            "lo",
-        ])
-        .args(args)
-        .env("OMPI_ALLOW_RUN_AS_ROOT", "1")
-        .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
-        .env("OMPI_MCA_rmaps_base_oversubscribe", "1")
-        .env("OMPI_MCA_btl_tcp_if_include", "lo")
-        .env("EVOBIPED_LOG", "warn")
+    mpirun_command(args)
         .output()
         .expect("mpirun (OpenMPI) must be installed for the mpi feature's tests")
 }
@@ -161,15 +168,7 @@ fn a_killed_mpi_job_resumes_from_its_checkpoint_to_the_uninterrupted_result() {
     let total = read(&whole.join("stats.jsonl")).lines().count();
 
     let cut = dir.join("cut");
-    let mut child = Command::new("mpirun")
-        .args([
-            "--mca",
-            "btl",
-            "self,vader",
-            "--mca",
-            "oob_tcp_if_include",
-            "lo",
-        ])
+    let mut child = mpirun_command(&[])
         .args([
             "-np",
             "3",
@@ -180,10 +179,6 @@ fn a_killed_mpi_job_resumes_from_its_checkpoint_to_the_uninterrupted_result() {
             cut.to_str().unwrap(),
         ])
         .args(sets)
-        .env("OMPI_ALLOW_RUN_AS_ROOT", "1")
-        .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
-        .env("OMPI_MCA_rmaps_base_oversubscribe", "1")
-        .env("EVOBIPED_LOG", "warn")
         .stdout(std::process::Stdio::null())
         .stderr(std::process::Stdio::null())
         .spawn()
@@ -266,16 +261,8 @@ fn fixed_networks_from_a_relative_config_path_work_under_mpi() {
         .output()
         .unwrap();
     ok(&local);
-    let out = Command::new("mpirun")
+    let out = mpirun_command(&[])
         .current_dir(&dir)
-        .args([
-            "--mca",
-            "btl",
-            "self,vader",
-            "--mca",
-            "oob_tcp_if_include",
-            "lo",
-        ])
         .args([
             "-np",
             "3",
@@ -285,10 +272,6 @@ fn fixed_networks_from_a_relative_config_path_work_under_mpi() {
             "--out",
             "mpi",
         ])
-        .env("OMPI_ALLOW_RUN_AS_ROOT", "1")
-        .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
-        .env("OMPI_MCA_rmaps_base_oversubscribe", "1")
-        .env("EVOBIPED_LOG", "warn")
         .output()
         .unwrap();
     ok(&out);
