@@ -6,13 +6,12 @@
 
 mod common;
 
-use common::{ok, read, scratch, smoke};
+use common::{evobiped, ok, read, scratch, smoke, EVOBIPED};
 use std::path::Path;
 use std::process::{Command, Output};
 
 const MASTER: &str = env!("CARGO_BIN_EXE_evobiped-master");
 const WORKER: &str = env!("CARGO_BIN_EXE_evobiped-worker");
-const LOCAL: &str = env!("CARGO_BIN_EXE_evobiped");
 
 /// `mpirun` on loopback only, as root, oversubscribed (the 2-core CI machine), with `args`
 /// appended; the caller adds what it needs (working directory, pipes) and runs it.
@@ -49,12 +48,13 @@ fn mpi_runs_equal_local_mode_for_any_rank_count() {
     // A few more groups than smoke.toml, so every worker gets several jobs per generation.
     let sets = ["--set", "gp.population_size=12"];
     let local = dir.join("local");
-    let out = Command::new(LOCAL)
-        .args(["evolve", "--config", &cfg, "--out", local.to_str().unwrap()])
-        .args(sets)
-        .env("EVOBIPED_LOG", "warn")
-        .output()
-        .unwrap();
+    let out = evobiped(
+        &[
+            &["evolve", "--config", &cfg, "--out", local.to_str().unwrap()],
+            &sets[..],
+        ]
+        .concat(),
+    );
     ok(&out);
     let check = |run: &Path| {
         assert_eq!(
@@ -99,10 +99,7 @@ fn mpi_runs_equal_local_mode_for_any_rank_count() {
     ok(&mpirun(&args));
     check(&run);
     // Resuming a finished MPI run in local mode changes nothing.
-    let out = Command::new(LOCAL)
-        .args(["evolve", "--resume", run.to_str().unwrap()])
-        .output()
-        .unwrap();
+    let out = evobiped(&["evolve", "--resume", run.to_str().unwrap()]);
     ok(&out);
     check(&run);
 }
@@ -158,12 +155,13 @@ fn a_killed_mpi_job_resumes_from_its_checkpoint_to_the_uninterrupted_result() {
         "walk.seconds=1.0",
     ];
     let whole = dir.join("whole");
-    let out = Command::new(LOCAL)
-        .args(["evolve", "--config", &cfg, "--out", whole.to_str().unwrap()])
-        .args(sets)
-        .env("EVOBIPED_LOG", "warn")
-        .output()
-        .unwrap();
+    let out = evobiped(
+        &[
+            &["evolve", "--config", &cfg, "--out", whole.to_str().unwrap()],
+            &sets[..],
+        ]
+        .concat(),
+    );
     ok(&out);
     let total = read(&whole.join("stats.jsonl")).lines().count();
 
@@ -203,10 +201,7 @@ fn a_killed_mpi_job_resumes_from_its_checkpoint_to_the_uninterrupted_result() {
     assert!(!status.success(), "mpirun should report the dead rank");
     let partial = read(&cut.join("stats.jsonl")).lines().count();
     assert!(partial < total, "the job finished before it was killed");
-    let out = Command::new(LOCAL)
-        .args(["evolve", "--resume", cut.to_str().unwrap()])
-        .output()
-        .unwrap();
+    let out = evobiped(&["evolve", "--resume", cut.to_str().unwrap()]);
     ok(&out);
     assert_eq!(
         read(&cut.join("stats.jsonl")),
@@ -254,7 +249,7 @@ fn fixed_networks_from_a_relative_config_path_work_under_mpi() {
     )
     .unwrap();
     // Both runs from the scratch folder with a relative --config, as a user would type it.
-    let local = Command::new(LOCAL)
+    let local = Command::new(EVOBIPED)
         .current_dir(&dir)
         .args(["evolve", "--config", "cfg/waist.toml", "--out", "local"])
         .env("EVOBIPED_LOG", "warn")
