@@ -471,6 +471,26 @@ pub struct Frame<'a> {
     pub neurons: &'a [f64],
 }
 
+impl<'a> Frame<'a> {
+    /// The frame of the state as it is now (its time is the state's).
+    fn now(
+        walker: &'a Walker,
+        state: &'a SimState,
+        sensors: &'a [f64],
+        activations: &'a [f64],
+        neurons: &'a [f64],
+    ) -> Frame<'a> {
+        Frame {
+            time: state.time,
+            walker,
+            state,
+            sensors,
+            activations,
+            neurons,
+        }
+    }
+}
+
 /// Why a walk ended.
 #[derive(Clone, Debug, PartialEq)]
 pub enum EndReason {
@@ -815,14 +835,13 @@ fn run(
         }
         if let Some(r) = rec.as_deref_mut() {
             if st.time >= next_frame - 1e-12 {
-                r.record(&Frame {
-                    time: st.time,
+                r.record(&Frame::now(
                     walker,
-                    state: &st,
-                    sensors: &sensors,
-                    activations: &ms.activation,
-                    neurons: &neurons.y,
-                });
+                    &st,
+                    &sensors,
+                    &ms.activation,
+                    &neurons.y,
+                ));
                 next_frame += r.interval().max(0.0);
                 last_frame = st.time;
             }
@@ -896,14 +915,13 @@ fn run(
     if let Some(r) = rec {
         if st.time > last_frame {
             walker.layout.fill(body, &st, &neurons.y, &mut sensors);
-            r.record(&Frame {
-                time: st.time,
+            r.record(&Frame::now(
                 walker,
-                state: &st,
-                sensors: &sensors,
-                activations: &ms.activation,
-                neurons: &neurons.y,
-            });
+                &st,
+                &sensors,
+                &ms.activation,
+                &neurons.y,
+            ));
         }
     }
     finish(
