@@ -10,7 +10,7 @@ use crate::fsutil::write_atomic;
 use anyhow::{Context, Result};
 use biped_sim::{Recorder, WalkConfig, WalkResult, Walker};
 use clap::{Args, ValueEnum};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 use walker::{CsvRecorder, SvgRecorder, TapeFeedback};
 
@@ -24,6 +24,43 @@ pub enum WalkerBody {
     Planar,
 }
 
+impl WalkerBody {
+    /// The name printed in reports (`3d`, `planar`).
+    pub fn name(self) -> &'static str {
+        match self {
+            WalkerBody::ThreeD => "3d",
+            WalkerBody::Planar => "planar",
+        }
+    }
+}
+
+/// The walker a command starts from, and its name for reports: the body model file `model`
+/// (TOML; with the default muscles, a uniform 12-oscillator network and the default start) if
+/// given, else the built-in `body`. A bad model file is an error naming the file.
+pub fn base_walker(model: Option<&Path>, body: WalkerBody) -> Result<(Walker, String)> {
+    match model {
+        Some(path) => {
+            let body = biped_sim::BodyModel::from_toml_file(path)?;
+            let w = Walker::new(
+                body,
+                biped_sim::Musculature::default_walker(),
+                biped_sim::NeuralModel::uniform(12),
+                biped_sim::InitialPosture::default(),
+            )
+            .map_err(anyhow::Error::msg)
+            .with_context(|| format!("{}: building the walker", path.display()))?;
+            Ok((w, path.display().to_string()))
+        }
+        None => Ok((
+            match body {
+                WalkerBody::ThreeD => Walker::default_3d(),
+                WalkerBody::Planar => Walker::planar(),
+            },
+            body.name().to_string(),
+        )),
+    }
+}
+
 /// Arguments of `evobiped simulate` (kept here, next to their only user, so the shared
 /// `cli.rs` only names them).
 #[derive(Args, Debug)]
@@ -35,6 +72,10 @@ pub struct SimulateArgs {
     /// Built-in walker.
     #[arg(long, value_enum, default_value = "3d")]
     body: WalkerBody,
+    /// A body model file (TOML) instead of the built-in body (default muscles and network), as
+    /// `evobiped tune --model`; for trying model changes before they become the defaults.
+    #[arg(long, value_name = "FILE")]
+    model: Option<PathBuf>,
     /// Time limit, s (overrides the file's [walk] seconds; default 20).
     #[arg(long, value_name = "S")]
     seconds: Option<f64>,
@@ -106,10 +147,7 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
     if args.svg_interval == 0.0 && args.svg.is_some() {
         anyhow::bail!("--svg-interval: must be positive (a figure per 0.5 ms step is unreadable)");
     }
-    let base = match args.body {
-        WalkerBody::ThreeD => Walker::default_3d(),
-        WalkerBody::Planar => Walker::planar(),
-    };
+    let (base, body_name) = base_walker(args.model.as_deref(), args.body)?;
     let ctl = walker::read_ctl(
         &args.controller,
         base.sensor_names(),
@@ -160,10 +198,7 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
         },
     );
     let wall = t0.elapsed().as_secs_f64();
-    let body_name = match args.body {
-        WalkerBody::ThreeD => "3d",
-        WalkerBody::Planar => "planar",
-    };
+    let body_name = body_name.as_str();
 
     if let (Some(path), Some(c)) = (&args.csv, rec.csv.take()) {
         write_atomic(path, c.into_string().as_bytes())?;

@@ -9,24 +9,15 @@
 //! Results depend only on the arguments, not on `--threads`.
 
 use crate::fsutil::write_atomic;
+use crate::simulate::{base_walker, WalkerBody};
 use anyhow::{bail, Context, Result};
-use biped_sim::{WalkConfig, Walker};
-use clap::{Args, ValueEnum};
+use biped_sim::WalkConfig;
+use clap::Args;
 use rayon::prelude::*;
 use std::io::Write;
 use std::path::PathBuf;
 use std::time::Instant;
 use walker::tune::{self, CmaesOptions, Objective, SpaceOptions, TuneSpace};
-
-/// Which built-in walker to tune on.
-#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
-pub enum TuneBody {
-    /// The paper's 3D 12-segment body.
-    #[value(name = "3d")]
-    ThreeD,
-    /// The same body in the sagittal plane.
-    Planar,
-}
 
 /// Arguments of `evobiped tune`.
 #[derive(Args, Debug)]
@@ -39,7 +30,7 @@ pub struct TuneArgs {
     out: PathBuf,
     /// Built-in walker.
     #[arg(long, value_enum, default_value = "planar")]
-    body: TuneBody,
+    body: WalkerBody,
     /// A body model file (TOML) for the walker (the default muscles and network); overrides
     /// --body. For trying model changes before they become the defaults.
     #[arg(long, value_name = "FILE")]
@@ -59,6 +50,10 @@ pub struct TuneArgs {
     /// Smallest coding scale, for constants at or near zero.
     #[arg(long, default_value_t = 0.5)]
     min_scale: f64,
+    /// Keep the constants with these values fixed (e.g. `1` for the gates `(- 1 s_r)` of a
+    /// hand-designed network, so that tuning cannot turn a swing gate into an offset).
+    #[arg(long, value_delimiter = ',', value_name = "V,...")]
+    keep: Vec<f64>,
     /// Simulated seconds per evaluation (the walk runs this long unless it falls).
     #[arg(long, default_value_t = 8.0)]
     seconds: f64,
@@ -115,24 +110,7 @@ pub fn run(args: TuneArgs) -> Result<()> {
     if args.population == 1 {
         bail!("--population: needs at least 2 candidates (or 0 for the default)");
     }
-    let (base, body_name) = match &args.model {
-        Some(path) => {
-            let body = biped_sim::BodyModel::from_toml_file(path)?;
-            let w = Walker::new(
-                body,
-                biped_sim::Musculature::default_walker(),
-                biped_sim::NeuralModel::uniform(12),
-                biped_sim::InitialPosture::default(),
-            )
-            .map_err(anyhow::Error::msg)
-            .with_context(|| format!("{}: building the walker", path.display()))?;
-            (w, path.display().to_string())
-        }
-        None => match args.body {
-            TuneBody::ThreeD => (Walker::default_3d(), "3d".to_string()),
-            TuneBody::Planar => (Walker::planar(), "planar".to_string()),
-        },
-    };
+    let (base, body_name) = base_walker(args.model.as_deref(), args.body)?;
     let ctl = walker::read_ctl(
         &args.controller,
         base.sensor_names(),
@@ -161,6 +139,7 @@ pub fn run(args: TuneArgs) -> Result<()> {
             params: args.params.clone(),
             ties: ties.clone(),
             min_scale: args.min_scale,
+            keep: args.keep.clone(),
         },
     )
     .map_err(anyhow::Error::msg)?;

@@ -208,3 +208,86 @@ fn csv_and_svg_outputs_have_header_and_svg_root() {
         .unwrap()
         .contains("front view"));
 }
+
+/// The CSV's segment orientation columns against the joint angles of the planar body, where
+/// they are known independently: the pelvis pitch is the root hinge, the upper torso's pitch is
+/// the root hinge plus the waist flexion (both about +y), and nothing rolls or yaws.
+#[test]
+fn csv_segment_angles_follow_the_planar_joints() {
+    let dir = scratch("sim-csv-angles");
+    let file = write(&dir, "zero.ctl", &ctl(&[], ""));
+    let csv = dir.join("walk.csv");
+    let o = evobiped(&[
+        "simulate",
+        "--controller",
+        &file,
+        "--body",
+        "planar",
+        "--seconds",
+        "0.4",
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| {
+        header
+            .iter()
+            .position(|h| *h == name)
+            .unwrap_or_else(|| panic!("no column {name} in {header:?}"))
+    };
+    let (root, waist) = (col("root_pitch [rad]"), col("waist_flex [rad]"));
+    let (pitch, torso) = (col("pelvis_pitch [rad]"), col("upper_torso_pitch [rad]"));
+    let flat = [
+        col("pelvis_roll [rad]"),
+        col("pelvis_yaw [rad]"),
+        col("foot_l_yaw [rad]"),
+    ];
+    let mut moved: f64 = 0.0;
+    for line in lines {
+        let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+        assert!((v[pitch] - v[root]).abs() < 1e-12, "{line}");
+        assert!((v[torso] - (v[root] + v[waist])).abs() < 1e-12, "{line}");
+        for &c in &flat {
+            assert!(v[c].abs() < 1e-12, "{}: {}", header[c], v[c]);
+        }
+        moved = moved.max(v[root].abs());
+    }
+    assert!(moved > 0.01, "the pelvis never pitched ({moved})");
+}
+
+/// `--model` walks a body model file, and a bad one is an error naming the file.
+#[test]
+fn simulate_takes_a_model_file() {
+    let dir = scratch("sim-model");
+    let file = write(&dir, "zero.ctl", &ctl(&[], ""));
+    let text = include_str!("../../biped-sim/models/body3d.toml");
+    let good = write(&dir, "good.toml", text);
+    let base = json(&evobiped(&[
+        "simulate",
+        "--controller",
+        &file,
+        "--seconds",
+        "0.5",
+        "--json",
+    ]));
+    let same = json(&evobiped(&[
+        "simulate",
+        "--controller",
+        &file,
+        "--seconds",
+        "0.5",
+        "--json",
+        "--model",
+        &good,
+    ]));
+    assert_eq!(base["distance"], same["distance"]);
+    assert_eq!(base["time"], same["time"]);
+    let bad = write(&dir, "bad.toml", &text.replacen("mass = ", "mass = -", 1));
+    let o = evobiped(&["simulate", "--controller", &file, "--model", &bad]);
+    assert!(!o.status.success());
+    let e = stderr(&o);
+    assert!(e.contains("bad.toml") && e.contains("mass"), "{e}");
+}

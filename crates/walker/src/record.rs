@@ -15,7 +15,10 @@ use std::fmt::Write as _;
 /// DOF angle in body order, `hip_r_flex [rad]`, ... (`[m]` for slides; the planar body's root
 /// slides and hinge are included); `contact_r [0/1]`, `contact_l [0/1]` (foot on the ground);
 /// `com_x [m]`, `com_y [m]`, `com_z [m]` (centre of mass, world); `pelvis_x [m]`,
-/// `pelvis_y [m]`, `pelvis_z [m]` (root segment origin); and one activation per muscle,
+/// `pelvis_y [m]`, `pelvis_z [m]` (root segment origin); for every segment its orientation in the
+/// world as ZYX Euler angles (`R = Rz(yaw) Ry(pitch) Rx(roll)`, as the sensors' `r1x r1y r1z` for
+/// the pelvis), `pelvis_roll [rad]`, `pelvis_pitch [rad]`, `pelvis_yaw [rad]`, `thigh_r_roll
+/// [rad]`, ...; and one activation per muscle,
 /// `act_soleus_r [0-1]`, ... Numbers are printed exactly (shortest round-trip form).
 #[derive(Clone, Debug)]
 pub struct CsvRecorder {
@@ -65,6 +68,11 @@ impl CsvRecorder {
                 cols.push(format!("{p}_{a} [m]"));
             }
         }
+        for seg in &w.body.segments {
+            for a in ["roll", "pitch", "yaw"] {
+                cols.push(format!("{}_{a} [rad]", seg.name));
+            }
+        }
         for m in &w.muscles.muscles {
             cols.push(format!("act_{} [0-1]", m.name));
         }
@@ -94,6 +102,9 @@ impl Recorder for CsvRecorder {
         let pelvis = st.xpos.first().copied().unwrap_or_default();
         for v in [st.sensors.com, pelvis] {
             let _ = write!(s, ",{},{},{}", v.x, v.y, v.z);
+        }
+        for ang in &st.sensors.segment_angle {
+            let _ = write!(s, ",{},{},{}", ang.x, ang.y, ang.z);
         }
         for a in frame.activations {
             let _ = write!(s, ",{a}");

@@ -89,6 +89,10 @@ pub struct SpaceOptions {
     pub ties: Vec<(usize, usize)>,
     /// Smallest coding scale (for constants at or near 0). Default used by the CLI: 0.5.
     pub min_scale: f64,
+    /// Constants with exactly these values in the structure file are kept, not tuned: the
+    /// structural numbers of a hand-designed network, such as the 1 of a swing gate
+    /// `(- 1 s_r)`, whose tuning would turn the gate into an offset (a term active in stance).
+    pub keep: Vec<f64>,
 }
 
 /// What is tuned, and how a coded vector `y` becomes a controller.
@@ -183,6 +187,9 @@ impl TuneSpace {
             let mirrors: Vec<usize> = (0..n).filter(|&b| tied_to[b] == Some(k)).collect();
             for (i, node) in tree.nodes().iter().enumerate() {
                 if let NodeKind::Const(c) = node.kind {
+                    if opts.keep.contains(&c) {
+                        continue;
+                    }
                     slots.push(Slot::Const {
                         network: k,
                         node: i,
@@ -790,6 +797,7 @@ mod tests {
             params: vec!["neural.sigmoid.gain".into()],
             ties: vec![(0, 1)],
             min_scale: 0.5,
+            keep: Vec::new(),
         };
         let space = TuneSpace::new(&ctl, &opts).unwrap();
         // f0's two constants (f2 tied to them), f4 has none, one tail number.
@@ -819,5 +827,36 @@ mod tests {
             ..opts
         };
         assert!(TuneSpace::new(&ctl, &bad).is_err());
+    }
+
+    #[test]
+    fn kept_constants_are_not_tuned() {
+        let names: Vec<String> = ["a", "s"].iter().map(|s| s.to_string()).collect();
+        let src = "f0 = (* (- 1 s) (* 2.0 a))\nf2 = (+ (* 1 a) 3.0)\n";
+        let ctl = crate::parse_ctl(src, "test", &names, 2).unwrap();
+        let opts = SpaceOptions {
+            networks: None,
+            params: Vec::new(),
+            ties: Vec::new(),
+            min_scale: 0.5,
+            keep: vec![1.0],
+        };
+        let space = TuneSpace::new(&ctl, &opts).unwrap();
+        assert_eq!(space.x0, vec![2.0, 3.0]);
+        let c = space.decode(&[1.0, -1.0]);
+        let consts: Vec<Vec<f64>> = c
+            .networks
+            .iter()
+            .map(|t| {
+                t.nodes()
+                    .iter()
+                    .filter_map(|n| match n.kind {
+                        NodeKind::Const(c) => Some(c),
+                        _ => None,
+                    })
+                    .collect()
+            })
+            .collect();
+        assert_eq!(consts, vec![vec![1.0, 4.0], vec![1.0, 0.0]]);
     }
 }
