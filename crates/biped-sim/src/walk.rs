@@ -111,6 +111,11 @@ pub struct InitialPosture {
     pub flat_feet: bool,
     /// Initial forward velocity of the whole body, m/s. Default 0.3.
     pub forward_speed: f64,
+    /// Initial sideways velocity of the whole body, m/s, positive to the left (+y). Default 0.
+    /// Mid-gait, the body moves towards the stance foot when the other foot lifts off; a start
+    /// from rest sideways leaves the first stance with the centre of mass falling away from the
+    /// stance foot. The planar body has no sideways motion and ignores it.
+    pub lateral_speed: f64,
 }
 
 impl Default for InitialPosture {
@@ -124,6 +129,7 @@ impl Default for InitialPosture {
             ],
             flat_feet: true,
             forward_speed: 0.3,
+            lateral_speed: 0.0,
         }
     }
 }
@@ -191,6 +197,9 @@ impl Walker {
         muscles.resolve(&body, neural.num_neurons())?;
         if !initial.forward_speed.is_finite() {
             return Err("initial.forward_speed: must be finite".into());
+        }
+        if !initial.lateral_speed.is_finite() {
+            return Err("initial.lateral_speed: must be finite".into());
         }
         for (name, v) in &initial.angles {
             if !v.is_finite() {
@@ -274,6 +283,7 @@ impl Walker {
             RootKind::Free => {
                 st.qpos[2] += dz;
                 st.qvel[0] = v;
+                st.qvel[1] = self.initial.lateral_speed;
             }
             RootKind::Planar => {
                 for (j, d) in body.dofs[body.segments[0].dofs.clone()].iter().enumerate() {
@@ -385,6 +395,54 @@ pub struct WalkConfig {
     pub steps: StepRules,
     /// Time step of body, neurons and muscles, s. Default 0.0005 (the paper's).
     pub dt: f64,
+    /// A balance aid for tuning curricula; off (all zero) by default. A walk with it on is not
+    /// an unaided walk.
+    pub assist: Assist,
+}
+
+/// A balance aid for tuning curricula ("a hand on the pelvis"): a torque on the root segment
+/// about the world's forward (x) and vertical (z) axes, `-roll * phi - roll_damping * w_x` and
+/// `-yaw * psi - yaw_damping * w_z`, with `phi`, `psi` the pelvis roll and yaw (the sensors'
+/// `r1x`, `r1z`) and `w` its angular velocity in the world. Tuning a 3D controller first with the
+/// aid and then with less of it, down to none, lets the search find lateral balance a step at a
+/// time. Only the 3D (free-root) body has these rotations; the planar body ignores it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Assist {
+    /// Roll stiffness, N m/rad.
+    pub roll: f64,
+    /// Roll damping, N m s/rad.
+    pub roll_damping: f64,
+    /// Yaw stiffness, N m/rad.
+    pub yaw: f64,
+    /// Yaw damping, N m s/rad.
+    pub yaw_damping: f64,
+}
+
+impl Assist {
+    /// Whether the aid does anything.
+    pub fn is_on(&self) -> bool {
+        *self != Assist::default()
+    }
+
+    /// Adds the aid's generalized forces to `tau` (free root only: its angular DOFs 3..6 are in
+    /// the root frame).
+    fn apply(&self, body: &BodyModel, st: &SimState, tau: &mut [f64]) {
+        if !self.is_on() || body.root != RootKind::Free {
+            return;
+        }
+        let ang = st.sensors.segment_angle[0];
+        let w = st.sensors.segment_angular_velocity[0];
+        let world = nalgebra::Vector3::new(
+            -self.roll * ang.x - self.roll_damping * w.x,
+            0.0,
+            -self.yaw * ang.z - self.yaw_damping * w.z,
+        );
+        let local = st.xrot[0].transpose() * world;
+        for k in 0..3 {
+            tau[3 + k] += local[k];
+        }
+    }
 }
 
 impl Default for WalkConfig {
@@ -396,6 +454,7 @@ impl Default for WalkConfig {
             fall: FallRules::default(),
             steps: StepRules::default(),
             dt: 0.0005,
+            assist: Assist::default(),
         }
     }
 }
@@ -422,6 +481,17 @@ impl WalkConfig {
         }
         if self.fall.min_pelvis_height.is_nan() || self.fall.max_trunk_tilt.is_nan() {
             return Err("fall: min_pelvis_height and max_trunk_tilt must not be NaN".into());
+        }
+        let a = &self.assist;
+        for (n, v) in [
+            ("roll", a.roll),
+            ("roll_damping", a.roll_damping),
+            ("yaw", a.yaw),
+            ("yaw_damping", a.yaw_damping),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(format!("assist.{n}: must be a number >= 0, got {v}"));
+            }
         }
         let s = &self.steps;
         if !(s.min_air_time.is_finite() && s.min_air_time >= 0.0) {
@@ -866,6 +936,7 @@ fn run(
             &mut tau,
             cfg.dt,
         );
+        cfg.assist.apply(body, &st, &mut tau);
         // 5. Body.
         Timers::lap(&mut timing, 3);
         let outcome = crate::sim::step(body, &mut st, &tau);
@@ -1039,5 +1110,91 @@ fn finish(
             0.0
         },
         heel_strikes: strikes,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{Rotation3, Vector3};
+
+    /// The aid's torque, rotated into the root frame, is the PD law in world axes; the planar
+    /// body and a zero aid get nothing.
+    #[test]
+    fn assist_is_a_world_frame_pd_torque_on_the_pelvis() {
+        let w = Walker::default_3d();
+        let mut st = SimState::new(&w.body);
+        w.initial_state(&mut st);
+        // Roll the pelvis by 0.1 rad and yaw it by -0.2 rad, spinning at (0.5, 0, 1) rad/s.
+        let r = Rotation3::from_euler_angles(0.1, 0.0, -0.2);
+        let q = nalgebra::UnitQuaternion::from_rotation_matrix(&r);
+        st.qpos[3..7].copy_from_slice(&[q.w, q.i, q.j, q.k]);
+        let w_world = Vector3::new(0.5, 0.0, 1.0);
+        let w_local = r.inverse() * w_world;
+        st.qvel[3..6].copy_from_slice(w_local.as_slice());
+        st.refresh(&w.body);
+        let a = Assist {
+            roll: 400.0,
+            roll_damping: 40.0,
+            yaw: 100.0,
+            yaw_damping: 20.0,
+        };
+        let mut tau = vec![0.0; w.body.nv()];
+        a.apply(&w.body, &st, &mut tau);
+        let world = Vector3::new(-400.0 * 0.1 - 40.0 * 0.5, 0.0, -100.0 * -0.2 - 20.0 * 1.0);
+        let got = r * Vector3::new(tau[3], tau[4], tau[5]);
+        assert!((got - world).norm() < 1e-9, "{got} vs {world}");
+        assert!(tau[..3].iter().chain(&tau[6..]).all(|&x| x == 0.0));
+        let mut none = vec![0.0; w.body.nv()];
+        Assist::default().apply(&w.body, &st, &mut none);
+        assert!(none.iter().all(|&x| x == 0.0));
+        let p = Walker::planar();
+        let mut sp = SimState::new(&p.body);
+        p.initial_state(&mut sp);
+        let mut tp = vec![0.0; p.body.nv()];
+        a.apply(&p.body, &sp, &mut tp);
+        assert!(tp.iter().all(|&x| x == 0.0));
+        let bad = WalkConfig {
+            assist: Assist { roll: -1.0, ..a },
+            ..WalkConfig::default()
+        };
+        assert!(bad.validate().unwrap_err().contains("assist.roll"));
+    }
+
+    /// Pushed sideways, the 3D body with zero feedback rolls far less with a strong aid (the
+    /// aid acts in the walk loop).
+    #[test]
+    fn assist_acts_in_the_walk() {
+        struct MaxRoll(f64);
+        impl Recorder for MaxRoll {
+            fn interval(&self) -> f64 {
+                0.0
+            }
+            fn record(&mut self, frame: &Frame<'_>) {
+                let roll = frame.state.sensors.segment_angle[0].x.abs();
+                self.0 = self.0.max(roll);
+            }
+        }
+        let mut w = Walker::default_3d();
+        w.initial.lateral_speed = 0.5;
+        let mut roll = |assist: Assist| {
+            let cfg = WalkConfig {
+                seconds: 0.4,
+                assist,
+                ..WalkConfig::default()
+            };
+            let mut rec = MaxRoll(0.0);
+            simulate(&w, &cfg, &mut ZeroFeedback, Some(&mut rec));
+            rec.0
+        };
+        let free = roll(Assist::default());
+        let held = roll(Assist {
+            roll: 2000.0,
+            roll_damping: 200.0,
+            yaw: 500.0,
+            yaw_damping: 50.0,
+        });
+        assert!(free > 0.05, "{free}");
+        assert!(held < 0.5 * free, "{held} vs {free}");
     }
 }

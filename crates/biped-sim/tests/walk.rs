@@ -788,3 +788,27 @@ fn initial_posture_puts_both_flat_feet_at_the_ground() {
         }
     }
 }
+
+#[test]
+fn initial_speeds_set_the_centre_of_mass_velocity() {
+    for planar in [false, true] {
+        let mut w = if planar {
+            Walker::planar()
+        } else {
+            Walker::default_3d()
+        };
+        w.initial.forward_speed = 1.1;
+        w.initial.lateral_speed = -0.2;
+        let mut st = SimState::new(&w.body);
+        w.initial_state(&mut st);
+        let v = st.sensors.com_velocity;
+        assert!((v.x - 1.1).abs() < 1e-12, "{v}");
+        // The planar body cannot move sideways and ignores the lateral speed.
+        let vy = if planar { 0.0 } else { -0.2 };
+        assert!((v.y - vy).abs() < 1e-12, "{v}");
+        assert!(v.z.abs() < 1e-12, "{v}");
+    }
+    let mut w = Walker::default_3d();
+    w.initial.lateral_speed = f64::NAN;
+    assert!(Walker::new(w.body, w.muscles, w.neural, w.initial).is_err());
+}

@@ -50,6 +50,17 @@ pub struct TuneArgs {
     /// Smallest coding scale, for constants at or near zero.
     #[arg(long, default_value_t = 0.5)]
     min_scale: f64,
+    /// Tune with a balance aid on the pelvis (3D only): roll stiffness N m/rad, roll damping
+    /// N m s/rad, yaw stiffness, yaw damping, e.g. `400,40,100,20`; a curriculum lowers it
+    /// stage by stage to none. The output controller does not carry it: `simulate` walks
+    /// unaided.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        value_name = "R,RD,Y,YD",
+        allow_hyphen_values = true
+    )]
+    assist: Vec<f64>,
     /// Keep the constants with these values fixed (e.g. `1` for the gates `(- 1 s_r)` of a
     /// hand-designed network, so that tuning cannot turn a swing gate into an offset).
     #[arg(long, value_delimiter = ',', value_name = "V,...")]
@@ -160,8 +171,23 @@ pub fn run(args: TuneArgs) -> Result<()> {
     };
     let cfg = WalkConfig {
         seconds: args.seconds,
+        assist: match args.assist.as_slice() {
+            [] => biped_sim::walk::Assist::default(),
+            &[roll, roll_damping, yaw, yaw_damping] => biped_sim::walk::Assist {
+                roll,
+                roll_damping,
+                yaw,
+                yaw_damping,
+            },
+            other => bail!(
+                "--assist: expected four numbers ROLL,ROLL_DAMPING,YAW,YAW_DAMPING, got {}",
+                other.len()
+            ),
+        },
         ..WalkConfig::default()
     };
+    cfg.validate()
+        .map_err(|e| anyhow::anyhow!("--assist or --seconds: {e}"))?;
     let opts = CmaesOptions {
         seed: args.seed,
         population: args.population,
@@ -263,6 +289,16 @@ pub fn run(args: TuneArgs) -> Result<()> {
         ),
         format!("best walk ({} s): {walk_line}", args.seconds),
     ];
+    if cfg.assist.is_on() {
+        let a = cfg.assist;
+        header.push(format!(
+            "tuned WITH the balance aid (roll {} N m/rad, {} N m s/rad; yaw {} N m/rad, {} N m s/rad):              the fitness above is an aided walk's; `simulate` walks unaided",
+            a.roll, a.roll_damping, a.yaw, a.yaw_damping
+        ));
+    }
+    if !args.keep.is_empty() {
+        header.push(format!("constants kept (not tuned): {:?}", args.keep));
+    }
     if !changed.is_empty() && changed.len() <= 200 {
         header.push("changed numbers (structure file -> tuned):".into());
         header.extend(changed.iter().map(|c| format!("  {c}")));

@@ -417,7 +417,7 @@ pub fn evaluate(
     cand: &Candidate,
 ) -> (f64, Option<WalkResult>) {
     let mut cfg = cfg.clone();
-    let seconds = cfg.seconds;
+    let (seconds, assist) = (cfg.seconds, cfg.assist);
     let w = match &cand.tail {
         Some(text) => {
             let p = ParamsText {
@@ -431,8 +431,10 @@ pub fn evaluate(
         }
         None => walker.clone(),
     };
-    // The tuner decides the walk length and runs without the step stop rule.
+    // The tuner decides the walk length and the balance aid, and runs without the step stop
+    // rule.
     cfg.seconds = seconds;
+    cfg.assist = assist;
     cfg.stop_after_steps = 0;
     let mut fb = crate::TapeFeedback::new(&cand.networks);
     let r = simulate(&w, &cfg, &mut fb, None);
