@@ -5,7 +5,9 @@
 # from the vertical, positive when the thigh is BEHIND the hip; r8y/r12y knee flexion; r1y/r1x
 # pelvis pitch (forward +) / roll (right +); r2y/r2x waist flexion / bend right; s_r, s_l foot
 # contact 0/1; dgx, dgy centre-of-mass velocity. A positive fN excites oscillator k's flexor
-# (flexion, adduction, bend right) and inhibits its extensor.
+# (flexion, adduction, bend right) and inhibits its extensor. The lateral networks' swing gates
+# `(- 1 s_r)` are kept by the 3D stage (`tune --keep 1`); the sagittal ones were tuned with
+# the other constants in the planar stages (a tuned gate `(- c s_r)` adds a stance term).
 
 # waist pitch: hold the upper torso upright (its pitch r1y + r2y and rate), extensor when leaning forward.
 f0 = (- (* -2.0 (+ r1y r2y)) (* 0.3 (+ dr1y dr2y)))
@@ -39,13 +41,16 @@ f14 = (* 1.0 (- ay_r ay_l))
 # waist roll: hold the upper torso vertical in the frontal plane (roll r1x + r2x and rate).
 f16 = (- (* -2.0 (+ r1x r2x)) (* 0.3 (+ dr1x dr2x)))
 
-# right hip roll: stance: abductor holds the pelvis level (pelvis roll and rate); swing:
-# servo the thigh's absolute roll ax_r (knee towards the left +) to a target: slightly
-# abducted, moved with the lateral COM velocity (foot placement, the lateral Raibert rule).
-f18 = (+ (* s_r (+ (* 3.0 r1x) (* 0.3 dr1x))) (* (- 1.0 s_r) (* 3.0 (- (- (* 0.3 dgy) 0.05) ax_r))))
+# right hip roll: stance: a tonic abductor drive (the stance hip carries the pelvis, trunk and
+# swing leg) plus the pelvis roll and its rate (hold the pelvis level); swing: servo the
+# thigh's absolute roll ax_r (knee towards the left +) to a foot-placement target: slightly
+# abducted, moved with the lateral COM velocity and with the stance thigh's roll ax_l (how far
+# the COM is beside the stance foot): SIMBICON's d and v terms, the lateral Raibert rule; with
+# the thigh's roll rate dax_r as damping (without it the swing thigh overshoots the target).
+f18 = (+ (* s_r (+ (+ (* 3.0 r1x) (* 0.3 dr1x)) -1.5)) (* (- 1 s_r) (* 3.0 (- (- (- (- (* 0.3 dgy) (* 0.5 ax_l)) 0.05) ax_r) (* 0.3 dax_r)))))
 
 # left hip roll: the mirror of f18 (lateral signs flipped).
-f20 = (+ (* s_l (- (* -3.0 r1x) (* 0.3 dr1x))) (* (- 1.0 s_l) (* 3.0 (- (- ax_l 0.05) (* 0.3 dgy)))))
+f20 = (+ (* s_l (+ (- (* -3.0 r1x) (* 0.3 dr1x)) -1.5)) (* (- 1 s_l) (* 3.0 (+ (- (+ (- ax_l 0.05) (* 0.5 ax_r)) (* 0.3 dgy)) (* 0.3 dax_l)))))
 
 # left shoulder: the mirror of f14.
 f22 = (* 1.0 (- ay_l ay_r))
