@@ -1177,7 +1177,7 @@ mod tests {
         }
         let mut w = Walker::default_3d();
         w.initial.lateral_speed = 0.5;
-        let mut roll = |assist: Assist| {
+        let roll = |assist: Assist| {
             let cfg = WalkConfig {
                 seconds: 0.4,
                 assist,
