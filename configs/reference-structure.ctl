@@ -47,10 +47,11 @@ f16 = (- (* -2.0 (+ r1x r2x)) (* 0.3 (+ dr1x dr2x)))
 # abducted, moved with the lateral COM velocity and with the stance thigh's roll ax_l (how far
 # the COM is beside the stance foot): SIMBICON's d and v terms, the lateral Raibert rule; with
 # the thigh's roll rate dax_r as damping (without it the swing thigh overshoots the target).
-f18 = (+ (* s_r (+ (+ (* 3.0 r1x) (* 0.3 dr1x)) -1.5)) (* (- 1 s_r) (* 3.0 (- (- (- (- (* 0.3 dgy) (* 0.5 ax_l)) 0.05) ax_r) (* 0.3 dax_r)))))
+f18 = (+ (* s_r (+ (+ (* 3.0 r1x) (* 0.3 dr1x)) -1.5)) (* (- 1 s_r) (* 3.0 (- (- (- (- (* 0.3 dgy) (* 0.5 ax_l)) 0.05) (* 1 ax_r)) (* 0.3 dax_r)))))
 
-# left hip roll: the mirror of f18 (lateral signs flipped).
-f20 = (+ (* s_l (+ (- (* -3.0 r1x) (* 0.3 dr1x)) -1.5)) (* (- 1 s_l) (* 3.0 (+ (- (+ (- ax_l 0.05) (* 0.5 ax_r)) (* 0.3 dgy)) (* 0.3 dax_l)))))
+# left hip roll: the mirror of f18, written in its shape with the lateral constants' signs
+# flipped (`tune --tie 9:10` keeps them opposite).
+f20 = (+ (* s_l (+ (+ (* -3.0 r1x) (* -0.3 dr1x)) -1.5)) (* (- 1 s_l) (* 3.0 (- (- (- (- (* -0.3 dgy) (* -0.5 ax_r)) 0.05) (* -1 ax_l)) (* -0.3 dax_l)))))
 
 # left shoulder: the mirror of f14.
 f22 = (* 1.0 (- ay_l ay_r))
@@ -60,14 +61,21 @@ f22 = (* 1.0 (- ay_l ay_r))
 [walk]
 stop_after_steps = 0
 
-# Start: the walker's default posture at a walking speed.
+# Start: the walker's default posture at a walking speed; in 3D moving sideways towards the
+# first stance foot (the right), as mid-gait at the other foot's lift-off (the planar body
+# ignores it).
 [initial]
 forward_speed = 0.8
+lateral_speed = -0.2
 
 # Oscillators (Taga 1991): hips tau 0.05 s / tau' 0.6 s, knees and ankles 0.025 / 0.3, the rest the
-# walker's defaults (about 1 s per cycle); the lateral ones (waist roll, hip rolls) with a low tonic
-# input u0 = 2 (amplitude is proportional to u0), so that their free rhythm does not swamp the
-# balance feedback (with u0 = 5.5 it throws the 3D body sideways within 0.7 s). Connections (Taga): -1 between the left and right hip
+# walker's defaults (about 1 s per cycle). The lateral ones (8 waist roll, 9 and 10 hip rolls) are
+# set up as servos of their balance feedback rather than rhythm generators: low tonic input
+# u0 = 2, weak mutual inhibition w = 0.5 and weak adaptation beta = 0.3 (below Matsuoka's
+# oscillation condition, so they do not oscillate on their own; with beta 2.5 the adaptation
+# cuts a held stance abduction to a third within half a second, and w = 2 makes the pair
+# winner-take-all: the swing thigh then overshoots its placement target). With u0 = 5.5 and the
+# rhythm on, they throw the 3D body sideways within 0.7 s. Connections (Taga): -1 between the left and right hip
 # neurons of the same type; from the same-side hip onto knee and ankle, -1 from the hip extensor
 # onto their flexors and from the hip flexor onto their extensors (so the knee and ankle follow the
 # hip: swing = flexion, stance = extension).
@@ -81,9 +89,9 @@ oscillators = [
   { tau = 0.025, tau_prime = 0.3, beta = 2.5, u0 = 5.5, w = 2.0 },
   { tau = 0.025, tau_prime = 0.3, beta = 2.5, u0 = 5.5, w = 2.0 },
   { tau = 0.0444, tau_prime = 0.533, beta = 2.5, u0 = 5.5, w = 2.0 },
-  { tau = 0.0444, tau_prime = 0.533, beta = 2.5, u0 = 2.0, w = 2.0 },
-  { tau = 0.0444, tau_prime = 0.533, beta = 2.5, u0 = 2.0, w = 2.0 },
-  { tau = 0.0444, tau_prime = 0.533, beta = 2.5, u0 = 2.0, w = 2.0 },
+  { tau = 0.0444, tau_prime = 0.533, beta = 0.3, u0 = 2.0, w = 0.5 },
+  { tau = 0.0444, tau_prime = 0.533, beta = 0.3, u0 = 2.0, w = 0.5 },
+  { tau = 0.0444, tau_prime = 0.533, beta = 0.3, u0 = 2.0, w = 0.5 },
   { tau = 0.0444, tau_prime = 0.533, beta = 2.5, u0 = 5.5, w = 2.0 },
 ]
 [[neural.connections]]

@@ -1,14 +1,18 @@
 #!/usr/bin/env bash
 # Wall time per simulated second of one full walk of the reference walker (release build):
-# runs `evobiped simulate --json` RUNS times and prints each run and the median.
+# runs `evobiped simulate --json` RUNS times and prints each run and the median. The planar body
+# walks configs/reference.ctl, the 3D body configs/reference-3d.ctl (which falls after 8.5 s:
+# the figure is then per simulated second of that walk).
 #
 #   scripts/bench_reference.sh [planar|3d] [SECONDS] [RUNS]     (default planar 20 7)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 body="${1:-planar}"; seconds="${2:-20}"; runs="${3:-7}"
+ctl=configs/reference.ctl
+if [ "$body" = 3d ]; then ctl=configs/reference-3d.ctl; fi
 cargo build --release -q -p evobiped
 for _ in $(seq "$runs"); do
-  target/release/evobiped simulate --controller configs/reference.ctl --body "$body" \
+  target/release/evobiped simulate --controller "$ctl" --body "$body" \
     --seconds "$seconds" --stop-after-steps 0 --json
 done | python3 -c '
 import json, sys, statistics

@@ -5,13 +5,21 @@
 # intermediate controllers go to configs/reference-tuning/. Deterministic: the same build gives
 # the same files whatever --threads is.
 #
-#   scripts/tune_reference.sh [THREADS]      (default 2)
+#   scripts/tune_reference.sh [THREADS]      (default 2; 7.3 minutes measured with 1)
+#
+# Two results: configs/reference.ctl (stage 3, the planar walker) and configs/reference-3d.ctl
+# (stage 6, the 3D walker; its sagittal constants no longer walk the planar body). A stage that
+# tuned one controller for both bodies at once (`--also-planar`, 100 x 32, 8 s) reached 12 steps
+# in 3D and 14 s in the planar body, worse than either; it is not part of the script.
+# REFERENCE_TUNING_DIR, REFERENCE_OUT and REFERENCE_OUT_3D redirect the stage files and the two
+# results (default configs/reference-tuning/, configs/reference.ctl, configs/reference-3d.ctl),
+# e.g. to check that a rerun reproduces the committed files.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 threads="${1:-2}"
 cargo build --release -q -p evobiped
 bin=target/release/evobiped
-dir=configs/reference-tuning
+dir="${REFERENCE_TUNING_DIR:-configs/reference-tuning}"
 mkdir -p "$dir"
 # Sagittal oscillators only for the planar stages (the lateral ones drive nothing there); the
 # left leg and arm are tied to the right (symmetric gait); the start speed is tuned with the
@@ -36,15 +44,32 @@ $bin tune --controller "$dir/planar1.ctl" --out "$dir/planar2.ctl" --body planar
 $bin tune --controller "$dir/planar2.ctl" --out "$dir/planar3.ctl" --body planar \
   $sagittal --params "$params" $common --population 20 --seed 1 --seconds 20 --generations 40 \
   --sigma 0.1 --speed-penalty 1000 --log "$dir/planar3.jsonl"
-cp "$dir/planar3.ctl" configs/reference.ctl
-echo "configs/reference.ctl <- $dir/planar3.ctl"
+# Stage 4, planar: a start at 1.2 m/s instead of the tuned 1.84 (a gentler first step, which
+# the 3D body needs), not tuned; the top of the speed band at 1.2 m/s and a small energy
+# penalty.
+sed 's/^forward_speed = .*/forward_speed = 1.2/' "$dir/planar3.ctl" > "$dir/planar3-slow-start.ctl"
+$bin tune --controller "$dir/planar3-slow-start.ctl" --out "$dir/planar4.ctl" --body planar \
+  $sagittal $common --population 20 --seed 1 --seconds 15 --generations 60 --sigma 0.15 \
+  --energy-penalty 0.05 --speed-max 1.2 --log "$dir/planar4.jsonl"
 
-# Stage 4, 3D: every network (the sagittal ones still tied left to right; the lateral ones
-# f16, f18, f20 have mirrored signs and are tuned each on their own), the lateral oscillators'
-# tonic input and the start speed; 5 s walks, survival weighted double. This does not reach
-# 3D walking (about 4 steps; see the report in configs/reference-tuning/README.md), so
-# configs/reference.ctl stays the planar stage's controller.
-params3d="initial.forward_speed,neural.oscillators.8.u0,neural.oscillators.9.u0+neural.oscillators.10.u0"
-$bin tune --controller "$dir/planar3.ctl" --out "$dir/3d1.ctl" --body 3d \
-  --tie 1:4,2:5,3:6,7:11 --params "$params3d" $common --survival 100 --seed 3 --seconds 5 \
-  --generations 100 --population 32 --sigma 0.25 --log "$dir/3d1.jsonl"
+# 3D stages: every network; the sagittal ones and the hip rolls tied left to right (the left
+# hip roll's lateral constants are written with flipped signs and stay opposite); the
+# lateral networks' gates (the constants 1) kept; the lateral servos' u0, beta, w (hips tied)
+# and the sideways start speed tuned with the constants; survival weighted double.
+lateral="--tie 1:4,2:5,3:6,7:11,9:10 --keep 1"
+p3d="initial.lateral_speed,neural.oscillators.8.u0,neural.oscillators.9.u0+neural.oscillators.10.u0"
+p3d="$p3d,neural.oscillators.8.beta,neural.oscillators.9.beta+neural.oscillators.10.beta"
+p3d="$p3d,neural.oscillators.8.w,neural.oscillators.9.w+neural.oscillators.10.w"
+c3d="--body 3d $lateral --params $p3d $common --survival 100 --population 32"
+# Stage 5, 3D: 5 s walks, broad.
+$bin tune --controller "$dir/planar4.ctl" --out "$dir/3d1.ctl" $c3d --seed 3 --seconds 5 \
+  --generations 150 --sigma 0.25 --log "$dir/3d1.jsonl"
+# Stage 6, 3D: 8 s walks.
+$bin tune --controller "$dir/3d1.ctl" --out "$dir/3d2.ctl" $c3d --seed 5 --seconds 8 \
+  --generations 200 --sigma 0.15 --log "$dir/3d2.jsonl"
+out_planar="${REFERENCE_OUT:-configs/reference.ctl}"
+out_3d="${REFERENCE_OUT_3D:-configs/reference-3d.ctl}"
+cp "$dir/planar3.ctl" "$out_planar"
+cp "$dir/3d2.ctl" "$out_3d"
+echo "$out_planar <- $dir/planar3.ctl (planar: walks 20 s)"
+echo "$out_3d <- $dir/3d2.ctl (3D: 16 steps, falls after 8.5 s)"

@@ -11,7 +11,7 @@
 use crate::fsutil::write_atomic;
 use crate::simulate::{base_walker, WalkerBody};
 use anyhow::{bail, Context, Result};
-use biped_sim::WalkConfig;
+use biped_sim::{WalkConfig, Walker};
 use clap::Args;
 use rayon::prelude::*;
 use std::io::Write;
@@ -61,6 +61,10 @@ pub struct TuneArgs {
         allow_hyphen_values = true
     )]
     assist: Vec<f64>,
+    /// Also walk every candidate in the planar variant of the body and score the worse of the
+    /// two walks (a 3D controller that must keep walking in the planar body too).
+    #[arg(long)]
+    also_planar: bool,
     /// Keep the constants with these values fixed (e.g. `1` for the gates `(- 1 s_r)` of a
     /// hand-designed network, so that tuning cannot turn a swing gate into an offset).
     #[arg(long, value_delimiter = ',', value_name = "V,...")]
@@ -77,7 +81,9 @@ pub struct TuneArgs {
     #[arg(long, value_delimiter = ',', value_name = "PATH,...")]
     params: Vec<String>,
     /// Tie mirror networks: `A:B` makes oscillator B's constants copies of A's (same shape
-    /// required), e.g. `1:4,2:5,3:6,7:11` for a symmetric gait.
+    /// required; a constant written in B with exactly the opposite sign of A's stays opposite,
+    /// for the lateral terms of a left/right pair), e.g. `1:4,2:5,3:6,7:11,9:10` for a
+    /// symmetric gait.
     #[arg(long, value_delimiter = ',', value_name = "A:B,...")]
     tie: Vec<String>,
     /// Tune only the constants of these oscillators' networks (0-11), e.g. `0,1,2,3,4,5,6,7,11`
@@ -198,12 +204,30 @@ pub fn run(args: TuneArgs) -> Result<()> {
         .num_threads(args.threads.unwrap_or(0))
         .build()
         .context("building the thread pool")?;
+    // With --also-planar every candidate also walks in the planar variant of the body, and
+    // scores the worse of its two walks: the controller must walk in both.
+    let planar = args.also_planar.then(|| {
+        Walker::new(
+            base.body.to_planar(),
+            biped_sim::Musculature::default_walker(),
+            biped_sim::NeuralModel::uniform(12),
+            biped_sim::InitialPosture::default(),
+        )
+    });
+    let planar = match planar {
+        Some(Ok(w)) => Some(w),
+        Some(Err(e)) => bail!("--also-planar: building the planar walker: {e}"),
+        None => None,
+    };
+    let score = |c: &walker::tune::Candidate| -> f64 {
+        let own = tune::evaluate(&base, &cfg, &objective, c).0;
+        match &planar {
+            Some(p) => own.min(tune::evaluate(p, &cfg, &objective, c).0),
+            None => own,
+        }
+    };
     let eval = |ys: &[Vec<f64>]| -> Vec<f64> {
-        pool.install(|| {
-            ys.par_iter()
-                .map(|y| tune::evaluate(&base, &cfg, &objective, &space.decode(y)).0)
-                .collect()
-        })
+        pool.install(|| ys.par_iter().map(|y| score(&space.decode(y))).collect())
     };
     let mut log_out: Box<dyn Write> = match &args.log {
         Some(p) => Box::new(
@@ -228,7 +252,8 @@ pub fn run(args: TuneArgs) -> Result<()> {
     let wall = t0.elapsed().as_secs_f64();
 
     let best = space.decode(&outcome.best_y);
-    let (fitness, walk) = tune::evaluate(&base, &cfg, &objective, &best);
+    let fitness = score(&best);
+    let walk = tune::evaluate(&base, &cfg, &objective, &best).1;
     let walk_line = match &walk {
         Some(r) => format!(
             "{:.2} m, {} steps in {:.2} s ({}), {:.3} m/s, stride period {:.3} s",
@@ -295,6 +320,10 @@ pub fn run(args: TuneArgs) -> Result<()> {
             "tuned WITH the balance aid (roll {} N m/rad, {} N m s/rad; yaw {} N m/rad, {} N m s/rad):              the fitness above is an aided walk's; `simulate` walks unaided",
             a.roll, a.roll_damping, a.yaw, a.yaw_damping
         ));
+    }
+    if args.also_planar {
+        header
+            .push("each candidate also walked in the planar body; fitness = the worse walk".into());
     }
     if !args.keep.is_empty() {
         header.push(format!("constants kept (not tuned): {:?}", args.keep));

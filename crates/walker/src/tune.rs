@@ -44,9 +44,10 @@ pub enum Slot {
         network: usize,
         /// Node index in the network's prefix order.
         node: usize,
-        /// Leaves `(network, node)` tied to this one (the mirror network of a `--tie`): they
-        /// take the same value.
-        copies: Vec<(usize, usize)>,
+        /// Leaves `(network, node, sign)` tied to this one (the mirror network of a `--tie`):
+        /// they take the value times `sign` (-1 where the structure file wrote the mirror
+        /// constant with the opposite sign, the lateral terms of a left/right pair).
+        copies: Vec<(usize, usize, f64)>,
     },
     /// Numbers in the TOML tail, by dotted path (`neural.oscillators.1.tau`; array elements by
     /// index); several paths are tied (all set to the value of the first).
@@ -64,8 +65,9 @@ impl Slot {
                 copies,
             } => {
                 let mut s = format!("f{}[{node}]", 2 * network);
-                for (k, i) in copies {
-                    s.push_str(&format!("=f{}[{i}]", 2 * k));
+                for (k, i, sign) in copies {
+                    let minus = if *sign < 0.0 { "-" } else { "" };
+                    s.push_str(&format!("={minus}f{}[{i}]", 2 * k));
                 }
                 s
             }
@@ -139,6 +141,8 @@ impl TuneSpace {
         }
         let mut networks = ctl.networks.clone();
         let mut tied_to: Vec<Option<usize>> = vec![None; n];
+        // Per tied copy, the sign of each node's constant relative to its original's.
+        let mut tie_sign: Vec<Vec<f64>> = vec![Vec::new(); n];
         for &(a, b) in &opts.ties {
             if a >= n || b >= n || a == b {
                 return Err(format!(
@@ -170,13 +174,20 @@ impl TuneSpace {
                 ));
             }
             let mut nodes = tb.nodes().to_vec();
+            let mut signs = vec![1.0; nodes.len()];
             for (i, x) in ta.nodes().iter().enumerate() {
-                if let NodeKind::Const(c) = x.kind {
-                    nodes[i].kind = NodeKind::Const(c);
+                if let (NodeKind::Const(c), NodeKind::Const(d)) = (x.kind, nodes[i].kind) {
+                    // A mirror constant written with the opposite sign stays opposite; any other
+                    // value is replaced by the original's (the tie holds from the start).
+                    if c != 0.0 && d == -c {
+                        signs[i] = -1.0;
+                    }
+                    nodes[i].kind = NodeKind::Const(signs[i] * c);
                 }
             }
             networks[b] = Tree::from_nodes(nodes).expect("only constants changed");
             tied_to[b] = Some(a);
+            tie_sign[b] = signs;
         }
         let mut slots = Vec::new();
         let mut x0 = Vec::new();
@@ -193,7 +204,7 @@ impl TuneSpace {
                     slots.push(Slot::Const {
                         network: k,
                         node: i,
-                        copies: mirrors.iter().map(|&b| (b, i)).collect(),
+                        copies: mirrors.iter().map(|&b| (b, i, tie_sign[b][i])).collect(),
                     });
                     x0.push(c);
                 }
@@ -258,8 +269,8 @@ impl TuneSpace {
                     copies,
                 } => {
                     nodes[*network][*node].kind = NodeKind::Const(*v);
-                    for &(k, i) in copies {
-                        nodes[k][i].kind = NodeKind::Const(*v);
+                    for &(k, i, sign) in copies {
+                        nodes[k][i].kind = NodeKind::Const(sign * *v);
                     }
                 }
                 Slot::Param(paths) => {
@@ -829,6 +840,41 @@ mod tests {
             ..opts
         };
         assert!(TuneSpace::new(&ctl, &bad).is_err());
+    }
+
+    /// A mirror network written with some constants' signs flipped keeps them opposite: the
+    /// lateral terms of a left/right pair tuned as one.
+    #[test]
+    fn ties_keep_opposite_signs_of_mirror_constants() {
+        let names: Vec<String> = ["a", "b"].iter().map(|s| s.to_string()).collect();
+        let src = "f0 = (+ (* 2.0 a) 0.5)\nf2 = (+ (* -2.0 b) 0.5)\n";
+        let ctl = crate::parse_ctl(src, "test", &names, 2).unwrap();
+        let opts = SpaceOptions {
+            networks: None,
+            params: Vec::new(),
+            ties: vec![(0, 1)],
+            min_scale: 0.5,
+            keep: Vec::new(),
+        };
+        let space = TuneSpace::new(&ctl, &opts).unwrap();
+        assert_eq!(space.x0, vec![2.0, 0.5]);
+        assert_eq!(space.slots[0].name(), "f0[2]=-f2[2]");
+        assert_eq!(space.slots[1].name(), "f0[4]=f2[4]");
+        let c = space.decode(&[0.5, 2.0]);
+        let consts: Vec<Vec<f64>> = c
+            .networks
+            .iter()
+            .map(|t| {
+                t.nodes()
+                    .iter()
+                    .filter_map(|n| match n.kind {
+                        NodeKind::Const(c) => Some(c),
+                        _ => None,
+                    })
+                    .collect()
+            })
+            .collect();
+        assert_eq!(consts, vec![vec![3.0, 1.5], vec![-3.0, 1.5]]);
     }
 
     #[test]

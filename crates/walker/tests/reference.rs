@@ -1,8 +1,10 @@
-//! The reference walker (`configs/reference.ctl`, issue 5) really walks: 20 s in the planar body
+//! The reference walkers (issue 5). `configs/reference.ctl` really walks: 20 s in the planar body
 //! without falling, with the step count, distance, speed and stride period it was measured at
 //! (`evobiped simulate --controller configs/reference.ctl --body planar --seconds 20
-//! --stop-after-steps 0`). And it is the hand-designed structure
-//! (`configs/reference-structure.ctl`) with only its constants changed.
+//! --stop-after-steps 0`). `configs/reference-3d.ctl` reaches the first 3D target, 8 steps
+//! without falling, but not the second (20 s): it falls after 8.5 s (`evobiped simulate
+//! --controller configs/reference-3d.ctl --body 3d`). Both are the hand-designed structure
+//! (`configs/reference-structure.ctl`) with only their constants changed.
 
 use biped_sim::{simulate, WalkConfig, WalkResult, Walker};
 use gp_core::NodeKind;
@@ -13,6 +15,9 @@ use walker::{apply_params, read_ctl, Controller, TapeFeedback};
 /// small model changes, not for a different gait.
 const MEASURED_PLANAR_STEPS: u32 = 40;
 const MEASURED_PLANAR_DISTANCE_M: f64 = 27.089;
+const MEASURED_3D_STEPS: u32 = 16;
+const MEASURED_3D_DISTANCE_M: f64 = 8.279;
+const MEASURED_3D_TIME_TO_FALL_S: f64 = 8.477;
 
 fn config(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -25,9 +30,9 @@ fn load(name: &str, base: &Walker) -> Controller {
         .unwrap_or_else(|e| panic!("{e}"))
 }
 
-/// Walks `configs/reference.ctl` for `seconds` with no step stop rule.
-fn walk(base: Walker, seconds: f64) -> WalkResult {
-    let ctl = load("reference.ctl", &base);
+/// Walks the controller file `name` for `seconds` with no step stop rule.
+fn walk(name: &str, base: Walker, seconds: f64) -> WalkResult {
+    let ctl = load(name, &base);
     let mut cfg = WalkConfig::default();
     let walker = match &ctl.params {
         Some(p) => apply_params(p, &ctl.origin, &base, &mut cfg).unwrap_or_else(|e| panic!("{e}")),
@@ -40,7 +45,7 @@ fn walk(base: Walker, seconds: f64) -> WalkResult {
 
 #[test]
 fn reference_walker_walks_20_s_in_the_planar_body() {
-    let r = walk(Walker::planar(), 20.0);
+    let r = walk("reference.ctl", Walker::planar(), 20.0);
     let summary = format!(
         "{}: {} steps, {:.3} m, {:.3} m/s, stride {:.3} s, fell at {:?}",
         r.end, r.steps, r.distance, r.speed, r.stride_period, r.time_to_fall
@@ -70,10 +75,48 @@ fn reference_walker_walks_20_s_in_the_planar_body() {
     );
 }
 
+/// The 3D reference takes at least the 8 steps of the first 3D target before it falls, as
+/// measured; it does not reach 20 s (the test pins the fall so that a change is noticed).
 #[test]
-fn reference_walker_is_the_hand_designed_structure_with_tuned_constants() {
+fn reference_walker_takes_16_steps_in_3d_then_falls() {
+    let r = walk("reference-3d.ctl", Walker::default_3d(), 20.0);
+    let summary = format!(
+        "{}: {} steps, {:.3} m, {:.3} m/s, stride {:.3} s, width {:.3} m, fell at {:?}",
+        r.end, r.steps, r.distance, r.speed, r.stride_period, r.step_width, r.time_to_fall
+    );
+    assert!(!r.diverged, "{summary}");
+    let counted: Vec<_> = r.heel_strikes.iter().filter(|h| h.counted).collect();
+    assert!(counted.len() >= 8, "fewer than 8 steps: {summary}");
+    assert!(
+        r.steps.abs_diff(MEASURED_3D_STEPS) <= 2,
+        "steps off the measured {MEASURED_3D_STEPS}: {summary}"
+    );
+    assert!(
+        (r.distance / MEASURED_3D_DISTANCE_M - 1.0).abs() < 0.15,
+        "distance off the measured {MEASURED_3D_DISTANCE_M} m: {summary}"
+    );
+    let fall = r.time_to_fall.unwrap_or(r.time);
+    assert!(
+        (fall - MEASURED_3D_TIME_TO_FALL_S).abs() < 1.0,
+        "time to fall off the measured {MEASURED_3D_TIME_TO_FALL_S} s: {summary}"
+    );
+    assert!((0.8..=1.4).contains(&r.speed), "speed: {summary}");
+    assert!(
+        (0.85..=1.15).contains(&r.stride_period),
+        "stride period: {summary}"
+    );
+}
+
+#[test]
+fn reference_walkers_are_the_hand_designed_structure_with_tuned_constants() {
+    for name in ["reference.ctl", "reference-3d.ctl"] {
+        check_structure(name);
+    }
+}
+
+fn check_structure(name: &str) {
     let base = Walker::planar();
-    let tuned = load("reference.ctl", &base);
+    let tuned = load(name, &base);
     let structure = load("reference-structure.ctl", &base);
     let mut changed = 0;
     for (k, (a, b)) in tuned.networks.iter().zip(&structure.networks).enumerate() {
@@ -83,9 +126,9 @@ fn reference_walker_is_the_hand_designed_structure_with_tuned_constants() {
                 (NodeKind::Const(p), NodeKind::Const(q)) => {
                     changed += usize::from(p.to_bits() != q.to_bits());
                 }
-                (p, q) => assert_eq!(p, q, "network f{}: node {i} differs", 2 * k),
+                (p, q) => assert_eq!(p, q, "{name}: network f{}: node {i} differs", 2 * k),
             }
         }
     }
-    assert!(changed > 0, "no constant was tuned");
+    assert!(changed > 0, "{name}: no constant was tuned");
 }
