@@ -799,6 +799,17 @@ mod tests {
         assert_eq!(get_path(&t, "neural.oscillators.0.tau").unwrap(), 0.07);
     }
 
+    /// The constants of `t` in prefix order.
+    fn tree_consts(t: &Tree) -> Vec<f64> {
+        t.nodes()
+            .iter()
+            .filter_map(|n| match n.kind {
+                NodeKind::Const(c) => Some(c),
+                _ => None,
+            })
+            .collect()
+    }
+
     #[test]
     fn space_ties_mirror_networks_and_keeps_the_structure() {
         let names: Vec<String> = ["a", "b"].iter().map(|s| s.to_string()).collect();
@@ -818,17 +829,8 @@ mod tests {
         assert_eq!(space.x0, vec![2.0, 0.5, 1.0]);
         assert_eq!(space.scale, vec![2.0, 0.5, 1.0]);
         let c = space.decode(&[0.5, 1.0, -0.25]);
-        let consts = |t: &Tree| -> Vec<f64> {
-            t.nodes()
-                .iter()
-                .filter_map(|n| match n.kind {
-                    NodeKind::Const(c) => Some(c),
-                    _ => None,
-                })
-                .collect()
-        };
-        assert_eq!(consts(&c.networks[0]), vec![3.0, 1.0]);
-        assert_eq!(consts(&c.networks[1]), vec![3.0, 1.0], "the tied copy");
+        assert_eq!(tree_consts(&c.networks[0]), vec![3.0, 1.0]);
+        assert_eq!(tree_consts(&c.networks[1]), vec![3.0, 1.0], "the tied copy");
         for (k, t) in c.networks.iter().enumerate() {
             assert_eq!(t.len(), ctl.networks[k].len());
         }
@@ -861,19 +863,7 @@ mod tests {
         assert_eq!(space.slots[0].name(), "f0[2]=-f2[2]");
         assert_eq!(space.slots[1].name(), "f0[4]=f2[4]");
         let c = space.decode(&[0.5, 2.0]);
-        let consts: Vec<Vec<f64>> = c
-            .networks
-            .iter()
-            .map(|t| {
-                t.nodes()
-                    .iter()
-                    .filter_map(|n| match n.kind {
-                        NodeKind::Const(c) => Some(c),
-                        _ => None,
-                    })
-                    .collect()
-            })
-            .collect();
+        let consts: Vec<Vec<f64>> = c.networks.iter().map(tree_consts).collect();
         assert_eq!(consts, vec![vec![3.0, 1.5], vec![-3.0, 1.5]]);
     }
 
@@ -892,19 +882,7 @@ mod tests {
         let space = TuneSpace::new(&ctl, &opts).unwrap();
         assert_eq!(space.x0, vec![2.0, 3.0]);
         let c = space.decode(&[1.0, -1.0]);
-        let consts: Vec<Vec<f64>> = c
-            .networks
-            .iter()
-            .map(|t| {
-                t.nodes()
-                    .iter()
-                    .filter_map(|n| match n.kind {
-                        NodeKind::Const(c) => Some(c),
-                        _ => None,
-                    })
-                    .collect()
-            })
-            .collect();
+        let consts: Vec<Vec<f64>> = c.networks.iter().map(tree_consts).collect();
         assert_eq!(consts, vec![vec![1.0, 4.0], vec![1.0, 0.0]]);
     }
 }
