@@ -223,6 +223,12 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
             obj.insert("body".into(), body_name.into());
             obj.insert("seconds_limit".into(), cfg.seconds.into());
             obj.insert("wall_time_s".into(), wall.into());
+            if cfg.assist.is_on() {
+                obj.insert(
+                    "assist".into(),
+                    serde_json::to_value(cfg.assist).expect("the assist serialises"),
+                );
+            }
         }
         emit(&format!("{v}\n"))?;
     } else {
@@ -281,6 +287,14 @@ fn report(origin: &str, body: &str, cfg: &WalkConfig, r: &WalkResult, wall: f64)
     ];
     for (k, v) in lines {
         s.push_str(&format!("{k:<15} {v}\n"));
+    }
+    if cfg.assist.is_on() {
+        let a = cfg.assist;
+        s.push_str(&format!(
+            "{:<15} AIDED walk: the file's [walk] assist holds the pelvis (roll {} N m/rad, {} N m \
+             s/rad; yaw {} N m/rad, {} N m s/rad)\n",
+            "assist", a.roll, a.roll_damping, a.yaw, a.yaw_damping
+        ));
     }
     s
 }

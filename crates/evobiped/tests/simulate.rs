@@ -291,3 +291,37 @@ fn simulate_takes_a_model_file() {
     let e = stderr(&o);
     assert!(e.contains("bad.toml") && e.contains("mass"), "{e}");
 }
+
+/// A file whose `[walk]` turns the balance aid on walks aided, and the report says so (text and
+/// JSON); without it nothing is said.
+#[test]
+fn an_aided_walk_is_reported_as_aided() {
+    let dir = scratch("sim-assist");
+    let aided = write(
+        &dir,
+        "aided.ctl",
+        &ctl(
+            &[],
+            "\n[walk]\nseconds = 0.2\nassist = { roll = 300.0, roll_damping = 30.0 }\n",
+        ),
+    );
+    let plain = write(&dir, "plain.ctl", &ctl(&[], "\n[walk]\nseconds = 0.2\n"));
+    let v = json(&evobiped(&["simulate", "--controller", &aided, "--json"]));
+    assert_eq!(v["assist"]["roll"], 300.0, "{v}");
+    let v = json(&evobiped(&["simulate", "--controller", &plain, "--json"]));
+    assert!(v.get("assist").is_none(), "{v}");
+    let o = evobiped(&["simulate", "--controller", &aided]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("AIDED walk"), "{}", stdout(&o));
+    let o = evobiped(&["simulate", "--controller", &plain]);
+    assert!(!stdout(&o).contains("AIDED"), "{}", stdout(&o));
+    // A negative aid is a bad [walk] setting, named.
+    let bad = write(
+        &dir,
+        "bad.ctl",
+        &ctl(&[], "\n[walk]\nassist = { yaw = -1.0 }\n"),
+    );
+    let o = evobiped(&["simulate", "--controller", &bad]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("assist.yaw"), "{}", stderr(&o));
+}
