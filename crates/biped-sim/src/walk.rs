@@ -158,24 +158,24 @@ impl Walker {
     /// The paper's 3D walker: [`BodyModel::default_3d`], [`Musculature::default_walker`], 12
     /// default oscillators.
     pub fn default_3d() -> Walker {
-        Walker::new(
-            BodyModel::default_3d(),
-            Musculature::default_walker(),
-            NeuralModel::uniform(12),
-            InitialPosture::default(),
-        )
-        .expect("the default walker is valid")
+        Walker::with_body(BodyModel::default_3d()).expect("the default walker is valid")
     }
 
     /// The sagittal-plane walker (module doc).
     pub fn planar() -> Walker {
+        Walker::with_body(BodyModel::planar()).expect("the planar walker is valid")
+    }
+
+    /// The walker's defaults on another body (a model file, or a body's planar variant):
+    /// [`Musculature::default_walker`], 12 default oscillators, the default start. Errors if the
+    /// muscles do not fit the body.
+    pub fn with_body(body: BodyModel) -> Result<Walker, String> {
         Walker::new(
-            BodyModel::planar(),
+            body,
             Musculature::default_walker(),
             NeuralModel::uniform(12),
             InitialPosture::default(),
         )
-        .expect("the planar walker is valid")
     }
 
     /// Builds a walker from its parts: resolves the muscles against the body and validates the

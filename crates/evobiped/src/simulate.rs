@@ -12,7 +12,7 @@ use biped_sim::{Recorder, WalkConfig, WalkResult, Walker};
 use clap::{Args, ValueEnum};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-use walker::{CsvRecorder, SvgRecorder, TapeFeedback};
+use walker::{Controller, CsvRecorder, SvgRecorder, TapeFeedback};
 
 /// Which built-in walker to simulate.
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -34,31 +34,33 @@ impl WalkerBody {
     }
 }
 
-/// The walker a command starts from, and its name for reports: the body model file `model`
-/// (TOML; with the default muscles, a uniform 12-oscillator network and the default start) if
-/// given, else the built-in `body`. A bad model file is an error naming the file.
-pub fn base_walker(model: Option<&Path>, body: WalkerBody) -> Result<(Walker, String)> {
-    match model {
+/// What a command walks: the walker it starts from (the body model file `model`, TOML, with
+/// the walker's defaults, if given; else the built-in `body`), that walker's name for reports,
+/// and the controller file read against its sensors. A bad model or controller file is an
+/// error naming the file.
+pub fn load_walker_and_controller(
+    controller: &Path,
+    model: Option<&Path>,
+    body: WalkerBody,
+) -> Result<(Walker, String, Controller)> {
+    let (base, name) = match model {
         Some(path) => {
             let body = biped_sim::BodyModel::from_toml_file(path)?;
-            let w = Walker::new(
-                body,
-                biped_sim::Musculature::default_walker(),
-                biped_sim::NeuralModel::uniform(12),
-                biped_sim::InitialPosture::default(),
-            )
-            .map_err(anyhow::Error::msg)
-            .with_context(|| format!("{}: building the walker", path.display()))?;
-            Ok((w, path.display().to_string()))
+            let w = Walker::with_body(body)
+                .map_err(anyhow::Error::msg)
+                .with_context(|| format!("{}: building the walker", path.display()))?;
+            (w, path.display().to_string())
         }
-        None => Ok((
+        None => (
             match body {
                 WalkerBody::ThreeD => Walker::default_3d(),
                 WalkerBody::Planar => Walker::planar(),
             },
             body.name().to_string(),
-        )),
-    }
+        ),
+    };
+    let ctl = walker::read_ctl(controller, base.sensor_names(), base.num_oscillators())?;
+    Ok((base, name, ctl))
 }
 
 /// Arguments of `evobiped simulate` (kept here, next to their only user, so the shared
@@ -147,12 +149,8 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
     if args.svg_interval == 0.0 && args.svg.is_some() {
         anyhow::bail!("--svg-interval: must be positive (a figure per 0.5 ms step is unreadable)");
     }
-    let (base, body_name) = base_walker(args.model.as_deref(), args.body)?;
-    let ctl = walker::read_ctl(
-        &args.controller,
-        base.sensor_names(),
-        base.num_oscillators(),
-    )?;
+    let (base, body_name, ctl) =
+        load_walker_and_controller(&args.controller, args.model.as_deref(), args.body)?;
     let mut cfg = WalkConfig::default();
     let walker = match &ctl.params {
         Some(p) => walker::apply_params(p, &ctl.origin, &base, &mut cfg)?,

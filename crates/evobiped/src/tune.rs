@@ -9,7 +9,7 @@
 //! Results depend only on the arguments, not on `--threads`.
 
 use crate::fsutil::write_atomic;
-use crate::simulate::{base_walker, WalkerBody};
+use crate::simulate::{load_walker_and_controller, WalkerBody};
 use anyhow::{bail, Context, Result};
 use biped_sim::{WalkConfig, Walker};
 use clap::Args;
@@ -127,12 +127,8 @@ pub fn run(args: TuneArgs) -> Result<()> {
     if args.population == 1 {
         bail!("--population: needs at least 2 candidates (or 0 for the default)");
     }
-    let (base, body_name) = base_walker(args.model.as_deref(), args.body)?;
-    let ctl = walker::read_ctl(
-        &args.controller,
-        base.sensor_names(),
-        base.num_oscillators(),
-    )?;
+    let (base, body_name, ctl) =
+        load_walker_and_controller(&args.controller, args.model.as_deref(), args.body)?;
     // The tail is checked once here, so a bad file is an error and not a run of INVALIDs.
     let mut check_cfg = WalkConfig::default();
     if let Some(p) = &ctl.params {
@@ -206,28 +202,24 @@ pub fn run(args: TuneArgs) -> Result<()> {
         .context("building the thread pool")?;
     // With --also-planar every candidate also walks in the planar variant of the body, and
     // scores the worse of its two walks: the controller must walk in both.
-    let planar = args.also_planar.then(|| {
-        Walker::new(
-            base.body.to_planar(),
-            biped_sim::Musculature::default_walker(),
-            biped_sim::NeuralModel::uniform(12),
-            biped_sim::InitialPosture::default(),
-        )
-    });
-    let planar = match planar {
-        Some(Ok(w)) => Some(w),
-        Some(Err(e)) => bail!("--also-planar: building the planar walker: {e}"),
-        None => None,
+    let planar = match args.also_planar {
+        true => Some(
+            Walker::with_body(base.body.to_planar())
+                .map_err(|e| anyhow::anyhow!("--also-planar: building the planar walker: {e}"))?,
+        ),
+        false => None,
     };
-    let score = |c: &walker::tune::Candidate| -> f64 {
-        let own = tune::evaluate(&base, &cfg, &objective, c).0;
-        match &planar {
+    // The candidate's fitness, and its walk in the tuned body.
+    let score = |c: &walker::tune::Candidate| -> (f64, Option<biped_sim::WalkResult>) {
+        let (own, walk) = tune::evaluate(&base, &cfg, &objective, c);
+        let fitness = match &planar {
             Some(p) => own.min(tune::evaluate(p, &cfg, &objective, c).0),
             None => own,
-        }
+        };
+        (fitness, walk)
     };
     let eval = |ys: &[Vec<f64>]| -> Vec<f64> {
-        pool.install(|| ys.par_iter().map(|y| score(&space.decode(y))).collect())
+        pool.install(|| ys.par_iter().map(|y| score(&space.decode(y)).0).collect())
     };
     let mut log_out: Box<dyn Write> = match &args.log {
         Some(p) => Box::new(
@@ -252,8 +244,7 @@ pub fn run(args: TuneArgs) -> Result<()> {
     let wall = t0.elapsed().as_secs_f64();
 
     let best = space.decode(&outcome.best_y);
-    let fitness = score(&best);
-    let walk = tune::evaluate(&base, &cfg, &objective, &best).1;
+    let (fitness, walk) = score(&best);
     let walk_line = match &walk {
         Some(r) => format!(
             "{:.2} m, {} steps in {:.2} s ({}), {:.3} m/s, stride period {:.3} s",
@@ -317,7 +308,8 @@ pub fn run(args: TuneArgs) -> Result<()> {
     if cfg.assist.is_on() {
         let a = cfg.assist;
         header.push(format!(
-            "tuned WITH the balance aid (roll {} N m/rad, {} N m s/rad; yaw {} N m/rad, {} N m s/rad):              the fitness above is an aided walk's; `simulate` walks unaided",
+            "tuned WITH the balance aid (roll {} N m/rad, {} N m s/rad; yaw {} N m/rad, {} N m \
+             s/rad): the fitness above is an aided walk's; `simulate` walks unaided",
             a.roll, a.roll_damping, a.yaw, a.yaw_damping
         ));
     }
