@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{configs, fails, ok, read, scratch, smoke};
+use common::{configs, fails, ok, read, scratch, simulate_planar_json, smoke};
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
@@ -92,13 +92,7 @@ fn smoke_run_writes_the_run_folder_and_is_independent_of_threads() {
     assert!(read(&a.join("best.ctl")).contains(&format!("fitness {best}")));
     // `evobiped simulate` walks best.ctl (its [walk] tail carries the run's walk settings) to
     // the same fitness.
-    let sim = Command::new(BIN)
-        .args(["simulate", "--body", "planar", "--json", "--controller"])
-        .arg(a.join("best.ctl"))
-        .output()
-        .unwrap();
-    ok(&sim);
-    let walked: serde_json::Value = serde_json::from_slice(&sim.stdout).unwrap();
+    let walked = simulate_planar_json(&a.join("best.ctl"));
     assert_eq!(walked["fitness"].as_f64().unwrap(), best);
 }
 
@@ -408,13 +402,7 @@ fn one_network_evolves_the_others_come_from_the_controller_file() {
         best_text.contains("[initial]") && best_text.contains("[walk]"),
         "{best_text}"
     );
-    let sim = Command::new(BIN)
-        .args(["simulate", "--body", "planar", "--json", "--controller"])
-        .arg(out.join("best.ctl"))
-        .output()
-        .unwrap();
-    ok(&sim);
-    let walked: serde_json::Value = serde_json::from_slice(&sim.stdout).unwrap();
+    let walked = simulate_planar_json(&out.join("best.ctl"));
     let stats = read(&out.join("stats.jsonl"));
     let best_fitness = stats
         .lines()

@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{evobiped, ok, read, scratch, smoke, EVOBIPED};
+use common::{evobiped, evolve_local, ok, read, scratch, smoke, EVOBIPED};
 use std::path::Path;
 use std::process::{Command, Output};
 
@@ -48,14 +48,7 @@ fn mpi_runs_equal_local_mode_for_any_rank_count() {
     // A few more groups than smoke.toml, so every worker gets several jobs per generation.
     let sets = ["--set", "gp.population_size=12"];
     let local = dir.join("local");
-    let out = evobiped(
-        &[
-            &["evolve", "--config", &cfg, "--out", local.to_str().unwrap()],
-            &sets[..],
-        ]
-        .concat(),
-    );
-    ok(&out);
+    evolve_local(&cfg, &local, &sets);
     let check = |run: &Path| {
         assert_eq!(
             read(&run.join("stats.jsonl")),
@@ -155,14 +148,7 @@ fn a_killed_mpi_job_resumes_from_its_checkpoint_to_the_uninterrupted_result() {
         "walk.seconds=1.0",
     ];
     let whole = dir.join("whole");
-    let out = evobiped(
-        &[
-            &["evolve", "--config", &cfg, "--out", whole.to_str().unwrap()],
-            &sets[..],
-        ]
-        .concat(),
-    );
-    ok(&out);
+    evolve_local(&cfg, &whole, &sets);
     let total = read(&whole.join("stats.jsonl")).lines().count();
 
     let cut = dir.join("cut");

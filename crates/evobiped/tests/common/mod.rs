@@ -17,6 +17,32 @@ pub fn evobiped(args: &[&str]) -> Output {
         .expect("run evobiped")
 }
 
+/// A local `evobiped evolve --config cfg --out out` run with extra arguments `more` (such as
+/// `--set` pairs), which must succeed.
+pub fn evolve_local(cfg: &str, out: &Path, more: &[&str]) {
+    let args = [
+        &["evolve", "--config", cfg, "--out", out.to_str().unwrap()],
+        more,
+    ]
+    .concat();
+    ok(&evobiped(&args));
+}
+
+/// The JSON measures of `evobiped simulate --json --body planar --controller ctl`, which must
+/// succeed.
+pub fn simulate_planar_json(ctl: &Path) -> serde_json::Value {
+    let o = evobiped(&[
+        "simulate",
+        "--body",
+        "planar",
+        "--json",
+        "--controller",
+        ctl.to_str().unwrap(),
+    ]);
+    ok(&o);
+    serde_json::from_slice(&o.stdout).unwrap_or_else(|e| panic!("{e}: {}", stdout(&o)))
+}
+
 /// Standard output as text.
 pub fn stdout(o: &Output) -> String {
     String::from_utf8_lossy(&o.stdout).into_owned()
