@@ -4,7 +4,7 @@
 
 use crate::kinematics::point_velocity;
 use crate::model::{BodyModel, Side};
-use crate::spatial::top;
+use crate::spatial::{euler_zyx, top};
 use crate::state::SimState;
 use nalgebra::Vector3;
 use serde::Serialize;
@@ -21,10 +21,7 @@ pub fn sensors(model: &BodyModel, st: &mut SimState) {
     let mut mv = Vector3::zeros();
     for (b, seg) in model.segments.iter().enumerate() {
         let r = &st.xrot[b];
-        let pitch = (-r[(2, 0)]).clamp(-1.0, 1.0).asin();
-        let roll = r[(2, 1)].atan2(r[(2, 2)]);
-        let yaw = r[(1, 0)].atan2(r[(0, 0)]);
-        s.segment_angle[b] = Vector3::new(roll, pitch, yaw);
+        s.segment_angle[b] = euler_zyx(r);
         s.segment_angular_velocity[b] = top(&st.xvel[b]);
         m_tot += seg.mass;
         mc += st.xcom[b] * seg.mass;

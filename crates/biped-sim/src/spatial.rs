@@ -40,6 +40,15 @@ pub fn cross_force(v: &Vector6<f64>, f: &Vector6<f64>) -> Vector6<f64> {
     join(&(w.cross(&n) + vl.cross(&ff)), &w.cross(&ff))
 }
 
+/// ZYX Euler angles `(roll, pitch, yaw)` of a rotation `r = Rz(yaw) Ry(pitch) Rx(roll)`
+/// (pitch in [-pi/2, pi/2]).
+pub fn euler_zyx(r: &Matrix3<f64>) -> Vector3<f64> {
+    let pitch = (-r[(2, 0)]).clamp(-1.0, 1.0).asin();
+    let roll = r[(2, 1)].atan2(r[(2, 2)]);
+    let yaw = r[(1, 0)].atan2(r[(0, 0)]);
+    Vector3::new(roll, pitch, yaw)
+}
+
 /// Skew-symmetric matrix with `skew(a) b = a x b`.
 #[inline(always)]
 pub fn skew(a: &Vector3<f64>) -> Matrix3<f64> {

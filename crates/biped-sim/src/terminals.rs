@@ -213,9 +213,8 @@ pub struct SensorLayout {
 /// ZYX Euler angles `(roll, pitch, yaw)` of `r` (world-from-segment) and their time derivatives
 /// for the world angular velocity `w`.
 pub fn euler_and_rates(r: &Matrix3<f64>, w: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
-    let pitch = (-r[(2, 0)]).clamp(-1.0, 1.0).asin();
-    let roll = r[(2, 1)].atan2(r[(2, 2)]);
-    let yaw = r[(1, 0)].atan2(r[(0, 0)]);
+    let angles = crate::spatial::euler_zyx(r);
+    let (roll, pitch) = (angles.x, angles.y);
     // Body-frame angular velocity, then the ZYX kinematic equations.
     let wb = r.transpose() * w;
     let (sr, cr) = roll.sin_cos();
@@ -224,10 +223,7 @@ pub fn euler_and_rates(r: &Matrix3<f64>, w: &Vector3<f64>) -> (Vector3<f64>, Vec
     let roll_dot = wb.x + (sr * wb.y + cr * wb.z) * tp;
     let pitch_dot = cr * wb.y - sr * wb.z;
     let yaw_dot = (sr * wb.y + cr * wb.z) / cp;
-    (
-        Vector3::new(roll, pitch, yaw),
-        Vector3::new(roll_dot, pitch_dot, yaw_dot),
-    )
+    (angles, Vector3::new(roll_dot, pitch_dot, yaw_dot))
 }
 
 impl SensorLayout {
