@@ -32,7 +32,7 @@ enum Command {
     /// Evolve the 12 feedback networks on all cores of this machine (see also evobiped-master).
     Evolve(evobiped::evolve::EvolveArgs),
     /// Tune the constants of a fixed-structure controller file with CMA-ES (structure kept).
-    Tune(crate::tune::TuneArgs),
+    Tune(Box<crate::tune::TuneArgs>),
 }
 
 /// Which built-in body to use.
@@ -115,7 +115,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Bench(a) => bench(a),
         Command::Simulate(a) => crate::simulate::simulate(a),
         Command::Evolve(a) => evobiped::evolve::run_local(&a),
-        Command::Tune(a) => crate::tune::run(a),
+        Command::Tune(a) => crate::tune::run(*a),
     }
 }
 

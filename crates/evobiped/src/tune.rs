@@ -69,6 +69,17 @@ pub struct TuneArgs {
     /// hand-designed network, so that tuning cannot turn a swing gate into an offset).
     #[arg(long, value_delimiter = ',', value_name = "V,...")]
     keep: Vec<f64>,
+    /// Robust tuning: also walk every candidate from these varied starts and score the mean
+    /// over all its walks. `PATH=D1:D2` moves the tail number PATH by each offset in turn (one
+    /// walk per offset), e.g. `initial.lateral_speed=-0.05:0.05,initial.forward_speed=-0.1:0.1`
+    /// (five walks per candidate).
+    #[arg(
+        long,
+        value_delimiter = ',',
+        value_name = "PATH=D1:D2,...",
+        allow_hyphen_values = true
+    )]
+    vary: Vec<String>,
     /// Simulated seconds per evaluation (the walk runs this long unless it falls).
     #[arg(long, default_value_t = 8.0)]
     seconds: f64,
@@ -156,6 +167,14 @@ pub fn run(args: TuneArgs) -> Result<()> {
         },
     )
     .map_err(anyhow::Error::msg)?;
+    let mut variants = Vec::new();
+    for spec in &args.vary {
+        variants.extend(tune::Variant::parse(spec).map_err(|e| anyhow::anyhow!("--vary {e}"))?);
+    }
+    for v in &variants {
+        v.check(space.tail())
+            .map_err(|e| anyhow::anyhow!("--vary: {}: {e}", ctl.origin))?;
+    }
     if space.dim() == 0 {
         bail!(
             "{}: nothing to tune (no constants in the chosen networks, no --params)",
@@ -211,7 +230,7 @@ pub fn run(args: TuneArgs) -> Result<()> {
     };
     // The candidate's fitness, and its walk in the tuned body.
     let score = |c: &walker::tune::Candidate| -> (f64, Option<biped_sim::WalkResult>) {
-        let (own, walk) = tune::evaluate(&base, &cfg, &objective, c);
+        let (own, walk) = tune::evaluate_robust(&base, &cfg, &objective, c, &variants);
         let fitness = match &planar {
             Some(p) => own.min(tune::evaluate(p, &cfg, &objective, c).0),
             None => own,
@@ -316,6 +335,15 @@ pub fn run(args: TuneArgs) -> Result<()> {
     if args.also_planar {
         header
             .push("each candidate also walked in the planar body; fitness = the worse walk".into());
+    }
+    if !variants.is_empty() {
+        header.push(format!(
+            "robust: each candidate also walked from {} varied starts ({}); fitness = the mean \
+             over its {} walks (the best walk above is from its own start)",
+            variants.len(),
+            args.vary.join(", "),
+            variants.len() + 1
+        ));
     }
     if !args.keep.is_empty() {
         header.push(format!("constants kept (not tuned): {:?}", args.keep));

@@ -109,6 +109,9 @@ fn bad_tune_arguments_are_errors_and_write_nothing() {
         vec!["--tie", "1:2"],
         vec!["--networks", "12"],
         vec!["--seconds", "0"],
+        vec!["--vary", "initial.sideways=0.1"],
+        vec!["--vary", "initial.lateral_speed"],
+        vec!["--vary", "initial.lateral_speed=x"],
     ] {
         let s = structure();
         let mut args = vec![
@@ -126,5 +129,59 @@ fn bad_tune_arguments_are_errors_and_write_nothing() {
         assert!(stderr(&o).contains("error"), "{extra:?}: {}", stderr(&o));
         assert!(!out.exists(), "{extra:?} wrote {}", out.display());
     }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `--vary` walks each candidate from the varied starts too: the header says so, and the run
+/// scores differently from the same run without it (the mean over three starts).
+#[test]
+fn tune_vary_scores_the_mean_over_varied_starts() {
+    let dir = scratch("tune-vary");
+    let run = |vary: bool| {
+        let out = dir.join(format!("v{vary}.ctl"));
+        let s = structure();
+        let mut args = vec![
+            "tune",
+            "--controller",
+            &s,
+            "--out",
+            out.to_str().unwrap(),
+            "--body",
+            "planar",
+            "--seconds",
+            "1",
+            "--generations",
+            "1",
+            "--population",
+            "4",
+            "--networks",
+            "0",
+            "--threads",
+            "2",
+        ];
+        if vary {
+            args.extend(["--vary", "initial.forward_speed=-0.5:0.5"]);
+        }
+        let o = evobiped(&args);
+        assert!(o.status.success(), "{}", stderr(&o));
+        std::fs::read_to_string(&out).unwrap()
+    };
+    let (plain, varied) = (run(false), run(true));
+    let fitness = |t: &str| {
+        t.lines()
+            .find(|l| l.contains("tuning fitness: start"))
+            .unwrap()
+            .split_whitespace()
+            .nth(4)
+            .unwrap()
+            .trim_end_matches(',')
+            .to_string()
+    };
+    assert!(
+        varied.contains("robust: each candidate also walked from 2 varied starts"),
+        "{varied}"
+    );
+    assert!(!plain.contains("robust:"));
+    assert_ne!(fitness(&plain), fitness(&varied));
     let _ = std::fs::remove_dir_all(&dir);
 }

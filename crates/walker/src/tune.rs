@@ -245,6 +245,11 @@ impl TuneSpace {
         self.slots.len()
     }
 
+    /// The structure file's TOML tail, parsed (None if it has none).
+    pub fn tail(&self) -> Option<&toml::Table> {
+        self.tail.as_ref()
+    }
+
     /// The values `x0 + s y`.
     pub fn values(&self, y: &[f64]) -> Vec<f64> {
         self.x0
@@ -450,6 +455,100 @@ pub fn evaluate(
     let mut fb = crate::TapeFeedback::new(&cand.networks);
     let r = simulate(&w, &cfg, &mut fb, None);
     (objective.score(&r), Some(r))
+}
+
+/// A start variant for robust tuning: the tail number at `path` moved by `delta` (for example
+/// the initial sideways speed by +-0.05 m/s). A controller tuned on one start can be a long
+/// transient fitted to that start rather than a gait: the 3D reference of issue 5 walked 16
+/// steps from its tuned start and 3-7 steps from starts 0.03 m/s either side. Scoring the mean
+/// over several starts rewards a gait that the controller returns to.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Variant {
+    /// Dotted path of a number in the TOML tail.
+    pub path: String,
+    /// Offset added to the candidate's value there.
+    pub delta: f64,
+}
+
+impl Variant {
+    /// Parse `PATH=D1:D2:...` (one variant per offset), e.g. `initial.lateral_speed=-0.05:0.05`.
+    pub fn parse(spec: &str) -> Result<Vec<Variant>, String> {
+        let (path, deltas) = spec
+            .split_once('=')
+            .ok_or_else(|| format!("`{spec}`: expected PATH=D1:D2:..."))?;
+        let path = path.trim();
+        if path.is_empty() {
+            return Err(format!("`{spec}`: empty path"));
+        }
+        deltas
+            .split(':')
+            .map(|d| {
+                let delta: f64 = d
+                    .trim()
+                    .parse()
+                    .map_err(|_| format!("`{spec}`: `{d}` is not a number"))?;
+                if !delta.is_finite() || delta == 0.0 {
+                    return Err(format!(
+                        "`{spec}`: offset `{d}` must be finite and non-zero"
+                    ));
+                }
+                Ok(Variant {
+                    path: path.to_string(),
+                    delta,
+                })
+            })
+            .collect()
+    }
+
+    /// Checks that `path` names a number in `tail` (the structure file's TOML tail).
+    pub fn check(&self, tail: Option<&toml::Table>) -> Result<(), String> {
+        let t = tail.ok_or_else(|| {
+            format!(
+                "{}: the controller file has no TOML tail to vary",
+                self.path
+            )
+        })?;
+        get_path(t, &self.path).map(|_| ())
+    }
+
+    /// The candidate with this variant's start: its tail number moved by `delta`.
+    pub fn apply(&self, cand: &Candidate) -> Result<Candidate, String> {
+        let text = cand
+            .tail
+            .as_deref()
+            .ok_or_else(|| format!("{}: no TOML tail", self.path))?;
+        let mut t: toml::Table = text.parse().map_err(|e| format!("tail: {e}"))?;
+        let v = get_path(&t, &self.path)?;
+        set_path(&mut t, &self.path, v + self.delta)?;
+        Ok(Candidate {
+            networks: cand.networks.clone(),
+            tail: Some(toml::to_string(&t).map_err(|e| format!("tail: {e}"))?),
+        })
+    }
+}
+
+/// [`evaluate`] at the candidate's own start and at each of `variants`: the mean of the scores
+/// (an unbuildable variant scores [`INVALID`]) and the walk from the candidate's own start.
+/// With no variants this is [`evaluate`].
+pub fn evaluate_robust(
+    walker: &Walker,
+    cfg: &WalkConfig,
+    objective: &Objective,
+    cand: &Candidate,
+    variants: &[Variant],
+) -> (f64, Option<WalkResult>) {
+    let (own, walk) = evaluate(walker, cfg, objective, cand);
+    if variants.is_empty() {
+        return (own, walk);
+    }
+    let mut sum = own;
+    for v in variants {
+        sum += match v.apply(cand) {
+            Ok(c) => evaluate(walker, cfg, objective, &c).0,
+            Err(_) => INVALID,
+        };
+    }
+    (sum / (1 + variants.len()) as f64, walk)
 }
 
 /// CMA-ES settings.
@@ -884,5 +983,68 @@ mod tests {
         let c = space.decode(&[1.0, -1.0]);
         let consts: Vec<Vec<f64>> = c.networks.iter().map(tree_consts).collect();
         assert_eq!(consts, vec![vec![1.0, 4.0], vec![1.0, 0.0]]);
+    }
+
+    #[test]
+    fn variants_parse_check_and_move_one_tail_number() {
+        let vs = Variant::parse("initial.lateral_speed=-0.05:0.1").unwrap();
+        assert_eq!(
+            vs,
+            vec![
+                Variant {
+                    path: "initial.lateral_speed".into(),
+                    delta: -0.05
+                },
+                Variant {
+                    path: "initial.lateral_speed".into(),
+                    delta: 0.1
+                },
+            ]
+        );
+        for bad in [
+            "initial.lateral_speed",
+            "=0.1",
+            "a=x",
+            "a=0",
+            "a=inf",
+            "a=0.1:",
+        ] {
+            assert!(Variant::parse(bad).is_err(), "{bad} accepted");
+        }
+        let names: Vec<String> = ["a"].iter().map(|s| s.to_string()).collect();
+        let src = "f0 = (* 2.0 a)\n[initial]\nlateral_speed = 0.25\nforward_speed = 1.2\n";
+        let ctl = crate::parse_ctl(src, "test", &names, 1).unwrap();
+        let space = TuneSpace::new(
+            &ctl,
+            &SpaceOptions {
+                networks: None,
+                params: Vec::new(),
+                ties: Vec::new(),
+                min_scale: 0.5,
+                keep: Vec::new(),
+            },
+        )
+        .unwrap();
+        vs[0].check(space.tail()).unwrap();
+        let missing = Variant {
+            path: "initial.sideways".into(),
+            delta: 1.0,
+        };
+        assert!(missing.check(space.tail()).is_err());
+        assert!(
+            vs[0].check(None).is_err(),
+            "a file without a tail has nothing to vary"
+        );
+        let c = space.decode(&[0.5]);
+        let moved = vs[1].apply(&c).unwrap();
+        let t: toml::Table = toml::from_str(moved.tail.as_deref().unwrap()).unwrap();
+        assert_eq!(get_path(&t, "initial.lateral_speed").unwrap(), 0.25 + 0.1);
+        assert_eq!(
+            get_path(&t, "initial.forward_speed").unwrap(),
+            1.2,
+            "the rest stays"
+        );
+        assert_eq!(tree_consts(&moved.networks[0]), tree_consts(&c.networks[0]));
+        assert_eq!(tree_consts(&c.networks[0]), vec![3.0]);
     }
 }

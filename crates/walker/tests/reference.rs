@@ -132,3 +132,45 @@ fn check_structure(name: &str) {
     }
     assert!(changed > 0, "{name}: no constant was tuned");
 }
+
+/// Robust tuning's score (`tune --vary`) is the mean of the tuning objective over the walks
+/// from the candidate's own start and each varied start, and each varied walk is a real walk
+/// from the moved start: the planar reference walks 20 s from its own start; a start 1 m/s
+/// faster is a different walk with a different score.
+#[test]
+fn robust_score_is_the_mean_over_the_varied_starts() {
+    use walker::tune::{evaluate, evaluate_robust, Candidate, Objective, Variant};
+    let base = Walker::planar();
+    let ctl = load("reference.ctl", &base);
+    let cand = Candidate {
+        networks: ctl.networks.clone(),
+        tail: ctl.params.as_ref().map(|p| p.text.clone()),
+    };
+    let cfg = WalkConfig {
+        seconds: 3.0,
+        ..WalkConfig::default()
+    };
+    let obj = Objective::default();
+    let variants = Variant::parse("initial.forward_speed=-0.6:1.0").unwrap();
+    let (own, walk) = evaluate(&base, &cfg, &obj, &cand);
+    let moved: Vec<f64> = variants
+        .iter()
+        .map(|v| evaluate(&base, &cfg, &obj, &v.apply(&cand).unwrap()).0)
+        .collect();
+    let (robust, robust_walk) = evaluate_robust(&base, &cfg, &obj, &cand, &variants);
+    assert_eq!(
+        robust.to_bits(),
+        ((own + moved[0] + moved[1]) / 3.0).to_bits()
+    );
+    assert_eq!(
+        walk.unwrap().distance,
+        robust_walk.unwrap().distance,
+        "own start's walk"
+    );
+    assert!(
+        moved.iter().all(|m| (m - own).abs() > 1.0),
+        "{own} vs {moved:?}"
+    );
+    let none = evaluate_robust(&base, &cfg, &obj, &cand, &[]);
+    assert_eq!(none.0.to_bits(), own.to_bits());
+}
