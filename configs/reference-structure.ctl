@@ -4,10 +4,15 @@
 # removed by the tuner. Conventions (crates/biped-sim/src/terminals.rs): ay_r/ay_l thigh pitch
 # from the vertical, positive when the thigh is BEHIND the hip; r8y/r12y knee flexion; r1y/r1x
 # pelvis pitch (forward +) / roll (right +); r2y/r2x waist flexion / bend right; s_r, s_l foot
-# contact 0/1; dgx, dgy centre-of-mass velocity. A positive fN excites oscillator k's flexor
-# (flexion, adduction, bend right) and inhibits its extensor. The lateral networks' swing gates
-# `(- 1 s_r)` are kept by the 3D stage (`tune --keep 1`); the sagittal ones were tuned with
-# the other constants in the planar stages (a tuned gate `(- c s_r)` adds a stance term).
+# contact 0/1; dgx, dgy centre-of-mass velocity (world); r1z pelvis yaw. The velocities enter in
+# the pelvis heading frame: forward dgx cos r1z + dgy sin r1z, sideways dgy cos r1z - dgx sin r1z
+# (the 3D walk turns, and a world-frame velocity then reads as a slow-down and a sideways drift;
+# on the planar body r1z = dgy = 0 and these are dgx and 0 exactly). A positive fN excites
+# oscillator k's flexor (flexion, adduction, bend right) and inhibits its extensor. The leg
+# networks f2-f12 are tuned in the planar body only: the 3D stages tune the waist, arm and
+# lateral networks (f0, f14, f16, f18, f20, f22) and keep the lateral swing gates `(- 1 s_r)`
+# (`tune --keep 1`); the sagittal gates were tuned with the other constants in the planar
+# stages (a tuned gate `(- c s_r)` adds a stance term).
 
 # waist pitch: hold the upper torso upright (its pitch r1y + r2y and rate), extensor when leaning forward.
 f0 = (- (* -2.0 (+ r1y r2y)) (* 0.3 (+ dr1y dr2y)))
@@ -16,7 +21,7 @@ f0 = (- (* -2.0 (+ r1y r2y)) (* 0.3 (+ dr1y dr2y)))
 # forward with speed (foot placement, Raibert-like); stance: hold the pelvis pitch (trunk
 # balance through the stance hip); both: thigh against the other thigh (a1, a2); double
 # support with this leg behind: pre-swing flexion (a4, the other leg's contact).
-f2 = (+ (+ (* (- 1.0 s_r) (* 2.0 (+ (+ ay_r 0.3) (* 0.1 dgx)))) (* s_r (+ (* -3.0 (- r1y 0.05)) (* -0.5 dr1y)))) (+ (* 1.0 (- ay_r ay_l)) (* (* s_r s_l) (* 1.0 (H (- ay_r ay_l))))))
+f2 = (+ (+ (* (- 1.0 s_r) (* 2.0 (+ (+ ay_r 0.3) (* 0.1 (+ (* dgx (cos r1z)) (* dgy (sin r1z))))))) (* s_r (+ (* -3.0 (- r1y 0.05)) (* -0.5 dr1y)))) (+ (* 1.0 (- ay_r ay_l)) (* (* s_r s_l) (* 1.0 (H (- ay_r ay_l))))))
 
 # right knee: stance: extend; double support with this leg behind: release into flexion;
 # swing: flex while the thigh is behind, extend as it comes forward (ready to land).
@@ -27,7 +32,7 @@ f4 = (+ (+ (* s_r -1.5) (* (* s_r s_l) (* 2.0 (H (- ay_r ay_l))))) (* (- 1.0 s_r
 f6 = (+ (* (- 1.0 s_r) 1.5) (* s_r (+ (+ (* -2.0 (+ ay_r r8y)) (* -0.2 (+ day_r dr8y))) -0.5)))
 
 # left hip: the mirror of f2.
-f8 = (+ (+ (* (- 1.0 s_l) (* 2.0 (+ (+ ay_l 0.3) (* 0.1 dgx)))) (* s_l (+ (* -3.0 (- r1y 0.05)) (* -0.5 dr1y)))) (+ (* 1.0 (- ay_l ay_r)) (* (* s_l s_r) (* 1.0 (H (- ay_l ay_r))))))
+f8 = (+ (+ (* (- 1.0 s_l) (* 2.0 (+ (+ ay_l 0.3) (* 0.1 (+ (* dgx (cos r1z)) (* dgy (sin r1z))))))) (* s_l (+ (* -3.0 (- r1y 0.05)) (* -0.5 dr1y)))) (+ (* 1.0 (- ay_l ay_r)) (* (* s_l s_r) (* 1.0 (H (- ay_l ay_r))))))
 
 # left knee: the mirror of f4.
 f10 = (+ (+ (* s_l -1.5) (* (* s_l s_r) (* 2.0 (H (- ay_l ay_r))))) (* (- 1.0 s_l) (* 3.0 (+ ay_l 0.1))))
@@ -47,11 +52,11 @@ f16 = (- (* -2.0 (+ r1x r2x)) (* 0.3 (+ dr1x dr2x)))
 # abducted, moved with the lateral COM velocity and with the stance thigh's roll ax_l (how far
 # the COM is beside the stance foot): SIMBICON's d and v terms, the lateral Raibert rule; with
 # the thigh's roll rate dax_r as damping (without it the swing thigh overshoots the target).
-f18 = (+ (* s_r (+ (+ (* 3.0 r1x) (* 0.3 dr1x)) -1.5)) (* (- 1 s_r) (* 3.0 (- (- (- (- (* 0.3 dgy) (* 0.5 ax_l)) 0.05) (* 1 ax_r)) (* 0.3 dax_r)))))
+f18 = (+ (* s_r (+ (+ (* 3.0 r1x) (* 0.3 dr1x)) -1.5)) (* (- 1 s_r) (* 3.0 (- (- (- (- (* 0.3 (- (* dgy (cos r1z)) (* dgx (sin r1z)))) (* 0.5 ax_l)) 0.05) (* 1 ax_r)) (* 0.3 dax_r)))))
 
 # left hip roll: the mirror of f18, written in its shape with the lateral constants' signs
 # flipped (`tune --tie 9:10` keeps them opposite).
-f20 = (+ (* s_l (+ (+ (* -3.0 r1x) (* -0.3 dr1x)) -1.5)) (* (- 1 s_l) (* 3.0 (- (- (- (- (* -0.3 dgy) (* -0.5 ax_r)) 0.05) (* -1 ax_l)) (* -0.3 dax_l)))))
+f20 = (+ (* s_l (+ (+ (* -3.0 r1x) (* -0.3 dr1x)) -1.5)) (* (- 1 s_l) (* 3.0 (- (- (- (- (* -0.3 (- (* dgy (cos r1z)) (* dgx (sin r1z)))) (* -0.5 ax_r)) 0.05) (* -1 ax_l)) (* -0.3 dax_l)))))
 
 # left shoulder: the mirror of f14.
 f22 = (* 1.0 (- ay_l ay_r))

@@ -5,12 +5,13 @@
 # intermediate controllers go to configs/reference-tuning/. Deterministic: the same build gives
 # the same files whatever --threads is.
 #
-#   scripts/tune_reference.sh [THREADS]      (default 2; 7.3 minutes measured with 1)
+#   scripts/tune_reference.sh [THREADS]      (default 2; 13.2 minutes measured with 2)
 #
-# Two results: configs/reference.ctl (stage 3, the planar walker) and configs/reference-3d.ctl
-# (stage 6, the 3D walker; its sagittal constants no longer walk the planar body). A stage that
-# tuned one controller for both bodies at once (`--also-planar`, 100 x 32, 8 s) reached 12 steps
-# in 3D and 14 s in the planar body, worse than either; it is not part of the script.
+# Two results: configs/reference.ctl (stage planar3, the planar walker) and
+# configs/reference-3d.ctl (stage 3d5, the 3D walker: walks the 20 s, and falls at 20.1 s when
+# the walk is longer; it also walks the planar body 20 s, at 1.48 m/s). A stage that tuned one
+# controller for both bodies at once (`--also-planar`, 100 x 32, 8 s, on an earlier structure)
+# reached 12 steps in 3D and 14 s in the planar body; it is not part of the script.
 # REFERENCE_TUNING_DIR, REFERENCE_OUT and REFERENCE_OUT_3D redirect the stage files and the two
 # results (default configs/reference-tuning/, configs/reference.ctl, configs/reference-3d.ctl),
 # e.g. to check that a rerun reproduces the committed files.
@@ -52,24 +53,48 @@ $bin tune --controller "$dir/planar3-slow-start.ctl" --out "$dir/planar4.ctl" --
   $sagittal $common --population 20 --seed 1 --seconds 15 --generations 60 --sigma 0.15 \
   --energy-penalty 0.05 --speed-max 1.2 --log "$dir/planar4.jsonl"
 
-# 3D stages: every network; the sagittal ones and the hip rolls tied left to right (the left
-# hip roll's lateral constants are written with flipped signs and stay opposite); the
-# lateral networks' gates (the constants 1) kept; the lateral servos' u0, beta, w (hips tied)
-# and the sideways start speed tuned with the constants; survival weighted double.
-lateral="--tie 1:4,2:5,3:6,7:11,9:10 --keep 1"
+# 3D stages: the leg networks (f2-f12) stay as the planar stages left them, which walk the
+# planar body from starts of 1.1-1.6 m/s (planar3's walk only from its own 1.84 m/s); only
+# the waist, arm and lateral networks (oscillators 0, 7, 8, 9, 10, 11) are tuned (tuning every
+# network, as an earlier version of this script did, turned the swing-leg servo of f2 off and
+# ended in a 3D gait that lost speed and fell after 8.5 s). The arms and the hip rolls are tied
+# left to right (the left hip roll's lateral constants are written with flipped signs and stay
+# opposite); the lateral networks' gates (the constants 1) kept; the lateral servos' u0, beta,
+# w (hips tied) and the sideways start speed tuned with the constants; survival weighted
+# double. The horizon grows stage by stage (5, 8, 12, 16, 20 s): each stage's controller walks
+# little longer than the walks it was tuned on, so a stage starts where the previous one falls.
+lateral="--networks 0,7,8,9,10,11 --tie 1:4,2:5,3:6,7:11,9:10 --keep 1"
 p3d="initial.lateral_speed,neural.oscillators.8.u0,neural.oscillators.9.u0+neural.oscillators.10.u0"
 p3d="$p3d,neural.oscillators.8.beta,neural.oscillators.9.beta+neural.oscillators.10.beta"
 p3d="$p3d,neural.oscillators.8.w,neural.oscillators.9.w+neural.oscillators.10.w"
 c3d="--body 3d $lateral --params $p3d $common --survival 100 --population 32"
-# Stage 5, 3D: 5 s walks, broad.
-$bin tune --controller "$dir/planar4.ctl" --out "$dir/3d1.ctl" $c3d --seed 3 --seconds 5 \
-  --generations 150 --sigma 0.25 --log "$dir/3d1.jsonl"
-# Stage 6, 3D: 8 s walks.
-$bin tune --controller "$dir/3d1.ctl" --out "$dir/3d2.ctl" $c3d --seed 5 --seconds 8 \
-  --generations 200 --sigma 0.15 --log "$dir/3d2.jsonl"
+stage3d() { # name, from, seconds, generations, sigma, seed
+  $bin tune --controller "$dir/$2.ctl" --out "$dir/$1.ctl" $c3d --seconds "$3" \
+    --generations "$4" --sigma "$5" --seed "$6" --log "$dir/$1.jsonl"
+}
+# The velocities of the structure are rotated into the pelvis heading frame. Stage 3d1 alone
+# tunes the unrotated (world-frame) variant, the structure as it was before the rotation was
+# designed in, and its output is rotated before stage 3d2 (a curriculum found by experiment:
+# starting the heading-frame 3D stages from planar4 directly, seeds 3-6, led to chains whose
+# 12 s and 20 s stages walk at most 17.3 s). The two rewrites are exact inverses on these files.
+to_world() {
+  sed -e 's/(+ (\* dgx (cos r1z)) (\* dgy (sin r1z)))/dgx/g' \
+      -e 's/(- (\* dgy (cos r1z)) (\* dgx (sin r1z)))/dgy/g' "$1"
+}
+to_heading() {
+  sed -e 's/(\* \([^ ()]*\) dgx)/(* \1 (+ (* dgx (cos r1z)) (* dgy (sin r1z))))/g' \
+      -e 's/(\* \([^ ()]*\) dgy)/(* \1 (- (* dgy (cos r1z)) (* dgx (sin r1z))))/g' "$1"
+}
+to_world "$dir/planar4.ctl" > "$dir/planar4-world.ctl"
+stage3d 3d1-world planar4-world 5 150 0.25 3
+to_heading "$dir/3d1-world.ctl" > "$dir/3d1.ctl"
+stage3d 3d2 3d1 8 200 0.15 5
+stage3d 3d3 3d2 12 150 0.1 5
+stage3d 3d4 3d3 16 150 0.1 6   # seed 5: 13.6 s
+stage3d 3d5 3d4 20 150 0.1 5   # seed 6: 19.7 s
 out_planar="${REFERENCE_OUT:-configs/reference.ctl}"
 out_3d="${REFERENCE_OUT_3D:-configs/reference-3d.ctl}"
 cp "$dir/planar3.ctl" "$out_planar"
-cp "$dir/3d2.ctl" "$out_3d"
+cp "$dir/3d5.ctl" "$out_3d"
 echo "$out_planar <- $dir/planar3.ctl (planar: walks 20 s)"
-echo "$out_3d <- $dir/3d2.ctl (3D: 16 steps, falls after 8.5 s)"
+echo "$out_3d <- $dir/3d5.ctl (3D: walks 20 s)"
