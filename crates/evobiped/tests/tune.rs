@@ -14,6 +14,23 @@ fn structure() -> String {
         .to_string()
 }
 
+/// `tune --controller <the structure> --out OUT`, to be extended.
+fn tune_args(out: &std::path::Path) -> Vec<String> {
+    [
+        "tune",
+        "--controller",
+        &structure(),
+        "--out",
+        out.to_str().unwrap(),
+    ]
+    .map(String::from)
+    .to_vec()
+}
+
+fn run_tune(args: &[String]) -> std::process::Output {
+    evobiped(&args.iter().map(String::as_str).collect::<Vec<_>>())
+}
+
 /// Runs a 3-generation tune with `threads` threads; returns (controller text, log without the
 /// wall-clock field).
 fn short_run(dir: &std::path::Path, threads: &str) -> (String, Vec<String>) {
@@ -113,18 +130,14 @@ fn bad_tune_arguments_are_errors_and_write_nothing() {
         vec!["--vary", "initial.lateral_speed"],
         vec!["--vary", "initial.lateral_speed=x"],
     ] {
-        let s = structure();
-        let mut args = vec![
-            "tune",
-            "--controller",
-            &s,
-            "--out",
-            out.to_str().unwrap(),
-            "--generations",
-            "1",
-        ];
-        args.extend(extra.iter().copied());
-        let o = evobiped(&args);
+        let mut args = tune_args(&out);
+        args.extend(
+            ["--generations", "1"]
+                .iter()
+                .chain(&extra)
+                .map(|a| a.to_string()),
+        );
+        let o = run_tune(&args);
         assert!(!o.status.success(), "{extra:?} should fail");
         assert!(stderr(&o).contains("error"), "{extra:?}: {}", stderr(&o));
         assert!(!out.exists(), "{extra:?} wrote {}", out.display());
@@ -139,30 +152,28 @@ fn tune_vary_scores_the_mean_over_varied_starts() {
     let dir = scratch("tune-vary");
     let run = |vary: bool| {
         let out = dir.join(format!("v{vary}.ctl"));
-        let s = structure();
-        let mut args = vec![
-            "tune",
-            "--controller",
-            &s,
-            "--out",
-            out.to_str().unwrap(),
-            "--body",
-            "planar",
-            "--seconds",
-            "1",
-            "--generations",
-            "1",
-            "--population",
-            "4",
-            "--networks",
-            "0",
-            "--threads",
-            "2",
-        ];
+        let mut args = tune_args(&out);
+        args.extend(
+            [
+                "--body",
+                "planar",
+                "--seconds",
+                "1",
+                "--generations",
+                "1",
+                "--population",
+                "4",
+                "--networks",
+                "0",
+                "--threads",
+                "2",
+            ]
+            .map(String::from),
+        );
         if vary {
-            args.extend(["--vary", "initial.forward_speed=-0.5:0.5"]);
+            args.extend(["--vary", "initial.forward_speed=-0.5:0.5"].map(String::from));
         }
-        let o = evobiped(&args);
+        let o = run_tune(&args);
         assert!(o.status.success(), "{}", stderr(&o));
         std::fs::read_to_string(&out).unwrap()
     };
