@@ -11,7 +11,8 @@
 # oscillator k's flexor (flexion, adduction, bend right) and inhibits its extensor. The leg
 # networks f2-f12 are tuned in the planar body only: the 3D stages tune the waist, arm and
 # lateral networks (f0, f14, f16, f18, f20, f22) and keep the lateral swing gates `(- 1 s_r)`
-# (`tune --keep 1`); the sagittal gates were tuned with the other constants in the planar
+# (`tune --keep 1`; the hip rolls' heading terms, 0 here, are kept too until the last stage);
+# the sagittal gates were tuned with the other constants in the planar
 # stages (a tuned gate `(- c s_r)` adds a stance term).
 
 # waist pitch: hold the upper torso upright (its pitch r1y + r2y and rate), extensor when leaning forward.
@@ -52,11 +53,15 @@ f16 = (- (* -2.0 (+ r1x r2x)) (* 0.3 (+ dr1x dr2x)))
 # abducted, moved with the lateral COM velocity and with the stance thigh's roll ax_l (how far
 # the COM is beside the stance foot): SIMBICON's d and v terms, the lateral Raibert rule; with
 # the thigh's roll rate dax_r as damping (without it the swing thigh overshoots the target).
-f18 = (+ (* s_r (+ (+ (* 3.0 r1x) (* 0.3 dr1x)) -1.5)) (* (- 1 s_r) (* 3.0 (- (- (- (- (* 0.3 (- (* dgy (cos r1z)) (* dgx (sin r1z)))) (* 0.5 ax_l)) 0.05) (* 1 ax_r)) (* 0.3 dax_r)))))
+# Stance also: the pelvis yaw r1z and its rate (heading: the stance abductor, acting on a hip
+# flexed or extended, has a moment about the vertical). These two start switched off (0.0; the
+# mirror writes -0.0 so that `tune --tie` keeps them opposite) and are tuned only in the last
+# 3D stage: the earlier stages keep every 0 (`--keep 1,0`).
+f18 = (+ (* s_r (+ (+ (+ (+ (* 0.0 r1z) (* 0.0 dr1z)) (* 3.0 r1x)) (* 0.3 dr1x)) -1.5)) (* (- 1 s_r) (* 3.0 (- (- (- (- (* 0.3 (- (* dgy (cos r1z)) (* dgx (sin r1z)))) (* 0.5 ax_l)) 0.05) (* 1 ax_r)) (* 0.3 dax_r)))))
 
 # left hip roll: the mirror of f18, written in its shape with the lateral constants' signs
 # flipped (`tune --tie 9:10` keeps them opposite).
-f20 = (+ (* s_l (+ (+ (* -3.0 r1x) (* -0.3 dr1x)) -1.5)) (* (- 1 s_l) (* 3.0 (- (- (- (- (* -0.3 (- (* dgy (cos r1z)) (* dgx (sin r1z)))) (* -0.5 ax_r)) 0.05) (* -1 ax_l)) (* -0.3 dax_l)))))
+f20 = (+ (* s_l (+ (+ (+ (+ (* -0.0 r1z) (* -0.0 dr1z)) (* -3.0 r1x)) (* -0.3 dr1x)) -1.5)) (* (- 1 s_l) (* 3.0 (- (- (- (- (* -0.3 (- (* dgy (cos r1z)) (* dgx (sin r1z)))) (* -0.5 ax_r)) 0.05) (* -1 ax_l)) (* -0.3 dax_l)))))
 
 # left shoulder: the mirror of f14.
 f22 = (* 1.0 (- ay_l ay_r))

@@ -1,6 +1,6 @@
 # evobiped controller v1
 # tuned by `evobiped tune` from configs/reference-tuning/planar2.ctl (structure kept; 23 numbers tuned: Const leaves and tail initial.forward_speed; ties 1:4,2:5,3:6,7:11)
-# body planar, seed 1, 40 generations x 20 candidates, sigma 0.1, 20 s walks, 801 evaluations, 26.8 s wall
+# body planar, seed 1, 40 generations x 20 candidates, sigma 0.1, 20 s walks, 801 evaluations, 25.7 s wall
 # tuning fitness: start 2934.150, best 5159.571 (objective: walk fitness + 50 per s survived - 1000 per s and m/s outside [0.8, 1.4] m/s - 1500 per s and s of stride period off 1 s)
 # energy penalty 0 per J of positive muscle work
 # best walk (20 s): 27.09 m, 40 steps in 20.00 s (time_limit: time limit reached), 1.354 m/s, stride period 0.996 s
@@ -60,10 +60,10 @@ f14 = (* 1.7948187946287297 (- ay_r ay_l))
 f16 = (- (* -2.0 (+ r1x r2x)) (* 0.3 (+ dr1x dr2x)))
 
 # f18 = s_r*(3*r1x + 0.3*dr1x + (-1.5)) + (1 - s_r)*(3*(0.3*(dgy*cos(r1z) - dgx*sin(r1z)) - 0.5*ax_l - 0.05 - ax_r - 0.3*dax_r))
-f18 = (+ (* s_r (+ (+ (* 3.0 r1x) (* 0.3 dr1x)) -1.5)) (* (- 1.0 s_r) (* 3.0 (- (- (- (- (* 0.3 (- (* dgy (cos r1z)) (* dgx (sin r1z)))) (* 0.5 ax_l)) 0.05) (* 1.0 ax_r)) (* 0.3 dax_r)))))
+f18 = (+ (* s_r (+ (+ (+ (+ (* 0.0 r1z) (* 0.0 dr1z)) (* 3.0 r1x)) (* 0.3 dr1x)) -1.5)) (* (- 1.0 s_r) (* 3.0 (- (- (- (- (* 0.3 (- (* dgy (cos r1z)) (* dgx (sin r1z)))) (* 0.5 ax_l)) 0.05) (* 1.0 ax_r)) (* 0.3 dax_r)))))
 
 # f20 = s_l*(-3*r1x + (-0.3)*dr1x + (-1.5)) + (1 - s_l)*(3*(-0.3*(dgy*cos(r1z) - dgx*sin(r1z)) - (-0.5)*ax_r - 0.05 - (-1)*ax_l - (-0.3)*dax_l))
-f20 = (+ (* s_l (+ (+ (* -3.0 r1x) (* -0.3 dr1x)) -1.5)) (* (- 1.0 s_l) (* 3.0 (- (- (- (- (* -0.3 (- (* dgy (cos r1z)) (* dgx (sin r1z)))) (* -0.5 ax_r)) 0.05) (* -1.0 ax_l)) (* -0.3 dax_l)))))
+f20 = (+ (* s_l (+ (+ (+ (+ (* -0.0 r1z) (* -0.0 dr1z)) (* -3.0 r1x)) (* -0.3 dr1x)) -1.5)) (* (- 1.0 s_l) (* 3.0 (- (- (- (- (* -0.3 (- (* dgy (cos r1z)) (* dgx (sin r1z)))) (* -0.5 ax_r)) 0.05) (* -1.0 ax_l)) (* -0.3 dax_l)))))
 
 # f22 = 1.79482*(ay_l - ay_r)
 f22 = (* 1.7948187946287297 (- ay_l ay_r))

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Wall time per simulated second of one full walk of the reference walker (release build):
 # runs `evobiped simulate --json` RUNS times and prints each run and the median. The planar body
-# walks configs/reference.ctl, the 3D body configs/reference-3d.ctl (both walk the 20 s; a 3D
-# walk longer than 20.1 s falls, and the figure is then per simulated second of that walk).
+# walks configs/reference.ctl, the 3D body configs/reference-3d.ctl (both walk the 20 s; a walk
+# that falls is timed per simulated second of the walk it made).
 #
 #   scripts/bench_reference.sh [planar|3d] [SECONDS] [RUNS]     (default planar 20 7)
 set -euo pipefail

@@ -5,11 +5,11 @@
 # intermediate controllers go to configs/reference-tuning/. Deterministic: the same build gives
 # the same files whatever --threads is.
 #
-#   scripts/tune_reference.sh [THREADS]      (default 2; 13.2 minutes measured with 2)
+#   scripts/tune_reference.sh [THREADS]      (default 2; 14.7 minutes measured with 2)
 #
 # Two results: configs/reference.ctl (stage planar3, the planar walker) and
-# configs/reference-3d.ctl (stage 3d5, the 3D walker: walks the 20 s, and falls at 20.1 s when
-# the walk is longer; it also walks the planar body 20 s, at 1.48 m/s). A stage that tuned one
+# configs/reference-3d.ctl (stage 3d6, the 3D walker: walks 20 s, and 60 s and 120 s without
+# falling, on a straight course). A stage that tuned one
 # controller for both bodies at once (`--also-planar`, 100 x 32, 8 s, on an earlier structure)
 # reached 12 steps in 3D and 14 s in the planar body; it is not part of the script.
 # REFERENCE_TUNING_DIR, REFERENCE_OUT and REFERENCE_OUT_3D redirect the stage files and the two
@@ -61,16 +61,16 @@ $bin tune --controller "$dir/planar3-slow-start.ctl" --out "$dir/planar4.ctl" --
 # left to right (the left hip roll's lateral constants are written with flipped signs and stay
 # opposite); the lateral networks' gates (the constants 1) kept; the lateral servos' u0, beta,
 # w (hips tied) and the sideways start speed tuned with the constants; survival weighted
-# double. The horizon grows stage by stage (5, 8, 12, 16, 20 s): each stage's controller walks
+# double. The horizon grows stage by stage (5, 8, 12, 16, 20, 25 s): each stage's controller walks
 # little longer than the walks it was tuned on, so a stage starts where the previous one falls.
-lateral="--networks 0,7,8,9,10,11 --tie 1:4,2:5,3:6,7:11,9:10 --keep 1"
+lateral="--networks 0,7,8,9,10,11 --tie 1:4,2:5,3:6,7:11,9:10"
 p3d="initial.lateral_speed,neural.oscillators.8.u0,neural.oscillators.9.u0+neural.oscillators.10.u0"
 p3d="$p3d,neural.oscillators.8.beta,neural.oscillators.9.beta+neural.oscillators.10.beta"
 p3d="$p3d,neural.oscillators.8.w,neural.oscillators.9.w+neural.oscillators.10.w"
 c3d="--body 3d $lateral --params $p3d $common --survival 100 --population 32"
 stage3d() { # name, from, seconds, generations, sigma, seed
   $bin tune --controller "$dir/$2.ctl" --out "$dir/$1.ctl" $c3d --seconds "$3" \
-    --generations "$4" --sigma "$5" --seed "$6" --log "$dir/$1.jsonl"
+    --generations "$4" --sigma "$5" --seed "$6" --keep "${KEEP:-1,0}" --log "$dir/$1.jsonl"
 }
 # The velocities of the structure are rotated into the pelvis heading frame. Stage 3d1 alone
 # tunes the unrotated (world-frame) variant, the structure as it was before the rotation was
@@ -92,9 +92,16 @@ stage3d 3d2 3d1 8 200 0.15 5
 stage3d 3d3 3d2 12 150 0.1 5
 stage3d 3d4 3d3 16 150 0.1 6   # seed 5: 13.6 s
 stage3d 3d5 3d4 20 150 0.1 5   # seed 6: 19.7 s
+# Stage 3d6: the heading terms of the hip rolls (the pelvis yaw and its rate in the stance
+# part, 0 until here and kept) switched on at 1e-06 (the mirror -1e-06) and tuned, 25 s walks.
+# Tuned from 0 instead (seed 6; seed 5 found nothing in 100 generations) the result walks 28.4 s.
+sed -e 's/(\* 0.0 r1z)/(* 1e-06 r1z)/; s/(\* 0.0 dr1z)/(* 1e-06 dr1z)/' \
+    -e 's/(\* -0.0 r1z)/(* -1e-06 r1z)/; s/(\* -0.0 dr1z)/(* -1e-06 dr1z)/' \
+    "$dir/3d5.ctl" > "$dir/3d5-heading-on.ctl"
+KEEP=1 stage3d 3d6 3d5-heading-on 25 100 0.1 5
 out_planar="${REFERENCE_OUT:-configs/reference.ctl}"
 out_3d="${REFERENCE_OUT_3D:-configs/reference-3d.ctl}"
 cp "$dir/planar3.ctl" "$out_planar"
-cp "$dir/3d5.ctl" "$out_3d"
+cp "$dir/3d6.ctl" "$out_3d"
 echo "$out_planar <- $dir/planar3.ctl (planar: walks 20 s)"
-echo "$out_3d <- $dir/3d5.ctl (3D: walks 20 s)"
+echo "$out_3d <- $dir/3d6.ctl (3D: walks 20 s, and 60 s)"

@@ -1,6 +1,6 @@
 # evobiped controller v1
 # tuned by `evobiped tune` from configs/reference-structure.ctl (structure kept; 23 numbers tuned: Const leaves and tail initial.forward_speed; ties 1:4,2:5,3:6,7:11)
-# body planar, seed 3, 120 generations x 20 candidates, sigma 0.3, 8 s walks, 2401 evaluations, 9.5 s wall
+# body planar, seed 3, 120 generations x 20 candidates, sigma 0.3, 8 s walks, 2401 evaluations, 12.2 s wall
 # tuning fitness: start -77.364, best 1629.478 (objective: walk fitness + 50 per s survived - 200 per s and m/s outside [0.8, 1.4] m/s - 1500 per s and s of stride period off 1 s)
 # energy penalty 0 per J of positive muscle work
 # best walk (8 s): 8.71 m, 17 steps in 8.00 s (time_limit: time limit reached), 1.088 m/s, stride period 0.954 s
@@ -60,10 +60,10 @@ f14 = (* 2.0943900662570556 (- ay_r ay_l))
 f16 = (- (* -2.0 (+ r1x r2x)) (* 0.3 (+ dr1x dr2x)))
 
 # f18 = s_r*(3*r1x + 0.3*dr1x + (-1.5)) + (1 - s_r)*(3*(0.3*(dgy*cos(r1z) - dgx*sin(r1z)) - 0.5*ax_l - 0.05 - ax_r - 0.3*dax_r))
-f18 = (+ (* s_r (+ (+ (* 3.0 r1x) (* 0.3 dr1x)) -1.5)) (* (- 1.0 s_r) (* 3.0 (- (- (- (- (* 0.3 (- (* dgy (cos r1z)) (* dgx (sin r1z)))) (* 0.5 ax_l)) 0.05) (* 1.0 ax_r)) (* 0.3 dax_r)))))
+f18 = (+ (* s_r (+ (+ (+ (+ (* 0.0 r1z) (* 0.0 dr1z)) (* 3.0 r1x)) (* 0.3 dr1x)) -1.5)) (* (- 1.0 s_r) (* 3.0 (- (- (- (- (* 0.3 (- (* dgy (cos r1z)) (* dgx (sin r1z)))) (* 0.5 ax_l)) 0.05) (* 1.0 ax_r)) (* 0.3 dax_r)))))
 
 # f20 = s_l*(-3*r1x + (-0.3)*dr1x + (-1.5)) + (1 - s_l)*(3*(-0.3*(dgy*cos(r1z) - dgx*sin(r1z)) - (-0.5)*ax_r - 0.05 - (-1)*ax_l - (-0.3)*dax_l))
-f20 = (+ (* s_l (+ (+ (* -3.0 r1x) (* -0.3 dr1x)) -1.5)) (* (- 1.0 s_l) (* 3.0 (- (- (- (- (* -0.3 (- (* dgy (cos r1z)) (* dgx (sin r1z)))) (* -0.5 ax_r)) 0.05) (* -1.0 ax_l)) (* -0.3 dax_l)))))
+f20 = (+ (* s_l (+ (+ (+ (+ (* -0.0 r1z) (* -0.0 dr1z)) (* -3.0 r1x)) (* -0.3 dr1x)) -1.5)) (* (- 1.0 s_l) (* 3.0 (- (- (- (- (* -0.3 (- (* dgy (cos r1z)) (* dgx (sin r1z)))) (* -0.5 ax_r)) 0.05) (* -1.0 ax_l)) (* -0.3 dax_l)))))
 
 # f22 = 2.09439*(ay_l - ay_r)
 f22 = (* 2.0943900662570556 (- ay_l ay_r))

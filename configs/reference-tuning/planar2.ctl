@@ -1,6 +1,6 @@
 # evobiped controller v1
 # tuned by `evobiped tune` from configs/reference-tuning/planar1.ctl (structure kept; 23 numbers tuned: Const leaves and tail initial.forward_speed; ties 1:4,2:5,3:6,7:11)
-# body planar, seed 1, 50 generations x 20 candidates, sigma 0.15, 15 s walks, 1001 evaluations, 22.6 s wall
+# body planar, seed 1, 50 generations x 20 candidates, sigma 0.15, 15 s walks, 1001 evaluations, 25.8 s wall
 # tuning fitness: start 2381.790, best 3713.631 (objective: walk fitness + 50 per s survived - 200 per s and m/s outside [0.8, 1.4] m/s - 1500 per s and s of stride period off 1 s)
 # energy penalty 0 per J of positive muscle work
 # best walk (15 s): 20.87 m, 30 steps in 15.00 s (time_limit: time limit reached), 1.391 m/s, stride period 0.989 s
@@ -60,10 +60,10 @@ f14 = (* 1.8986756650837702 (- ay_r ay_l))
 f16 = (- (* -2.0 (+ r1x r2x)) (* 0.3 (+ dr1x dr2x)))
 
 # f18 = s_r*(3*r1x + 0.3*dr1x + (-1.5)) + (1 - s_r)*(3*(0.3*(dgy*cos(r1z) - dgx*sin(r1z)) - 0.5*ax_l - 0.05 - ax_r - 0.3*dax_r))
-f18 = (+ (* s_r (+ (+ (* 3.0 r1x) (* 0.3 dr1x)) -1.5)) (* (- 1.0 s_r) (* 3.0 (- (- (- (- (* 0.3 (- (* dgy (cos r1z)) (* dgx (sin r1z)))) (* 0.5 ax_l)) 0.05) (* 1.0 ax_r)) (* 0.3 dax_r)))))
+f18 = (+ (* s_r (+ (+ (+ (+ (* 0.0 r1z) (* 0.0 dr1z)) (* 3.0 r1x)) (* 0.3 dr1x)) -1.5)) (* (- 1.0 s_r) (* 3.0 (- (- (- (- (* 0.3 (- (* dgy (cos r1z)) (* dgx (sin r1z)))) (* 0.5 ax_l)) 0.05) (* 1.0 ax_r)) (* 0.3 dax_r)))))
 
 # f20 = s_l*(-3*r1x + (-0.3)*dr1x + (-1.5)) + (1 - s_l)*(3*(-0.3*(dgy*cos(r1z) - dgx*sin(r1z)) - (-0.5)*ax_r - 0.05 - (-1)*ax_l - (-0.3)*dax_l))
-f20 = (+ (* s_l (+ (+ (* -3.0 r1x) (* -0.3 dr1x)) -1.5)) (* (- 1.0 s_l) (* 3.0 (- (- (- (- (* -0.3 (- (* dgy (cos r1z)) (* dgx (sin r1z)))) (* -0.5 ax_r)) 0.05) (* -1.0 ax_l)) (* -0.3 dax_l)))))
+f20 = (+ (* s_l (+ (+ (+ (+ (* -0.0 r1z) (* -0.0 dr1z)) (* -3.0 r1x)) (* -0.3 dr1x)) -1.5)) (* (- 1.0 s_l) (* 3.0 (- (- (- (- (* -0.3 (- (* dgy (cos r1z)) (* dgx (sin r1z)))) (* -0.5 ax_r)) 0.05) (* -1.0 ax_l)) (* -0.3 dax_l)))))
 
 # f22 = 1.89868*(ay_l - ay_r)
 f22 = (* 1.8986756650837702 (- ay_l ay_r))

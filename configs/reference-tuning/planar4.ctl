@@ -1,6 +1,6 @@
 # evobiped controller v1
 # tuned by `evobiped tune` from configs/reference-tuning/planar3-slow-start.ctl (structure kept; 22 numbers tuned: Const leaves; ties 1:4,2:5,3:6,7:11)
-# body planar, seed 1, 60 generations x 20 candidates, sigma 0.15, 15 s walks, 1201 evaluations, 16.6 s wall
+# body planar, seed 1, 60 generations x 20 candidates, sigma 0.15, 15 s walks, 1201 evaluations, 16.5 s wall
 # tuning fitness: start -292.077, best 3029.239 (objective: walk fitness + 50 per s survived - 200 per s and m/s outside [0.8, 1.2] m/s - 1500 per s and s of stride period off 1 s)
 # energy penalty 0.05 per J of positive muscle work
 # best walk (15 s): 20.23 m, 30 steps in 15.00 s (time_limit: time limit reached), 1.348 m/s, stride period 1.003 s
@@ -59,10 +59,10 @@ f14 = (* 0.8908389705556865 (- ay_r ay_l))
 f16 = (- (* -2.0 (+ r1x r2x)) (* 0.3 (+ dr1x dr2x)))
 
 # f18 = s_r*(3*r1x + 0.3*dr1x + (-1.5)) + (1 - s_r)*(3*(0.3*(dgy*cos(r1z) - dgx*sin(r1z)) - 0.5*ax_l - 0.05 - ax_r - 0.3*dax_r))
-f18 = (+ (* s_r (+ (+ (* 3.0 r1x) (* 0.3 dr1x)) -1.5)) (* (- 1.0 s_r) (* 3.0 (- (- (- (- (* 0.3 (- (* dgy (cos r1z)) (* dgx (sin r1z)))) (* 0.5 ax_l)) 0.05) (* 1.0 ax_r)) (* 0.3 dax_r)))))
+f18 = (+ (* s_r (+ (+ (+ (+ (* 0.0 r1z) (* 0.0 dr1z)) (* 3.0 r1x)) (* 0.3 dr1x)) -1.5)) (* (- 1.0 s_r) (* 3.0 (- (- (- (- (* 0.3 (- (* dgy (cos r1z)) (* dgx (sin r1z)))) (* 0.5 ax_l)) 0.05) (* 1.0 ax_r)) (* 0.3 dax_r)))))
 
 # f20 = s_l*(-3*r1x + (-0.3)*dr1x + (-1.5)) + (1 - s_l)*(3*(-0.3*(dgy*cos(r1z) - dgx*sin(r1z)) - (-0.5)*ax_r - 0.05 - (-1)*ax_l - (-0.3)*dax_l))
-f20 = (+ (* s_l (+ (+ (* -3.0 r1x) (* -0.3 dr1x)) -1.5)) (* (- 1.0 s_l) (* 3.0 (- (- (- (- (* -0.3 (- (* dgy (cos r1z)) (* dgx (sin r1z)))) (* -0.5 ax_r)) 0.05) (* -1.0 ax_l)) (* -0.3 dax_l)))))
+f20 = (+ (* s_l (+ (+ (+ (+ (* -0.0 r1z) (* -0.0 dr1z)) (* -3.0 r1x)) (* -0.3 dr1x)) -1.5)) (* (- 1.0 s_l) (* 3.0 (- (- (- (- (* -0.3 (- (* dgy (cos r1z)) (* dgx (sin r1z)))) (* -0.5 ax_r)) 0.05) (* -1.0 ax_l)) (* -0.3 dax_l)))))
 
 # f22 = 0.890839*(ay_l - ay_r)
 f22 = (* 0.8908389705556865 (- ay_l ay_r))

@@ -177,9 +177,11 @@ impl TuneSpace {
             let mut signs = vec![1.0; nodes.len()];
             for (i, x) in ta.nodes().iter().enumerate() {
                 if let (NodeKind::Const(c), NodeKind::Const(d)) = (x.kind, nodes[i].kind) {
-                    // A mirror constant written with the opposite sign stays opposite; any other
-                    // value is replaced by the original's (the tie holds from the start).
-                    if c != 0.0 && d == -c {
+                    // A mirror constant written with the opposite sign stays opposite (a zero
+                    // too, written `0.0` against `-0.0`, for a term that starts switched off);
+                    // any other value is replaced by the original's (the tie holds from the
+                    // start).
+                    if d == -c && (c != 0.0 || c.is_sign_negative() != d.is_sign_negative()) {
                         signs[i] = -1.0;
                     }
                     nodes[i].kind = NodeKind::Const(signs[i] * c);
@@ -964,6 +966,13 @@ mod tests {
         let c = space.decode(&[0.5, 2.0]);
         let consts: Vec<Vec<f64>> = c.networks.iter().map(tree_consts).collect();
         assert_eq!(consts, vec![vec![3.0, 1.5], vec![-3.0, 1.5]]);
+        // Zeros: `0.0` against `-0.0` is opposite, `0.0` against `0.0` the same.
+        let src = "f0 = (+ (* 0.0 a) (* 0.0 b))\nf2 = (+ (* -0.0 a) (* 0.0 b))\n";
+        let ctl = crate::parse_ctl(src, "test", &names, 2).unwrap();
+        let space = TuneSpace::new(&ctl, &opts).unwrap();
+        let c = space.decode(&[1.0, 1.0]);
+        let consts: Vec<Vec<f64>> = c.networks.iter().map(tree_consts).collect();
+        assert_eq!(consts, vec![vec![0.5, 0.5], vec![-0.5, 0.5]]);
     }
 
     #[test]

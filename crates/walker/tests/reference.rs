@@ -2,8 +2,8 @@
 //! without falling, with the step count, distance, speed and stride period it was measured at
 //! (`evobiped simulate --controller configs/reference.ctl --body planar --seconds 20
 //! --stop-after-steps 0`). `configs/reference-3d.ctl` walks the 20 s of the second 3D target in
-//! the 3D body (`evobiped simulate --controller configs/reference-3d.ctl --body 3d`; it is fitted
-//! to that horizon: a longer walk falls at 20.1 s, see configs/reference-tuning/README.md). Both
+//! the 3D body (`evobiped simulate --controller configs/reference-3d.ctl --body 3d`), and on: 60 s
+//! without falling, heading straight (configs/reference-tuning/README.md). Both
 //! are the hand-designed structure (`configs/reference-structure.ctl`) with only their constants
 //! changed.
 
@@ -16,8 +16,9 @@ use walker::{apply_params, read_ctl, Controller, TapeFeedback};
 /// small model changes, not for a different gait.
 const MEASURED_PLANAR_STEPS: u32 = 40;
 const MEASURED_PLANAR_DISTANCE_M: f64 = 27.089;
-const MEASURED_3D_STEPS: u32 = 40;
-const MEASURED_3D_DISTANCE_M: f64 = 26.076;
+const MEASURED_3D_STEPS: u32 = 39;
+const MEASURED_3D_DISTANCE_M: f64 = 24.177;
+const MEASURED_3D_60_S_DISTANCE_M: f64 = 73.477;
 
 fn config(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -94,6 +95,24 @@ fn reference_walker_walks_20_s_in_3d() {
         "stride period: {summary}"
     );
     assert_steady(&r, &summary);
+}
+
+/// Not fitted to the 20 s: the 3D reference walks 60 s (its last tuning stage walked 25 s), on
+/// a straight course (the heading terms of the hip rolls): 73 m along +x at 1.22 m/s, which a
+/// walk that turned away from +x would not cover.
+#[test]
+fn reference_walker_walks_on_for_60_s_in_3d() {
+    let r = walk("reference-3d.ctl", Walker::default_3d(), 60.0);
+    let summary = format!(
+        "{}: {} steps, {:.3} m, {:.3} m/s, fell at {:?}",
+        r.end, r.steps, r.distance, r.speed, r.time_to_fall
+    );
+    assert!(!r.fell && !r.diverged, "{summary}");
+    assert!((r.time - 60.0).abs() < 1e-6, "{summary}");
+    assert!(
+        (r.distance / MEASURED_3D_60_S_DISTANCE_M - 1.0).abs() < 0.15,
+        "distance off the measured {MEASURED_3D_60_S_DISTANCE_M} m: {summary}"
+    );
 }
 
 /// The second 10 s of a 20 s walk take as many steps as the first, within 25 %.
