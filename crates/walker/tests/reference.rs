@@ -47,26 +47,8 @@ fn walk(name: &str, base: Walker, seconds: f64) -> WalkResult {
 #[test]
 fn reference_walker_walks_20_s_in_the_planar_body() {
     let r = walk("reference.ctl", Walker::planar(), 20.0);
-    let summary = format!(
-        "{}: {} steps, {:.3} m, {:.3} m/s, stride {:.3} s, fell at {:?}",
-        r.end, r.steps, r.distance, r.speed, r.stride_period, r.time_to_fall
-    );
-    assert!(!r.fell && !r.diverged, "{summary}");
-    assert!((r.time - 20.0).abs() < 1e-6, "{summary}");
-    assert!(
-        r.steps.abs_diff(MEASURED_PLANAR_STEPS) <= 3,
-        "steps off the measured {MEASURED_PLANAR_STEPS}: {summary}"
-    );
-    assert!(
-        (r.distance / MEASURED_PLANAR_DISTANCE_M - 1.0).abs() < 0.15,
-        "distance off the measured {MEASURED_PLANAR_DISTANCE_M} m: {summary}"
-    );
-    assert!((0.8..=1.4).contains(&r.speed), "speed: {summary}");
-    assert!(
-        (0.85..=1.15).contains(&r.stride_period),
-        "stride period: {summary}"
-    );
-    assert_steady(&r, &summary);
+    let summary = assert_walked(&r, 20.0, MEASURED_PLANAR_DISTANCE_M);
+    assert_gait(&r, MEASURED_PLANAR_STEPS, &summary);
 }
 
 /// The 3D reference walks the 20 s of the second 3D target without falling (so also the 8
@@ -75,26 +57,8 @@ fn reference_walker_walks_20_s_in_the_planar_body() {
 #[test]
 fn reference_walker_walks_20_s_in_3d() {
     let r = walk("reference-3d.ctl", Walker::default_3d(), 20.0);
-    let summary = format!(
-        "{}: {} steps, {:.3} m, {:.3} m/s, stride {:.3} s, width {:.3} m, fell at {:?}",
-        r.end, r.steps, r.distance, r.speed, r.stride_period, r.step_width, r.time_to_fall
-    );
-    assert!(!r.fell && !r.diverged, "{summary}");
-    assert!((r.time - 20.0).abs() < 1e-6, "{summary}");
-    assert!(
-        r.steps.abs_diff(MEASURED_3D_STEPS) <= 3,
-        "steps off the measured {MEASURED_3D_STEPS}: {summary}"
-    );
-    assert!(
-        (r.distance / MEASURED_3D_DISTANCE_M - 1.0).abs() < 0.15,
-        "distance off the measured {MEASURED_3D_DISTANCE_M} m: {summary}"
-    );
-    assert!((0.8..=1.4).contains(&r.speed), "speed: {summary}");
-    assert!(
-        (0.85..=1.15).contains(&r.stride_period),
-        "stride period: {summary}"
-    );
-    assert_steady(&r, &summary);
+    let summary = assert_walked(&r, 20.0, MEASURED_3D_DISTANCE_M);
+    assert_gait(&r, MEASURED_3D_STEPS, &summary);
 }
 
 /// Not fitted to the 20 s: the 3D reference walks 60 s (its last tuning stage walked 25 s), on
@@ -103,16 +67,37 @@ fn reference_walker_walks_20_s_in_3d() {
 #[test]
 fn reference_walker_walks_on_for_60_s_in_3d() {
     let r = walk("reference-3d.ctl", Walker::default_3d(), 60.0);
+    assert_walked(&r, 60.0, MEASURED_3D_60_S_DISTANCE_M);
+}
+
+/// The walk lasted all `seconds` without falling or diverging and covered the measured
+/// `distance` within 15 %; returns its summary for further messages.
+fn assert_walked(r: &WalkResult, seconds: f64, distance: f64) -> String {
     let summary = format!(
-        "{}: {} steps, {:.3} m, {:.3} m/s, fell at {:?}",
-        r.end, r.steps, r.distance, r.speed, r.time_to_fall
+        "{}: {} steps, {:.3} m, {:.3} m/s, stride {:.3} s, width {:.3} m, fell at {:?}",
+        r.end, r.steps, r.distance, r.speed, r.stride_period, r.step_width, r.time_to_fall
     );
     assert!(!r.fell && !r.diverged, "{summary}");
-    assert!((r.time - 60.0).abs() < 1e-6, "{summary}");
+    assert!((r.time - seconds).abs() < 1e-6, "{summary}");
     assert!(
-        (r.distance / MEASURED_3D_60_S_DISTANCE_M - 1.0).abs() < 0.15,
-        "distance off the measured {MEASURED_3D_60_S_DISTANCE_M} m: {summary}"
+        (r.distance / distance - 1.0).abs() < 0.15,
+        "distance off the measured {distance} m: {summary}"
     );
+    summary
+}
+
+/// The measured step count within 3, the speed band, a stride near 1 s, and a steady walk.
+fn assert_gait(r: &WalkResult, steps: u32, summary: &str) {
+    assert!(
+        r.steps.abs_diff(steps) <= 3,
+        "steps off the measured {steps}: {summary}"
+    );
+    assert!((0.8..=1.4).contains(&r.speed), "speed: {summary}");
+    assert!(
+        (0.85..=1.15).contains(&r.stride_period),
+        "stride period: {summary}"
+    );
+    assert_steady(r, summary);
 }
 
 /// The second 10 s of a 20 s walk take as many steps as the first, within 25 %.
