@@ -183,23 +183,17 @@ fn read_fixed(
         })?;
         evolved[p] = true;
     }
+    // A fixed network is not evolved, so it is read against every function gp-core knows (as
+    // any controller file is: `parse_fixed`), not against the evolved positions' function set;
+    // parse errors keep the controller file's own lines and columns. Its variables are the
+    // walker's sensors in order, which are the GP's variables (checked by `WalkProblem::new`),
+    // so the tree is used as parsed.
     let ctl = parse_fixed(cfg, text, problem.walker())?;
     let mut out = Vec::new();
-    for (pos, tree) in ctl.networks.iter().enumerate() {
-        if evolved[pos] {
-            continue;
+    for (pos, tree) in ctl.networks.into_iter().enumerate() {
+        if !evolved[pos] {
+            out.push((pos, tree));
         }
-        // Re-read the network against the position's own primitive set, so variable indices
-        // are those of the GP (the controller file names sensors, not indices).
-        let text = gp_core::sexpr::to_sexpr(tree, &ctl.prims);
-        let t = gp_core::sexpr::parse(&text, &prims[pos]).map_err(|e| {
-            anyhow!(
-                "{}: network f{} cannot be used as a fixed network: {e}",
-                ctl.origin,
-                2 * pos
-            )
-        })?;
-        out.push((pos, t));
     }
     Ok(out)
 }
