@@ -45,6 +45,7 @@ pub mod mjcf;
 pub mod model;
 pub mod muscle;
 pub mod neural;
+pub mod objective;
 pub mod passive;
 pub mod posture;
 pub mod sensors;
@@ -64,6 +65,7 @@ pub use model::{
 };
 pub use muscle::{MuscleState, Musculature};
 pub use neural::{NeuralModel, NeuralState};
+pub use objective::{ForwardWeights, Objective};
 pub use posture::PostureController;
 pub use sensors::{energy, momentum, Energy};
 pub use sim::{forward, step, Divergence, StepOutcome};

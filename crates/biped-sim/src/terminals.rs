@@ -14,10 +14,21 @@
 //! | `s_r s_l` | 2 | 1 | foot contact, 1 if any contact point of that foot is on the ground, else 0 |
 //! | `gx gy gz` | 3 | m | centre-of-mass position, world (x forward, y left, z up; origin: the reference posture's pelvis projected on the ground) |
 //! | `dgx dgy dgz` | 3 | m/s | centre-of-mass velocity, world |
+//! | `r5x r5y r5z` | 3 | rad | the trunk (upper torso) orientation in the world, ZYX Euler angles as for the thighs: the paper's `r_5` |
+//! | `dr5x dr5y dr5z` | 3 | rad/s | their time derivatives |
 //!
-//! 116 sensors. The paper's Table 3 lists the same categories with the same counts (24, 6, 6,
-//! 36, 36, 2, 3, 3: 116 in all) plus the ephemeral random constant, yet its text says "sums up to
-//! 121"; the 5 missing terminals are not identifiable from the paper ([`PAPER_TERMINAL_COUNT`]).
+//! 122 sensors. The first 116 ([`TABLE3_SENSORS`]) are the categories the paper's Table 3 lists,
+//! with its counts (24, 6, 6, 36, 36, 2, 3, 3), plus the ephemeral random constant; its text says
+//! the terminals "sum up to 121" ([`PAPER_TERMINAL_COUNT`]). The last six are `r5`: the paper's
+//! hand-tuned waist network is `f0 = 134.5 (r5^v - r2^y) + 10.8 (dr5^v - dr2^y) - ...` and its
+//! evolved f0 and f2 (Fig. 8) read `r5^x`, so its GP had an `r_5` terminal. Joint 5 of its
+//! numbering is no joint of this body's (see below); the `v` ("vertical") and the formula read
+//! as the trunk's angle against the vertical: `r5^v - r2^y` is then a world-frame posture of the
+//! trunk and pelvis, the quantity the waist oscillator must hold (this project's tuned f0,
+//! `-3.18 (r1y + r2y) - 0.106 (dr1y + dr2y)`, uses the same world trunk pitch, since on the
+//! planar body `r5y = r1y + r2y`, tested). That reading is an inference, not a statement of the
+//! paper. Controller files can read `r5`; the GP draws it only when a run asks for it
+//! (`problem.trunk_terminals`), so the paper's terminal set stays the default.
 //!
 //! ## Joints (the paper's numbering, inferred from its hand-tuned formulas)
 //! The paper's f2/f8 mirror each other with r7, r8 <-> r11, r12 (hip, knee), f6/f12 use r9/r13 as
@@ -65,7 +76,10 @@ use nalgebra::{Matrix3, Vector3};
 pub const PAPER_TERMINAL_COUNT: usize = 121;
 
 /// Number of sensors.
-pub const NUM_SENSORS: usize = 116;
+pub const NUM_SENSORS: usize = 122;
+
+/// Sensors of the paper's Table 3 categories, the first of the vector (the trunk's `r5` follows).
+pub const TABLE3_SENSORS: usize = 116;
 
 /// The joints of the relative-angle sensors: paper index, joint name, DOF names about x, y, z
 /// (empty: no DOF). Index 1 (the root) is computed from the pelvis orientation.
@@ -110,6 +124,10 @@ pub mod offset {
     pub const COM: usize = 110;
     /// `dgx`.
     pub const COM_VEL: usize = 113;
+    /// Trunk orientation in the world, `r5x r5y r5z` (3).
+    pub const TRUNK_ANGLE: usize = 116;
+    /// Its rates, `dr5x dr5y dr5z` (3).
+    pub const TRUNK_RATE: usize = 119;
 }
 
 /// One sensor: name, unit and what it measures.
@@ -198,6 +216,20 @@ pub fn sensor_table() -> Vec<SensorInfo> {
             format!("centre-of-mass velocity {a}, world"),
         );
     }
+    for (a, what) in axes {
+        push(
+            format!("r5{a}"),
+            "rad",
+            format!("trunk (upper torso) {what} in the world (the paper's r5)"),
+        );
+    }
+    for (a, what) in axes {
+        push(
+            format!("dr5{a}"),
+            "rad/s",
+            format!("rate of the trunk {what} in the world"),
+        );
+    }
     t
 }
 
@@ -208,6 +240,7 @@ pub struct SensorLayout {
     rel: [Option<usize>; 36],
     /// Thigh segment of each side (0 right, 1 left).
     thigh: [usize; 2],
+    trunk: usize,
 }
 
 /// ZYX Euler angles `(roll, pitch, yaw)` of `r` (world-from-segment) and their time derivatives
@@ -244,6 +277,7 @@ impl SensorLayout {
         Ok(SensorLayout {
             rel,
             thigh: [seg("thigh_r")?, seg("thigh_l")?],
+            trunk: seg("upper_torso")?,
         })
     }
 
@@ -273,6 +307,13 @@ impl SensorLayout {
             };
             out[offset::REL_ANGLE + s] = q;
             out[offset::REL_RATE + s] = qd;
+        }
+        let b = self.trunk;
+        let w = Vector3::new(st.xvel[b][0], st.xvel[b][1], st.xvel[b][2]);
+        let (a, da) = euler_and_rates(&st.xrot[b], &w);
+        for k in 0..3 {
+            out[offset::TRUNK_ANGLE + k] = a[k];
+            out[offset::TRUNK_RATE + k] = da[k];
         }
         let c = &st.sensors;
         out[offset::CONTACT] = if c.foot_contact[0] { 1.0 } else { 0.0 };

@@ -58,6 +58,7 @@ pub use crate::muscle::Musculature;
 use crate::muscle::{self, MuscleState};
 pub use crate::neural::NeuralModel;
 use crate::neural::{self, NeuralState};
+use crate::objective::{self, Objective};
 use crate::state::{SimConfig, SimState};
 use crate::terminals::{sensor_table, SensorLayout, NUM_SENSORS};
 use crate::{model::RootKind, sim::StepOutcome};
@@ -387,8 +388,11 @@ pub struct WalkConfig {
     /// Stop after this many counted steps (the paper's termination criterion); 0 = never.
     /// Default 8.
     pub stop_after_steps: u32,
-    /// Fitness weights.
+    /// Fitness weights of the paper's objective.
     pub fitness: FitnessWeights,
+    /// Which objective scores the walk (`paper`, the default, uses `fitness`); see
+    /// [`crate::objective`].
+    pub objective: Objective,
     /// Fall rules.
     pub fall: FallRules,
     /// Step detection.
@@ -451,6 +455,7 @@ impl Default for WalkConfig {
             seconds: 20.0,
             stop_after_steps: 8,
             fitness: FitnessWeights::default(),
+            objective: Objective::default(),
             fall: FallRules::default(),
             steps: StepRules::default(),
             dt: 0.0005,
@@ -479,6 +484,7 @@ impl WalkConfig {
                 return Err(format!("fitness.{n}: must be finite, got {v}"));
             }
         }
+        self.objective.validate()?;
         if self.fall.min_pelvis_height.is_nan() || self.fall.max_trunk_tilt.is_nan() {
             return Err("fall: min_pelvis_height and max_trunk_tilt must not be NaN".into());
         }
@@ -704,6 +710,10 @@ pub struct WalkResult {
     pub distance: f64,
     /// Counted steps (alternating heel strikes, [`StepRules`]).
     pub steps: u32,
+    /// Forward-step credit of the counted steps ([`crate::objective::forward_steps`], with the
+    /// forward objective's `min_progress`, or its default under the paper's objective): about
+    /// `steps` for a walk, about 0 for stepping in place.
+    pub forward_steps: f64,
     /// Fitness ([`FitnessWeights`]), from the same measures.
     pub fitness: f64,
     /// True if a fall rule ended the walk.
@@ -1084,14 +1094,31 @@ fn finish(
     } else {
         counted.iter().map(|h| h.width).sum::<f64>() / counted.len() as f64
     };
-    let w = &cfg.fitness;
-    let fitness =
-        w.distance * distance + w.steps * steps as f64 + w.time * time - w.energy * energy;
+    let fitness = match &cfg.objective {
+        Objective::Paper => {
+            let w = &cfg.fitness;
+            w.distance * distance + w.steps * steps as f64 + w.time * time - w.energy * energy
+        }
+        Objective::Forward(w) => objective::forward_fitness(
+            w,
+            &objective::Measures {
+                distance,
+                steps,
+                time,
+                horizon: cfg.seconds,
+                fell: !matches!(end, EndReason::Steps | EndReason::TimeLimit),
+                energy,
+                strikes: &strikes,
+            },
+        ),
+    };
+    let forward_steps = objective::forward_credit(&cfg.objective, &strikes);
     let weight = walker.body.total_mass() * walker.body.gravity;
     let diverged = matches!(end, EndReason::Diverged(_));
     WalkResult {
         distance,
         steps,
+        forward_steps,
         fitness,
         fell: matches!(end, EndReason::Fell(_)),
         diverged,

@@ -17,8 +17,8 @@
 use crate::runconfig::{network_position, Body, RunConfig, QUICK_TOML};
 use crate::rundir::RunDir;
 use anyhow::{anyhow, bail, Context, Result};
-use gp_core::Engine;
 use gp_core::{Batch, EvalError, Evaluation, Evaluator, Group, Termination};
+use gp_core::{Engine, GenerationStats};
 use std::io::IsTerminal;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
@@ -132,8 +132,22 @@ pub fn build_problem(cfg: &RunConfig, fixed_ctl: Option<&str>) -> Result<WalkPro
         }
     }
     let [lo, hi] = cfg.problem.erc_range;
-    let prims = WalkProblem::paper_primitives(&walker, (lo, hi));
+    let mut prims = if cfg.problem.trunk_terminals {
+        WalkProblem::with_trunk_terminals(&walker, (lo, hi))
+    } else {
+        WalkProblem::paper_primitives(&walker, (lo, hi))
+    };
+    for p in &mut prims {
+        if let Some(i) = p
+            .terminals
+            .iter()
+            .position(|t| *t == gp_core::Terminal::Erc)
+        {
+            p.terminal_weights[i] = cfg.problem.erc_weight;
+        }
+    }
     WalkProblem::new(walker, cfg.walk.clone(), prims)
+        .map(|p| p.with_diverged_last(cfg.problem.diverged_last))
         .map_err(|e| anyhow!("cannot build the walking problem: {e}"))
 }
 
@@ -143,9 +157,14 @@ pub fn failed_evaluation() -> Evaluation {
     Evaluation::new(f64::NAN).with_score("failed", 1.0)
 }
 
-/// Evaluate one group, turning a panic into [`failed_evaluation`] and its message.
-pub fn guarded_evaluate(problem: &WalkProblem, group: &Group) -> (Evaluation, Option<String>) {
-    guarded(|| problem.evaluate(group))
+/// Evaluate one group with the batch's horizon, turning a panic into [`failed_evaluation`]
+/// and its message.
+pub fn guarded_evaluate(
+    problem: &WalkProblem,
+    group: &Group,
+    horizon: Option<f64>,
+) -> (Evaluation, Option<String>) {
+    guarded(|| problem.evaluate_at(group, horizon))
 }
 
 /// Run an evaluation, turning a panic into [`failed_evaluation`] and the panic's message.
@@ -326,7 +345,32 @@ fn fresh_engine(
             .freeze(pos, tree)
             .map_err(|e| anyhow!("`problem.fixed_from`: {e}"))?;
     }
+    engine.set_horizon(
+        config
+            .problem
+            .horizon
+            .as_ref()
+            .map(|h| h.start.min(config.walk.seconds)),
+    );
     Ok(engine)
+}
+
+/// The growing horizon's rule (`[problem.horizon]`): after a generation whose best walk did not
+/// fall (it reached the horizon or the step target), the next generations walk `step` seconds
+/// longer, up to `walk.seconds`. A function of the engine state only, so a resumed run grows
+/// it exactly as an uninterrupted one.
+pub fn next_horizon(config: &RunConfig, engine: &Engine) -> Option<f64> {
+    let h = config.problem.horizon.as_ref()?;
+    let current = engine.state().horizon?;
+    let stats = engine.last_stats()?;
+    let score = |k: &str| stats.best_scores.get(k).copied().unwrap_or(1.0);
+    let reached =
+        stats.best_fitness.is_finite() && score("fell") == 0.0 && score("diverged") == 0.0;
+    Some(if reached {
+        (current + h.step).min(config.walk.seconds)
+    } else {
+        current
+    })
 }
 
 /// An evaluator that also reports wall-clock figures for `timings.jsonl`.
@@ -378,7 +422,7 @@ impl Evaluator for LocalEvaluator {
                 .par_iter()
                 .zip(batch.indices.par_iter())
                 .map(|(g, &i)| {
-                    let (e, failure) = guarded_evaluate(problem, g);
+                    let (e, failure) = guarded_evaluate(problem, g, batch.horizon);
                     if let Some(msg) = failure {
                         tracing::warn!(
                             "generation {} group {i}: simulation panicked ({msg}); scored as failed",
@@ -567,6 +611,10 @@ pub fn drive(session: &mut Session, evaluator: &mut dyn RunEvaluator) -> Result<
             session.engine.init(evaluator)
         }
         .map_err(|e| anyhow!("generation failed: {e}"))?;
+        let next = next_horizon(&session.config, &session.engine);
+        if next.is_some() {
+            session.engine.set_horizon(next);
+        }
         let seconds = t0.elapsed().as_secs_f64();
         let t1 = Instant::now();
         session
@@ -592,6 +640,54 @@ pub fn drive(session: &mut Session, evaluator: &mut dyn RunEvaluator) -> Result<
             .append_timing(&serde_json::Value::Object(line))?;
         progress.update(session);
     }
+}
+
+/// Walks simulated (tuning included) up to the first generation whose best walk satisfied
+/// `reached`, from the run's statistics; `None` if none did.
+fn walks_until(session: &Session, reached: impl Fn(&GenerationStats) -> bool) -> Option<u64> {
+    session
+        .engine
+        .state()
+        .history
+        .iter()
+        .find(|s| reached(s))
+        .map(|s| s.evaluations_total)
+}
+
+/// The run's milestones: `walks_to_8_steps` (the first best walk with at least 8 counted steps
+/// and 4 m forward) and `walks_to_20_s` (the first best walk that lasted 20 s without falling),
+/// each the walks simulated until then, tuning included, or null.
+pub fn milestones(session: &Session) -> serde_json::Value {
+    let score = |s: &GenerationStats, k: &str| s.best_scores.get(k).copied().unwrap_or(f64::NAN);
+    let eight = walks_until(session, |s| {
+        score(s, "steps") >= 8.0 && score(s, "distance") >= 4.0
+    });
+    let twenty = walks_until(session, |s| {
+        score(s, "time") >= 20.0 - 1e-9 && score(s, "fell") == 0.0 && score(s, "diverged") == 0.0
+    });
+    serde_json::json!({
+        "generation": session.engine.state().generation,
+        "walks_total": session.engine.state().evaluations_done,
+        "walks_to_8_steps": eight,
+        "walks_to_20_s": twenty,
+    })
+}
+
+/// Record the milestones in `run.json` and return the summary line (both binaries call this
+/// when a run ends).
+pub fn finish(session: &Session, t: Termination) -> Result<String> {
+    let m = milestones(session);
+    session.dir.write_result(m.clone())?;
+    let show = |k: &str| match m[k].as_u64() {
+        Some(w) => format!("{w} walks"),
+        None => "never".to_string(),
+    };
+    Ok(format!(
+        "{}\n8 steps and 4 m: {}; 20 s: {}",
+        summary(session, t),
+        show("walks_to_8_steps"),
+        show("walks_to_20_s")
+    ))
 }
 
 /// One-line summary of a finished run for standard output.
@@ -629,7 +725,7 @@ pub fn run_local(args: &EvolveArgs) -> Result<()> {
         args.threads.map(|t| t as usize),
     )?;
     let t = drive(&mut session, &mut evaluator)?;
-    println!("{}", summary(&session, t));
+    println!("{}", finish(&session, t)?);
     Ok(())
 }
 

@@ -80,6 +80,42 @@ pub struct ProblemSection {
     /// the others are taken from `fixed_from` and frozen. Default: all twelve evolve.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub evolve: Option<Vec<String>>,
+    /// Weight of the ephemeral-random-constant terminal when a terminal is drawn, relative to
+    /// each sensor's 1. Default 1 (the paper: all terminals equally likely, so about one leaf
+    /// in 117 is a constant).
+    pub erc_weight: f64,
+    /// Let the GP draw the trunk's world orientation `r5x r5y r5z dr5x dr5y dr5z` (the paper's
+    /// `r_5`, which its own GP had) as terminals. Default false: the paper's Table 3 set (116
+    /// sensors and the constant); controller files may read `r5` either way.
+    pub trunk_terminals: bool,
+    /// A walk that diverged gets NaN fitness and ranks below every walk that did not, whatever
+    /// the objective. Default true.
+    pub diverged_last: bool,
+    /// A growing horizon: the walk's time limit starts at `start` and grows by `step` (up to
+    /// `walk.seconds`) after every generation whose best walk did not fall. Off by default.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub horizon: Option<HorizonSection>,
+}
+
+/// `[problem.horizon]`: the growing walk horizon (a curriculum, as the tuner's 5-8-12-16-20 s
+/// stages). The current horizon is part of the engine state, so `--resume` restores it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct HorizonSection {
+    /// First horizon, s. Default 4.
+    pub start: f64,
+    /// Growth after a generation whose best walk reached the horizon (did not fall), s.
+    /// Default 4.
+    pub step: f64,
+}
+
+impl Default for HorizonSection {
+    fn default() -> Self {
+        HorizonSection {
+            start: 4.0,
+            step: 4.0,
+        }
+    }
 }
 
 impl Default for ProblemSection {
@@ -89,6 +125,10 @@ impl Default for ProblemSection {
             erc_range: [-1.0, 1.0],
             fixed_from: None,
             evolve: None,
+            erc_weight: 1.0,
+            trunk_terminals: false,
+            diverged_last: true,
+            horizon: None,
         }
     }
 }
@@ -229,6 +269,24 @@ impl RunConfig {
         let [lo, hi] = self.problem.erc_range;
         if !(lo.is_finite() && hi.is_finite() && lo < hi) {
             bail!("invalid configuration: `problem.erc_range` must be [low, high] with finite low < high, got [{lo}, {hi}]");
+        }
+        let w = self.problem.erc_weight;
+        if !(w.is_finite() && w >= 0.0) {
+            bail!("invalid configuration: `problem.erc_weight` must be a number >= 0, got {w}");
+        }
+        if let Some(h) = &self.problem.horizon {
+            if !(h.start.is_finite() && h.start > 0.0) {
+                bail!(
+                    "invalid configuration: `problem.horizon.start` must be positive, got {}",
+                    h.start
+                );
+            }
+            if !(h.step.is_finite() && h.step >= 0.0) {
+                bail!(
+                    "invalid configuration: `problem.horizon.step` must be >= 0, got {}",
+                    h.step
+                );
+            }
         }
         if self.run.jobs_per_worker < 1 {
             bail!("invalid configuration: `run.jobs_per_worker` must be >= 1");

@@ -111,6 +111,18 @@ impl RunDir {
         Ok(())
     }
 
+    /// Record a finished run's milestones in `run.json` (key `result`, replaced on every
+    /// finish, so a resumed run that goes further updates it); the marker's other keys stay.
+    pub fn write_result(&self, result: serde_json::Value) -> Result<()> {
+        let p = self.path.join("run.json");
+        let text =
+            std::fs::read_to_string(&p).with_context(|| format!("{}: cannot read", p.display()))?;
+        let mut v: serde_json::Value = serde_json::from_str(&text)
+            .with_context(|| format!("{}: invalid run marker", p.display()))?;
+        v["result"] = result;
+        write_atomic(&p, format!("{v:#}\n").as_bytes())
+    }
+
     /// Path of the checkpoint file.
     pub fn checkpoint_path(&self) -> PathBuf {
         self.path.join("checkpoint.bin")
@@ -162,6 +174,13 @@ pub fn stats_line(s: &GenerationStats) -> String {
     let score = |k: &str| s.best_scores.get(k).copied();
     obj.insert("best_steps".into(), serde_json::json!(score("steps")));
     obj.insert("best_distance".into(), serde_json::json!(score("distance")));
+    obj.insert(
+        "best_forward_steps".into(),
+        serde_json::json!(score("forward_steps")),
+    );
+    obj.insert("walks_total".into(), serde_json::json!(s.evaluations_total));
+    obj.insert("horizon_s".into(), serde_json::json!(s.horizon));
+    obj.insert("diverged".into(), serde_json::json!(s.nonfinite));
     let k = s.positions.len().max(1) as f64;
     obj.insert(
         "mean_size".into(),

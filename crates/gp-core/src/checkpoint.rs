@@ -26,7 +26,7 @@ use std::path::{Path, PathBuf};
 /// First 16 bytes of every checkpoint file.
 pub const MAGIC: &[u8; 16] = b"EVOBIPED-GPCKPT\n";
 /// Version of the layout and payload encoding written by this build.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 const HEADER_LEN: usize = 36;
 
 /// Everything needed to resume a run exactly.

@@ -5,6 +5,7 @@
 //! it started with. [`GpConfig::validate`] reports the first problem with the field's name.
 
 use crate::init::RampSpec;
+use crate::memetic::MemeticConfig;
 use crate::ops::{Limits, MutationSpec};
 use crate::select::{Adjust, Selection};
 use serde::{Deserialize, Serialize};
@@ -57,6 +58,10 @@ pub struct GpConfig {
     /// Reuse the evaluation of a group copied unchanged (reproduction, elitism) instead of
     /// evaluating it again. Only valid for deterministic evaluations. Default true.
     pub reuse_copied_evaluations: bool,
+    /// Memetic constant tuning after each generation's evaluation ([`crate::memetic`]); off
+    /// (`None`) by default, as in the paper.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub memetic: Option<MemeticConfig>,
 }
 
 impl Default for GpConfig {
@@ -82,6 +87,7 @@ impl Default for GpConfig {
             fitness_target: None,
             stop_on_success: true,
             reuse_copied_evaluations: true,
+            memetic: None,
         }
     }
 }
@@ -113,6 +119,11 @@ fn check_prob(field: &'static str, p: f64) -> Result<(), ConfigError> {
 impl GpConfig {
     /// Check every parameter; the error names the first bad field.
     pub fn validate(&self) -> Result<(), ConfigError> {
+        if let Some(m) = &self.memetic {
+            if let Err((field, problem)) = m.validate() {
+                return err(field, problem);
+            }
+        }
         if self.population_size < 2 {
             return err(
                 "population_size",

@@ -28,6 +28,7 @@ use crate::checkpoint::Checkpoint;
 use crate::config::{ConfigError, GpConfig};
 use crate::group::Group;
 use crate::init::{check_primitive_set, PrimitiveSetError, TreeBuilder, UniqueTrees};
+use crate::memetic::{self, TuningReport};
 use crate::ops::{crossover, mutate};
 use crate::primitives::PrimitiveSet;
 use crate::rng::{stream, Purpose};
@@ -85,6 +86,10 @@ pub struct Batch<'a> {
     pub indices: &'a [usize],
     /// The groups.
     pub groups: &'a [&'a Group],
+    /// The evaluation horizon the problem should use for this batch (for the walker: the walk's
+    /// time limit, s), set by the driver between generations ([`Engine::set_horizon`]); `None`
+    /// = the problem's own.
+    pub horizon: Option<f64>,
 }
 
 /// Why a batch could not be evaluated at all (a single group's failure should instead be
@@ -174,6 +179,8 @@ pub struct EngineState {
     pub evaluations_done: u64,
     /// Initial trees accepted as duplicates because unique attempts ran out.
     pub init_duplicates: usize,
+    /// The evaluation horizon of the next batches ([`Batch::horizon`]), if the driver set one.
+    pub horizon: Option<f64>,
 }
 
 /// Why a run stopped.
@@ -374,6 +381,7 @@ impl Engine {
                 frozen: vec![None; k],
                 evaluations_done: 0,
                 init_duplicates: 0,
+                horizon: None,
             },
         })
     }
@@ -472,9 +480,12 @@ impl Engine {
             .map(|_| Group::new(columns.iter_mut().filter_map(Iterator::next).collect()))
             .collect();
         let indices: Vec<usize> = (0..n).collect();
-        let evaluations = self.evaluate(evaluator, 0, &population, &indices)?;
+        let mut population = population;
+        let mut evaluations = self.evaluate(evaluator, 0, &population, &indices)?;
+        let nonfinite = count_nonfinite(&evaluations);
+        let tuning = self.tune(evaluator, 0, &mut population, &mut evaluations)?;
         self.state.init_duplicates = duplicates;
-        self.commit(0, population, evaluations, n);
+        self.commit(0, population, evaluations, n, nonfinite, tuning);
         Ok(self.state.history.last().expect("just recorded"))
     }
 
@@ -507,16 +518,25 @@ impl Engine {
                 }
             }
         }
-        let population: Vec<Group> = offspring.into_iter().map(|o| o.group).collect();
+        let mut population: Vec<Group> = offspring.into_iter().map(|o| o.group).collect();
         let fresh = self.evaluate(evaluator, generation, &population, &todo)?;
+        let nonfinite = count_nonfinite(&fresh);
         for (&i, e) in todo.iter().zip(fresh) {
             evaluations[i] = Some(e);
         }
-        let evaluations = evaluations
+        let mut evaluations: Vec<Evaluation> = evaluations
             .into_iter()
             .map(|e| e.expect("every group is evaluated or reused"))
             .collect();
-        self.commit(generation, population, evaluations, todo.len());
+        let tuning = self.tune(evaluator, generation, &mut population, &mut evaluations)?;
+        self.commit(
+            generation,
+            population,
+            evaluations,
+            todo.len(),
+            nonfinite,
+            tuning,
+        );
         Ok(self.state.history.last().expect("just recorded"))
     }
 
@@ -610,6 +630,7 @@ impl Engine {
             generation,
             indices,
             groups: &groups,
+            horizon: self.state.horizon,
         };
         let out = evaluator.evaluate(&batch)?;
         if out.len() != indices.len() {
@@ -621,14 +642,53 @@ impl Engine {
         Ok(out)
     }
 
+    /// Memetic tuning of this generation, if configured (`GpConfig::memetic`).
+    fn tune(
+        &self,
+        evaluator: &mut dyn Evaluator,
+        generation: u64,
+        population: &mut [Group],
+        evaluations: &mut [Evaluation],
+    ) -> Result<TuningReport, EngineError> {
+        let Some(cfg) = &self.config.memetic else {
+            return Ok(TuningReport::default());
+        };
+        let frozen: Vec<bool> = self.state.frozen.iter().map(Option::is_some).collect();
+        Ok(memetic::tune(
+            cfg,
+            &self.config.limits(),
+            &frozen,
+            population,
+            evaluations,
+            self.state.seed,
+            generation,
+            self.state.horizon,
+            evaluator,
+        )?)
+    }
+
+    /// Set the evaluation horizon of the following generations ([`Batch::horizon`]); it is part
+    /// of the state, so a checkpoint restores it.
+    pub fn set_horizon(&mut self, horizon: Option<f64>) {
+        self.state.horizon = horizon;
+    }
+
     fn commit(
         &mut self,
         generation: u64,
         population: Vec<Group>,
         evaluations: Vec<Evaluation>,
         evaluated: usize,
+        nonfinite: usize,
+        tuning: TuningReport,
     ) {
-        let stats = GenerationStats::compute(generation, &population, &evaluations, evaluated);
+        let mut stats = GenerationStats::compute(generation, &population, &evaluations, evaluated);
+        stats.tuning_evaluated = tuning.evaluated;
+        stats.tuning_improved = tuning.improved;
+        stats.nonfinite = nonfinite + tuning.nonfinite;
+        stats.evaluations_total =
+            self.state.evaluations_done + (evaluated + tuning.evaluated) as u64;
+        stats.horizon = self.state.horizon;
         let bi = stats.best_index;
         let better = self
             .state
@@ -645,7 +705,15 @@ impl Engine {
         self.state.generation = generation;
         self.state.population = population;
         self.state.evaluations = evaluations;
-        self.state.evaluations_done += evaluated as u64;
+        self.state.evaluations_done += (evaluated + tuning.evaluated) as u64;
         self.state.history.push(stats);
     }
+}
+
+/// Evaluations whose fitness is not finite (NaN: a failed or diverged evaluation).
+fn count_nonfinite(evaluations: &[Evaluation]) -> usize {
+    evaluations
+        .iter()
+        .filter(|e| !e.fitness.is_finite())
+        .count()
 }

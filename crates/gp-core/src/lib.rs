@@ -16,10 +16,12 @@ pub mod tree;
 
 // Evolution: initialisation, operators, selection, groups, the engine and its persistence.
 pub mod checkpoint;
+pub mod cmaes;
 pub mod config;
 pub mod engine;
 pub mod group;
 pub mod init;
+pub mod memetic;
 pub mod ops;
 pub mod rng;
 pub mod select;

@@ -50,6 +50,18 @@ pub struct GenerationStats {
     pub distinct_groups: f64,
     /// Shape and diversity per position.
     pub positions: Vec<PositionStats>,
+    /// Extra evaluations of memetic constant tuning this generation
+    /// ([`crate::memetic`]; 0 when it is off).
+    pub tuning_evaluated: usize,
+    /// Groups that tuning replaced by a better copy this generation.
+    pub tuning_improved: usize,
+    /// Evaluations this generation (tuning included) whose fitness was not finite (failed or
+    /// diverged).
+    pub nonfinite: usize,
+    /// Every evaluation of the run so far, this generation's and tuning's included.
+    pub evaluations_total: u64,
+    /// The evaluation horizon this generation ran with ([`crate::engine::Batch::horizon`]).
+    pub horizon: Option<f64>,
 }
 
 impl GenerationStats {
@@ -112,6 +124,11 @@ impl GenerationStats {
             best_scores: evaluations[best_index].scores.clone(),
             distinct_groups: groups.len() as f64 / n as f64,
             positions,
+            tuning_evaluated: 0,
+            tuning_improved: 0,
+            nonfinite: 0,
+            evaluations_total: 0,
+            horizon: None,
         }
     }
 

@@ -136,6 +136,18 @@ impl Tree {
         &self.nodes
     }
 
+    /// Set the value of the constant leaf at `i` (the structure is unchanged); false, and no
+    /// change, if node `i` is not a constant.
+    pub fn set_const(&mut self, i: usize, value: f64) -> bool {
+        match self.nodes.get_mut(i) {
+            Some(n) if matches!(n.kind, NodeKind::Const(_)) => {
+                n.kind = NodeKind::Const(value);
+                true
+            }
+            _ => false,
+        }
+    }
+
     /// Number of nodes.
     #[inline]
     pub fn len(&self) -> usize {

@@ -8,6 +8,7 @@
 //! running the same build (tested).
 
 use crate::feedback::TapeFeedback;
+use biped_sim::terminals::TABLE3_SENSORS;
 use biped_sim::{simulate, Recorder, WalkConfig, WalkResult, Walker};
 use gp_core::{Evaluation, Group, PrimitiveSet};
 
@@ -46,6 +47,7 @@ pub struct WalkProblem {
     walker: Walker,
     cfg: WalkConfig,
     prims: Vec<PrimitiveSet>,
+    diverged_last: bool,
 }
 
 impl WalkProblem {
@@ -80,19 +82,47 @@ impl WalkProblem {
                 });
             }
         }
-        Ok(WalkProblem { walker, cfg, prims })
+        Ok(WalkProblem {
+            walker,
+            cfg,
+            prims,
+            diverged_last: true,
+        })
     }
 
     /// The paper's primitive sets (Table 3) for `walker`: at each of its oscillators the
     /// functions `+ - * H K` and every sensor plus an ephemeral random constant drawn from
     /// `erc_range`, all terminals weighted equally. The sets share one name list.
+    ///
+    /// The sensors after the paper's Table 3 categories (the trunk's `r5`, see
+    /// [`biped_sim::terminals`]) are variables of the set with terminal weight 0, so trees may
+    /// read them but the paper's GP never draws them; [`WalkProblem::with_trunk_terminals`]'s
+    /// sets draw them like any other sensor.
     pub fn paper_primitives(walker: &Walker, erc_range: (f64, f64)) -> Vec<PrimitiveSet> {
-        let set = PrimitiveSet::new(
+        let mut set = PrimitiveSet::new(
             walker.sensor_names().to_vec(),
             PrimitiveSet::paper_functions(),
             Some(erc_range),
         );
+        for (w, t) in set.terminal_weights.iter_mut().zip(&set.terminals) {
+            if matches!(t, gp_core::Terminal::Var(v) if *v as usize >= TABLE3_SENSORS) {
+                *w = 0.0;
+            }
+        }
         vec![set; walker.num_oscillators()]
+    }
+
+    /// [`WalkProblem::paper_primitives`] with the trunk's `r5` drawn as often as any sensor.
+    pub fn with_trunk_terminals(walker: &Walker, erc_range: (f64, f64)) -> Vec<PrimitiveSet> {
+        let mut sets = WalkProblem::paper_primitives(walker, erc_range);
+        for set in &mut sets {
+            for (w, t) in set.terminal_weights.iter_mut().zip(&set.terminals) {
+                if matches!(t, gp_core::Terminal::Var(_)) {
+                    *w = 1.0;
+                }
+            }
+        }
+        sets
     }
 
     /// The primitive set of each position.
@@ -110,6 +140,14 @@ impl WalkProblem {
         &self.cfg
     }
 
+    /// Whether a walk that diverged gets NaN fitness, which ranks below every walk that did not
+    /// diverge whatever the objective (default true: search exploits any simulator artefact, so
+    /// a divergence must never pay).
+    pub fn with_diverged_last(mut self, on: bool) -> WalkProblem {
+        self.diverged_last = on;
+        self
+    }
+
     /// Simulate the walker driven by `group`, optionally recording frames.
     ///
     /// A group that does not fit (not one tree per oscillator, or a tree reading a sensor the
@@ -124,9 +162,31 @@ impl WalkProblem {
     /// steps` with the configured weights); success means at least `stop_after_steps` steps
     /// (never, when that is 0); the scores are the walk's measures, see [`scores`].
     pub fn evaluate(&self, group: &Group) -> Evaluation {
-        let r = self.simulate_group(group, None);
+        self.evaluate_at(group, None)
+    }
+
+    /// [`WalkProblem::evaluate`] with the walk's time limit cut to `horizon` seconds when that
+    /// is shorter than the configured one (the engine's growing horizon, [`gp_core::Batch`]).
+    /// A diverged walk gets NaN fitness (see [`WalkProblem::with_diverged_last`]).
+    pub fn evaluate_at(&self, group: &Group, horizon: Option<f64>) -> Evaluation {
+        let r = match horizon {
+            Some(h) if h < self.cfg.seconds => {
+                let cfg = WalkConfig {
+                    seconds: h,
+                    ..self.cfg.clone()
+                };
+                let mut fb = TapeFeedback::new(&group.trees);
+                simulate(&self.walker, &cfg, &mut fb, None)
+            }
+            _ => self.simulate_group(group, None),
+        };
         let success = self.cfg.stop_after_steps > 0 && r.steps >= self.cfg.stop_after_steps;
-        let mut e = Evaluation::new(r.fitness).with_success(success);
+        let fitness = if r.diverged && self.diverged_last {
+            f64::NAN
+        } else {
+            r.fitness
+        };
+        let mut e = Evaluation::new(fitness).with_success(success);
         for (name, value) in scores(&r) {
             e = e.with_score(name, value);
         }
@@ -134,14 +194,16 @@ impl WalkProblem {
     }
 }
 
-/// The measures of a walk as named numbers, in a fixed order: `distance` (m), `steps`, `time`
+/// The measures of a walk as named numbers, in a fixed order: `distance` (m), `steps`,
+/// `forward_steps` (the forward-step credit), `time`
 /// (s simulated), `fell` (0 or 1), `speed` (m/s), `cadence` (steps/min), `stride_length` (m),
-/// `stride_period` (s), `step_width` (m), `energy` (J), and `time_to_fall` (s) only when it
-/// fell.
+/// `stride_period` (s), `step_width` (m), `energy` (J), `diverged` (0 or 1), and
+/// `time_to_fall` (s) only when it fell.
 pub fn scores(r: &WalkResult) -> Vec<(&'static str, f64)> {
     let mut v = vec![
         ("distance", r.distance),
         ("steps", f64::from(r.steps)),
+        ("forward_steps", r.forward_steps),
         ("time", r.time),
         ("fell", if r.fell { 1.0 } else { 0.0 }),
         ("speed", r.speed),
@@ -150,6 +212,7 @@ pub fn scores(r: &WalkResult) -> Vec<(&'static str, f64)> {
         ("stride_period", r.stride_period),
         ("step_width", r.step_width),
         ("energy", r.energy),
+        ("diverged", if r.diverged { 1.0 } else { 0.0 }),
     ];
     if let Some(t) = r.time_to_fall {
         v.push(("time_to_fall", t));

@@ -8,7 +8,7 @@
 //! generation takes, never its results.
 
 use crate::dist::wire::{encode, Hello, Job, Kind, Message, Outcome, Ready};
-use crate::evolve::{drive, prepare, summary, EvolveArgs, RunEvaluator};
+use crate::evolve::{drive, prepare, EvolveArgs, RunEvaluator};
 use anyhow::{anyhow, bail, Result};
 use gp_core::{Batch, EvalError, Evaluation, Evaluator};
 use mpi::topology::SimpleCommunicator;
@@ -107,6 +107,7 @@ impl Evaluator for MpiEvaluator<'_> {
                     generation: batch.generation,
                     index: batch.indices[slot] as u64,
                     group: batch.groups[slot].clone(),
+                    horizon: batch.horizon,
                 };
                 encode(Kind::Job, slot as u64, &job)
             })
@@ -289,7 +290,7 @@ pub fn run(world: &SimpleCommunicator, args: &EvolveArgs) -> Result<()> {
     match drive(&mut session, &mut evaluator) {
         Ok(t) => {
             send_all(world, &encode(Kind::Stop, 0, &()));
-            println!("{}", summary(&session, t));
+            println!("{}", crate::evolve::finish(&session, t)?);
             Ok(())
         }
         Err(e) => {

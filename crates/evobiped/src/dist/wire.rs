@@ -26,7 +26,7 @@ use serde::{de::DeserializeOwned, Deserialize, Serialize};
 /// First four bytes of every message.
 pub const MAGIC: [u8; 4] = *b"EVBW";
 /// Version of the header layout and payload structs.
-pub const WIRE_VERSION: u16 = 1;
+pub const WIRE_VERSION: u16 = 2;
 /// Length of the fixed header.
 pub const HEADER_LEN: usize = 24;
 
@@ -93,6 +93,9 @@ pub struct Job {
     pub index: u64,
     /// The group.
     pub group: Group,
+    /// The walk's time limit for this job, s, when the run's growing horizon is on
+    /// ([`gp_core::Batch::horizon`]).
+    pub horizon: Option<f64>,
 }
 
 /// The evaluation of one job.
@@ -258,13 +261,17 @@ mod tests {
             generation: 7,
             index: 993,
             group: group(),
+            horizon: Some(4.5),
         };
         let bytes = encode(Kind::Job, 42, &job);
         let m = Message::parse(&bytes).unwrap().expect(Kind::Job).unwrap();
         assert_eq!(m.job, 42);
         let back: Job = m.payload().unwrap();
         assert!(back.group.bit_eq(&job.group));
-        assert_eq!((back.generation, back.index), (7, 993));
+        assert_eq!(
+            (back.generation, back.index, back.horizon),
+            (7, 993, Some(4.5))
+        );
 
         let outcome = Outcome {
             generation: 7,
@@ -320,6 +327,7 @@ mod tests {
                 generation: 0,
                 index: 0,
                 group: group(),
+                horizon: None,
             },
         );
         assert!(matches!(

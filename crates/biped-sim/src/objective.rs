@@ -1,0 +1,235 @@
+//! The walk's fitness: which objective scores a walk ([`Objective`], `[walk] objective`), and
+//! the forward-step credit that separates walking from stepping in place.
+//!
+//! - [`Objective::Paper`] (default): the paper's `F = 10 x distance + 100 x steps` with the
+//!   weights of [`crate::walk::FitnessWeights`] (`[walk] fitness`). It pays 100 for a counted
+//!   step whether or not the body advanced, and 10 per metre: for an unstable walker, stepping
+//!   on the spot is its optimum.
+//! - [`Objective::Forward`]: pays for walking. Each counted step earns step credit only in
+//!   proportion to the forward progress it made (its landing ankle's advance over the previous
+//!   counted strike, full credit at `min_progress`), so a step in place earns nothing; time
+//!   survived gives the first generations a gradient (a walk that reaches the horizon or the
+//!   step target is credited the whole horizon); a speed band and effort shape the gaits that
+//!   already walk. Weights in [`ForwardWeights`].
+
+use crate::walk::HeelStrike;
+use serde::{Deserialize, Serialize};
+
+/// Which objective scores a walk (module doc). TOML: `objective = { kind = "paper" }` or
+/// `objective = { kind = "forward", step = 100.0, ... }`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum Objective {
+    /// The paper's weighted sum (`[walk] fitness`).
+    #[default]
+    Paper,
+    /// Forward progress per counted step, time survived, a speed band, effort.
+    Forward(ForwardWeights),
+}
+
+/// Weights of [`Objective::Forward`]:
+/// `F = step * forward_steps + distance * d + time * t_credit - speed * band_miss - energy * E`,
+/// with `forward_steps` from [`forward_steps`], `d` the forward distance of the centre of mass
+/// (m), `t_credit` the time survived (the whole horizon if the walk did not fall, s),
+/// `band_miss` how far the mean speed lies outside `[speed_min, speed_max]` (m/s; counted only
+/// once two forward steps are made) and `E` the positive muscle work (J).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ForwardWeights {
+    /// Per forward step (full credit). Default 100.
+    pub step: f64,
+    /// Forward progress of a step that earns full credit, m. Default 0.3 (about half a
+    /// person's step at 1.2 m/s).
+    pub min_progress: f64,
+    /// Per metre of forward distance. Default 10.
+    pub distance: f64,
+    /// Per second survived. Default 10.
+    pub time: f64,
+    /// Lower end of the speed band, m/s. Default 0.5.
+    pub speed_min: f64,
+    /// Upper end of the speed band, m/s. Default 1.8.
+    pub speed_max: f64,
+    /// Penalty per m/s outside the band. Default 100.
+    pub speed: f64,
+    /// Penalty per joule of positive muscle work. Default 0.
+    pub energy: f64,
+}
+
+impl Default for ForwardWeights {
+    fn default() -> Self {
+        ForwardWeights {
+            step: 100.0,
+            min_progress: 0.3,
+            distance: 10.0,
+            time: 10.0,
+            speed_min: 0.5,
+            speed_max: 1.8,
+            speed: 100.0,
+            energy: 0.0,
+        }
+    }
+}
+
+impl Objective {
+    /// Checks the weights; the error names the field.
+    pub fn validate(&self) -> Result<(), String> {
+        let Objective::Forward(w) = self else {
+            return Ok(());
+        };
+        let fields = [
+            ("step", w.step),
+            ("distance", w.distance),
+            ("time", w.time),
+            ("speed", w.speed),
+            ("energy", w.energy),
+            ("speed_min", w.speed_min),
+        ];
+        for (name, v) in fields {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(format!(
+                    "objective.{name}: must be finite and >= 0, got {v}"
+                ));
+            }
+        }
+        if !(w.min_progress.is_finite() && w.min_progress > 0.0) {
+            return Err(format!(
+                "objective.min_progress: must be positive, got {}",
+                w.min_progress
+            ));
+        }
+        if !(w.speed_max.is_finite() && w.speed_max >= w.speed_min) {
+            return Err(format!(
+                "objective.speed_max: must be finite and >= speed_min ({}), got {}",
+                w.speed_min, w.speed_max
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Forward-step credit of a walk: each counted strike earns `clamp(progress / min_progress, 0,
+/// 1)`, where `progress` is its ankle's forward advance over the previous counted strike (the
+/// other foot), or, for the first counted strike, its lead over the other ankle.
+pub fn forward_steps(strikes: &[HeelStrike], min_progress: f64) -> f64 {
+    let mut prev: Option<f64> = None;
+    let mut credit = 0.0;
+    for h in strikes.iter().filter(|h| h.counted) {
+        let progress = match prev {
+            Some(x) => h.x - x,
+            None => h.length,
+        };
+        credit += (progress / min_progress).clamp(0.0, 1.0);
+        prev = Some(h.x);
+    }
+    credit
+}
+
+/// The measures an objective reads.
+#[derive(Clone, Copy, Debug)]
+pub struct Measures<'a> {
+    /// Forward distance of the centre of mass, m.
+    pub distance: f64,
+    /// Counted steps.
+    pub steps: u32,
+    /// Simulated time at the end, s.
+    pub time: f64,
+    /// The walk's horizon (time limit), s.
+    pub horizon: f64,
+    /// True if it fell or diverged.
+    pub fell: bool,
+    /// Positive muscle work, J.
+    pub energy: f64,
+    /// Every heel strike.
+    pub strikes: &'a [HeelStrike],
+}
+
+/// The forward-step credit with the default (or the forward objective's) `min_progress`.
+pub fn forward_credit(objective: &Objective, strikes: &[HeelStrike]) -> f64 {
+    let min_progress = match objective {
+        Objective::Forward(w) => w.min_progress,
+        Objective::Paper => ForwardWeights::default().min_progress,
+    };
+    forward_steps(strikes, min_progress)
+}
+
+/// Forward objective's fitness of a walk (module doc).
+pub fn forward_fitness(w: &ForwardWeights, m: &Measures<'_>) -> f64 {
+    let fwd = forward_steps(m.strikes, w.min_progress);
+    let t_credit = if m.fell { m.time } else { m.horizon };
+    let speed = if m.time > 0.0 {
+        m.distance / m.time
+    } else {
+        0.0
+    };
+    let miss = if fwd >= 2.0 {
+        (w.speed_min - speed).max(0.0) + (speed - w.speed_max).max(0.0)
+    } else {
+        0.0
+    };
+    w.step * fwd + w.distance * m.distance + w.time * t_credit
+        - w.speed * miss
+        - w.energy * m.energy
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn strike(side: usize, x: f64, length: f64, counted: bool) -> HeelStrike {
+        HeelStrike {
+            time: 0.0,
+            side,
+            x,
+            y: 0.0,
+            length,
+            width: 0.1,
+            counted,
+        }
+    }
+
+    /// Stepping in place (feet landing side by side, each a little ahead of the other) earns
+    /// almost no credit; walking earns one per step.
+    #[test]
+    fn steps_in_place_earn_no_credit() {
+        let in_place = [
+            strike(0, 0.06, 0.06, true),
+            strike(1, 0.0, 0.06, true),
+            strike(0, 0.06, 0.06, true),
+            strike(1, 0.0, 0.06, true),
+        ];
+        let c = forward_steps(&in_place, 0.3);
+        assert!(c < 0.5, "{c}");
+        let walking = [
+            strike(0, 0.3, 0.3, true),
+            strike(1, 0.9, 0.6, true),
+            strike(0, 1.5, 0.6, true),
+            strike(1, 2.1, 0.6, false),
+            strike(1, 2.1, 0.6, true),
+        ];
+        assert_eq!(forward_steps(&walking, 0.3), 4.0);
+        let m = |strikes: &[HeelStrike], distance: f64| Measures {
+            distance,
+            steps: 4,
+            time: 2.0,
+            horizon: 5.0,
+            fell: true,
+            energy: 0.0,
+            strikes,
+        };
+        let w = ForwardWeights::default();
+        assert!(
+            forward_fitness(&w, &m(&walking, 2.1))
+                > forward_fitness(&w, &m(&in_place, 0.1)) + 300.0
+        );
+    }
+
+    #[test]
+    fn bad_weights_are_named() {
+        let o = Objective::Forward(ForwardWeights {
+            speed_max: 0.1,
+            ..ForwardWeights::default()
+        });
+        assert!(o.validate().unwrap_err().contains("speed_max"));
+        assert!(Objective::Paper.validate().is_ok());
+    }
+}
