@@ -14,7 +14,7 @@
 //! `best.ctl` are the same bit for bit whatever the thread or rank count, and a resumed run
 //! equals one that never stopped.
 
-use crate::runconfig::{network_position, Body, RunConfig, QUICK_TOML};
+use crate::runconfig::{network_position, Body, RunConfig, BUILTIN_DIR, QUICK_TOML, REFERENCE_CTL};
 use crate::rundir::RunDir;
 use anyhow::{anyhow, bail, Context, Result};
 use gp_core::{Batch, EvalError, Evaluation, Evaluator, Group, Termination};
@@ -80,11 +80,15 @@ pub fn run_hash(cfg: &RunConfig, fixed_ctl: Option<&str>) -> u64 {
     gp_core::checkpoint::fnv1a64(text.as_bytes())
 }
 
-/// Read the controller file `problem.fixed_from` names, if any.
-fn read_fixed_text(cfg: &RunConfig) -> Result<Option<String>> {
+/// Read the controller file `problem.fixed_from` names, if any; the built-in configuration's
+/// `reference.ctl` is the copy built into the binary.
+fn read_fixed_text(cfg: &RunConfig, builtin: bool) -> Result<Option<String>> {
     let Some(path) = &cfg.problem.fixed_from else {
         return Ok(None);
     };
+    if builtin && path == &Path::new(BUILTIN_DIR).join("reference.ctl") {
+        return Ok(Some(REFERENCE_CTL.to_string()));
+    }
     std::fs::read_to_string(path).map(Some).with_context(|| {
         format!(
             "`problem.fixed_from` = {}: cannot read the controller file",
@@ -305,10 +309,10 @@ pub fn prepare(args: &EvolveArgs) -> Result<Session> {
             QUICK_TOML,
             "built-in configs/quick.toml",
             &sets,
-            Path::new("."),
+            Path::new(BUILTIN_DIR),
         )?,
     };
-    let fixed_ctl = read_fixed_text(&config)?;
+    let fixed_ctl = read_fixed_text(&config, args.config.is_none())?;
     let problem = build_problem(&config, fixed_ctl.as_deref())?;
     let engine = fresh_engine(&config, fixed_ctl.as_deref(), &problem)?;
     let out = args

@@ -26,6 +26,14 @@ use std::path::{Path, PathBuf};
 /// The main-job default (`evobiped evolve` without `--config`): configs/quick.toml.
 pub const QUICK_TOML: &str = include_str!("../../../configs/quick.toml");
 
+/// The folder the built-in configuration's relative paths resolve against: no real folder, so
+/// its `fixed_from = "reference.ctl"` reads [`REFERENCE_CTL`], the copy built into the binary
+/// (`evobiped evolve` with no `--config` works from any directory).
+pub const BUILTIN_DIR: &str = "/built-in/configs";
+
+/// `configs/reference.ctl`, the fixed controller of the built-in configuration.
+pub const REFERENCE_CTL: &str = include_str!("../../../configs/reference.ctl");
+
 /// Oscillators (networks) of both built-in walkers: `f0` ... `f22`.
 pub const OSCILLATORS: usize = 12;
 

@@ -26,9 +26,10 @@ use crate::engine::{Batch, EvalError, Evaluation, Evaluator};
 use crate::group::{group_hash, Group};
 use crate::ops::Limits;
 use crate::primitives::Func;
-use crate::rng::{mix64, Purpose};
+use crate::rng::{mix64, stream, Purpose};
 use crate::select::{rank_key, rank_order};
 use crate::tree::{NodeKind, Tree};
+use rand::Rng;
 use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
 
@@ -59,6 +60,21 @@ pub struct MemeticConfig {
     /// trees, when one terminal in a hundred is a constant) gets a search space this way.
     /// Skipped where the wrapped tree would break the depth or node limit. Default true.
     pub affine: bool,
+    /// Gain factors tried on each tuned group before CMA-ES (affine trees only): the group's
+    /// wrapper gains all multiplied by each factor; the best (or the original) is CMA-ES's
+    /// start. A gain's useful range is unknown in advance (a tree's output scale is arbitrary)
+    /// and a feedback often works only in a narrow band of gains, so local search alone rarely
+    /// reaches it. Empty = no sweep. Default `[-8, -4, -2, -1, -0.5, 0.5, 2, 4, 8]`.
+    pub sweep: Vec<f64>,
+    /// Besides the best `groups`, this many other distinct groups drawn at random get the gain
+    /// sweep (no CMA-ES): a structure that needs another gain to work ranks low until then.
+    /// Default 0.
+    pub explore: usize,
+    /// `explore` in generation 0, whose random groups are the most varied the run will see
+    /// (`None` = `explore`). A whole first generation swept is an initialisation that calibrates
+    /// each random tree's gain. Default `None`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub explore_first: Option<usize>,
 }
 
 impl Default for MemeticConfig {
@@ -71,6 +87,9 @@ impl Default for MemeticConfig {
             min_scale: 0.5,
             max_constants: 24,
             affine: true,
+            sweep: vec![-8.0, -4.0, -2.0, -1.0, -0.5, 0.5, 2.0, 4.0, 8.0],
+            explore: 0,
+            explore_first: None,
         }
     }
 }
@@ -96,6 +115,9 @@ impl MemeticConfig {
                 format!("must be positive, got {}", self.sigma),
             ));
         }
+        if self.sweep.iter().any(|f| !f.is_finite()) {
+            return Err(("memetic.sweep", "factors must be finite".into()));
+        }
         if !(self.min_scale.is_finite() && self.min_scale > 0.0) {
             return Err((
                 "memetic.min_scale",
@@ -107,7 +129,8 @@ impl MemeticConfig {
 
     /// Walks one generation's tuning costs at most.
     pub fn evaluations_per_generation(&self) -> usize {
-        self.groups * self.generations * self.population
+        let sweep = if self.affine { self.sweep.len() } else { 0 };
+        self.groups * (sweep + self.generations * self.population) + self.explore * sweep
     }
 }
 
@@ -123,8 +146,9 @@ struct Slot {
 struct Search {
     index: usize,
     start: Group,
+    cma: bool,
     slots: Vec<Slot>,
-    es: Cmaes,
+    es: Option<Cmaes>,
     best: Option<(Group, Evaluation)>,
     best_key: f64,
 }
@@ -223,87 +247,120 @@ pub fn tune(
     horizon: Option<f64>,
     evaluator: &mut dyn Evaluator,
 ) -> Result<TuningReport, EvalError> {
-    let fitness: Vec<f64> = evaluations.iter().map(|e| e.fitness).collect();
-    let mut seen = HashSet::new();
-    let mut searches: Vec<Search> = Vec::new();
-    for i in rank_order(&fitness) {
-        let i = i as usize;
-        if searches.len() == config.groups {
-            break;
+    let mut report = TuningReport::default();
+    let chosen = choose(
+        config,
+        limits,
+        frozen,
+        population,
+        evaluations,
+        seed,
+        generation,
+    );
+    let mut searches: Vec<Search> = chosen
+        .into_iter()
+        .map(|(index, start, cma)| {
+            let key = rank_key(evaluations[index].fitness);
+            Search {
+                index,
+                start,
+                cma,
+                slots: Vec::new(),
+                es: None,
+                best: None,
+                best_key: key,
+            }
+        })
+        .collect();
+    // 1. The gain sweep: every chosen group with each wrapper gain scaled by each sweep factor.
+    if config.affine && !config.sweep.is_empty() {
+        let mut groups = Vec::new();
+        let mut owner = Vec::new();
+        for (k, s) in searches.iter().enumerate() {
+            for &f in &config.sweep {
+                groups.push(scale_gains(&s.start, frozen, f));
+                owner.push(k);
+            }
         }
-        if !rank_key(fitness[i]).is_finite() || !seen.insert(group_hash(&population[i])) {
-            continue;
+        let out = run_batch(
+            evaluator,
+            seed,
+            generation,
+            horizon,
+            &searches,
+            &owner,
+            &groups,
+            &mut report,
+        )?;
+        for ((g, e), &k) in groups.into_iter().zip(out).zip(&owner) {
+            let s = &mut searches[k];
+            if rank_key(e.fitness) > s.best_key {
+                s.best_key = rank_key(e.fitness);
+                s.best = Some((g, e));
+            }
         }
-        let start = if config.affine {
-            affine(&population[i], frozen, limits)
-        } else {
-            population[i].clone()
-        };
-        let slots = slots(&start, frozen, config.max_constants);
-        if slots.is_empty() {
+        for s in &mut searches {
+            if let Some((g, _)) = &s.best {
+                s.start = g.clone();
+            }
+        }
+    }
+    // 2. CMA-ES on the constants of the best groups, from the sweep's winner.
+    for s in searches.iter_mut().filter(|s| s.cma) {
+        s.slots = slots(&s.start, frozen, config.max_constants);
+        if s.slots.is_empty() {
             continue;
         }
         let opts = CmaesOptions {
-            seed: seed ^ mix64(generation.wrapping_mul(0x9E37_79B9) ^ mix64(i as u64)),
+            seed: seed ^ mix64(generation.wrapping_mul(0x9E37_79B9) ^ mix64(s.index as u64)),
             population: config.population,
             sigma: config.sigma,
             generations: config.generations,
         };
-        searches.push(Search {
-            index: i,
-            start,
-            es: Cmaes::with_purpose(vec![0.0; slots.len()], &opts, MEMETIC),
-            slots,
-            best: None,
-            best_key: rank_key(fitness[i]),
-        });
+        s.es = Some(Cmaes::with_purpose(
+            vec![0.0; s.slots.len()],
+            &opts,
+            MEMETIC,
+        ));
     }
-    let mut report = TuningReport::default();
     for _ in 0..config.generations {
-        let asked: Vec<Vec<Vec<f64>>> = searches.iter().map(|s| s.es.ask()).collect();
+        let mut asked: Vec<Vec<Vec<f64>>> = Vec::with_capacity(searches.len());
         let mut groups = Vec::new();
-        let mut indices = Vec::new();
-        for (s, ys) in searches.iter().zip(&asked) {
-            for y in ys {
+        let mut owner = Vec::new();
+        for (k, s) in searches.iter().enumerate() {
+            let ys = s.es.as_ref().map(Cmaes::ask).unwrap_or_default();
+            for y in &ys {
                 groups.push(decode(&s.start, &s.slots, y, config.min_scale));
-                indices.push(s.index);
+                owner.push(k);
             }
+            asked.push(ys);
         }
         if groups.is_empty() {
             break;
         }
-        let refs: Vec<&Group> = groups.iter().collect();
-        let batch = Batch {
+        let out = run_batch(
+            evaluator,
             seed,
             generation,
-            indices: &indices,
-            groups: &refs,
             horizon,
-        };
-        let out = evaluator.evaluate(&batch)?;
-        if out.len() != groups.len() {
-            return Err(EvalError(format!(
-                "memetic tuning: evaluator returned {} evaluations for {} groups",
-                out.len(),
-                groups.len()
-            )));
-        }
-        report.evaluated += out.len();
-        report.nonfinite += out.iter().filter(|e| !e.fitness.is_finite()).count();
-        let mut at = 0;
-        let mut groups = groups.into_iter();
-        for (s, ys) in searches.iter_mut().zip(&asked) {
-            let evs = &out[at..at + ys.len()];
-            at += ys.len();
-            let fs: Vec<f64> = evs.iter().map(|e| e.fitness).collect();
-            for e in evs {
-                let g = groups.next().expect("one group per candidate");
-                if rank_key(e.fitness) > s.best_key {
-                    s.best_key = rank_key(e.fitness);
-                    s.best = Some((g, e.clone()));
-                }
+            &searches,
+            &owner,
+            &groups,
+            &mut report,
+        )?;
+        let mut fits: Vec<Vec<f64>> = vec![Vec::new(); searches.len()];
+        for ((g, e), &k) in groups.into_iter().zip(out).zip(&owner) {
+            fits[k].push(e.fitness);
+            let s = &mut searches[k];
+            if rank_key(e.fitness) > s.best_key {
+                s.best_key = rank_key(e.fitness);
+                s.best = Some((g, e));
             }
-            s.es.tell(ys, &fs);
+        }
+        for ((s, ys), fs) in searches.iter_mut().zip(&asked).zip(&fits) {
+            if let Some(es) = &mut s.es {
+                es.tell(ys, fs);
+            }
         }
     }
     for s in searches {
@@ -314,6 +371,103 @@ pub fn tune(
         }
     }
     Ok(report)
+}
+
+/// The groups tuned this generation: `(index, start group, gets CMA-ES)`, the best `groups`
+/// distinct groups with something to tune first, then `explore` others drawn at random.
+fn choose(
+    config: &MemeticConfig,
+    limits: &Limits,
+    frozen: &[bool],
+    population: &[Group],
+    evaluations: &[Evaluation],
+    seed: u64,
+    generation: u64,
+) -> Vec<(usize, Group, bool)> {
+    let fitness: Vec<f64> = evaluations.iter().map(|e| e.fitness).collect();
+    let start = |i: usize| {
+        if config.affine {
+            affine(&population[i], frozen, limits)
+        } else {
+            population[i].clone()
+        }
+    };
+    let mut seen = HashSet::new();
+    let mut out = Vec::new();
+    let mut rest = Vec::new();
+    for i in rank_order(&fitness) {
+        let i = i as usize;
+        if !rank_key(fitness[i]).is_finite() || !seen.insert(group_hash(&population[i])) {
+            continue;
+        }
+        let g = start(i);
+        if slots(&g, frozen, 1).is_empty() {
+            continue;
+        }
+        if out.len() < config.groups {
+            out.push((i, g, true));
+        } else {
+            rest.push((i, g));
+        }
+    }
+    let mut rng = stream(seed, generation, 0, MEMETIC.at(1));
+    let explore = match (generation, config.explore_first) {
+        (0, Some(n)) => n,
+        _ => config.explore,
+    };
+    for _ in 0..explore.min(rest.len()) {
+        let k = rng.random_range(0..rest.len());
+        let (i, g) = rest.swap_remove(k);
+        out.push((i, g, false));
+    }
+    out
+}
+
+/// `group` with the gain `a` of every affine evolved tree multiplied by `factor`.
+fn scale_gains(group: &Group, frozen: &[bool], factor: f64) -> Group {
+    let mut g = group.clone();
+    for (k, t) in g.trees.iter_mut().enumerate() {
+        if !frozen[k] && is_affine(t) {
+            if let NodeKind::Const(a) = t.nodes()[2].kind {
+                t.set_const(2, a * factor);
+            }
+        }
+    }
+    g
+}
+
+/// Evaluate one batch of tuning candidates (`owner[j]` is the search candidate `j` belongs to).
+#[allow(clippy::too_many_arguments)]
+fn run_batch(
+    evaluator: &mut dyn Evaluator,
+    seed: u64,
+    generation: u64,
+    horizon: Option<f64>,
+    searches: &[Search],
+    owner: &[usize],
+    groups: &[Group],
+    report: &mut TuningReport,
+) -> Result<Vec<Evaluation>, EvalError> {
+    let refs: Vec<&Group> = groups.iter().collect();
+    let indices: Vec<usize> = owner.iter().map(|&k| searches[k].index).collect();
+    let batch = Batch {
+        seed,
+        generation,
+        indices: &indices,
+        groups: &refs,
+        horizon,
+    };
+    let out = evaluator.evaluate(&batch)?;
+    if out.len() != groups.len() {
+        return Err(EvalError(format!(
+            "memetic tuning: evaluator returned {} evaluations for {} groups",
+            out.len(),
+            groups.len()
+        )));
+    }
+    report.evaluated += out.len();
+    report.nonfinite += out.iter().filter(|e| !e.fitness.is_finite()).count();
+    Ok(out)
 }
 
 #[cfg(test)]
