@@ -207,15 +207,17 @@ mod tests {
             strike(1, 2.1, 0.6, true),
         ];
         assert_eq!(forward_steps(&walking, 0.3), 4.0);
-        let m = |strikes: &[HeelStrike], distance: f64| Measures {
-            distance,
-            steps: 4,
-            time: 2.0,
-            horizon: 5.0,
-            fell: true,
-            energy: 0.0,
-            strikes,
-        };
+        fn m(strikes: &[HeelStrike], distance: f64) -> Measures<'_> {
+            Measures {
+                distance,
+                steps: 4,
+                time: 2.0,
+                horizon: 5.0,
+                fell: true,
+                energy: 0.0,
+                strikes,
+            }
+        }
         let w = ForwardWeights::default();
         assert!(
             forward_fitness(&w, &m(&walking, 2.1))

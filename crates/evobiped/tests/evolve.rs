@@ -343,8 +343,15 @@ fn builtin_default_is_quick_toml() {
     ]));
     let resolved: toml::Table = toml::from_str(&read(&out.join("config.toml"))).unwrap();
     let quick: toml::Table = toml::from_str(&read(&configs().join("quick.toml"))).unwrap();
-    assert_eq!(resolved["gp"]["max_depth"], quick["gp"]["max_depth"]);
+    assert_eq!(resolved["gp"]["selection"], quick["gp"]["selection"]);
     assert_eq!(resolved["problem"]["body"], quick["problem"]["body"]);
+    assert_eq!(resolved["problem"]["evolve"], quick["problem"]["evolve"]);
+    // The built-in config's fixed networks are the built-in copy of configs/reference.ctl (the
+    // run starts in any directory), kept in the run folder for --resume.
+    assert_eq!(
+        read(&out.join("fixed.ctl")),
+        read(&configs().join("reference.ctl"))
+    );
     assert_eq!(resolved["gp"]["population_size"].as_integer(), Some(4));
     assert_eq!(read(&out.join("stats.jsonl")).lines().count(), 1);
 }

@@ -41,7 +41,7 @@ pub const MEMETIC: Purpose = Purpose(8 << 32);
 #[serde(deny_unknown_fields, default)]
 pub struct MemeticConfig {
     /// Groups tuned per generation: the best this many distinct groups that have at least one
-    /// constant in an evolved position. Default 2.
+    /// constant in an evolved position (0 with `explore` 0: no tuning). Default 2.
     pub groups: usize,
     /// CMA-ES generations per tuned group. Default 4.
     pub generations: usize,
@@ -97,9 +97,6 @@ impl Default for MemeticConfig {
 impl MemeticConfig {
     /// Checks the settings; the error names the field (below `memetic.`) and the problem.
     pub fn validate(&self) -> Result<(), (&'static str, String)> {
-        if self.groups == 0 {
-            return Err(("memetic.groups", "must be >= 1".into()));
-        }
         if self.generations == 0 {
             return Err(("memetic.generations", "must be >= 1".into()));
         }

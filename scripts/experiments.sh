@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# The evolution experiments of experiments/README.md (issue 13: waist-only planar and 3D, the
+# README's main job, and each search mechanism switched off), each a run folder
+# experiments/<name>/seed<N>/. Resumable: a finished run is skipped, an interrupted one is
+# continued with --resume (bit-identical to an uninterrupted run), so a session that ends
+# mid-way loses nothing. Two runs go at a time, each on one thread (results do not depend on the
+# thread count). Then scripts/experiments_table.py writes the tables.
+#
+#   bash scripts/experiments.sh            # everything
+#   bash scripts/experiments.sh waist-only # only the runs whose name starts with this
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cargo build --release -p evobiped >/dev/null
+# A copy, so that rebuilding the project while the experiments run cannot touch their binary.
+B=target/experiments/evobiped
+mkdir -p target/experiments
+cp target/release/evobiped "$B.new" && mv "$B.new" "$B"
+JOBS=${JOBS:-2}
+FILTER=${1:-}
+
+# name | config | seeds | extra --set overrides (the mechanism switched off)
+RUNS=(
+  "waist-only|configs/waist-only.toml|1 2 3 4 5|"
+  "waist-only-3d|configs/waist-only-3d.toml|1 2 3 4 5|"
+  "quick|configs/quick.toml|1|"
+  "off-trunk-terminals|configs/waist-only.toml|1 2 3|problem.trunk_terminals=false"
+  "off-memetic|configs/waist-only.toml|1 2 3|gp.generations=40 gp.memetic.groups=0 gp.memetic.explore=0 gp.memetic.explore_first=0"
+  "off-gain-sweep|configs/waist-only.toml|1 2 3|gp.generations=38 gp.memetic.sweep=[] gp.memetic.explore=0 gp.memetic.explore_first=0"
+  "off-forward-objective|configs/waist-only.toml|1 2 3|walk.objective={kind=\"paper\"}"
+  "off-horizon|configs/waist-only.toml|1 2 3|problem.horizon.start=20"
+)
+
+one() {
+  local name=$1 cfg=$2 seed=$3 sets=$4
+  local out=experiments/$name/seed$seed
+  if [ -f "$out/run.json" ] && grep -q '"result"' "$out/run.json"; then
+    echo "$out: done"
+    return
+  fi
+  local args=()
+  for s in $sets; do args+=(--set "$s"); done
+  if [ -f "$out/checkpoint.bin" ]; then
+    echo "$out: resuming"
+    $B evolve --resume "$out" --threads 1 >"$out.log" 2>&1
+  else
+    rm -rf "$out"
+    mkdir -p "$(dirname "$out")"
+    echo "$out: starting"
+    $B evolve --config "$cfg" --seed "$seed" --out "$out" --threads 1 "${args[@]}" >"$out.log" 2>&1
+  fi
+  tail -n 1 "$out.log"
+}
+
+pids=()
+for r in "${RUNS[@]}"; do
+  IFS='|' read -r name cfg seeds sets <<<"$r"
+  case "$name" in "$FILTER"*) ;; *) continue ;; esac
+  for seed in $seeds; do
+    one "$name" "$cfg" "$seed" "$sets" &
+    pids+=($!)
+    while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do sleep 1; done
+  done
+done
+wait
+python3 scripts/experiments_table.py
