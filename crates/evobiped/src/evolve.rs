@@ -470,7 +470,8 @@ pub fn best_ctl(session: &Session) -> String {
         Body::ThreeD => "3d",
         Body::Planar => "planar",
     };
-    let header = vec![
+    let horizon = best_horizon(session);
+    let mut header = vec![
         format!("body: {body}"),
         format!(
             "best of evobiped evolve: seed {}, generation {}, fitness {}, steps {}, distance {} m",
@@ -485,15 +486,37 @@ pub fn best_ctl(session: &Session) -> String {
             run_hash(&session.config, session.fixed_ctl.as_deref())
         ),
     ];
-    walker::ctl::write_ctl(&best.group.trees, prims, &header, Some(&best_tail(session)))
+    if let Some(h) = horizon {
+        header.push(format!(
+            "scored over the run's horizon then, {h} s ([walk] seconds below); `evobiped simulate --seconds {}` walks the full time",
+            session.config.walk.seconds
+        ));
+    }
+    walker::ctl::write_ctl(
+        &best.group.trees,
+        prims,
+        &header,
+        Some(&best_tail(session, horizon)),
+    )
+}
+
+/// The growing horizon the best group was scored over, when it was shorter than `walk.seconds`.
+fn best_horizon(session: &Session) -> Option<f64> {
+    let state = session.engine.state();
+    let g = state.best.as_ref()?.generation as usize;
+    let h = state.history.get(g)?.horizon?;
+    (h < session.config.walk.seconds).then_some(h)
 }
 
 /// The parameter tail of `best.ctl`, so the file reproduces its walk without the run's
 /// configuration: the fixed controller's tail (its `[neural]`, `[muscles]`, `[initial]`
 /// tables, which configured the walker) with the run's `[walk]` in place of its own.
-fn best_tail(session: &Session) -> String {
-    let walk = walker::params::tail_toml(None, Some(&session.config.walk))
-        .expect("walk settings serialize");
+fn best_tail(session: &Session, horizon: Option<f64>) -> String {
+    let mut walk_cfg = session.config.walk.clone();
+    if let Some(h) = horizon {
+        walk_cfg.seconds = h;
+    }
+    let walk = walker::params::tail_toml(None, Some(&walk_cfg)).expect("walk settings serialize");
     let fixed_tail = session.fixed_ctl.as_deref().and_then(|text| {
         parse_fixed(&session.config, text, session.problem.walker())
             .ok()

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{configs, fails, ok, read, scratch, simulate_planar_json, smoke};
+use common::{configs, fails, ok, read, scratch, simulate_planar_json, smoke, smoke_search};
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
@@ -21,9 +21,42 @@ fn evolve(args: &[&str]) -> Output {
 
 #[test]
 fn smoke_run_writes_the_run_folder_and_is_independent_of_threads() {
-    let dir = scratch("evolve-smoke");
+    check_run_folder_and_thread_independence("evolve-smoke", &smoke());
+}
+
+/// The same with every search mechanism on: the memetic tuning's batches, the horizon and the
+/// forward objective give the same bits on 1 and 2 threads, and the new statistics are there.
+#[test]
+fn search_mechanisms_are_independent_of_threads() {
+    let dir = check_run_folder_and_thread_independence("evolve-smoke-search", &smoke_search());
+    let lines: Vec<serde_json::Value> = read(&dir.join("t1/stats.jsonl"))
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    let horizons: Vec<f64> = lines.iter().map(|l| l["horizon_s"].as_f64().unwrap()).collect();
+    assert_eq!(horizons[0], 0.3, "{horizons:?}");
+    assert!(
+        horizons.windows(2).all(|w| w[1] >= w[0]) && horizons.last() > horizons.first(),
+        "the horizon grows: {horizons:?}"
+    );
+    let mut walks = 0;
+    for l in &lines {
+        assert!(l["tuning_evaluated"].as_u64().unwrap() > 0, "{l}");
+        walks += l["evaluated"].as_u64().unwrap() + l["tuning_evaluated"].as_u64().unwrap();
+        assert_eq!(l["walks_total"].as_u64().unwrap(), walks, "walks_total counts tuning");
+        assert!(l["best_forward_steps"].is_number() && l["diverged"].is_number());
+    }
+    let run: serde_json::Value = serde_json::from_str(&read(&dir.join("t1/run.json"))).unwrap();
+    assert_eq!(run["result"]["walks_total"].as_u64().unwrap(), walks);
+    assert!(run["result"].get("walks_to_8_steps").is_some());
+}
+
+/// Two runs of `cfg` on 1 and 2 threads into `name/t1`, `name/t2`: the run folder and the same
+/// bits; returns the folder.
+fn check_run_folder_and_thread_independence(name: &str, cfg: &str) -> std::path::PathBuf {
+    let dir = scratch(name);
     let (a, b) = (dir.join("t1"), dir.join("t2"));
-    let cfg = smoke();
+    let cfg = cfg.to_string();
     ok(&evolve(&[
         "--config",
         &cfg,
@@ -94,12 +127,11 @@ fn smoke_run_writes_the_run_folder_and_is_independent_of_threads() {
     // the same fitness.
     let walked = simulate_planar_json(&a.join("best.ctl"));
     assert_eq!(walked["fitness"].as_f64().unwrap(), best);
+    dir
 }
 
 #[test]
 fn resume_after_sigkill_equals_an_uninterrupted_run() {
-    let dir = scratch("evolve-resume");
-    let cfg = smoke();
     let sets = [
         "--set",
         "gp.population_size=24",
@@ -108,6 +140,22 @@ fn resume_after_sigkill_equals_an_uninterrupted_run() {
         "--set",
         "walk.seconds=1.0",
     ];
+    check_resume_after_sigkill("evolve-resume", &smoke(), &sets);
+}
+
+/// With every search mechanism on, a resumed run restores the horizon and continues the
+/// memetic tuning exactly.
+#[test]
+fn resume_with_search_mechanisms_equals_an_uninterrupted_run() {
+    let sets = ["--set", "gp.population_size=12", "--set", "gp.generations=6"];
+    check_resume_after_sigkill("evolve-resume-search", &smoke_search(), &sets);
+}
+
+/// A run of `cfg` with `sets`, and the same run killed (SIGKILL) after two generations and
+/// resumed, end with the same bits.
+fn check_resume_after_sigkill(name: &str, cfg: &str, sets: &[&str]) {
+    let dir = scratch(name);
+    let cfg = cfg.to_string();
     let whole = dir.join("whole");
     let mut args = vec!["--config", cfg.as_str(), "--out", whole.to_str().unwrap()];
     args.extend(sets);

@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{evobiped, evolve_local, ok, read, scratch, smoke, EVOBIPED};
+use common::{evobiped, evolve_local, ok, read, scratch, smoke, smoke_search, EVOBIPED};
 use std::path::Path;
 use std::process::{Command, Output};
 
@@ -43,10 +43,21 @@ fn mpirun(args: &[&str]) -> Output {
 
 #[test]
 fn mpi_runs_equal_local_mode_for_any_rank_count() {
-    let dir = scratch("mpi-equal");
-    let cfg = smoke();
     // A few more groups than smoke.toml, so every worker gets several jobs per generation.
-    let sets = ["--set", "gp.population_size=12"];
+    check_mpi_equals_local("mpi-equal", &smoke(), &["--set", "gp.population_size=12"]);
+}
+
+/// With every search mechanism on: the memetic tuning's walks run on the workers as ordinary
+/// jobs, each job carries the horizon, and the run equals local mode bit for bit.
+#[test]
+fn search_mechanisms_under_mpi_equal_local_mode() {
+    check_mpi_equals_local("mpi-equal-search", &smoke_search(), &[]);
+}
+
+/// `cfg` with `sets` under `mpirun -np 2`, `-np 3` and MPMD gives local mode's files.
+fn check_mpi_equals_local(name: &str, cfg: &str, sets: &[&str]) {
+    let dir = scratch(name);
+    let cfg = cfg.to_string();
     let local = dir.join("local");
     evolve_local(&cfg, &local, &sets);
     let check = |run: &Path| {

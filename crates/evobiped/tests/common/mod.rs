@@ -102,3 +102,9 @@ pub fn configs() -> PathBuf {
 pub fn smoke() -> String {
     configs().join("smoke.toml").display().to_string()
 }
+
+/// Path of configs/smoke-search.toml: CI-sized, every search mechanism on (forward objective,
+/// growing horizon, memetic tuning with the gain sweep, trunk terminals).
+pub fn smoke_search() -> String {
+    configs().join("smoke-search.toml").display().to_string()
+}
