@@ -33,7 +33,10 @@ fn search_mechanisms_are_independent_of_threads() {
         .lines()
         .map(|l| serde_json::from_str(l).unwrap())
         .collect();
-    let horizons: Vec<f64> = lines.iter().map(|l| l["horizon_s"].as_f64().unwrap()).collect();
+    let horizons: Vec<f64> = lines
+        .iter()
+        .map(|l| l["horizon_s"].as_f64().unwrap())
+        .collect();
     assert_eq!(horizons[0], 0.3, "{horizons:?}");
     assert!(
         horizons.windows(2).all(|w| w[1] >= w[0]) && horizons.last() > horizons.first(),
@@ -43,7 +46,11 @@ fn search_mechanisms_are_independent_of_threads() {
     for l in &lines {
         assert!(l["tuning_evaluated"].as_u64().unwrap() > 0, "{l}");
         walks += l["evaluated"].as_u64().unwrap() + l["tuning_evaluated"].as_u64().unwrap();
-        assert_eq!(l["walks_total"].as_u64().unwrap(), walks, "walks_total counts tuning");
+        assert_eq!(
+            l["walks_total"].as_u64().unwrap(),
+            walks,
+            "walks_total counts tuning"
+        );
         assert!(l["best_forward_steps"].is_number() && l["diverged"].is_number());
     }
     let run: serde_json::Value = serde_json::from_str(&read(&dir.join("t1/run.json"))).unwrap();
@@ -147,7 +154,12 @@ fn resume_after_sigkill_equals_an_uninterrupted_run() {
 /// memetic tuning exactly.
 #[test]
 fn resume_with_search_mechanisms_equals_an_uninterrupted_run() {
-    let sets = ["--set", "gp.population_size=12", "--set", "gp.generations=6"];
+    let sets = [
+        "--set",
+        "gp.population_size=12",
+        "--set",
+        "gp.generations=6",
+    ];
     check_resume_after_sigkill("evolve-resume-search", &smoke_search(), &sets);
 }
 

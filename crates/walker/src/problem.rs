@@ -181,16 +181,22 @@ impl WalkProblem {
             _ => self.simulate_group(group, None),
         };
         let success = self.cfg.stop_after_steps > 0 && r.steps >= self.cfg.stop_after_steps;
-        let fitness = if r.diverged && self.diverged_last {
-            f64::NAN
-        } else {
-            r.fitness
-        };
+        let fitness = ranked_fitness(&r, self.diverged_last);
         let mut e = Evaluation::new(fitness).with_success(success);
         for (name, value) in scores(&r) {
             e = e.with_score(name, value);
         }
         e
+    }
+}
+
+/// The fitness the GP ranks a walk by: the walk's own, or NaN (below every number) for a walk
+/// that diverged when `diverged_last` is on, whatever the objective would have paid for it.
+pub fn ranked_fitness(r: &WalkResult, diverged_last: bool) -> f64 {
+    if r.diverged && diverged_last {
+        f64::NAN
+    } else {
+        r.fitness
     }
 }
 

@@ -178,3 +178,66 @@ fn problem_is_send_and_sync() {
     fn check<T: Send + Sync>() {}
     check::<WalkProblem>();
 }
+
+/// A diverged walk ranks below every walk that did not diverge (NaN fitness, which gp-core
+/// ranks last), however far it went before: search must not profit from a simulator artefact.
+/// With the option off, it keeps the objective's value.
+#[test]
+fn diverged_walks_rank_last() {
+    let w = Walker::planar();
+    let mut r = simulate(&w, &short(0.5), &mut ZeroFeedback, None);
+    assert!(!r.diverged && r.fitness.is_finite());
+    assert_eq!(walker::problem::ranked_fitness(&r, true), r.fitness);
+    let honest = r.fitness;
+    r.diverged = true;
+    r.fitness = 1e9;
+    let ranked = walker::problem::ranked_fitness(&r, true);
+    assert!(ranked.is_nan());
+    assert!(gp_core::select::rank_key(ranked) < gp_core::select::rank_key(-1e300));
+    assert!(gp_core::select::rank_key(ranked) < gp_core::select::rank_key(honest));
+    assert_eq!(walker::problem::ranked_fitness(&r, false), 1e9);
+    assert_eq!(
+        walker::problem::scores(&r)
+            .iter()
+            .find(|(k, _)| *k == "diverged")
+            .unwrap()
+            .1,
+        1.0
+    );
+}
+
+/// The growing horizon cuts a walk's time limit (never lengthens it), and the forward objective
+/// scores the walk by its forward-step credit, time survived and distance.
+#[test]
+fn horizon_cuts_the_walk_and_the_forward_objective_scores_it() {
+    let w = Walker::planar();
+    let prims = WalkProblem::paper_primitives(&w, (-1.0, 1.0));
+    let zero = Group::new(vec![Tree::leaf(NodeKind::Const(0.0)); prims.len()]);
+    let cfg = WalkConfig {
+        objective: biped_sim::Objective::Forward(biped_sim::ForwardWeights::default()),
+        stop_after_steps: 0,
+        ..short(1.0)
+    };
+    let p = WalkProblem::new(w.clone(), cfg.clone(), prims).unwrap();
+    let cut = p.evaluate_at(&zero, Some(0.1));
+    let whole = p.evaluate_at(&zero, None);
+    let longer = p.evaluate_at(&zero, Some(5.0));
+    assert!((cut.scores["time"] - 0.1).abs() < 1e-9, "{:?}", cut.scores);
+    assert_eq!(
+        whole, longer,
+        "a horizon beyond walk.seconds changes nothing"
+    );
+    assert!(whole.scores["time"] > 0.2, "{:?}", whole.scores);
+    // The forward objective's value, from the walk's own measures.
+    let r = simulate(&w, &cfg, &mut ZeroFeedback, None);
+    let fw = biped_sim::ForwardWeights::default();
+    let t_credit = if r.fell { r.time } else { cfg.seconds };
+    let expected_no_band =
+        fw.step * r.forward_steps + fw.distance * r.distance + fw.time * t_credit;
+    assert!(r.forward_steps <= f64::from(r.steps));
+    if r.forward_steps < 2.0 {
+        assert_eq!(r.fitness, expected_no_band);
+    }
+    assert_eq!(whole.fitness, r.fitness);
+    assert_eq!(whole.scores["forward_steps"], r.forward_steps);
+}
