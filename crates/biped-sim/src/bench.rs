@@ -1,9 +1,12 @@
-//! Speed measurement ([`bench_standing`]): the full body standing on the ground under a PD
-//! posture controller, against baselines measured in the same call.
+//! Speed measurements: [`bench_standing`], the full body standing on the ground under a PD
+//! posture controller, against baselines measured in the same call; [`bench_walk`], the walking
+//! step with zero feedback against the body step inside it, stage by stage.
 
 use crate::model::BodyModel;
 use crate::posture::PostureController;
 use crate::state::{SimConfig, SimState};
+use crate::timers::{Stage, StageTimers};
+use crate::walk::{simulate, walk_step, WalkConfig, WalkData, Walker, ZeroFeedback};
 use serde::Serialize;
 use std::time::Instant;
 
@@ -98,5 +101,73 @@ pub fn bench_standing(model: &BodyModel, steps: usize) -> BenchReport {
         ratio_to_aba: us_per_step / us_per_aba,
         stages_us,
         grf_over_weight,
+    }
+}
+
+/// Wall-clock split of a walk ([`bench_walk`]).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct WalkBenchReport {
+    /// Steps timed.
+    pub steps: usize,
+    /// Whole walking simulation (sensors, feedback, neurons, muscles, body, gait checks) per
+    /// step, untimed run, microseconds.
+    pub us_per_step_walk: f64,
+    /// The body step alone ([`crate::step`]) per step, timed inside the walk, microseconds.
+    pub us_per_body_step: f64,
+    /// Everything else per step (sensors, feedback, neurons, muscles, aid, gait), microseconds.
+    pub us_per_neuromuscular: f64,
+    /// `us_per_step_walk / us_per_body_step`.
+    pub ratio: f64,
+    /// Mean time per step of each stage in the timed runs ([`Stage::WALK_STEP`]: terminals,
+    /// feedback, neural, muscles, aid, body, gait; best of 5), microseconds (clock reads add
+    /// about 0.03 us each).
+    pub stages_us: Vec<(String, f64)>,
+}
+
+/// Times walks with zero feedback until at least `steps` steps ran: the whole simulation per
+/// step against the body step alone. Each figure is the best of 5 repetitions (the machine is
+/// shared; the minimum is the least disturbed).
+pub fn bench_walk(walker: &Walker, steps: usize) -> WalkBenchReport {
+    let cfg = WalkConfig {
+        stop_after_steps: 0,
+        ..WalkConfig::default()
+    };
+    let mut total = 0usize;
+    let mut us_walk = f64::INFINITY;
+    for _ in 0..5 {
+        let mut n = 0usize;
+        let t0 = Instant::now();
+        while n < steps.max(1) {
+            let r = simulate(walker, &cfg, &mut ZeroFeedback, None);
+            n += (r.time / cfg.dt).round() as usize;
+        }
+        us_walk = us_walk.min(t0.elapsed().as_secs_f64() * 1e6 / n as f64);
+        total = n;
+    }
+    let mut stages = [f64::INFINITY; Stage::WALK_STEP.len()];
+    for _ in 0..5 {
+        let mut t = StageTimers::default();
+        while (t.steps as usize) < steps.max(1) {
+            let mut data = WalkData::new(walker, &cfg);
+            data.timers = Some(t);
+            while walk_step(walker, &cfg, &mut data, &mut ZeroFeedback).is_running() {}
+            t = data.timers.expect("set above");
+        }
+        for (best, s) in stages.iter_mut().zip(Stage::WALK_STEP) {
+            *best = best.min(t.per_step_us_of(s));
+        }
+    }
+    let us_body = stages[5];
+    WalkBenchReport {
+        steps: total,
+        us_per_step_walk: us_walk,
+        us_per_body_step: us_body,
+        us_per_neuromuscular: us_walk - us_body,
+        ratio: us_walk / us_body,
+        stages_us: Stage::WALK_STEP
+            .iter()
+            .zip(stages)
+            .map(|(s, x)| (s.name().to_string(), x))
+            .collect(),
     }
 }

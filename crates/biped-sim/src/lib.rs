@@ -24,17 +24,20 @@
 //! - Test/baseline controller: [`PostureController`] (joint PD to the reference posture, optional
 //!   ankle COM feedback).
 //!
-//! - Walking evaluation ([`walk`]): [`Walker::default_3d`] / [`Walker::planar`] (body + the
-//!   32-muscle [`Musculature`] + the 12-oscillator [`NeuralModel`] + [`InitialPosture`]),
+//! - Walking evaluation ([`walk`]): [`Walker::default_3d`] / [`Walker::planar`] (the model:
+//!   body + the 32-muscle [`Musculature`] + the 12-oscillator [`NeuralModel`] +
+//!   [`InitialPosture`], immutable), [`WalkData`] (the data: everything a walk changes),
+//!   [`walk_step`]`(&walker, &cfg, &mut data, &mut dyn Feedback) -> StepStatus` (one control
+//!   step, the public way to step a walk yourself) and [`WalkData::result`];
 //!   [`simulate`]`(&walker, &WalkConfig, &mut dyn Feedback, Option<&mut dyn Recorder>) ->
-//!   WalkResult` (fitness, distance, steps, gait measures, typed [`EndReason`]),
-//!   [`bench_walk`]. Oscillator table in [`walk`], muscle table in [`muscle`], sensor (GP
-//!   terminal) table in [`terminals`] ([`sensor_table`]).
+//!   WalkResult` is the loop over them (fitness, distance, steps, gait measures, typed
+//!   [`EndReason`]); [`bench_walk`]. Oscillator table in [`walk`], muscle table in [`muscle`],
+//!   sensor (GP terminal) table in [`terminals`] ([`sensor_table`]).
 //!
 //! ## Pipeline (one file per stage, see [`step`])
 //! kinematics -> contact -> passive -> dynamics (ABA) -> integrate -> kinematics + sensors.
-//! A walking step wraps it: terminals (sensor vector) -> feedback -> neural -> muscle -> step
-//! -> gait checks (see [`walk`]).
+//! A walking step wraps it: sensors (the sensor vector) -> feedback -> neural -> muscles -> aid
+//! -> body step -> gait checks (see [`walk`]); both are timed with one [`Stage`] enum.
 
 pub mod bench;
 pub mod contact;
@@ -55,7 +58,7 @@ pub mod terminals;
 pub mod timers;
 pub mod walk;
 
-pub use bench::{bench_standing, BenchReport};
+pub use bench::{bench_standing, bench_walk, BenchReport, WalkBenchReport};
 pub use mjcf::{
     forward_batch_json, forward_mujoco_convention, to_mjcf, ForwardError, ForwardOptions,
 };
@@ -69,8 +72,8 @@ pub use sensors::{energy, momentum, Energy};
 pub use sim::{forward, step, Divergence, StepOutcome};
 pub use state::{ContactState, Integrator, Sensors, SimConfig, SimState};
 pub use terminals::{sensor_table, SensorInfo};
-pub use timers::StageTimers;
+pub use timers::{Stage, StageTimers};
 pub use walk::{
-    bench_walk, simulate, EndReason, FallRules, Feedback, FitnessWeights, Frame, InitialPosture,
-    Recorder, StepRules, WalkConfig, WalkResult, Walker, ZeroFeedback,
+    simulate, walk_step, EndReason, FallRules, Feedback, FitnessWeights, Frame, InitialPosture,
+    Recorder, StepRules, StepStatus, WalkConfig, WalkData, WalkResult, Walker, ZeroFeedback,
 };

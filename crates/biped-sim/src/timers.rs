@@ -1,10 +1,12 @@
-//! Opt-in per-stage timers. When `SimConfig::timers` is false no clock is read (one predictable
-//! branch per stage).
+//! Opt-in per-stage timers, one [`Stage`] enum for the stages of the body step
+//! ([`crate::step`]) and of the walking step ([`crate::walk::walk_step`]). When timing is off no
+//! clock is read (one predictable branch per stage).
 
 use serde::Serialize;
 use std::time::Instant;
 
-/// The stages of a step, for timing.
+/// The stages of a step, for timing: the body step's (`Kinematics` .. `Sensors`) and the walk
+/// step's (`Terminals` .. `Gait`, with `Body` the whole body step).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Stage {
     /// kinematics.rs
@@ -19,6 +21,63 @@ pub enum Stage {
     Integrate,
     /// sensors.rs (including the post-step kinematics)
     Sensors,
+    /// Walk: the sensor vector (terminals.rs).
+    Terminals,
+    /// Walk: the feedback networks.
+    Feedback,
+    /// Walk: the oscillators (neural.rs).
+    Neural,
+    /// Walk: the muscles (muscle.rs).
+    Muscles,
+    /// Walk: the balance aid (`Assist`).
+    Aid,
+    /// Walk: the whole body step (sim.rs).
+    Body,
+    /// Walk: heel strikes, fall and stop rules.
+    Gait,
+}
+
+impl Stage {
+    /// Number of stages.
+    pub const COUNT: usize = 13;
+    /// The body step's stages, in order.
+    pub const BODY_STEP: [Stage; 6] = [
+        Stage::Kinematics,
+        Stage::Contact,
+        Stage::Passive,
+        Stage::Dynamics,
+        Stage::Integrate,
+        Stage::Sensors,
+    ];
+    /// The walking step's stages, in order.
+    pub const WALK_STEP: [Stage; 7] = [
+        Stage::Terminals,
+        Stage::Feedback,
+        Stage::Neural,
+        Stage::Muscles,
+        Stage::Aid,
+        Stage::Body,
+        Stage::Gait,
+    ];
+
+    /// Name in reports (snake case).
+    pub fn name(self) -> &'static str {
+        match self {
+            Stage::Kinematics => "kinematics",
+            Stage::Contact => "contact",
+            Stage::Passive => "passive",
+            Stage::Dynamics => "dynamics",
+            Stage::Integrate => "integrate",
+            Stage::Sensors => "sensors",
+            Stage::Terminals => "terminals",
+            Stage::Feedback => "feedback",
+            Stage::Neural => "neural",
+            Stage::Muscles => "muscles",
+            Stage::Aid => "aid",
+            Stage::Body => "body",
+            Stage::Gait => "gait",
+        }
+    }
 }
 
 /// Accumulated wall-clock time per stage over `steps` steps.
@@ -26,18 +85,11 @@ pub enum Stage {
 pub struct StageTimers {
     /// Steps timed.
     pub steps: u64,
-    /// Total time in kinematics, s.
-    pub kinematics: f64,
-    /// Total time in contact, s.
-    pub contact: f64,
-    /// Total time in passive, s.
-    pub passive: f64,
-    /// Total time in dynamics (ABA), s.
-    pub dynamics: f64,
-    /// Total time in integrate, s.
-    pub integrate: f64,
-    /// Total time in sensors (post-step kinematics and outputs), s.
-    pub sensors: f64,
+    /// Total time per stage, s, indexed by `Stage as usize`.
+    total: [f64; Stage::COUNT],
+    /// The clock at the last [`StageTimers::lap`] (or [`StageTimers::begin_step`]).
+    #[serde(skip)]
+    last: Option<Instant>,
 }
 
 impl StageTimers {
@@ -55,32 +107,40 @@ impl StageTimers {
     #[inline(always)]
     pub fn stop(&mut self, stage: Stage, t0: Option<Instant>) {
         if let Some(t0) = t0 {
-            let dt = t0.elapsed().as_secs_f64();
-            *self.slot(stage) += dt;
+            self.total[stage as usize] += t0.elapsed().as_secs_f64();
         }
     }
 
-    fn slot(&mut self, stage: Stage) -> &mut f64 {
-        match stage {
-            Stage::Kinematics => &mut self.kinematics,
-            Stage::Contact => &mut self.contact,
-            Stage::Passive => &mut self.passive,
-            Stage::Dynamics => &mut self.dynamics,
-            Stage::Integrate => &mut self.integrate,
-            Stage::Sensors => &mut self.sensors,
-        }
+    /// Counts a step and starts its clock (for stages timed back to back with
+    /// [`StageTimers::lap`]).
+    #[inline(always)]
+    pub fn begin_step(&mut self) {
+        self.last = Some(Instant::now());
+        self.steps += 1;
     }
 
-    /// Mean time per step of each stage, microseconds, in [`Stage`] order.
+    /// Adds the time since the last lap to `stage`: one clock read per stage boundary.
+    #[inline(always)]
+    pub fn lap(&mut self, stage: Stage) {
+        let now = Instant::now();
+        if let Some(last) = self.last {
+            self.total[stage as usize] += (now - last).as_secs_f64();
+        }
+        self.last = Some(now);
+    }
+
+    /// Total time in `stage`, s.
+    pub fn total(&self, stage: Stage) -> f64 {
+        self.total[stage as usize]
+    }
+
+    /// Mean time per step of `stage`, microseconds.
+    pub fn per_step_us_of(&self, stage: Stage) -> f64 {
+        self.total(stage) * 1e6 / self.steps.max(1) as f64
+    }
+
+    /// Mean time per step of each body-step stage, microseconds, in [`Stage::BODY_STEP`] order.
     pub fn per_step_us(&self) -> [(&'static str, f64); 6] {
-        let n = self.steps.max(1) as f64 / 1e6;
-        [
-            ("kinematics", self.kinematics / n),
-            ("contact", self.contact / n),
-            ("passive", self.passive / n),
-            ("dynamics", self.dynamics / n),
-            ("integrate", self.integrate / n),
-            ("sensors", self.sensors / n),
-        ]
+        Stage::BODY_STEP.map(|s| (s.name(), self.per_step_us_of(s)))
     }
 }

@@ -217,7 +217,11 @@ fn simulation_is_deterministic_and_timers_are_opt_in() {
     assert_eq!(a.qvel, b.qvel);
     assert_eq!(a.timers, StageTimers::default());
     assert_eq!(b.timers.steps, 400);
-    assert!(b.timers.dynamics > 0.0 && b.timers.contact > 0.0 && b.timers.sensors > 0.0);
+    assert!(
+        b.timers.total(Stage::Dynamics) > 0.0
+            && b.timers.total(Stage::Contact) > 0.0
+            && b.timers.total(Stage::Sensors) > 0.0
+    );
 }
 
 #[test]

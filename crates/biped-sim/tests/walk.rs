@@ -39,7 +39,7 @@ fn index(w: &Walker, name: &str) -> usize {
 fn zero_feedback_falls_and_scores_low() {
     for w in [Walker::default_3d(), Walker::planar()] {
         let r = simulate(&w, &WalkConfig::default(), &mut ZeroFeedback, None);
-        assert!(r.fell, "{}: {:?}", w.body.name, r.end);
+        assert!(r.fell, "{}: {:?}", w.body().name, r.end);
         assert_eq!(r.steps, 0, "{:?}", r.heel_strikes);
         assert!(r.time < 3.0, "fell late: {}", r.time);
         assert_eq!(r.time_to_fall, Some(r.time));
@@ -507,9 +507,9 @@ fn each_muscle_turns_its_joints_the_way_its_moment_arms_say() {
 #[test]
 fn planar_walker_drops_the_lateral_spans() {
     let w = Walker::planar();
-    let m = &w.muscles.muscles[w.muscles.index("gluteus_med_r").unwrap()];
+    let m = &w.muscles().muscles[w.muscles().index("gluteus_med_r").unwrap()];
     assert!(m.spans.iter().all(|s| s.index.is_none()));
-    let m = &w.muscles.muscles[w.muscles.index("tibialis_ant_r").unwrap()];
+    let m = &w.muscles().muscles[w.muscles().index("tibialis_ant_r").unwrap()];
     assert_eq!(m.spans.iter().filter(|s| s.index.is_some()).count(), 1);
     let s = first_frame(&w);
     for n in ["ax_r", "r7x", "r7z", "r2x", "gy", "dgy"] {
@@ -758,11 +758,11 @@ fn steps_are_counted_on_a_scripted_gait_with_real_contact_detection() {
 #[test]
 fn initial_posture_puts_both_flat_feet_at_the_ground() {
     for w in [Walker::default_3d(), Walker::planar()] {
-        let mut st = SimState::new(&w.body);
+        let mut st = SimState::new(w.body());
         w.initial_state(&mut st);
         let mut low = [f64::INFINITY; 2];
         let mut high = [f64::NEG_INFINITY; 2];
-        for (c, p) in st.contacts.iter().zip(&w.body.contact_points) {
+        for (c, p) in st.contacts.iter().zip(&w.body().contact_points) {
             let side = match p.side {
                 Some(Side::Right) => 0,
                 _ => 1,
@@ -792,14 +792,18 @@ fn initial_posture_puts_both_flat_feet_at_the_ground() {
 #[test]
 fn initial_speeds_set_the_centre_of_mass_velocity() {
     for planar in [false, true] {
-        let mut w = if planar {
+        let w = if planar {
             Walker::planar()
         } else {
             Walker::default_3d()
         };
-        w.initial.forward_speed = 1.1;
-        w.initial.lateral_speed = -0.2;
-        let mut st = SimState::new(&w.body);
+        let initial = InitialPosture {
+            forward_speed: 1.1,
+            lateral_speed: -0.2,
+            ..w.initial().clone()
+        };
+        let w = w.with_initial(initial).unwrap();
+        let mut st = SimState::new(w.body());
         w.initial_state(&mut st);
         let v = st.sensors.com_velocity;
         assert!((v.x - 1.1).abs() < 1e-12, "{v}");
@@ -808,7 +812,7 @@ fn initial_speeds_set_the_centre_of_mass_velocity() {
         assert!((v.y - vy).abs() < 1e-12, "{v}");
         assert!(v.z.abs() < 1e-12, "{v}");
     }
-    let mut w = Walker::default_3d();
-    w.initial.lateral_speed = f64::NAN;
-    assert!(Walker::new(w.body, w.muscles, w.neural, w.initial).is_err());
+    let (body, muscles, neural, mut initial) = Walker::default_3d().into_parts();
+    initial.lateral_speed = f64::NAN;
+    assert!(Walker::new(body, muscles, neural, initial).is_err());
 }

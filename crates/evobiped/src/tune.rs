@@ -223,7 +223,7 @@ pub fn run(args: TuneArgs) -> Result<()> {
     // scores the worse of its two walks: the controller must walk in both.
     let planar = match args.also_planar {
         true => Some(
-            Walker::with_body(base.body.to_planar())
+            Walker::with_body(base.body().to_planar())
                 .map_err(|e| anyhow::anyhow!("--also-planar: building the planar walker: {e}"))?,
         ),
         false => None,

@@ -74,11 +74,11 @@ pub fn apply_params(
         }
     }
     let neural =
-        section(&user, "neural", &walker.neural).map_err(|m| fail(section_line("neural"), m))?;
-    let muscles =
-        section(&user, "muscles", &walker.muscles).map_err(|m| fail(section_line("muscles"), m))?;
-    let initial =
-        section(&user, "initial", &walker.initial).map_err(|m| fail(section_line("initial"), m))?;
+        section(&user, "neural", walker.neural()).map_err(|m| fail(section_line("neural"), m))?;
+    let muscles = section(&user, "muscles", walker.muscles())
+        .map_err(|m| fail(section_line("muscles"), m))?;
+    let initial = section(&user, "initial", walker.initial())
+        .map_err(|m| fail(section_line("initial"), m))?;
     let new_cfg = section(&user, "walk", cfg).map_err(|m| fail(section_line("walk"), m))?;
     new_cfg
         .validate()
@@ -88,7 +88,7 @@ pub fn apply_params(
         .find(|k| user.contains_key(**k));
     let new_walker = match changed_walker {
         // Rebuilt, so the new parts are checked together (network size, muscle neurons).
-        Some(first) => Walker::new(walker.body.clone(), muscles, neural, initial)
+        Some(first) => Walker::new(walker.body().clone(), muscles, neural, initial)
             .map_err(|e| fail(section_line(first), e))?,
         None => walker.clone(),
     };

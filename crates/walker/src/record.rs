@@ -55,7 +55,7 @@ impl CsvRecorder {
     fn header(&mut self, frame: &Frame<'_>) {
         let w = frame.walker;
         let mut cols = vec!["time [s]".to_string()];
-        for d in &w.body.dofs {
+        for d in &w.body().dofs {
             let unit = match d.kind {
                 DofKind::Hinge => "rad",
                 DofKind::Slide => "m",
@@ -68,12 +68,12 @@ impl CsvRecorder {
                 cols.push(format!("{p}_{a} [m]"));
             }
         }
-        for seg in &w.body.segments {
+        for seg in &w.body().segments {
             for a in ["roll", "pitch", "yaw"] {
                 cols.push(format!("{}_{a} [rad]", seg.name));
             }
         }
-        for m in &w.muscles.muscles {
+        for m in &w.muscles().muscles {
             cols.push(format!("act_{} [0-1]", m.name));
         }
         self.text.push_str(&cols.join(","));
@@ -161,8 +161,8 @@ impl Recorder for SvgRecorder {
     }
 
     fn record(&mut self, frame: &Frame<'_>) {
-        self.planar = frame.walker.body.root == RootKind::Planar;
+        self.planar = frame.walker.body().root == RootKind::Planar;
         self.poses
-            .push(Pose::capture(&frame.walker.body, frame.state, frame.time));
+            .push(Pose::capture(frame.walker.body(), frame.state, frame.time));
     }
 }

@@ -49,10 +49,10 @@ fn keys_given_override_and_the_rest_keep_their_values() {
     assert_eq!(cfg.fitness.distance, d.fitness.distance);
     assert_eq!(cfg.stop_after_steps, d.stop_after_steps);
     let base = Walker::default_3d();
-    assert_eq!(w.neural.sigmoid.gain, 2.0);
-    assert_eq!(w.neural.sigmoid.range, base.neural.sigmoid.range);
-    assert_eq!(w.neural.oscillators, base.neural.oscillators);
-    assert_eq!(w.muscles, base.muscles);
+    assert_eq!(w.neural().sigmoid.gain, 2.0);
+    assert_eq!(w.neural().sigmoid.range, base.neural().sigmoid.range);
+    assert_eq!(w.neural().oscillators, base.neural().oscillators);
+    assert_eq!(w.muscles(), base.muscles());
 }
 
 #[test]
@@ -99,7 +99,7 @@ fn the_written_tail_reads_back_to_the_same_parameters() {
         ..WalkConfig::default()
     };
     cfg.fitness.distance = 0.1 + 0.2; // Not exactly representable in short decimal.
-    let mut neural = w.neural.clone();
+    let mut neural = w.neural().clone();
     neural.oscillators[3].tau = 0.041;
     let tail = tail_toml(Some(&neural), Some(&cfg)).unwrap();
     assert!(tail.contains("[walk.fitness]"), "{tail}");
@@ -110,7 +110,7 @@ fn the_written_tail_reads_back_to_the_same_parameters() {
     let mut read = WalkConfig::default();
     let w2 = apply_params(c.params.as_ref().unwrap(), "rt.ctl", &w, &mut read).unwrap();
     assert_eq!(read, cfg);
-    assert_eq!(w2.neural, neural);
+    assert_eq!(w2.neural(), &neural);
     // The walk alone, as `evobiped evolve` writes it into best.ctl.
     let tail = tail_toml(None, Some(&cfg)).unwrap();
     assert!(!tail.contains("[neural"), "{tail}");

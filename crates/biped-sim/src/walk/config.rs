@@ -1,0 +1,220 @@
+//! The walk's settings ([`WalkConfig`]) and their parts: fitness weights, fall and step rules,
+//! and the tuning-only balance aid ([`Assist`], a stage of its own in [`super::walk_step`]).
+
+use crate::model::{BodyModel, RootKind};
+use crate::state::SimState;
+use serde::{Deserialize, Serialize};
+
+/// Fitness weights: `F = distance * distance_m + steps * steps + time * time_s - energy *
+/// energy_j`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct FitnessWeights {
+    /// Per metre of walking distance. Default 10 (the paper's Table 2).
+    pub distance: f64,
+    /// Per counted step. Default 100 (Table 2).
+    pub steps: f64,
+    /// Per second simulated before the end. Default 0.
+    pub time: f64,
+    /// Penalty per joule of positive muscle work. Default 0.
+    pub energy: f64,
+}
+
+impl Default for FitnessWeights {
+    fn default() -> Self {
+        FitnessWeights {
+            distance: 10.0,
+            steps: 100.0,
+            time: 0.0,
+            energy: 0.0,
+        }
+    }
+}
+
+/// When the walker has fallen (each rule can be switched off with a non-finite value or false).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct FallRules {
+    /// Pelvis frame origin (mid-hip) below this height, m. Default 0.65 (about 70 % of the
+    /// standing 0.92 m).
+    pub min_pelvis_height: f64,
+    /// Upper-torso axis more than this from the vertical, rad. Default 1.0 (57 deg).
+    pub max_trunk_tilt: f64,
+    /// A segment other than a foot (its origin or distal end) at or below the ground. Default
+    /// true.
+    pub non_foot_contact: bool,
+}
+
+impl Default for FallRules {
+    fn default() -> Self {
+        FallRules {
+            min_pelvis_height: 0.65,
+            max_trunk_tilt: 1.0,
+            non_foot_contact: true,
+        }
+    }
+}
+
+/// What counts as a step (a heel strike).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct StepRules {
+    /// A touchdown counts only after the foot was off the ground this long, s. Default 0.1
+    /// (filters contact chatter).
+    pub min_air_time: f64,
+    /// The landing foot (ankle) must be at least this far ahead of the other foot, m. Default
+    /// 0.05 (stepping in place does not count).
+    pub min_step_length: f64,
+    /// A step is confirmed only if no fall follows within this time, s; strikes in the last
+    /// `confirm_time` before a fall do not count (a foot hitting the ground while the body
+    /// collapses is not a step), and the stop rule waits for confirmation. Default 0.2.
+    pub confirm_time: f64,
+}
+
+impl Default for StepRules {
+    fn default() -> Self {
+        StepRules {
+            min_air_time: 0.1,
+            min_step_length: 0.05,
+            confirm_time: 0.2,
+        }
+    }
+}
+
+/// Walking-evaluation settings.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct WalkConfig {
+    /// Time limit, s. Default 20.
+    pub seconds: f64,
+    /// Stop after this many counted steps (the paper's termination criterion); 0 = never.
+    /// Default 8.
+    pub stop_after_steps: u32,
+    /// Fitness weights.
+    pub fitness: FitnessWeights,
+    /// Fall rules.
+    pub fall: FallRules,
+    /// Step detection.
+    pub steps: StepRules,
+    /// Time step of body, neurons and muscles, s. Default 0.0005 (the paper's).
+    pub dt: f64,
+    /// A balance aid for tuning curricula; off (all zero) by default. A walk with it on is not
+    /// an unaided walk.
+    pub assist: Assist,
+}
+
+/// A balance aid for tuning curricula ("a hand on the pelvis"): a torque on the root segment
+/// about the world's forward (x) and vertical (z) axes, `-roll * phi - roll_damping * w_x` and
+/// `-yaw * psi - yaw_damping * w_z`, with `phi`, `psi` the pelvis roll and yaw (the sensors'
+/// `r1x`, `r1z`) and `w` its angular velocity in the world. Tuning a 3D controller first with the
+/// aid and then with less of it, down to none, lets the search find lateral balance a step at a
+/// time. Only the 3D (free-root) body has these rotations; the planar body ignores it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Assist {
+    /// Roll stiffness, N m/rad.
+    pub roll: f64,
+    /// Roll damping, N m s/rad.
+    pub roll_damping: f64,
+    /// Yaw stiffness, N m/rad.
+    pub yaw: f64,
+    /// Yaw damping, N m s/rad.
+    pub yaw_damping: f64,
+}
+
+impl Assist {
+    /// Whether the aid does anything.
+    pub fn is_on(&self) -> bool {
+        *self != Assist::default()
+    }
+
+    /// Adds the aid's generalized forces to `tau` (free root only: its angular DOFs 3..6 are in
+    /// the root frame).
+    pub(crate) fn apply(&self, body: &BodyModel, st: &SimState, tau: &mut [f64]) {
+        if !self.is_on() || body.root != RootKind::Free {
+            return;
+        }
+        let ang = st.sensors.segment_angle[0];
+        let w = st.sensors.segment_angular_velocity[0];
+        let world = nalgebra::Vector3::new(
+            -self.roll * ang.x - self.roll_damping * w.x,
+            0.0,
+            -self.yaw * ang.z - self.yaw_damping * w.z,
+        );
+        let local = st.xrot[0].transpose() * world;
+        for k in 0..3 {
+            tau[3 + k] += local[k];
+        }
+    }
+}
+
+impl Default for WalkConfig {
+    fn default() -> Self {
+        WalkConfig {
+            seconds: 20.0,
+            stop_after_steps: 8,
+            fitness: FitnessWeights::default(),
+            fall: FallRules::default(),
+            steps: StepRules::default(),
+            dt: 0.0005,
+            assist: Assist::default(),
+        }
+    }
+}
+
+impl WalkConfig {
+    /// Checks the settings; the error names the field.
+    pub fn validate(&self) -> Result<(), String> {
+        if !(self.seconds.is_finite() && self.seconds > 0.0) {
+            return Err(format!("seconds: must be positive, got {}", self.seconds));
+        }
+        if !(self.dt.is_finite() && self.dt > 0.0 && self.dt <= 0.01) {
+            return Err(format!("dt: must be in (0, 0.01] s, got {}", self.dt));
+        }
+        let f = &self.fitness;
+        for (n, v) in [
+            ("distance", f.distance),
+            ("steps", f.steps),
+            ("time", f.time),
+            ("energy", f.energy),
+        ] {
+            if !v.is_finite() {
+                return Err(format!("fitness.{n}: must be finite, got {v}"));
+            }
+        }
+        if self.fall.min_pelvis_height.is_nan() || self.fall.max_trunk_tilt.is_nan() {
+            return Err("fall: min_pelvis_height and max_trunk_tilt must not be NaN".into());
+        }
+        let a = &self.assist;
+        for (n, v) in [
+            ("roll", a.roll),
+            ("roll_damping", a.roll_damping),
+            ("yaw", a.yaw),
+            ("yaw_damping", a.yaw_damping),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(format!("assist.{n}: must be a number >= 0, got {v}"));
+            }
+        }
+        let s = &self.steps;
+        if !(s.min_air_time.is_finite() && s.min_air_time >= 0.0) {
+            return Err(format!(
+                "steps.min_air_time: must be >= 0, got {}",
+                s.min_air_time
+            ));
+        }
+        if !(s.confirm_time.is_finite() && s.confirm_time >= 0.0) {
+            return Err(format!(
+                "steps.confirm_time: must be >= 0, got {}",
+                s.confirm_time
+            ));
+        }
+        if !s.min_step_length.is_finite() {
+            return Err(format!(
+                "steps.min_step_length: must be finite, got {}",
+                s.min_step_length
+            ));
+        }
+        Ok(())
+    }
+}

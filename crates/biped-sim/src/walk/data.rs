@@ -1,0 +1,137 @@
+//! [`WalkData`], the walk's mutable state (MuJoCo's `mjData` beside the [`Walker`] model):
+//! everything that changes during one walk, allocated once in [`WalkData::new`]. Each field says
+//! its unit and which stage of [`super::walk_step`] writes it.
+
+use super::gait::{HeelStrike, StepCounter};
+use super::{EndReason, WalkConfig, Walker};
+use crate::muscle::MuscleState;
+use crate::neural::NeuralState;
+use crate::state::{SimConfig, SimState};
+use crate::terminals::NUM_SENSORS;
+use crate::timers::StageTimers;
+
+/// Everything that changes during a walk. Create with [`WalkData::new`], advance with
+/// [`super::walk_step`], read the outcome with [`WalkData::result`].
+#[derive(Clone, Debug)]
+pub struct WalkData {
+    /// The body state (written by the body stage); starts in the walker's initial posture.
+    pub state: SimState,
+    /// The oscillators' neuron states and outputs `y` (written by the neural stage).
+    pub neurons: NeuralState,
+    /// Muscle activations, forces and positive work, J (written by the muscle stage).
+    pub muscles: MuscleState,
+    /// The sensor vector, ordered as [`Walker::sensor_names`] (written by the sensor stage).
+    pub sensors: Vec<f64>,
+    /// The flexor feedback `f_{2k}` of each oscillator (written by the feedback stage).
+    pub feedback: Vec<f64>,
+    /// Generalized forces given to the body, N / N m, length `nv` (written by the muscle and
+    /// aid stages).
+    pub tau: Vec<f64>,
+    /// Per-stage wall-clock time (written by every stage when `Some`; `None`, the default,
+    /// reads no clock).
+    pub timers: Option<StageTimers>,
+    /// Control steps taken (0.5 ms each by default).
+    pub(crate) steps_taken: u64,
+    /// The time limit in control steps (`seconds / dt`, rounded).
+    pub(crate) step_limit: u64,
+    /// Heel strikes and counted steps (written by the gait stage).
+    pub(crate) counter: StepCounter,
+    /// Every heel strike so far (written by the gait stage).
+    pub(crate) strikes: Vec<HeelStrike>,
+    /// Centre-of-mass x at the start, m.
+    pub(crate) x0: f64,
+    /// Centre-of-mass x after the last step that did not diverge, m (written by the body stage).
+    pub(crate) last_good_x: f64,
+    /// Time of the fall, s (written by the gait stage).
+    pub(crate) fall_time: Option<f64>,
+    /// Why the walk ended; `None` while it runs.
+    pub(crate) end: Option<EndReason>,
+    /// False if the walk never started (an invalid configuration): nothing is recorded.
+    pub(crate) started: bool,
+    /// Recorder bookkeeping: time of the next frame due and of the last frame recorded, s.
+    pub(crate) next_frame: f64,
+    pub(crate) last_frame: f64,
+}
+
+impl WalkData {
+    /// A walk of `walker` under `cfg`, at its start: the body in the initial posture, neurons
+    /// and muscles at rest. An invalid `cfg` gives a walk that has already ended as diverged
+    /// (its first [`super::walk_step`] reports that).
+    pub fn new(walker: &Walker, cfg: &WalkConfig) -> WalkData {
+        let body = walker.body();
+        let mut state = SimState::with_config(
+            body,
+            SimConfig {
+                dt: cfg.dt,
+                ..SimConfig::default()
+            },
+        );
+        let neurons = NeuralState::new(walker.neural());
+        let muscles = MuscleState::new(walker.muscles(), body);
+        let invalid = cfg
+            .validate()
+            .err()
+            .map(|e| EndReason::Diverged(format!("invalid config: {e}")));
+        let started = invalid.is_none();
+        if started {
+            walker.initial_state(&mut state);
+        }
+        let x0 = state.sensors.com.x;
+        let counter = StepCounter::new(cfg.steps.clone(), state.sensors.foot_contact, 0.0);
+        WalkData {
+            neurons,
+            muscles,
+            sensors: vec![0.0; NUM_SENSORS],
+            feedback: vec![0.0; walker.num_oscillators()],
+            tau: vec![0.0; body.nv()],
+            timers: None,
+            steps_taken: 0,
+            step_limit: if started {
+                (cfg.seconds / cfg.dt).round() as u64
+            } else {
+                0
+            },
+            counter,
+            strikes: Vec::with_capacity(64),
+            x0,
+            last_good_x: x0,
+            fall_time: None,
+            end: invalid,
+            started,
+            next_frame: 0.0,
+            last_frame: f64::NEG_INFINITY,
+            state,
+        }
+    }
+
+    /// Simulated time, s.
+    pub fn time(&self) -> f64 {
+        self.state.time
+    }
+
+    /// Why the walk ended, or `None` while it runs.
+    pub fn end(&self) -> Option<&EndReason> {
+        self.end.as_ref()
+    }
+
+    /// Counted steps so far (before the confirmation a fall can take back).
+    pub fn steps(&self) -> u32 {
+        self.counter.steps
+    }
+
+    /// Every heel strike so far, counted or not.
+    pub fn heel_strikes(&self) -> &[HeelStrike] {
+        &self.strikes
+    }
+
+    /// Forward (x) displacement of the centre of mass from the start to the last step that did
+    /// not diverge, m.
+    pub fn distance(&self) -> f64 {
+        self.last_good_x - self.x0
+    }
+
+    /// Control steps taken so far.
+    pub fn steps_taken(&self) -> u64 {
+        self.steps_taken
+    }
+}

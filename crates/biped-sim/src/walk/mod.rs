@@ -1,0 +1,243 @@
+//! The walking evaluation: the body ([`BodyModel`]) driven by 32 Hill muscles
+//! ([`Musculature`]) whose excitations are the outputs of a 12-oscillator Matsuoka network
+//! ([`NeuralModel`]) fed back by 12 feedback networks ([`Feedback`]) reading the sensor vector
+//! ([`crate::terminals`]); [`simulate`] runs it from a documented initial posture until a fall,
+//! a time limit or the paper's termination rule, and scores it ([`WalkResult`]).
+//!
+//! ## The model, the data, one step
+//! A walk is a [`Walker`] (the model: immutable, shared by every walk), a [`WalkData`] (the
+//! data: everything that changes during one walk, allocated once) and [`walk_step`], which
+//! advances the data by one control step. [`simulate`] is the short loop over it; stepping a
+//! walk yourself is the way to act on it between steps (a push, a curriculum, a viewer):
+//!
+//! ```
+//! use biped_sim::walk::{walk_step, WalkConfig, WalkData, Walker, ZeroFeedback};
+//! let walker = Walker::planar();
+//! let cfg = WalkConfig { seconds: 0.05, ..WalkConfig::default() };
+//! let mut data = WalkData::new(&walker, &cfg);
+//! while walk_step(&walker, &cfg, &mut data, &mut ZeroFeedback).is_running() {
+//!     // Read or change `data` here: `data.state` is the body, `data.neurons` the network.
+//! }
+//! let result = data.result(&walker, &cfg);
+//! assert_eq!(result.end.reason(), "time_limit");
+//! ```
+//!
+//! ## One control step (0.5 ms), in order ([`walk_step`])
+//! 1. sensors: [`SensorLayout::fill`](crate::terminals::SensorLayout::fill) from the body state
+//!    after the last step and the neuron outputs (a NaN ends the walk as diverged);
+//! 2. feedback: `fb.feedback(sensors, f)` writes `f_{2k}` of each oscillator (an `Err` ends
+//!    the walk as diverged);
+//! 3. neural network: [`neural::step`](crate::neural::step) (Euler; the extensor receives
+//!    `-f_{2k}`);
+//! 4. muscles: [`muscle::muscles`](crate::muscle::muscles) turns the new neuron outputs into
+//!    joint torques;
+//! 5. aid: the tuning-only balance aid ([`Assist`], off by default) adds its pelvis torque;
+//! 6. body: [`crate::step`]; a diverged step ends the walk as diverged;
+//! 7. gait: heel strikes ([`StepCounter`]), fall rules ([`FallRules`]), the stop rule.
+//!
+//! Each stage is timed under its [`Stage`](crate::timers::Stage) when [`WalkData::timers`] is
+//! set ([`crate::bench::bench_walk`]).
+//!
+//! ## Oscillators (one per actuated DOF)
+//!
+//! | k | name | flexor 2k drives | extensor 2k+1 drives | DOF | paper |
+//! |---|---|---|---|---|---|
+//! | 0 | waist_pitch | rectus_abdominis | erector_spinae | waist_flex | f0 |
+//! | 1 | hip_r_pitch | iliopsoas_r | gluteus_max_r, hamstrings_r | hip_r_flex | f2 |
+//! | 2 | knee_r | biceps_short_r | vasti_r, rectus_femoris_r | knee_r_flex | f4 |
+//! | 3 | ankle_r_pitch | tibialis_ant_r | soleus_r, gastrocnemius_r, peroneus_r | ankle_r_dorsi | f6 |
+//! | 4 | hip_l_pitch | iliopsoas_l | gluteus_max_l, hamstrings_l | hip_l_flex | f8 |
+//! | 5 | knee_l | biceps_short_l | vasti_l, rectus_femoris_l | knee_l_flex | f10 |
+//! | 6 | ankle_l_pitch | tibialis_ant_l | soleus_l, gastrocnemius_l, peroneus_l | ankle_l_dorsi | f12 |
+//! | 7 | shoulder_r_pitch | deltoid_ant_r | deltoid_post_r | shoulder_r_flex | f14 |
+//! | 8 | waist_roll | obliques_r (bend right) | obliques_l (bend left) | waist_bend | f16 |
+//! | 9 | hip_r_roll | adductors_r | gluteus_med_r | hip_r_add | f18 |
+//! | 10 | hip_l_roll | adductors_l | gluteus_med_l | hip_l_add | f20 |
+//! | 11 | shoulder_l_pitch | deltoid_ant_l | deltoid_post_l | shoulder_l_flex | f22 |
+//!
+//! Oscillators 0-6 follow the paper's hand-tuned formulas: f2 and f8 (the hips) inhibit each
+//! other through `n8 - n9` and `n2 - n3`, f4, f6 (f10, f12) read the same-side hip neurons n2, n3
+//! (n8, n9), so 1 and 4 are the hips and 2, 3, 5, 6 the knees and ankles. f14 reads both
+//! shoulders and hips (the arm swing), f16 reads the lateral centre of gravity (a roll
+//! oscillator). All other DOFs are passive (ligaments, damping). The default network has no
+//! inter-oscillator connections: in the paper the coupling between oscillators is part of the
+//! feedback networks (they read the neuron outputs `n_i`); [`NeuralModel::connections`] adds
+//! fixed ones.
+//!
+//! ## Planar walker
+//! [`Walker::planar`] uses [`BodyModel::planar`] with the same oscillators, muscles and sensor
+//! names. The lateral oscillators (8, 9, 10) keep running; their muscles span only DOFs the
+//! planar body lacks and drive nothing. Lateral sensors read 0.
+//!
+//! ## Initial posture ([`InitialPosture`], deterministic)
+//! Taga-like: legs apart, right leg ahead (hip flexion 0.2 rad, knee 0.05 rad), left behind
+//! (hip -0.15 rad, knee 0.1 rad), ankles set so that both feet are flat, everything else at the
+//! reference posture; the body is lowered until its lowest contact point touches the ground
+//! (the other foot is then within about 5 mm of it) and moves forward at 0.3 m/s, no rotation.
+//! Neurons start at the network's standard start (flexors `u = 0.1`), activations at the
+//! minimum.
+
+mod config;
+mod data;
+mod gait;
+mod record;
+mod result;
+mod step;
+mod walker;
+
+pub use crate::model::BodyModel;
+pub use crate::muscle::Musculature;
+pub use crate::neural::NeuralModel;
+pub use config::{Assist, FallRules, FitnessWeights, StepRules, WalkConfig};
+pub use data::WalkData;
+pub use gait::{HeelStrike, StepCounter};
+pub use record::{Frame, Recorder};
+pub use result::{EndReason, WalkResult};
+pub use step::{record_final, walk_step, walk_step_recorded, StepStatus};
+pub use walker::{InitialPosture, Walker};
+
+/// The oscillator names, in index order (table in the module doc).
+pub const OSCILLATORS: [&str; 12] = [
+    "waist_pitch",
+    "hip_r_pitch",
+    "knee_r",
+    "ankle_r_pitch",
+    "hip_l_pitch",
+    "knee_l",
+    "ankle_l_pitch",
+    "shoulder_r_pitch",
+    "waist_roll",
+    "hip_r_roll",
+    "hip_l_roll",
+    "shoulder_l_pitch",
+];
+
+/// A controller's feedback networks.
+pub trait Feedback {
+    /// Write the flexor feedback f_{2k} of every oscillator k into `out` (len = number of
+    /// oscillators) from the sensor vector (ordered as Walker::sensor_names()). Err ends the
+    /// simulation as a diverged result carrying the message.
+    fn feedback(&mut self, sensors: &[f64], out: &mut [f64]) -> Result<(), String>;
+}
+
+/// No feedback at all: every oscillator runs free.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ZeroFeedback;
+
+impl Feedback for ZeroFeedback {
+    fn feedback(&mut self, _sensors: &[f64], out: &mut [f64]) -> Result<(), String> {
+        out.iter_mut().for_each(|x| *x = 0.0);
+        Ok(())
+    }
+}
+
+/// Runs one walk (module doc): [`WalkData::new`], [`walk_step`] until the walk ends, then
+/// [`WalkData::result`]. Never panics on a bad controller: a NaN sensor, a feedback error or a
+/// diverged body step ends the walk with [`EndReason::Diverged`]; an invalid `cfg` too.
+pub fn simulate(
+    walker: &Walker,
+    cfg: &WalkConfig,
+    fb: &mut dyn Feedback,
+    rec: Option<&mut dyn Recorder>,
+) -> WalkResult {
+    let mut data = WalkData::new(walker, cfg);
+    match rec {
+        None => while walk_step(walker, cfg, &mut data, fb).is_running() {},
+        Some(rec) => {
+            while walk_step_recorded(walker, cfg, &mut data, fb, rec).is_running() {}
+            record_final(walker, &mut data, rec);
+        }
+    }
+    data.result(walker, cfg)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::state::SimState;
+    use nalgebra::{Rotation3, Vector3};
+
+    /// The aid's torque, rotated into the root frame, is the PD law in world axes; the planar
+    /// body and a zero aid get nothing.
+    #[test]
+    fn assist_is_a_world_frame_pd_torque_on_the_pelvis() {
+        let w = Walker::default_3d();
+        let mut st = SimState::new(w.body());
+        w.initial_state(&mut st);
+        // Roll the pelvis by 0.1 rad and yaw it by -0.2 rad, spinning at (0.5, 0, 1) rad/s.
+        let r = Rotation3::from_euler_angles(0.1, 0.0, -0.2);
+        let q = nalgebra::UnitQuaternion::from_rotation_matrix(&r);
+        st.qpos[3..7].copy_from_slice(&[q.w, q.i, q.j, q.k]);
+        let w_world = Vector3::new(0.5, 0.0, 1.0);
+        let w_local = r.inverse() * w_world;
+        st.qvel[3..6].copy_from_slice(w_local.as_slice());
+        st.refresh(w.body());
+        let a = Assist {
+            roll: 400.0,
+            roll_damping: 40.0,
+            yaw: 100.0,
+            yaw_damping: 20.0,
+        };
+        let mut tau = vec![0.0; w.body().nv()];
+        a.apply(w.body(), &st, &mut tau);
+        let world = Vector3::new(-400.0 * 0.1 - 40.0 * 0.5, 0.0, -100.0 * -0.2 - 20.0 * 1.0);
+        let got = r * Vector3::new(tau[3], tau[4], tau[5]);
+        assert!((got - world).norm() < 1e-9, "{got} vs {world}");
+        assert!(tau[..3].iter().chain(&tau[6..]).all(|&x| x == 0.0));
+        let mut none = vec![0.0; w.body().nv()];
+        Assist::default().apply(w.body(), &st, &mut none);
+        assert!(none.iter().all(|&x| x == 0.0));
+        let p = Walker::planar();
+        let mut sp = SimState::new(p.body());
+        p.initial_state(&mut sp);
+        let mut tp = vec![0.0; p.body().nv()];
+        a.apply(p.body(), &sp, &mut tp);
+        assert!(tp.iter().all(|&x| x == 0.0));
+        let bad = WalkConfig {
+            assist: Assist { roll: -1.0, ..a },
+            ..WalkConfig::default()
+        };
+        assert!(bad.validate().unwrap_err().contains("assist.roll"));
+    }
+
+    /// Pushed sideways, the 3D body with zero feedback rolls far less with a strong aid (the
+    /// aid acts in the walk loop).
+    #[test]
+    fn assist_acts_in_the_walk() {
+        struct MaxRoll(f64);
+        impl Recorder for MaxRoll {
+            fn interval(&self) -> f64 {
+                0.0
+            }
+            fn record(&mut self, frame: &Frame<'_>) {
+                let roll = frame.state.sensors.segment_angle[0].x.abs();
+                self.0 = self.0.max(roll);
+            }
+        }
+        let w = Walker::default_3d();
+        let initial = InitialPosture {
+            lateral_speed: 0.5,
+            ..w.initial().clone()
+        };
+        let w = w.with_initial(initial).unwrap();
+        let roll = |assist: Assist| {
+            let cfg = WalkConfig {
+                seconds: 0.4,
+                assist,
+                ..WalkConfig::default()
+            };
+            let mut rec = MaxRoll(0.0);
+            simulate(&w, &cfg, &mut ZeroFeedback, Some(&mut rec));
+            rec.0
+        };
+        let free = roll(Assist::default());
+        let held = roll(Assist {
+            roll: 2000.0,
+            roll_damping: 200.0,
+            yaw: 500.0,
+            yaw_damping: 50.0,
+        });
+        assert!(free > 0.05, "{free}");
+        assert!(held < 0.5 * free, "{held} vs {free}");
+    }
+}

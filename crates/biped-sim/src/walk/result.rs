@@ -1,0 +1,168 @@
+//! A walk's outcome: why it ended ([`EndReason`]) and its score and gait measures
+//! ([`WalkResult`]), built from the walk's data by [`WalkData::result`].
+
+use super::gait::HeelStrike;
+use super::{WalkConfig, WalkData, Walker};
+use serde::Serialize;
+
+/// Why a walk ended.
+#[derive(Clone, Debug, PartialEq)]
+pub enum EndReason {
+    /// The time limit was reached.
+    TimeLimit,
+    /// `stop_after_steps` steps were counted.
+    Steps,
+    /// A fall rule fired (detail says which).
+    Fell(String),
+    /// A NaN sensor, a feedback error or a diverged body step (detail says which).
+    Diverged(String),
+}
+
+impl EndReason {
+    /// Short machine-readable reason: `time_limit`, `steps`, `fell`, `diverged`.
+    pub fn reason(&self) -> &'static str {
+        match self {
+            EndReason::TimeLimit => "time_limit",
+            EndReason::Steps => "steps",
+            EndReason::Fell(_) => "fell",
+            EndReason::Diverged(_) => "diverged",
+        }
+    }
+
+    /// Human-readable detail.
+    pub fn detail(&self) -> String {
+        match self {
+            EndReason::TimeLimit => "time limit reached".into(),
+            EndReason::Steps => "step count reached".into(),
+            EndReason::Fell(d) | EndReason::Diverged(d) => d.clone(),
+        }
+    }
+}
+
+impl std::fmt::Display for EndReason {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}: {}", self.reason(), self.detail())
+    }
+}
+
+impl Serialize for EndReason {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut st = s.serialize_struct("EndReason", 2)?;
+        st.serialize_field("reason", self.reason())?;
+        st.serialize_field("detail", &self.detail())?;
+        st.end()
+    }
+}
+/// Outcome and gait measures of one walk.
+#[derive(Clone, Debug, Serialize)]
+pub struct WalkResult {
+    /// Forward (x) displacement of the centre of mass from the start to the end (for a fall:
+    /// to the moment the fall was detected; for a divergence: the last good step), m.
+    pub distance: f64,
+    /// Counted steps (alternating heel strikes, [`StepRules`](super::StepRules)).
+    pub steps: u32,
+    /// Fitness ([`FitnessWeights`](super::FitnessWeights)), from the same measures.
+    pub fitness: f64,
+    /// True if a fall rule ended the walk.
+    pub fell: bool,
+    /// True if the walk ended as diverged (NaN sensor, feedback error, body divergence).
+    pub diverged: bool,
+    /// Simulated time at the end, s.
+    pub time: f64,
+    /// Why it ended.
+    pub end: EndReason,
+    /// `distance / time`, m/s.
+    pub speed: f64,
+    /// Counted steps per minute between the first and the last counted step (0 with fewer
+    /// than 2 steps), 1/min.
+    pub cadence: f64,
+    /// Mean forward distance between successive counted strikes of the same foot (0 if none),
+    /// m.
+    pub stride_length: f64,
+    /// Mean time between successive counted strikes of the same foot (0 if none), s.
+    pub stride_period: f64,
+    /// Mean lateral distance between the ankles at counted strikes (0 if none), m.
+    pub step_width: f64,
+    /// Time of the fall, s (`None` if it did not fall).
+    pub time_to_fall: Option<f64>,
+    /// Positive mechanical work of all muscles, J.
+    pub energy: f64,
+    /// `energy / (m g distance)` (0 if distance <= 0), dimensionless.
+    pub cost_of_transport: f64,
+    /// Every heel strike, counted or not.
+    pub heel_strikes: Vec<HeelStrike>,
+}
+impl WalkData {
+    /// The outcome and gait measures of the walk so far (module doc of [`super`]). While the
+    /// walk still runs, it is the result of a walk stopped now by its time limit.
+    pub fn result(&self, walker: &Walker, cfg: &WalkConfig) -> WalkResult {
+        let end = self.end.clone().unwrap_or(EndReason::TimeLimit);
+        let distance = self.distance();
+        let steps = self.counter.steps;
+        let energy = self.muscles.positive_work;
+        let time = self.state.time;
+        let counted: Vec<&HeelStrike> = self.strikes.iter().filter(|h| h.counted).collect();
+        let (stride_length, stride_period) = strides(&counted);
+        let step_width = if counted.is_empty() {
+            0.0
+        } else {
+            counted.iter().map(|h| h.width).sum::<f64>() / counted.len() as f64
+        };
+        let w = &cfg.fitness;
+        let fitness =
+            w.distance * distance + w.steps * steps as f64 + w.time * time - w.energy * energy;
+        let weight = walker.body().total_mass() * walker.body().gravity;
+        WalkResult {
+            distance,
+            steps,
+            fitness,
+            fell: matches!(end, EndReason::Fell(_)),
+            diverged: matches!(end, EndReason::Diverged(_)),
+            time,
+            end,
+            speed: if time > 0.0 { distance / time } else { 0.0 },
+            cadence: cadence(&counted),
+            stride_length,
+            stride_period,
+            step_width,
+            time_to_fall: self.fall_time,
+            energy,
+            cost_of_transport: if distance > 0.0 {
+                energy / (weight * distance)
+            } else {
+                0.0
+            },
+            heel_strikes: self.strikes.clone(),
+        }
+    }
+}
+
+/// Counted steps per minute between the first and the last counted strike, 1/min.
+fn cadence(counted: &[&HeelStrike]) -> f64 {
+    if counted.len() >= 2 {
+        let span = counted[counted.len() - 1].time - counted[0].time;
+        if span > 0.0 {
+            return 60.0 * (counted.len() - 1) as f64 / span;
+        }
+    }
+    0.0
+}
+
+/// Mean length (m) and period (s) between successive counted strikes of the same foot.
+fn strides(counted: &[&HeelStrike]) -> (f64, f64) {
+    let (mut sl, mut sp, mut n) = (0.0, 0.0, 0usize);
+    for side in 0..2 {
+        let same: Vec<&&HeelStrike> = counted.iter().filter(|h| h.side == side).collect();
+        for w in same.windows(2) {
+            sl += w[1].x - w[0].x;
+            sp += w[1].time - w[0].time;
+            n += 1;
+        }
+    }
+    if n > 0 {
+        (sl / n as f64, sp / n as f64)
+    } else {
+        (0.0, 0.0)
+    }
+}

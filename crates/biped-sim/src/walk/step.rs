@@ -1,0 +1,245 @@
+//! One control step of a walk ([`walk_step`]): the pipeline, one call per stage, each stage a
+//! function of (walker, config, data). The order and what each stage reads and writes are in
+//! the [`crate::walk`] module doc.
+
+use super::gait::fallen;
+use super::{EndReason, Feedback, Frame, Recorder, WalkConfig, WalkData, Walker};
+use crate::sim::StepOutcome;
+use crate::timers::Stage;
+use crate::{muscle, neural};
+
+/// What [`walk_step`] did.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StepStatus {
+    /// The step was taken and the walk goes on.
+    Running,
+    /// The walk has ended ([`WalkData::end`] says why); further calls do nothing.
+    Ended,
+}
+
+impl StepStatus {
+    /// True for [`StepStatus::Running`].
+    pub fn is_running(self) -> bool {
+        self == StepStatus::Running
+    }
+}
+
+/// Advances the walk by one control step (`cfg.dt`): sensors, feedback, neurons, muscles, aid,
+/// body, gait. Returns [`StepStatus::Ended`] without doing anything once the walk has ended (a
+/// fall, a divergence, the step stop rule, or the time limit when no step is left). `cfg` must
+/// be the configuration `data` was made with.
+#[inline]
+pub fn walk_step(
+    walker: &Walker,
+    cfg: &WalkConfig,
+    data: &mut WalkData,
+    fb: &mut dyn Feedback,
+) -> StepStatus {
+    step_observed(walker, cfg, data, fb, None)
+}
+
+/// [`walk_step`], showing `rec` the state after the sensor stage when a frame is due (every
+/// [`Recorder::interval`] seconds, from the first step on).
+#[inline]
+pub fn walk_step_recorded(
+    walker: &Walker,
+    cfg: &WalkConfig,
+    data: &mut WalkData,
+    fb: &mut dyn Feedback,
+    rec: &mut dyn Recorder,
+) -> StepStatus {
+    step_observed(walker, cfg, data, fb, Some(rec))
+}
+
+#[inline(always)]
+fn step_observed(
+    walker: &Walker,
+    cfg: &WalkConfig,
+    data: &mut WalkData,
+    fb: &mut dyn Feedback,
+    rec: Option<&mut dyn Recorder>,
+) -> StepStatus {
+    if data.end.is_some() {
+        return StepStatus::Ended;
+    }
+    if data.steps_taken >= data.step_limit {
+        data.end = Some(EndReason::TimeLimit);
+        return StepStatus::Ended;
+    }
+    data.steps_taken += 1;
+    if let Some(t) = data.timers.as_mut() {
+        t.begin_step();
+    }
+    // 1. Sensors: the sensor vector from the body state and the neuron outputs.
+    if let Err(end) = sensors(walker, data) {
+        return ended(data, end);
+    }
+    if let Some(r) = rec {
+        record_due(walker, data, r);
+    }
+    lap(data, Stage::Terminals);
+    // 2. Feedback networks: f_{2k} of each oscillator.
+    if let Err(e) = fb.feedback(&data.sensors, &mut data.feedback) {
+        return ended(data, EndReason::Diverged(format!("feedback: {e}")));
+    }
+    lap(data, Stage::Feedback);
+    // 3. Neural oscillators: one Euler step.
+    neural::step(walker.neural(), &mut data.neurons, &data.feedback, cfg.dt);
+    lap(data, Stage::Neural);
+    // 4. Muscles: neuron outputs -> activations -> forces -> joint torques.
+    muscles(walker, cfg, data);
+    lap(data, Stage::Muscles);
+    // 5. Aid: the tuning-only balance torque on the pelvis (off by default).
+    cfg.assist.apply(walker.body(), &data.state, &mut data.tau);
+    lap(data, Stage::Aid);
+    // 6. Body: one physics step.
+    let outcome = crate::sim::step(walker.body(), &mut data.state, &data.tau);
+    lap(data, Stage::Body);
+    if let Err(end) = body_outcome(data, outcome) {
+        return ended(data, end);
+    }
+    // 7. Gait: heel strikes, falls, the step stop rule.
+    let status = gait(walker, cfg, data);
+    lap(data, Stage::Gait);
+    status
+}
+
+/// Ends the walk with `end`.
+fn ended(data: &mut WalkData, end: EndReason) -> StepStatus {
+    data.end = Some(end);
+    StepStatus::Ended
+}
+
+/// Adds the time since the last lap to `stage` when timing.
+#[inline(always)]
+fn lap(data: &mut WalkData, stage: Stage) {
+    if let Some(t) = data.timers.as_mut() {
+        t.lap(stage);
+    }
+}
+
+/// Sensor stage: fills `data.sensors`; a non-finite sensor ends the walk as diverged.
+#[inline(always)]
+fn sensors(walker: &Walker, data: &mut WalkData) -> Result<(), EndReason> {
+    let y = &data.neurons.y;
+    walker
+        .layout()
+        .fill(walker.body(), &data.state, y, &mut data.sensors);
+    match data.sensors.iter().position(|x| !x.is_finite()) {
+        None => Ok(()),
+        Some(i) => Err(EndReason::Diverged(format!(
+            "sensor {} is {}",
+            walker.sensor_names()[i],
+            data.sensors[i]
+        ))),
+    }
+}
+
+/// Shows `rec` the current state if a frame is due.
+fn record_due(walker: &Walker, data: &mut WalkData, rec: &mut dyn Recorder) {
+    let st = &data.state;
+    if st.time >= data.next_frame - 1e-12 {
+        rec.record(&Frame::now(
+            walker,
+            st,
+            &data.sensors,
+            &data.muscles.activation,
+            &data.neurons.y,
+        ));
+        data.next_frame += rec.interval().max(0.0);
+        data.last_frame = st.time;
+    }
+}
+
+/// Shows `rec` the final state unless it was just recorded (so a recording shows the end, the
+/// fall); a walk that never started shows nothing. Call once the walk has ended.
+pub fn record_final(walker: &Walker, data: &mut WalkData, rec: &mut dyn Recorder) {
+    if data.started && data.state.time > data.last_frame {
+        let y = &data.neurons.y;
+        walker
+            .layout()
+            .fill(walker.body(), &data.state, y, &mut data.sensors);
+        rec.record(&Frame::now(
+            walker,
+            &data.state,
+            &data.sensors,
+            &data.muscles.activation,
+            &data.neurons.y,
+        ));
+    }
+}
+
+/// Muscle stage: writes the joint torques into `data.tau`.
+#[inline(always)]
+fn muscles(walker: &Walker, cfg: &WalkConfig, data: &mut WalkData) {
+    muscle::muscles(
+        walker.muscles(),
+        walker.body(),
+        &data.state,
+        &data.neurons.y,
+        &mut data.muscles,
+        &mut data.tau,
+        cfg.dt,
+    );
+}
+
+/// The body step's outcome: a diverged step or rejected torques end the walk as diverged;
+/// otherwise the step is the last good one.
+#[inline(always)]
+fn body_outcome(data: &mut WalkData, outcome: StepOutcome) -> Result<(), EndReason> {
+    let st = &data.state;
+    match outcome {
+        StepOutcome::Ok => {
+            data.last_good_x = st.sensors.com.x;
+            Ok(())
+        }
+        StepOutcome::Diverged(d) => Err(EndReason::Diverged(format!(
+            "body step at t = {:.4} s: {d:?}",
+            st.time
+        ))),
+        StepOutcome::BadInput { reason } => Err(EndReason::Diverged(format!(
+            "muscle torques at t = {:.4} s: {reason}",
+            st.time
+        ))),
+    }
+}
+
+/// Gait stage: counts heel strikes, applies the fall rules (a fall takes back the strikes of
+/// the collapse) and the stop rule.
+#[inline(always)]
+fn gait(walker: &Walker, cfg: &WalkConfig, data: &mut WalkData) -> StepStatus {
+    let st = &data.state;
+    let feet = walker.feet();
+    let ankles = feet.map(|b| [st.xpos[b].x, st.xpos[b].y]);
+    if let Some(h) = data
+        .counter
+        .update(st.time, st.sensors.foot_contact, ankles)
+    {
+        data.strikes.push(h);
+    }
+    let confirm = cfg.steps.confirm_time;
+    if let Some(why) = fallen(walker, &cfg.fall, st) {
+        let now = st.time;
+        data.fall_time = Some(now);
+        // Strikes just before the fall are part of the collapse, not steps.
+        for h in data.strikes.iter_mut() {
+            if h.counted && h.time > now - confirm {
+                h.counted = false;
+                data.counter.steps -= 1;
+            }
+        }
+        return ended(data, EndReason::Fell(why));
+    }
+    let now = st.time;
+    let confirmed = data
+        .strikes
+        .iter()
+        .filter(|h| h.counted && h.time <= now - confirm)
+        .count() as u32;
+    if cfg.stop_after_steps > 0 && confirmed >= cfg.stop_after_steps {
+        // Timed as gait, as the rest of this stage.
+        data.end = Some(EndReason::Steps);
+        return StepStatus::Ended;
+    }
+    StepStatus::Running
+}
