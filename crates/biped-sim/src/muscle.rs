@@ -567,7 +567,7 @@ impl Musculature {
     /// Looks up every span's DOF in `body` (spans about DOFs the body lacks, such as the planar
     /// body's lateral ones, get `None` and act on nothing) and checks the numbers. `neurons` is
     /// the number of neurons available to drive the muscles.
-    pub fn resolve(&mut self, body: &BodyModel, neurons: usize) -> Result<(), String> {
+    pub fn resolve(&mut self, body: &BodyModel, neurons: usize) -> Result<(), MuscleError> {
         let c = &self.curves;
         for (name, v) in [
             ("width", c.width),
@@ -577,64 +577,91 @@ impl Musculature {
             ("eccentric_factor", c.eccentric_factor),
         ] {
             if !(v.is_finite() && v > 0.0) {
-                return Err(format!("muscles.curves.{name}: must be positive, got {v}"));
+                let field = format!("muscles.curves.{name}");
+                return Err(MuscleError::new(
+                    field,
+                    format!("must be positive, got {v}"),
+                ));
             }
         }
         let a = &self.activation;
         if !(a.y_ref.is_finite() && a.y_ref > 0.0) {
-            return Err(format!(
-                "muscles.activation.y_ref: must be positive, got {}",
-                a.y_ref
-            ));
+            let problem = format!("must be positive, got {}", a.y_ref);
+            return Err(MuscleError::new("muscles.activation.y_ref", problem));
         }
         if !(0.0..1.0).contains(&a.min) {
-            return Err(format!(
-                "muscles.activation.min: must be in [0, 1), got {}",
-                a.min
-            ));
+            let problem = format!("must be in [0, 1), got {}", a.min);
+            return Err(MuscleError::new("muscles.activation.min", problem));
         }
         for (i, m) in self.muscles.iter_mut().enumerate() {
-            if m.neuron >= neurons {
-                return Err(format!(
-                    "muscles[{i}] ({}).neuron: {} but there are {neurons} neurons",
-                    m.name, m.neuron
+            m.resolve(i, body, neurons)?;
+        }
+        Ok(())
+    }
+}
+
+/// Why a [`Musculature`] does not fit its body: the field (`muscles[3] (rectus_femoris_r).rho`)
+/// and what is wrong with it.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{field}: {problem}")]
+pub struct MuscleError {
+    /// The offending field, dotted.
+    pub field: String,
+    /// What is wrong with it.
+    pub problem: String,
+}
+
+impl MuscleError {
+    fn new(field: impl Into<String>, problem: impl Into<String>) -> MuscleError {
+        MuscleError {
+            field: field.into(),
+            problem: problem.into(),
+        }
+    }
+}
+
+impl Muscle {
+    /// Checks muscle `i`'s numbers and looks up its spans' DOFs in `body` ([`Musculature::resolve`]).
+    fn resolve(&mut self, i: usize, body: &BodyModel, neurons: usize) -> Result<(), MuscleError> {
+        let at = |field: &str| format!("muscles[{i}] ({}).{field}", self.name);
+        if self.neuron >= neurons {
+            let problem = format!("{} but there are {neurons} neurons", self.neuron);
+            return Err(MuscleError::new(at("neuron"), problem));
+        }
+        for (name, v) in [
+            ("f_max", self.f_max),
+            ("l_opt", self.l_opt),
+            ("v_max", self.v_max),
+            ("rho", self.rho),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(MuscleError::new(
+                    at(name),
+                    format!("must be positive, got {v}"),
                 ));
             }
-            for (name, v) in [
-                ("f_max", m.f_max),
-                ("l_opt", m.l_opt),
-                ("v_max", m.v_max),
-                ("rho", m.rho),
-            ] {
-                if !(v.is_finite() && v > 0.0) {
-                    return Err(format!(
-                        "muscles[{i}] ({}).{name}: must be positive, got {v}",
-                        m.name
-                    ));
-                }
+        }
+        for k in 0..self.spans.len() {
+            let s = &self.spans[k];
+            let finite = s.r_max.is_finite()
+                && s.q_ref.is_finite()
+                && match s.shape {
+                    ArmShape::Constant => true,
+                    ArmShape::Cosine { q_max } => q_max.is_finite(),
+                };
+            if !finite {
+                let field = at(&format!("spans[{k}]"));
+                return Err(MuscleError::new(field, "non-finite number"));
             }
-            for (k, s) in m.spans.iter_mut().enumerate() {
-                let finite = s.r_max.is_finite()
-                    && s.q_ref.is_finite()
-                    && match s.shape {
-                        ArmShape::Constant => true,
-                        ArmShape::Cosine { q_max } => q_max.is_finite(),
-                    };
-                if !finite {
-                    return Err(format!(
-                        "muscles[{i}] ({}).spans[{k}]: non-finite number",
-                        m.name
-                    ));
-                }
-                s.index = body.dof_index(&s.dof);
-                s.cache();
-                if s.index.is_none() && body.root == crate::model::RootKind::Free {
-                    return Err(format!(
-                        "muscles[{i}] ({}).spans[{k}].dof: the body has no DOF `{}`",
-                        m.name, s.dof
-                    ));
-                }
+            let index = body.dof_index(&s.dof);
+            if index.is_none() && body.root == crate::model::RootKind::Free {
+                let field = at(&format!("spans[{k}].dof"));
+                let problem = format!("the body has no DOF `{}`", s.dof);
+                return Err(MuscleError::new(field, problem));
             }
+            let s = &mut self.spans[k];
+            s.index = index;
+            s.cache();
         }
         Ok(())
     }
@@ -896,6 +923,6 @@ mod tests {
             );
         }
         let err = m.resolve(&body, 20).unwrap_err();
-        assert!(err.contains("neuron"), "{err}");
+        assert!(err.to_string().contains("neuron"), "{err}");
     }
 }

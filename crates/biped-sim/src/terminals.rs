@@ -226,9 +226,14 @@ pub fn euler_and_rates(r: &Matrix3<f64>, w: &Vector3<f64>) -> (Vector3<f64>, Vec
     (angles, Vector3::new(roll_dot, pitch_dot, yaw_dot))
 }
 
+/// A body lacks a segment the walk needs (named).
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("the body has no segment `{0}`")]
+pub struct MissingSegment(pub String);
+
 impl SensorLayout {
     /// Looks up the DOFs and thighs of `body`. Fails if the body has no `thigh_r`/`thigh_l`.
-    pub fn new(body: &BodyModel) -> Result<SensorLayout, String> {
+    pub fn new(body: &BodyModel) -> Result<SensorLayout, MissingSegment> {
         let mut rel = [None; 36];
         for (k, (_, _, dofs)) in JOINTS.iter().enumerate() {
             for a in 0..3 {
@@ -239,7 +244,7 @@ impl SensorLayout {
         }
         let seg = |n: &str| {
             body.segment_index(n)
-                .ok_or_else(|| format!("sensors: the body has no segment `{n}`"))
+                .ok_or_else(|| MissingSegment(n.to_string()))
         };
         Ok(SensorLayout {
             rel,

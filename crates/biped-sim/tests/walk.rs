@@ -25,7 +25,7 @@ impl Recorder for Tape {
 struct Constant(Vec<f64>);
 
 impl Feedback for Constant {
-    fn feedback(&mut self, _s: &[f64], out: &mut [f64]) -> Result<(), String> {
+    fn feedback(&mut self, _s: &[f64], out: &mut [f64]) -> Result<(), walk::FeedbackError> {
         out.copy_from_slice(&self.0);
         Ok(())
     }
@@ -161,7 +161,7 @@ fn walk_result_measures_are_consistent_with_its_heel_strikes() {
 struct FailAfter(usize);
 
 impl Feedback for FailAfter {
-    fn feedback(&mut self, _s: &[f64], out: &mut [f64]) -> Result<(), String> {
+    fn feedback(&mut self, _s: &[f64], out: &mut [f64]) -> Result<(), walk::FeedbackError> {
         if self.0 == 0 {
             return Err("tape exploded".into());
         }
@@ -174,7 +174,7 @@ impl Feedback for FailAfter {
 struct Huge;
 
 impl Feedback for Huge {
-    fn feedback(&mut self, _s: &[f64], out: &mut [f64]) -> Result<(), String> {
+    fn feedback(&mut self, _s: &[f64], out: &mut [f64]) -> Result<(), walk::FeedbackError> {
         out.iter_mut().for_each(|x| *x = f64::NAN);
         Ok(())
     }
@@ -198,7 +198,7 @@ fn errors_and_bad_configs_are_diverged_results_not_panics() {
         dt: -1.0,
         ..WalkConfig::default()
     };
-    assert!(bad.validate().unwrap_err().starts_with("dt"));
+    assert!(bad.validate().unwrap_err().to_string().starts_with("dt"));
     let r = simulate(&w, &bad, &mut ZeroFeedback, None);
     assert!(r.diverged && r.end.detail().contains("dt"), "{}", r.end);
 }
@@ -653,6 +653,18 @@ fn each_fall_rule_fires_and_without_them_the_body_sinks_as_a_diverged_result() {
     let r = simulate(&w, &only(off), &mut ZeroFeedback, None);
     assert!(r.diverged && !r.fell, "{}", r.end);
     assert!(r.end.detail().contains("BelowGround"), "{}", r.end);
+    // The body's own divergence reaches the end reason typed.
+    assert!(
+        matches!(
+            r.end,
+            EndReason::Diverged(walk::WalkDivergence::Body {
+                divergence: Divergence::BelowGround { .. },
+                ..
+            })
+        ),
+        "{:?}",
+        r.end
+    );
     assert!(r.fitness.is_finite());
 }
 

@@ -17,6 +17,7 @@
 use crate::runconfig::{network_position, Body, RunConfig, QUICK_TOML};
 use crate::rundir::RunDir;
 use anyhow::{anyhow, bail, Context, Result};
+use biped_sim::walk::score;
 use gp_core::Engine;
 use gp_core::{Batch, EvalError, Evaluation, Evaluator, Group, Termination};
 use std::io::IsTerminal;
@@ -140,7 +141,7 @@ pub fn build_problem(cfg: &RunConfig, fixed_ctl: Option<&str>) -> Result<WalkPro
 /// The evaluation of a group that could not be scored (its simulation panicked): NaN fitness,
 /// which ranks below every other, and the score `failed = 1`.
 pub fn failed_evaluation() -> Evaluation {
-    Evaluation::new(f64::NAN).with_score("failed", 1.0)
+    Evaluation::new(f64::NAN).with_score(score::FAILED, 1.0)
 }
 
 /// Evaluate one group, turning a panic into [`failed_evaluation`] and its message.
@@ -418,7 +419,7 @@ pub fn best_ctl(session: &Session) -> String {
         return String::new();
     };
     let ev = &best.evaluation;
-    let score = |k: &str| {
+    let shown = |k: &str| {
         ev.scores
             .get(k)
             .map(|v| format!("{v}"))
@@ -435,8 +436,8 @@ pub fn best_ctl(session: &Session) -> String {
             state.seed,
             best.generation,
             ev.fitness,
-            score("steps"),
-            score("distance")
+            shown(score::STEPS),
+            shown(score::DISTANCE)
         ),
         format!(
             "run hash {:016x}",
@@ -500,10 +501,14 @@ impl Progress {
             .as_ref()
             .map(|b| b.evaluation.fitness)
             .unwrap_or(f64::NAN);
-        let steps = stats.best_scores.get("steps").copied().unwrap_or(f64::NAN);
+        let steps = stats
+            .best_scores
+            .get(score::STEPS)
+            .copied()
+            .unwrap_or(f64::NAN);
         let dist = stats
             .best_scores
-            .get("distance")
+            .get(score::DISTANCE)
             .copied()
             .unwrap_or(f64::NAN);
         match &self.bar {
@@ -604,7 +609,7 @@ pub fn drive(session: &mut Session, evaluator: &mut dyn RunEvaluator) -> Result<
 pub fn summary(session: &Session, t: Termination) -> String {
     let s = session.engine.state();
     let best = s.best.as_ref();
-    let score = |k: &str| {
+    let shown = |k: &str| {
         best.and_then(|b| b.evaluation.scores.get(k).copied())
             .map(|v| format!("{v}"))
             .unwrap_or_else(|| "-".into())
@@ -620,8 +625,8 @@ pub fn summary(session: &Session, t: Termination) -> String {
         },
         s.evaluations_done,
         best.map(|b| b.evaluation.fitness).unwrap_or(f64::NAN),
-        score("steps"),
-        score("distance"),
+        shown(score::STEPS),
+        shown(score::DISTANCE),
         best.map(|b| b.generation).unwrap_or(0),
         session.dir.path.join("best.ctl").display()
     )

@@ -20,6 +20,7 @@
 
 use crate::fsutil::write_atomic;
 use anyhow::{bail, Context, Result};
+use biped_sim::walk::score;
 use gp_core::{Checkpoint, GenerationStats};
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -159,9 +160,12 @@ impl RunDir {
 pub fn stats_line(s: &GenerationStats) -> String {
     let mut v = serde_json::to_value(s).expect("statistics serialize");
     let obj = v.as_object_mut().expect("statistics are an object");
-    let score = |k: &str| s.best_scores.get(k).copied();
-    obj.insert("best_steps".into(), serde_json::json!(score("steps")));
-    obj.insert("best_distance".into(), serde_json::json!(score("distance")));
+    let best = |k: &str| s.best_scores.get(k).copied();
+    obj.insert("best_steps".into(), serde_json::json!(best(score::STEPS)));
+    obj.insert(
+        "best_distance".into(),
+        serde_json::json!(best(score::DISTANCE)),
+    );
     let k = s.positions.len().max(1) as f64;
     obj.insert(
         "mean_size".into(),

@@ -13,6 +13,7 @@
 //! `sig(+-inf) = +-range`; the walk goes on either way. `tests/problem.rs`
 //! (`nan_feedback_acts_as_no_feedback`) pins this, so a change there is noticed here.
 
+use biped_sim::walk::FeedbackError;
 use biped_sim::Feedback;
 use gp_core::tape::{GroupTape, TapeScratch};
 use gp_core::Tree;
@@ -41,11 +42,11 @@ impl TapeFeedback {
 }
 
 impl Feedback for TapeFeedback {
-    fn feedback(&mut self, sensors: &[f64], out: &mut [f64]) -> Result<(), String> {
+    fn feedback(&mut self, sensors: &[f64], out: &mut [f64]) -> Result<(), FeedbackError> {
         // A short sensor vector (a tree reading a sensor this walker does not have) or a group
         // of the wrong size is reported, not a panic: the simulator ends the walk with it.
         self.tape
             .eval(sensors, out, &mut self.scratch)
-            .map_err(|e| format!("feedback networks: {e}"))
+            .map_err(|e| FeedbackError(format!("feedback networks: {e}")))
     }
 }

@@ -89,7 +89,7 @@ pub fn apply_params(
     let new_walker = match changed_walker {
         // Rebuilt, so the new parts are checked together (network size, muscle neurons).
         Some(first) => Walker::new(walker.body().clone(), muscles, neural, initial)
-            .map_err(|e| fail(section_line(first), e))?,
+            .map_err(|e| fail(section_line(first), e.to_string()))?,
         None => walker.clone(),
     };
     *cfg = new_cfg;

@@ -37,7 +37,7 @@ pub enum WalkProblemError {
     },
     /// The walk configuration failed its validation.
     #[error("walk configuration: {0}")]
-    Config(String),
+    Config(biped_sim::walk::ConfigError),
 }
 
 /// The walking problem: walker, walk configuration and the primitive set of each position.
@@ -139,20 +139,21 @@ impl WalkProblem {
 /// `stride_period` (s), `step_width` (m), `energy` (J), and `time_to_fall` (s) only when it
 /// fell.
 pub fn scores(r: &WalkResult) -> Vec<(&'static str, f64)> {
+    use biped_sim::walk::score;
     let mut v = vec![
-        ("distance", r.distance),
-        ("steps", f64::from(r.steps)),
-        ("time", r.time),
-        ("fell", if r.fell { 1.0 } else { 0.0 }),
-        ("speed", r.speed),
-        ("cadence", r.cadence),
-        ("stride_length", r.stride_length),
-        ("stride_period", r.stride_period),
-        ("step_width", r.step_width),
-        ("energy", r.energy),
+        (score::DISTANCE, r.distance),
+        (score::STEPS, f64::from(r.steps)),
+        (score::TIME, r.time),
+        (score::FELL, if r.fell { 1.0 } else { 0.0 }),
+        (score::SPEED, r.speed),
+        (score::CADENCE, r.cadence),
+        (score::STRIDE_LENGTH, r.stride_length),
+        (score::STRIDE_PERIOD, r.stride_period),
+        (score::STEP_WIDTH, r.step_width),
+        (score::ENERGY, r.energy),
     ];
     if let Some(t) = r.time_to_fall {
-        v.push(("time_to_fall", t));
+        v.push((score::TIME_TO_FALL, t));
     }
     v
 }

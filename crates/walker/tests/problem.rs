@@ -168,7 +168,7 @@ fn construction_checks_sets_and_config() {
     );
     let err = WalkProblem::new(w, short(-1.0), prims).unwrap_err();
     assert!(
-        matches!(err, WalkProblemError::Config(ref m) if m.contains("seconds")),
+        matches!(err, WalkProblemError::Config(ref m) if m.field == "seconds"),
         "{err}"
     );
 }

@@ -162,14 +162,32 @@ impl Default for WalkConfig {
     }
 }
 
+/// Why a [`WalkConfig`] is unusable: the field (dotted for nested ones, e.g. `steps.min_air_time`)
+/// and what is wrong with it.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{field}: {problem}")]
+pub struct ConfigError {
+    /// The offending field.
+    pub field: String,
+    /// What is wrong with it.
+    pub problem: String,
+}
+
+fn err(field: impl Into<String>, problem: impl Into<String>) -> Result<(), ConfigError> {
+    Err(ConfigError {
+        field: field.into(),
+        problem: problem.into(),
+    })
+}
+
 impl WalkConfig {
     /// Checks the settings; the error names the field.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), ConfigError> {
         if !(self.seconds.is_finite() && self.seconds > 0.0) {
-            return Err(format!("seconds: must be positive, got {}", self.seconds));
+            return err("seconds", format!("must be positive, got {}", self.seconds));
         }
         if !(self.dt.is_finite() && self.dt > 0.0 && self.dt <= 0.01) {
-            return Err(format!("dt: must be in (0, 0.01] s, got {}", self.dt));
+            return err("dt", format!("must be in (0, 0.01] s, got {}", self.dt));
         }
         let f = &self.fitness;
         for (n, v) in [
@@ -179,11 +197,14 @@ impl WalkConfig {
             ("energy", f.energy),
         ] {
             if !v.is_finite() {
-                return Err(format!("fitness.{n}: must be finite, got {v}"));
+                return err(format!("fitness.{n}"), format!("must be finite, got {v}"));
             }
         }
         if self.fall.min_pelvis_height.is_nan() || self.fall.max_trunk_tilt.is_nan() {
-            return Err("fall: min_pelvis_height and max_trunk_tilt must not be NaN".into());
+            return err(
+                "fall",
+                "min_pelvis_height and max_trunk_tilt must not be NaN",
+            );
         }
         let a = &self.assist;
         for (n, v) in [
@@ -193,27 +214,29 @@ impl WalkConfig {
             ("yaw_damping", a.yaw_damping),
         ] {
             if !(v.is_finite() && v >= 0.0) {
-                return Err(format!("assist.{n}: must be a number >= 0, got {v}"));
+                return err(
+                    format!("assist.{n}"),
+                    format!("must be a number >= 0, got {v}"),
+                );
             }
         }
-        let s = &self.steps;
-        if !(s.min_air_time.is_finite() && s.min_air_time >= 0.0) {
-            return Err(format!(
-                "steps.min_air_time: must be >= 0, got {}",
-                s.min_air_time
-            ));
+        self.steps.validate()
+    }
+}
+
+impl StepRules {
+    fn validate(&self) -> Result<(), ConfigError> {
+        if !(self.min_air_time.is_finite() && self.min_air_time >= 0.0) {
+            let v = self.min_air_time;
+            return err("steps.min_air_time", format!("must be >= 0, got {v}"));
         }
-        if !(s.confirm_time.is_finite() && s.confirm_time >= 0.0) {
-            return Err(format!(
-                "steps.confirm_time: must be >= 0, got {}",
-                s.confirm_time
-            ));
+        if !(self.confirm_time.is_finite() && self.confirm_time >= 0.0) {
+            let v = self.confirm_time;
+            return err("steps.confirm_time", format!("must be >= 0, got {v}"));
         }
-        if !s.min_step_length.is_finite() {
-            return Err(format!(
-                "steps.min_step_length: must be finite, got {}",
-                s.min_step_length
-            ));
+        if !self.min_step_length.is_finite() {
+            let v = self.min_step_length;
+            return err("steps.min_step_length", format!("must be finite, got {v}"));
         }
         Ok(())
     }

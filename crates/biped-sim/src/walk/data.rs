@@ -3,7 +3,7 @@
 //! its unit and which stage of [`super::walk_step`] writes it.
 
 use super::gait::{HeelStrike, StepCounter};
-use super::{EndReason, WalkConfig, Walker};
+use super::{EndReason, WalkConfig, WalkDivergence, Walker};
 use crate::muscle::MuscleState;
 use crate::neural::NeuralState;
 use crate::state::{SimConfig, SimState};
@@ -71,7 +71,7 @@ impl WalkData {
         let invalid = cfg
             .validate()
             .err()
-            .map(|e| EndReason::Diverged(format!("invalid config: {e}")));
+            .map(|e| EndReason::Diverged(WalkDivergence::InvalidConfig(e)));
         let started = invalid.is_none();
         if started {
             walker.initial_state(&mut state);

@@ -1,7 +1,7 @@
 //! Gait measures: heel strikes and the step counter ([`StepCounter`]), and the fall rules
 //! applied to a body state ([`fallen`]).
 
-use super::{FallRules, StepRules, Walker};
+use super::{Fall, FallRules, StepRules, Walker};
 use crate::state::SimState;
 use serde::Serialize;
 
@@ -90,20 +90,20 @@ impl StepCounter {
     }
 }
 /// The first fall rule ([`FallRules`]) the state `st` breaks, described; `None` if it stands.
-pub(crate) fn fallen(walker: &Walker, rules: &FallRules, st: &SimState) -> Option<String> {
+pub(crate) fn fallen(walker: &Walker, rules: &FallRules, st: &SimState) -> Option<Fall> {
     let z = st.xpos[0].z;
     if z < rules.min_pelvis_height {
-        return Some(format!(
-            "pelvis at {z:.3} m, below {} m",
-            rules.min_pelvis_height
-        ));
+        return Some(Fall::PelvisLow {
+            height: z,
+            min: rules.min_pelvis_height,
+        });
     }
     let tilt = st.xrot[walker.trunk()][(2, 2)].clamp(-1.0, 1.0).acos();
     if tilt > rules.max_trunk_tilt {
-        return Some(format!(
-            "trunk tilted {tilt:.3} rad, beyond {} rad",
-            rules.max_trunk_tilt
-        ));
+        return Some(Fall::TrunkTilted {
+            tilt,
+            max: rules.max_trunk_tilt,
+        });
     }
     if rules.non_foot_contact {
         for (b, (check, tip)) in walker.tips().iter().enumerate() {
@@ -111,10 +111,8 @@ pub(crate) fn fallen(walker: &Walker, rules: &FallRules, st: &SimState) -> Optio
                 let end = st.xpos[b] + st.xrot[b] * tip;
                 let low = st.xpos[b].z.min(end.z);
                 if low <= 0.0 {
-                    return Some(format!(
-                        "{} touched the ground",
-                        walker.body().segments[b].name
-                    ));
+                    let segment = walker.body().segments[b].name.clone();
+                    return Some(Fall::SegmentOnGround { segment });
                 }
             }
         }

@@ -82,19 +82,20 @@ mod data;
 mod gait;
 mod record;
 mod result;
+pub mod score;
 mod step;
 mod walker;
 
 pub use crate::model::BodyModel;
 pub use crate::muscle::Musculature;
 pub use crate::neural::NeuralModel;
-pub use config::{Assist, FallRules, FitnessWeights, StepRules, WalkConfig};
+pub use config::{Assist, ConfigError, FallRules, FitnessWeights, StepRules, WalkConfig};
 pub use data::WalkData;
 pub use gait::{HeelStrike, StepCounter};
 pub use record::{Frame, Recorder};
-pub use result::{EndReason, WalkResult};
+pub use result::{EndReason, Fall, WalkDivergence, WalkResult};
 pub use step::{record_final, walk_step, walk_step_recorded, StepStatus};
-pub use walker::{InitialPosture, Walker};
+pub use walker::{InitialPosture, Walker, WalkerError};
 
 /// The oscillator names, in index order (table in the module doc).
 pub const OSCILLATORS: [&str; 12] = [
@@ -116,8 +117,26 @@ pub const OSCILLATORS: [&str; 12] = [
 pub trait Feedback {
     /// Write the flexor feedback f_{2k} of every oscillator k into `out` (len = number of
     /// oscillators) from the sensor vector (ordered as Walker::sensor_names()). Err ends the
-    /// simulation as a diverged result carrying the message.
-    fn feedback(&mut self, sensors: &[f64], out: &mut [f64]) -> Result<(), String>;
+    /// simulation as a diverged result carrying the error.
+    fn feedback(&mut self, sensors: &[f64], out: &mut [f64]) -> Result<(), FeedbackError>;
+}
+
+/// A controller's feedback networks failed (a tree reading a sensor the walker lacks, a group
+/// of the wrong size); the message says how.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("{0}")]
+pub struct FeedbackError(pub String);
+
+impl From<String> for FeedbackError {
+    fn from(message: String) -> Self {
+        FeedbackError(message)
+    }
+}
+
+impl From<&str> for FeedbackError {
+    fn from(message: &str) -> Self {
+        FeedbackError(message.to_string())
+    }
 }
 
 /// No feedback at all: every oscillator runs free.
@@ -125,7 +144,7 @@ pub trait Feedback {
 pub struct ZeroFeedback;
 
 impl Feedback for ZeroFeedback {
-    fn feedback(&mut self, _sensors: &[f64], out: &mut [f64]) -> Result<(), String> {
+    fn feedback(&mut self, _sensors: &[f64], out: &mut [f64]) -> Result<(), FeedbackError> {
         out.iter_mut().for_each(|x| *x = 0.0);
         Ok(())
     }
@@ -197,7 +216,11 @@ mod tests {
             assist: Assist { roll: -1.0, ..a },
             ..WalkConfig::default()
         };
-        assert!(bad.validate().unwrap_err().contains("assist.roll"));
+        assert!(bad
+            .validate()
+            .unwrap_err()
+            .to_string()
+            .contains("assist.roll"));
     }
 
     /// Pushed sideways, the 3D body with zero feedback rolls far less with a strong aid (the

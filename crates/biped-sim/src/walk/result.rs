@@ -2,7 +2,8 @@
 //! ([`WalkResult`]), built from the walk's data by [`WalkData::result`].
 
 use super::gait::HeelStrike;
-use super::{WalkConfig, WalkData, Walker};
+use super::{ConfigError, FeedbackError, WalkConfig, WalkData, Walker};
+use crate::sim::Divergence;
 use serde::Serialize;
 
 /// Why a walk ended.
@@ -12,10 +13,73 @@ pub enum EndReason {
     TimeLimit,
     /// `stop_after_steps` steps were counted.
     Steps,
-    /// A fall rule fired (detail says which).
-    Fell(String),
-    /// A NaN sensor, a feedback error or a diverged body step (detail says which).
-    Diverged(String),
+    /// A fall rule fired (which, and the numbers).
+    Fell(Fall),
+    /// A NaN sensor, a feedback error, a diverged body step or an invalid configuration (which,
+    /// with the body's own [`Divergence`] where it was the body).
+    Diverged(WalkDivergence),
+}
+
+/// The fall rule ([`FallRules`](super::FallRules)) that ended a walk.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum Fall {
+    /// The pelvis frame origin sank below `min`, m.
+    #[error("pelvis at {height:.3} m, below {min} m")]
+    PelvisLow {
+        /// Pelvis height, m.
+        height: f64,
+        /// The rule's `min_pelvis_height`, m.
+        min: f64,
+    },
+    /// The upper torso tilted beyond `max`, rad.
+    #[error("trunk tilted {tilt:.3} rad, beyond {max} rad")]
+    TrunkTilted {
+        /// Angle of the upper-torso axis from the vertical, rad.
+        tilt: f64,
+        /// The rule's `max_trunk_tilt`, rad.
+        max: f64,
+    },
+    /// A segment other than a foot touched the ground.
+    #[error("{segment} touched the ground")]
+    SegmentOnGround {
+        /// The segment's name.
+        segment: String,
+    },
+}
+
+/// What made a walk diverge.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum WalkDivergence {
+    /// The walk settings are invalid; nothing was simulated.
+    #[error("invalid config: {0}")]
+    InvalidConfig(ConfigError),
+    /// A sensor was NaN or infinite.
+    #[error("sensor {name} is {value}")]
+    Sensor {
+        /// The sensor's name ([`Walker::sensor_names`]).
+        name: String,
+        /// Its value.
+        value: f64,
+    },
+    /// The feedback networks failed.
+    #[error("feedback: {0}")]
+    Feedback(FeedbackError),
+    /// The body step diverged ([`crate::StepOutcome::Diverged`]).
+    #[error("body step at t = {time:.4} s: {divergence:?}")]
+    Body {
+        /// Simulated time after the step, s.
+        time: f64,
+        /// The body's report.
+        divergence: Divergence,
+    },
+    /// The body step rejected the torques ([`crate::StepOutcome::BadInput`]).
+    #[error("muscle torques at t = {time:.4} s: {reason}")]
+    Torques {
+        /// Simulated time, s.
+        time: f64,
+        /// What is wrong with them.
+        reason: String,
+    },
 }
 
 impl EndReason {
@@ -34,7 +98,8 @@ impl EndReason {
         match self {
             EndReason::TimeLimit => "time limit reached".into(),
             EndReason::Steps => "step count reached".into(),
-            EndReason::Fell(d) | EndReason::Diverged(d) => d.clone(),
+            EndReason::Fell(d) => d.to_string(),
+            EndReason::Diverged(d) => d.to_string(),
         }
     }
 }

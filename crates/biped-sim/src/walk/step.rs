@@ -3,7 +3,7 @@
 //! the [`crate::walk`] module doc.
 
 use super::gait::fallen;
-use super::{EndReason, Feedback, Frame, Recorder, WalkConfig, WalkData, Walker};
+use super::{EndReason, Feedback, Frame, Recorder, WalkConfig, WalkData, WalkDivergence, Walker};
 use crate::sim::StepOutcome;
 use crate::timers::Stage;
 use crate::{muscle, neural};
@@ -80,7 +80,7 @@ fn step_observed(
     lap(data, Stage::Terminals);
     // 2. Feedback networks: f_{2k} of each oscillator.
     if let Err(e) = fb.feedback(&data.sensors, &mut data.feedback) {
-        return ended(data, EndReason::Diverged(format!("feedback: {e}")));
+        return ended(data, EndReason::Diverged(WalkDivergence::Feedback(e)));
     }
     lap(data, Stage::Feedback);
     // 3. Neural oscillators: one Euler step.
@@ -127,11 +127,10 @@ fn sensors(walker: &Walker, data: &mut WalkData) -> Result<(), EndReason> {
         .fill(walker.body(), &data.state, y, &mut data.sensors);
     match data.sensors.iter().position(|x| !x.is_finite()) {
         None => Ok(()),
-        Some(i) => Err(EndReason::Diverged(format!(
-            "sensor {} is {}",
-            walker.sensor_names()[i],
-            data.sensors[i]
-        ))),
+        Some(i) => Err(EndReason::Diverged(WalkDivergence::Sensor {
+            name: walker.sensor_names()[i].clone(),
+            value: data.sensors[i],
+        })),
     }
 }
 
@@ -193,14 +192,14 @@ fn body_outcome(data: &mut WalkData, outcome: StepOutcome) -> Result<(), EndReas
             data.last_good_x = st.sensors.com.x;
             Ok(())
         }
-        StepOutcome::Diverged(d) => Err(EndReason::Diverged(format!(
-            "body step at t = {:.4} s: {d:?}",
-            st.time
-        ))),
-        StepOutcome::BadInput { reason } => Err(EndReason::Diverged(format!(
-            "muscle torques at t = {:.4} s: {reason}",
-            st.time
-        ))),
+        StepOutcome::Diverged(divergence) => Err(EndReason::Diverged(WalkDivergence::Body {
+            time: st.time,
+            divergence,
+        })),
+        StepOutcome::BadInput { reason } => Err(EndReason::Diverged(WalkDivergence::Torques {
+            time: st.time,
+            reason,
+        })),
     }
 }
 

@@ -5,10 +5,10 @@
 
 use super::OSCILLATORS;
 use crate::model::{BodyModel, DofKind, RootKind};
-use crate::muscle::Musculature;
-use crate::neural::NeuralModel;
+use crate::muscle::{MuscleError, Musculature};
+use crate::neural::{NeuralModel, NeuralModelError};
 use crate::state::SimState;
-use crate::terminals::{sensor_table, SensorLayout};
+use crate::terminals::{sensor_table, MissingSegment, SensorLayout};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
@@ -47,6 +47,43 @@ impl Default for InitialPosture {
     }
 }
 
+/// Why the parts of a [`Walker`] do not make one.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum WalkerError {
+    /// The network has the wrong number of oscillators.
+    #[error("neural.oscillators: the walker needs {expected} oscillators, got {found}")]
+    Oscillators {
+        /// [`OSCILLATORS`]`.len()`.
+        expected: usize,
+        /// Oscillators of the network given.
+        found: usize,
+    },
+    /// The network is invalid.
+    #[error("neural.{0}")]
+    Neural(NeuralModelError),
+    /// The muscles do not fit the body or the network.
+    #[error(transparent)]
+    Muscles(#[from] MuscleError),
+    /// A start speed is not finite.
+    #[error("initial.{field}: must be finite")]
+    InitialSpeed {
+        /// `forward_speed` or `lateral_speed`.
+        field: &'static str,
+    },
+    /// A start angle is not finite.
+    #[error("initial.angles: `{dof}` must be finite")]
+    InitialAngle {
+        /// The DOF it is for.
+        dof: String,
+    },
+    /// The sensors need a segment the body lacks.
+    #[error("sensors: {0}")]
+    Sensors(MissingSegment),
+    /// The fall rules or the step counter need a segment the body lacks.
+    #[error("{0}")]
+    Segment(MissingSegment),
+}
+
 /// A complete walker: body, muscles, nervous system, start posture, and the lookup tables built
 /// from them. Immutable (fields private, read through the accessors); `Send + Sync`.
 #[derive(Clone, Debug)]
@@ -82,7 +119,7 @@ impl Walker {
     /// The walker's defaults on another body (a model file, or a body's planar variant):
     /// [`Musculature::default_walker`], 12 default oscillators, the default start. Errors if the
     /// muscles do not fit the body.
-    pub fn with_body(body: BodyModel) -> Result<Walker, String> {
+    pub fn with_body(body: BodyModel) -> Result<Walker, WalkerError> {
         Walker::new(
             body,
             Musculature::default_walker(),
@@ -100,28 +137,28 @@ impl Walker {
         mut muscles: Musculature,
         neural: NeuralModel,
         initial: InitialPosture,
-    ) -> Result<Walker, String> {
+    ) -> Result<Walker, WalkerError> {
         if neural.num_oscillators() != OSCILLATORS.len() {
-            return Err(format!(
-                "neural.oscillators: the walker needs {} oscillators, got {}",
-                OSCILLATORS.len(),
-                neural.num_oscillators()
-            ));
+            return Err(WalkerError::Oscillators {
+                expected: OSCILLATORS.len(),
+                found: neural.num_oscillators(),
+            });
         }
-        neural.validate().map_err(|e| format!("neural.{e}"))?;
+        neural.validate().map_err(WalkerError::Neural)?;
         muscles.resolve(&body, neural.num_neurons())?;
-        if !initial.forward_speed.is_finite() {
-            return Err("initial.forward_speed: must be finite".into());
-        }
-        if !initial.lateral_speed.is_finite() {
-            return Err("initial.lateral_speed: must be finite".into());
-        }
-        for (name, v) in &initial.angles {
+        for (field, v) in [
+            ("forward_speed", initial.forward_speed),
+            ("lateral_speed", initial.lateral_speed),
+        ] {
             if !v.is_finite() {
-                return Err(format!("initial.angles: `{name}` must be finite"));
+                return Err(WalkerError::InitialSpeed { field });
             }
         }
-        let layout = SensorLayout::new(&body)?;
+        if let Some((dof, _)) = initial.angles.iter().find(|(_, v)| !v.is_finite()) {
+            let dof = dof.clone();
+            return Err(WalkerError::InitialAngle { dof });
+        }
+        let layout = SensorLayout::new(&body).map_err(WalkerError::Sensors)?;
         let tips = body
             .segments
             .iter()
@@ -137,7 +174,7 @@ impl Walker {
             .collect();
         let segment = |name: &str| {
             body.segment_index(name)
-                .ok_or_else(|| format!("the body has no segment `{name}`"))
+                .ok_or_else(|| WalkerError::Segment(MissingSegment(name.to_string())))
         };
         let trunk = segment("upper_torso")?;
         let feet = [segment("foot_r")?, segment("foot_l")?];
@@ -156,7 +193,7 @@ impl Walker {
     }
 
     /// The same walker starting from `initial` (checked as in [`Walker::new`]).
-    pub fn with_initial(self, initial: InitialPosture) -> Result<Walker, String> {
+    pub fn with_initial(self, initial: InitialPosture) -> Result<Walker, WalkerError> {
         let (body, muscles, neural, _) = self.into_parts();
         Walker::new(body, muscles, neural, initial)
     }
