@@ -63,7 +63,8 @@ pub use mjcf::{
     forward_batch_json, forward_mujoco_convention, to_mjcf, ForwardError, ForwardOptions,
 };
 pub use model::{
-    BodyModel, ContactParams, Dof, DofKind, ModelError, PassiveParams, RootKind, Segment, Side,
+    BodyKind, BodyModel, ContactParams, Dof, DofKind, ModelError, PassiveParams, RootKind, Segment,
+    Side,
 };
 pub use muscle::{MuscleState, Musculature};
 pub use neural::{NeuralModel, NeuralState};

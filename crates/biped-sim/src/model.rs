@@ -59,7 +59,7 @@
 //! rank there and accelerations grow without bound, in MuJoCo as here.
 
 use nalgebra::Vector3;
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 /// The default body file, embedded at compile time.
@@ -329,6 +329,46 @@ fn v3(a: [f64; 3]) -> Vector3<f64> {
     Vector3::new(a[0], a[1], a[2])
 }
 
+/// A built-in body: the one choice every front end (run configuration, command line) offers.
+/// Serialised (and, with the `clap` feature, parsed on the command line) as `3d` or `planar`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
+#[serde(rename_all = "snake_case")]
+pub enum BodyKind {
+    /// The paper's 3D 12-segment body (29 DOF).
+    #[default]
+    #[serde(rename = "3d")]
+    #[cfg_attr(feature = "clap", value(name = "3d"))]
+    ThreeD,
+    /// The same body in the sagittal plane (lateral DOFs locked; cheaper, for quick
+    /// experiments).
+    Planar,
+}
+
+impl BodyKind {
+    /// The name in files and reports: `3d` or `planar`.
+    pub fn name(self) -> &'static str {
+        match self {
+            BodyKind::ThreeD => "3d",
+            BodyKind::Planar => "planar",
+        }
+    }
+
+    /// The body: [`BodyModel::default_3d`] or [`BodyModel::planar`].
+    pub fn model(self) -> BodyModel {
+        match self {
+            BodyKind::ThreeD => BodyModel::default_3d(),
+            BodyKind::Planar => BodyModel::planar(),
+        }
+    }
+}
+
+impl std::fmt::Display for BodyKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 impl BodyModel {
     /// The paper's body (embedded `models/body3d.toml`), free-floating, 29 DOF.
     pub fn default_3d() -> BodyModel {
@@ -460,6 +500,19 @@ impl BodyModel {
     /// Index in [`BodyModel::dofs`] of the DOF called `name`.
     pub fn dof_index(&self, name: &str) -> Option<usize> {
         self.dofs.iter().position(|d| d.name == name)
+    }
+
+    /// The root's slide along world axis `axis` (0 = x, 1 = y, 2 = z) of a planar root: the
+    /// index of the first root slide DOF whose axis points mostly along it (component above
+    /// 0.5; for the planar root also its qpos and qvel index) and the sign of that component.
+    /// `None` if the root has no such slide (a free or fixed root).
+    pub fn root_slide(&self, axis: usize) -> Option<(usize, f64)> {
+        let range = self.segments.first()?.dofs.clone();
+        let start = range.start;
+        self.dofs[range]
+            .iter()
+            .position(|d| d.kind == DofKind::Slide && d.axis[axis].abs() > 0.5)
+            .map(|k| (start + k, self.dofs[start + k].axis[axis].signum()))
     }
 
     /// Height (m) of the root frame origin above the lowest contact point in the reference

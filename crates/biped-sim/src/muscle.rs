@@ -140,23 +140,19 @@ impl MuscleCurves {
 
     /// Force-velocity factor at normalised fibre velocity `v = v_ce / (v_max l_opt)` (negative =
     /// shortening). 1 at `v = 0`, 0 at `v = -1`, tending to `eccentric_factor + (N - 1) / (7.56
-    /// K)` for fast lengthening.
+    /// K)` for fast lengthening. The value part of [`MuscleCurves::force_velocity_and_slope`].
     #[inline]
     pub fn force_velocity(&self, v: f64) -> f64 {
-        let k = self.shape_factor;
-        let n = self.eccentric_factor;
-        if v < 0.0 {
-            // Concentric: (1 + v) / (1 - K v), clamped at 0 beyond v_max.
-            ((1.0 + v) / (1.0 - k * v)).max(0.0)
-        } else {
-            // Eccentric (Geyer & Herr 2010): N + (N - 1) (v - 1) / (7.56 K v + 1); continuous
-            // at 0 (it gives N - (N - 1) = 1).
-            n + (n - 1.0) * (v - 1.0) / (7.56 * k * v + 1.0)
-        }
+        self.force_velocity_and_slope(v).0
     }
 
-    /// [`MuscleCurves::force_velocity`] and [`MuscleCurves::force_velocity_slope`] together
+    /// The force-velocity curve, the one definition: its value ([`MuscleCurves::force_velocity`])
+    /// and its derivative with respect to `v` ([`MuscleCurves::force_velocity_slope`]) together
     /// (one division shared).
+    ///
+    /// Concentric (`v < 0`): `(1 + v) / (1 - K v)`, 0 beyond `v_max` (`v <= -1`). Eccentric
+    /// (Geyer & Herr 2010): `N + (N - 1) (v - 1) / (7.56 K v + 1)`, continuous at 0 (it gives
+    /// `N - (N - 1) = 1`).
     #[inline]
     pub fn force_velocity_and_slope(&self, v: f64) -> (f64, f64) {
         let k = self.shape_factor;
@@ -177,22 +173,11 @@ impl MuscleCurves {
         }
     }
 
-    /// Derivative of [`MuscleCurves::force_velocity`] with respect to `v`.
+    /// Derivative of [`MuscleCurves::force_velocity`] with respect to `v`. The slope part of
+    /// [`MuscleCurves::force_velocity_and_slope`].
     #[inline]
     pub fn force_velocity_slope(&self, v: f64) -> f64 {
-        let k = self.shape_factor;
-        let n = self.eccentric_factor;
-        if v < 0.0 {
-            if v <= -1.0 {
-                0.0
-            } else {
-                let d = 1.0 - k * v;
-                (1.0 + k) / (d * d)
-            }
-        } else {
-            let d = 7.56 * k * v + 1.0;
-            (n - 1.0) * (1.0 + 7.56 * k) / (d * d)
-        }
+        self.force_velocity_and_slope(v).1
     }
 
     /// Passive parallel elastic force factor at normalised fibre length `l`.
@@ -857,8 +842,13 @@ mod tests {
             let h = 1e-7;
             let fd = (c.force_velocity(v + h) - c.force_velocity(v - h)) / (2.0 * h);
             let an = c.force_velocity_slope(v);
-            let (f2, s2) = c.force_velocity_and_slope(v);
-            assert!((f2 - c.force_velocity(v)).abs() < 1e-15 && (s2 - an).abs() < 1e-12);
+            // The value against the curve written out (K = 5, N = 1.5).
+            let closed = if v < 0.0 {
+                (1.0 + v) / (1.0 - 5.0 * v)
+            } else {
+                1.5 + 0.5 * (v - 1.0) / (7.56 * 5.0 * v + 1.0)
+            };
+            assert!((c.force_velocity(v) - closed).abs() < 1e-15, "v {v}");
             assert!(
                 (fd - an).abs() < 1e-5 * an.abs().max(1.0),
                 "v {v}: {fd} vs {an}"

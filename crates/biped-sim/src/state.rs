@@ -250,12 +250,9 @@ impl SimState {
             }
             RootKind::Planar => {
                 // Root DOFs are slide x, slide z, hinge y (see BodyModel::to_planar); put the
-                // root height on the first slide along z.
-                if let Some(j) = model.dofs[model.segments[0].dofs.clone()]
-                    .iter()
-                    .position(|d| d.kind == crate::model::DofKind::Slide && d.axis.z.abs() > 0.5)
-                {
-                    self.qpos[j] = h * model.dofs[j].axis.z.signum();
+                // root height on the slide along z.
+                if let Some((j, sign)) = model.root_slide(2) {
+                    self.qpos[j] = h * sign;
                 }
             }
             RootKind::Fixed => {}

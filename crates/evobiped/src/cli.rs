@@ -3,8 +3,8 @@
 use crate::fsutil::write_atomic;
 use anyhow::{bail, Context, Result};
 use biped_sim::mjcf::StateJson;
-use biped_sim::{BodyModel, ForwardOptions};
-use clap::{Args, Parser, Subcommand, ValueEnum};
+use biped_sim::{BodyKind, BodyModel, ForwardOptions};
+use clap::{Args, Parser, Subcommand};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -35,16 +35,6 @@ enum Command {
     Tune(Box<crate::tune::TuneArgs>),
 }
 
-/// Which built-in body to use.
-#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
-enum BodyKind {
-    /// The paper's 3D 12-segment body (29 DOF).
-    #[value(name = "3d")]
-    ThreeD,
-    /// The same body with the lateral DOFs locked (sagittal plane).
-    Planar,
-}
-
 /// Where the body model comes from.
 #[derive(Args, Debug)]
 struct BodyArgs {
@@ -60,10 +50,7 @@ impl BodyArgs {
     fn load(&self) -> Result<BodyModel> {
         match &self.model {
             Some(path) => Ok(BodyModel::from_toml_file(path)?),
-            None => Ok(match self.body {
-                BodyKind::ThreeD => BodyModel::default_3d(),
-                BodyKind::Planar => BodyModel::planar(),
-            }),
+            None => Ok(self.body.model()),
         }
     }
 }

@@ -14,7 +14,7 @@
 //! `best.ctl` are the same bit for bit whatever the thread or rank count, and a resumed run
 //! equals one that never stopped.
 
-use crate::runconfig::{network_position, Body, RunConfig, QUICK_TOML};
+use crate::runconfig::{network_position, RunConfig, QUICK_TOML};
 use crate::rundir::RunDir;
 use anyhow::{anyhow, bail, Context, Result};
 use biped_sim::walk::score;
@@ -120,10 +120,7 @@ fn parse_fixed(
 /// walker, since the fixed networks were designed for those oscillators; its `[walk]` table is
 /// ignored (the run's `[walk]` defines the experiment).
 pub fn build_problem(cfg: &RunConfig, fixed_ctl: Option<&str>) -> Result<WalkProblem> {
-    let mut walker = match cfg.problem.body {
-        Body::ThreeD => biped_sim::walk::Walker::default_3d(),
-        Body::Planar => biped_sim::walk::Walker::planar(),
-    };
+    let mut walker = biped_sim::walk::Walker::builtin(cfg.problem.body);
     if let Some(text) = fixed_ctl {
         let ctl = parse_fixed(cfg, text, &walker)?;
         if let Some(params) = &ctl.params {
@@ -425,10 +422,7 @@ pub fn best_ctl(session: &Session) -> String {
             .map(|v| format!("{v}"))
             .unwrap_or_else(|| "-".into())
     };
-    let body = match session.config.problem.body {
-        Body::ThreeD => "3d",
-        Body::Planar => "planar",
-    };
+    let body = session.config.problem.body.name();
     let header = vec![
         format!("body: {body}"),
         format!(

@@ -52,17 +52,8 @@ impl Default for RunSection {
     }
 }
 
-/// Which built-in body the walker uses.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "snake_case")]
-pub enum Body {
-    /// The paper's 3D body.
-    #[default]
-    #[serde(rename = "3d")]
-    ThreeD,
-    /// The same body restricted to the sagittal plane (cheaper; for quick experiments).
-    Planar,
-}
+/// Which built-in body the walker uses (`"3d"` or `"planar"`; the one enum of biped-sim).
+pub use biped_sim::BodyKind as Body;
 
 /// `[problem]`: what is evolved.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -9,30 +9,13 @@ use crate::cli::emit;
 use crate::fsutil::write_atomic;
 use anyhow::{Context, Result};
 use biped_sim::{Recorder, WalkConfig, WalkResult, Walker};
-use clap::{Args, ValueEnum};
+use clap::Args;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 use walker::{Controller, CsvRecorder, SvgRecorder, TapeFeedback};
 
-/// Which built-in walker to simulate.
-#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
-pub enum WalkerBody {
-    /// The paper's 3D 12-segment body (29 DOF).
-    #[value(name = "3d")]
-    ThreeD,
-    /// The same body in the sagittal plane (lateral DOFs locked).
-    Planar,
-}
-
-impl WalkerBody {
-    /// The name printed in reports (`3d`, `planar`).
-    pub fn name(self) -> &'static str {
-        match self {
-            WalkerBody::ThreeD => "3d",
-            WalkerBody::Planar => "planar",
-        }
-    }
-}
+/// Which built-in walker to simulate (biped-sim's one body enum).
+pub use biped_sim::BodyKind as WalkerBody;
 
 /// What a command walks: the walker it starts from (the body model file `model`, TOML, with
 /// the walker's defaults, if given; else the built-in `body`), that walker's name for reports,
@@ -51,13 +34,7 @@ pub fn load_walker_and_controller(
                 .with_context(|| format!("{}: building the walker", path.display()))?;
             (w, path.display().to_string())
         }
-        None => (
-            match body {
-                WalkerBody::ThreeD => Walker::default_3d(),
-                WalkerBody::Planar => Walker::planar(),
-            },
-            body.name().to_string(),
-        ),
+        None => (Walker::builtin(body), body.name().to_string()),
     };
     let ctl = walker::read_ctl(controller, base.sensor_names(), base.num_oscillators())?;
     Ok((base, name, ctl))

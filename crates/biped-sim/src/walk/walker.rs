@@ -4,7 +4,7 @@
 //! disagree with the parts.
 
 use super::OSCILLATORS;
-use crate::model::{BodyModel, DofKind, RootKind};
+use crate::model::{BodyKind, BodyModel, RootKind};
 use crate::muscle::{MuscleError, Musculature};
 use crate::neural::{NeuralModel, NeuralModelError};
 use crate::state::SimState;
@@ -114,6 +114,14 @@ impl Walker {
     /// The sagittal-plane walker (module doc of [`crate::walk`]).
     pub fn planar() -> Walker {
         Walker::with_body(BodyModel::planar()).expect("the planar walker is valid")
+    }
+
+    /// The built-in walker on `kind`'s body: [`Walker::default_3d`] or [`Walker::planar`].
+    pub fn builtin(kind: BodyKind) -> Walker {
+        match kind {
+            BodyKind::ThreeD => Walker::default_3d(),
+            BodyKind::Planar => Walker::planar(),
+        }
     }
 
     /// The walker's defaults on another body (a model file, or a body's planar variant):
@@ -294,14 +302,11 @@ impl Walker {
                 st.qvel[1] = self.initial.lateral_speed;
             }
             RootKind::Planar => {
-                for (j, d) in body.dofs[body.segments[0].dofs.clone()].iter().enumerate() {
-                    if d.kind == DofKind::Slide {
-                        if d.axis.z.abs() > 0.5 {
-                            st.qpos[j] += dz * d.axis.z.signum();
-                        } else if d.axis.x.abs() > 0.5 {
-                            st.qvel[j] = v * d.axis.x.signum();
-                        }
-                    }
+                if let Some((j, sign)) = body.root_slide(2) {
+                    st.qpos[j] += dz * sign;
+                }
+                if let Some((j, sign)) = body.root_slide(0) {
+                    st.qvel[j] = v * sign;
                 }
             }
             RootKind::Fixed => {}
