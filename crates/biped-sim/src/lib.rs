@@ -48,6 +48,7 @@ pub mod mjcf;
 pub mod model;
 pub mod muscle;
 pub mod neural;
+pub mod oscillators;
 pub mod passive;
 pub mod posture;
 pub mod sensors;

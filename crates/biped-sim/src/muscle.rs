@@ -92,6 +92,7 @@
 //! so the hip-roll and waist-roll muscles act on nothing there.
 
 use crate::model::BodyModel;
+use crate::oscillators::{named, Oscillator};
 use crate::state::SimState;
 use serde::{Deserialize, Serialize};
 
@@ -380,15 +381,19 @@ impl Musculature {
         let deg = std::f64::consts::PI / 180.0;
         let cos = |d: f64| Cosine { q_max: d * deg };
         let mut muscles = Vec::with_capacity(32);
-        // Legs: (side suffix, hip pitch oscillator, knee, ankle pitch, hip roll).
-        for (s, hip, knee, ankle, roll) in [("r", 1, 2, 3, 9), ("l", 4, 5, 6, 10)] {
+        // Legs: each side's hip pitch, knee, ankle pitch and hip roll oscillators.
+        for s in ["r", "l"] {
+            let hip = named(&format!("hip_{s}_pitch"));
+            let knee = named(&format!("knee_{s}"));
+            let ankle = named(&format!("ankle_{s}_pitch"));
+            let roll = named(&format!("hip_{s}_roll"));
             let d = |n: &str| format!("{n}_{s}");
             let hip_flex = format!("hip_{s}_flex");
             let hip_add = format!("hip_{s}_add");
             let knee_f = format!("knee_{s}_flex");
             let dorsi = format!("ankle_{s}_dorsi");
             let inv = format!("ankle_{s}_inv");
-            let (fl, ex) = (|k: usize| 2 * k, |k: usize| 2 * k + 1);
+            let (fl, ex) = (|o: &Oscillator| o.flexor, |o: &Oscillator| o.extensor);
             muscles.extend([
                 muscle(
                     &d("iliopsoas"),
@@ -479,49 +484,49 @@ impl Musculature {
         muscles.extend([
             muscle(
                 "rectus_abdominis",
-                0,
+                named("waist_pitch").flexor,
                 [1000.0, 0.30, 12.0, 1.0],
                 vec![span("waist_flex", 0.08, C, 0.0)],
             ),
             muscle(
                 "erector_spinae",
-                1,
+                named("waist_pitch").extensor,
                 [2500.0, 0.12, 12.0, 1.0],
                 vec![span("waist_flex", -0.05, C, 0.0)],
             ),
             muscle(
                 "obliques_r",
-                16,
+                named("waist_roll").flexor,
                 [900.0, 0.15, 12.0, 1.0],
                 vec![span("waist_bend", 0.10, C, 0.0)],
             ),
             muscle(
                 "obliques_l",
-                17,
+                named("waist_roll").extensor,
                 [900.0, 0.15, 12.0, 1.0],
                 vec![span("waist_bend", -0.10, C, 0.0)],
             ),
             muscle(
                 "deltoid_ant_r",
-                14,
+                named("shoulder_r_pitch").flexor,
                 [1100.0, 0.10, 12.0, 1.0],
                 vec![span("shoulder_r_flex", 0.03, C, 0.0)],
             ),
             muscle(
                 "deltoid_post_r",
-                15,
+                named("shoulder_r_pitch").extensor,
                 [1000.0, 0.10, 12.0, 1.0],
                 vec![span("shoulder_r_flex", -0.03, C, 0.0)],
             ),
             muscle(
                 "deltoid_ant_l",
-                22,
+                named("shoulder_l_pitch").flexor,
                 [1100.0, 0.10, 12.0, 1.0],
                 vec![span("shoulder_l_flex", 0.03, C, 0.0)],
             ),
             muscle(
                 "deltoid_post_l",
-                23,
+                named("shoulder_l_pitch").extensor,
                 [1000.0, 0.10, 12.0, 1.0],
                 vec![span("shoulder_l_flex", -0.03, C, 0.0)],
             ),
@@ -900,13 +905,13 @@ mod tests {
         names.dedup();
         assert_eq!(names.len(), 32);
         let body = BodyModel::default_3d();
-        m.resolve(&body, 24).unwrap();
+        m.resolve(&body, crate::oscillators::NUM_NEURONS).unwrap();
         assert!(m
             .muscles
             .iter()
             .all(|x| x.spans.iter().all(|s| s.index.is_some())));
         // Every neuron drives at least one muscle.
-        for n in 0..24 {
+        for n in 0..crate::oscillators::NUM_NEURONS {
             assert!(
                 m.muscles.iter().any(|x| x.neuron == n),
                 "neuron {n} drives nothing"

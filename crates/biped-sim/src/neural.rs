@@ -130,7 +130,7 @@ impl Default for NeuralModel {
     /// The walker's network: 12 default oscillators, no inter-oscillator connections (see
     /// [`crate::walk`] for the walker's connections).
     fn default() -> Self {
-        NeuralModel::uniform(12)
+        NeuralModel::uniform(crate::oscillators::NUM_OSCILLATORS)
     }
 }
 

@@ -58,6 +58,7 @@
 //! Taga's hip feedback uses the thigh angle).
 
 use crate::model::BodyModel;
+use crate::oscillators::NUM_NEURONS;
 use crate::state::SimState;
 use nalgebra::{Matrix3, Vector3};
 
@@ -97,7 +98,7 @@ pub mod offset {
     /// `n0`.
     pub const NEURONS: usize = 0;
     /// `ax_r`.
-    pub const ABS_ANGLE: usize = 24;
+    pub const ABS_ANGLE: usize = NEURONS + crate::oscillators::NUM_NEURONS;
     /// `dax_r`.
     pub const ABS_RATE: usize = 30;
     /// `r1x`.
@@ -133,7 +134,7 @@ pub fn sensor_table() -> Vec<SensorInfo> {
             description,
         })
     };
-    for i in 0..24 {
+    for i in 0..NUM_NEURONS {
         let kind = if i % 2 == 0 { "flexor" } else { "extensor" };
         push(
             format!("n{i}"),
@@ -253,10 +254,10 @@ impl SensorLayout {
     }
 
     /// Writes the sensor vector (length [`NUM_SENSORS`]) for the body state `st` (after a step
-    /// or a refresh) and the neuron outputs `y` (24).
+    /// or a refresh) and the neuron outputs `y` ([`NUM_NEURONS`]).
     pub fn fill(&self, body: &BodyModel, st: &SimState, y: &[f64], out: &mut [f64]) {
         let (qo, vo) = (body.qpos_offset(), body.qvel_offset());
-        out[offset::NEURONS..offset::NEURONS + 24].copy_from_slice(&y[..24]);
+        out[offset::NEURONS..offset::NEURONS + NUM_NEURONS].copy_from_slice(&y[..NUM_NEURONS]);
         for (side, &b) in self.thigh.iter().enumerate() {
             let w = Vector3::new(st.xvel[b][0], st.xvel[b][1], st.xvel[b][2]);
             let (a, da) = euler_and_rates(&st.xrot[b], &w);

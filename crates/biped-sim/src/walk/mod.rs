@@ -39,6 +39,7 @@
 //! set ([`crate::bench::bench_walk`]).
 //!
 //! ## Oscillators (one per actuated DOF)
+//! The layout is [`crate::oscillators::LAYOUT`] (a test checks this table against it).
 //!
 //! | k | name | flexor 2k drives | extensor 2k+1 drives | DOF | paper |
 //! |---|---|---|---|---|---|
@@ -89,6 +90,7 @@ mod walker;
 pub use crate::model::BodyModel;
 pub use crate::muscle::Musculature;
 pub use crate::neural::NeuralModel;
+use crate::oscillators::{LAYOUT, NUM_OSCILLATORS};
 pub use config::{Assist, ConfigError, FallRules, FitnessWeights, StepRules, WalkConfig};
 pub use data::WalkData;
 pub use gait::{HeelStrike, StepCounter};
@@ -97,21 +99,17 @@ pub use result::{EndReason, Fall, WalkDivergence, WalkResult};
 pub use step::{record_final, walk_step, walk_step_recorded, StepStatus};
 pub use walker::{InitialPosture, Walker, WalkerError};
 
-/// The oscillator names, in index order (table in the module doc).
-pub const OSCILLATORS: [&str; 12] = [
-    "waist_pitch",
-    "hip_r_pitch",
-    "knee_r",
-    "ankle_r_pitch",
-    "hip_l_pitch",
-    "knee_l",
-    "ankle_l_pitch",
-    "shoulder_r_pitch",
-    "waist_roll",
-    "hip_r_roll",
-    "hip_l_roll",
-    "shoulder_l_pitch",
-];
+/// The oscillator names, in index order ([`crate::oscillators::LAYOUT`]; table in the module
+/// doc).
+pub const OSCILLATORS: [&str; NUM_OSCILLATORS] = {
+    let mut names = [""; NUM_OSCILLATORS];
+    let mut k = 0;
+    while k < NUM_OSCILLATORS {
+        names[k] = LAYOUT[k].name;
+        k += 1;
+    }
+    names
+};
 
 /// A controller's feedback networks.
 pub trait Feedback {
