@@ -89,11 +89,6 @@ pub fn by_name(name: &str) -> Option<&'static Oscillator> {
     LAYOUT.iter().find(|o| o.name == name)
 }
 
-/// The oscillator called `name`, for the built-in tables; panics on a name not in [`LAYOUT`].
-pub(crate) fn named(name: &str) -> &'static Oscillator {
-    by_name(name).unwrap_or_else(|| panic!("no oscillator `{name}` in the layout"))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

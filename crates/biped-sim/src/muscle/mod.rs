@@ -43,6 +43,9 @@
 //!
 //! ## The 32 muscles (default walker)
 //!
+//! The data, with the source of each muscle's numbers, is `models/muscles.toml` (embedded; see
+//! [`Musculature::default_walker`]); this table summarises it.
+//!
 //! Neuron `2k` is the flexor and `2k + 1` the extensor of oscillator `k` (the oscillator table is
 //! in [`crate::walk`]). Moment arms in m, positive = turns the DOF in its positive sense (see
 //! the DOF table in [`crate::model`]: flexion, adduction, dorsiflexion, forward bend, bend right
@@ -92,9 +95,10 @@
 //! so the hip-roll and waist-roll muscles act on nothing there.
 
 use crate::model::BodyModel;
-use crate::oscillators::{named, Oscillator};
 use crate::state::SimState;
 use serde::{Deserialize, Serialize};
+
+mod table;
 
 /// Shared curve constants.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -339,20 +343,21 @@ impl Default for Musculature {
     }
 }
 
-fn span(dof: &str, r_max: f64, shape: ArmShape, q_ref: f64) -> Span {
-    let mut s = Span {
-        dof: dof.to_string(),
-        r_max,
-        shape,
-        q_ref,
-        index: None,
-        sin_ref: 0.0,
-    };
-    s.cache();
-    s
-}
-
 impl Span {
+    /// A span about the DOF `dof` (resolved later by [`Musculature::resolve`]).
+    pub fn new(dof: &str, r_max: f64, shape: ArmShape, q_ref: f64) -> Span {
+        let mut s = Span {
+            dof: dof.to_string(),
+            r_max,
+            shape,
+            q_ref,
+            index: None,
+            sin_ref: 0.0,
+        };
+        s.cache();
+        s
+    }
+
     fn cache(&mut self) {
         self.sin_ref = match self.shape {
             ArmShape::Constant => 0.0,
@@ -361,176 +366,11 @@ impl Span {
     }
 }
 
-fn muscle(name: &str, neuron: usize, f: [f64; 4], spans: Vec<Span>) -> Muscle {
-    Muscle {
-        name: name.to_string(),
-        neuron,
-        f_max: f[0],
-        l_opt: f[1],
-        v_max: f[2],
-        rho: f[3],
-        spans,
-    }
-}
-
 impl Musculature {
     /// The walker's 32 muscles (table in the module documentation), not yet resolved against a
     /// body.
     pub fn default_walker() -> Musculature {
-        use ArmShape::{Constant as C, Cosine};
-        let deg = std::f64::consts::PI / 180.0;
-        let cos = |d: f64| Cosine { q_max: d * deg };
-        let mut muscles = Vec::with_capacity(32);
-        // Legs: each side's hip pitch, knee, ankle pitch and hip roll oscillators.
-        for s in ["r", "l"] {
-            let hip = named(&format!("hip_{s}_pitch"));
-            let knee = named(&format!("knee_{s}"));
-            let ankle = named(&format!("ankle_{s}_pitch"));
-            let roll = named(&format!("hip_{s}_roll"));
-            let d = |n: &str| format!("{n}_{s}");
-            let hip_flex = format!("hip_{s}_flex");
-            let hip_add = format!("hip_{s}_add");
-            let knee_f = format!("knee_{s}_flex");
-            let dorsi = format!("ankle_{s}_dorsi");
-            let inv = format!("ankle_{s}_inv");
-            let (fl, ex) = (|o: &Oscillator| o.flexor, |o: &Oscillator| o.extensor);
-            muscles.extend([
-                muscle(
-                    &d("iliopsoas"),
-                    fl(hip),
-                    [2000.0, 0.11, 12.0, 0.5],
-                    vec![span(&hip_flex, 0.08, C, 0.0)],
-                ),
-                muscle(
-                    &d("gluteus_max"),
-                    ex(hip),
-                    [1500.0, 0.11, 12.0, 0.5],
-                    vec![span(&hip_flex, -0.08, C, 30.0 * deg)],
-                ),
-                muscle(
-                    &d("hamstrings"),
-                    ex(hip),
-                    [3000.0, 0.10, 12.0, 0.7],
-                    vec![
-                        span(&hip_flex, -0.08, C, 30.0 * deg),
-                        span(&knee_f, 0.05, cos(0.0), 0.0),
-                    ],
-                ),
-                muscle(
-                    &d("rectus_femoris"),
-                    ex(knee),
-                    [1200.0, 0.08, 12.0, 0.7],
-                    vec![
-                        span(&hip_flex, 0.08, C, 0.0),
-                        span(&knee_f, -0.06, cos(15.0), 30.0 * deg),
-                    ],
-                ),
-                muscle(
-                    &d("vasti"),
-                    ex(knee),
-                    [6000.0, 0.08, 12.0, 0.7],
-                    vec![span(&knee_f, -0.06, cos(15.0), 55.0 * deg)],
-                ),
-                muscle(
-                    &d("biceps_short"),
-                    fl(knee),
-                    [350.0, 0.12, 12.0, 0.7],
-                    vec![span(&knee_f, 0.04, cos(60.0), 40.0 * deg)],
-                ),
-                muscle(
-                    &d("gastrocnemius"),
-                    ex(ankle),
-                    [1500.0, 0.05, 12.0, 0.7],
-                    vec![
-                        span(&knee_f, 0.05, cos(40.0), 15.0 * deg),
-                        span(&dorsi, -0.05, cos(-20.0), 10.0 * deg),
-                    ],
-                ),
-                muscle(
-                    &d("soleus"),
-                    ex(ankle),
-                    [4000.0, 0.04, 6.0, 0.5],
-                    vec![span(&dorsi, -0.05, cos(-20.0), 10.0 * deg)],
-                ),
-                muscle(
-                    &d("tibialis_ant"),
-                    fl(ankle),
-                    [800.0, 0.06, 12.0, 0.7],
-                    vec![
-                        span(&dorsi, 0.04, cos(10.0), -20.0 * deg),
-                        span(&inv, 0.01, C, 0.0),
-                    ],
-                ),
-                muscle(
-                    &d("peroneus"),
-                    ex(ankle),
-                    [1200.0, 0.05, 12.0, 0.5],
-                    vec![span(&dorsi, -0.02, C, 0.0), span(&inv, -0.02, C, 0.0)],
-                ),
-                muscle(
-                    &d("gluteus_med"),
-                    ex(roll),
-                    [2000.0, 0.07, 12.0, 0.7],
-                    vec![span(&hip_add, -0.05, C, 0.0)],
-                ),
-                muscle(
-                    &d("adductors"),
-                    fl(roll),
-                    [2000.0, 0.10, 12.0, 0.7],
-                    vec![span(&hip_add, 0.05, C, 0.0)],
-                ),
-            ]);
-        }
-        muscles.extend([
-            muscle(
-                "rectus_abdominis",
-                named("waist_pitch").flexor,
-                [1000.0, 0.30, 12.0, 1.0],
-                vec![span("waist_flex", 0.08, C, 0.0)],
-            ),
-            muscle(
-                "erector_spinae",
-                named("waist_pitch").extensor,
-                [2500.0, 0.12, 12.0, 1.0],
-                vec![span("waist_flex", -0.05, C, 0.0)],
-            ),
-            muscle(
-                "obliques_r",
-                named("waist_roll").flexor,
-                [900.0, 0.15, 12.0, 1.0],
-                vec![span("waist_bend", 0.10, C, 0.0)],
-            ),
-            muscle(
-                "obliques_l",
-                named("waist_roll").extensor,
-                [900.0, 0.15, 12.0, 1.0],
-                vec![span("waist_bend", -0.10, C, 0.0)],
-            ),
-            muscle(
-                "deltoid_ant_r",
-                named("shoulder_r_pitch").flexor,
-                [1100.0, 0.10, 12.0, 1.0],
-                vec![span("shoulder_r_flex", 0.03, C, 0.0)],
-            ),
-            muscle(
-                "deltoid_post_r",
-                named("shoulder_r_pitch").extensor,
-                [1000.0, 0.10, 12.0, 1.0],
-                vec![span("shoulder_r_flex", -0.03, C, 0.0)],
-            ),
-            muscle(
-                "deltoid_ant_l",
-                named("shoulder_l_pitch").flexor,
-                [1100.0, 0.10, 12.0, 1.0],
-                vec![span("shoulder_l_flex", 0.03, C, 0.0)],
-            ),
-            muscle(
-                "deltoid_post_l",
-                named("shoulder_l_pitch").extensor,
-                [1000.0, 0.10, 12.0, 1.0],
-                vec![span("shoulder_l_flex", -0.03, C, 0.0)],
-            ),
-        ]);
+        let muscles = table::parse(table::MUSCLES_TOML).expect("models/muscles.toml is valid");
         Musculature {
             curves: MuscleCurves::default(),
             activation: ActivationMapping::default(),
@@ -882,7 +722,7 @@ mod tests {
     fn length_change_is_minus_the_integral_of_the_moment_arm() {
         // tau = -dl/dq F: check the arm against a finite difference of the length change.
         for shape in [ArmShape::Constant, ArmShape::Cosine { q_max: 0.3 }] {
-            let s = span("x", -0.05, shape, 0.2);
+            let s = Span::new("x", -0.05, shape, 0.2);
             assert_eq!(s.length_change(0.2), 0.0);
             for q in [-1.0, 0.0, 0.7, 1.5] {
                 let h = 1e-6;
