@@ -23,8 +23,26 @@
 //! The paper's f2/f8 mirror each other with r7, r8 <-> r11, r12 (hip, knee), f6/f12 use r9/r13 as
 //! the ankles, f14 pairs r14 with r16 (shoulders), f0 and f2 use r2 (the waist), f16 uses r1 with
 //! the centre of gravity (the pelvis orientation). Unused numbers (3-6, 10) belonged to segments
-//! of the paper's body that this one does not have (r5 appears in the hand-tuned f0 and has no
-//! counterpart here).
+//! of the paper's body that this one does not have, with one exception, `r5` (below).
+//!
+//! ## r5: the trunk (an extra sensor, not a GP terminal)
+//! The paper's formulas read `r5`: the hand-tuned waist network `f0 = 134.5 (r5y - r2y) + 10.8
+//! (dr5y - dr2y) - (n2 + n9 - n3 - n8)` and the evolved networks printed with Figs. 8 and 9
+//! (`dr5y` in the evolved f0; `r5x` in the full run's f0 and f2), yet Table 3's 36 relative
+//! angles (12 joints x 3 axes) leave no room for it. Read from the formulas: f0 is a
+//! proportional-derivative law with equal gains on the angle and its rate, so `r5` is an angle
+//! that changes during the walk (the rate term would be void for a constant such as a standing
+//! posture angle), compared with the waist angle r2; in Taga's and Hase's controllers the waist
+//! holds the trunk upright, and the numbers 3-6 between the waist (2) and the right hip (7) are
+//! those of the upper body above the waist, which the paper's Table 1 lumps into one "upper
+//! torso" with head and neck. `r5` is therefore taken as the upper torso's (the trunk's)
+//! orientation in the world, measured as r1 is for the pelvis (ZYX Euler angles, `r5x` roll,
+//! `r5y` pitch, `r5z` yaw, and their rates `dr5x`..). This is an inference, not a statement of
+//! the paper; the sign convention of the paper's angles is unknown (their r5 may be ours
+//! negated). The six values follow the terminal set in the vector ([`offset::TRUNK_ANGLE`],
+//! [`extra_sensor_table`]): controller files can read them, the GP's terminal set
+//! ([`sensor_table`], [`NUM_SENSORS`]) is unchanged, and the sensor stage computes them only for
+//! a controller that reads them ([`crate::walk::Feedback::sensors_read`]).
 //!
 //! | i | joint | x | y | z |
 //! |---|---|---|---|---|
@@ -65,8 +83,15 @@ use nalgebra::{Matrix3, Vector3};
 /// The count the paper's text gives for its terminal set.
 pub const PAPER_TERMINAL_COUNT: usize = 121;
 
-/// Number of sensors.
+/// Number of sensors in the GP's terminal set (the paper's Table 3), the first ones of the vector.
 pub const NUM_SENSORS: usize = 116;
+
+/// Sensors after the terminal set, readable by controller files but not GP terminals (adding a
+/// terminal would change every run): `r5x r5y r5z dr5x dr5y dr5z` (module doc, "r5").
+pub const NUM_EXTRA_SENSORS: usize = 6;
+
+/// Length of the sensor vector: the terminals, then the extra sensors.
+pub const NUM_READABLE_SENSORS: usize = NUM_SENSORS + NUM_EXTRA_SENSORS;
 
 /// The joints of the relative-angle sensors: paper index, joint name, DOF names about x, y, z
 /// (empty: no DOF). Index 1 (the root) is computed from the pelvis orientation.
@@ -111,6 +136,10 @@ pub mod offset {
     pub const COM: usize = 110;
     /// `dgx`.
     pub const COM_VEL: usize = 113;
+    /// `r5x` (an extra sensor, after the terminal set).
+    pub const TRUNK_ANGLE: usize = 116;
+    /// `dr5x`.
+    pub const TRUNK_RATE: usize = 119;
 }
 
 /// One sensor: name, unit and what it measures.
@@ -202,6 +231,23 @@ pub fn sensor_table() -> Vec<SensorInfo> {
     t
 }
 
+/// The extra sensors (after the terminal set, [`NUM_EXTRA_SENSORS`]): `r5`, the upper torso's
+/// orientation in the world, and its rates (module doc).
+pub fn extra_sensor_table() -> Vec<SensorInfo> {
+    let axes = [("x", "roll"), ("y", "pitch"), ("z", "yaw")];
+    let angle = axes.iter().map(|(a, what)| SensorInfo {
+        name: format!("r5{a}"),
+        unit: "rad",
+        description: format!("upper torso (trunk) {what} in the world (not a GP terminal)"),
+    });
+    let rate = axes.iter().map(|(a, what)| SensorInfo {
+        name: format!("dr5{a}"),
+        unit: "rad/s",
+        description: format!("rate of the upper torso {what} in the world (not a GP terminal)"),
+    });
+    angle.chain(rate).collect()
+}
+
 /// The sensor stage's lookup tables for one body (built once by [`SensorLayout::new`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct SensorLayout {
@@ -209,6 +255,8 @@ pub struct SensorLayout {
     rel: [Option<usize>; 36],
     /// Thigh segment of each side (0 right, 1 left).
     thigh: [usize; 2],
+    /// The upper torso segment (`r5`).
+    trunk: usize,
 }
 
 /// ZYX Euler angles `(roll, pitch, yaw)` of `r` (world-from-segment) and their time derivatives
@@ -250,10 +298,12 @@ impl SensorLayout {
         Ok(SensorLayout {
             rel,
             thigh: [seg("thigh_r")?, seg("thigh_l")?],
+            trunk: seg("upper_torso")?,
         })
     }
 
-    /// Writes the sensor vector (length [`NUM_SENSORS`]) for the body state `st` (after a step
+    /// Writes the sensor vector (length [`NUM_READABLE_SENSORS`], or [`NUM_SENSORS`] for the
+    /// GP terminals alone) for the body state `st` (after a step
     /// or a refresh) and the neuron outputs `y` ([`NUM_NEURONS`]).
     pub fn fill(&self, body: &BodyModel, st: &SimState, y: &[f64], out: &mut [f64]) {
         let (qo, vo) = (body.qpos_offset(), body.qvel_offset());
@@ -286,6 +336,17 @@ impl SensorLayout {
         for k in 0..3 {
             out[offset::COM + k] = c.com[k];
             out[offset::COM_VEL + k] = c.com_velocity[k];
+        }
+        // The extra sensors (r5), when asked for.
+        if out.len() < NUM_READABLE_SENSORS {
+            return;
+        }
+        let t = self.trunk;
+        let wt = Vector3::new(st.xvel[t][0], st.xvel[t][1], st.xvel[t][2]);
+        let (a, da) = euler_and_rates(&st.xrot[t], &wt);
+        for k in 0..3 {
+            out[offset::TRUNK_ANGLE + k] = a[k];
+            out[offset::TRUNK_RATE + k] = da[k];
         }
     }
 }

@@ -2,7 +2,9 @@
 //! sensors against finite differences and geometry, muscle moment-arm signs, configuration.
 
 use biped_sim::muscle::{muscles, MuscleState, Musculature};
-use biped_sim::terminals::{offset, sensor_table, JOINTS, NUM_SENSORS, PAPER_TERMINAL_COUNT};
+use biped_sim::terminals::{
+    offset, sensor_table, JOINTS, NUM_READABLE_SENSORS, NUM_SENSORS, PAPER_TERMINAL_COUNT,
+};
 use biped_sim::walk::{HeelStrike, StepCounter};
 use biped_sim::*;
 
@@ -229,10 +231,15 @@ fn sensor_table_names_and_count() {
     ] {
         assert_eq!(index(&w, name), at, "{name}");
     }
+    // The GP terminals are the paper's 116; the extra sensors (r5) follow them.
+    assert_eq!(w.terminal_names().len(), NUM_SENSORS);
+    assert!(w.terminal_names().iter().zip(&t).all(|(n, s)| *n == s.name));
+    assert_eq!(index(&w, "r5x"), offset::TRUNK_ANGLE);
+    assert_eq!(index(&w, "dr5z"), offset::TRUNK_RATE + 2);
     let mut names = w.sensor_names().to_vec();
     names.sort();
     names.dedup();
-    assert_eq!(names.len(), NUM_SENSORS);
+    assert_eq!(names.len(), NUM_READABLE_SENSORS);
     assert!(t
         .iter()
         .all(|s| !s.unit.is_empty() && !s.description.is_empty()));
@@ -827,4 +834,48 @@ fn initial_speeds_set_the_centre_of_mass_velocity() {
     let (body, muscles, neural, mut initial) = Walker::default_3d().into_parts();
     initial.lateral_speed = f64::NAN;
     assert!(Walker::new(body, muscles, neural, initial).is_err());
+}
+
+/// Reads `r5y` and `dr5y` (the trunk pitch and its rate) and the pelvis and waist pitches at
+/// every step; drives nothing.
+struct TrunkProbe(Vec<[f64; 6]>);
+
+impl Feedback for TrunkProbe {
+    fn feedback(&mut self, s: &[f64], out: &mut [f64]) -> Result<(), walk::FeedbackError> {
+        let at = |o: usize| s[o + 1];
+        self.0.push([
+            at(offset::TRUNK_ANGLE),
+            at(offset::TRUNK_RATE),
+            at(offset::REL_ANGLE),
+            at(offset::REL_RATE),
+            at(offset::REL_ANGLE + 3),
+            at(offset::REL_RATE + 3),
+        ]);
+        out.iter_mut().for_each(|x| *x = 0.0);
+        Ok(())
+    }
+}
+
+/// `r5` is the upper torso's orientation in the world: in the planar body, where pitches add,
+/// the trunk pitch is the pelvis pitch plus the waist flexion (`r5y = r1y + r2y`), and its rate
+/// likewise; a controller reading it changes nothing in the walk.
+#[test]
+fn r5_is_the_trunk_orientation_and_reading_it_changes_nothing() {
+    let w = Walker::planar();
+    let cfg = WalkConfig {
+        seconds: 0.3,
+        ..WalkConfig::default()
+    };
+    let mut probe = TrunkProbe(Vec::new());
+    let r = simulate(&w, &cfg, &mut probe, None);
+    assert!(probe.0.len() > 100);
+    let moved = probe.0.iter().any(|v| v[0].abs() > 1e-3);
+    assert!(moved, "the trunk never pitched");
+    for v in &probe.0 {
+        assert!((v[0] - (v[2] + v[4])).abs() < 1e-9, "{v:?}");
+        assert!((v[1] - (v[3] + v[5])).abs() < 1e-9, "{v:?}");
+    }
+    let zero = simulate(&w, &cfg, &mut ZeroFeedback, None);
+    assert_eq!(r.distance.to_bits(), zero.distance.to_bits());
+    assert_eq!(r.time.to_bits(), zero.time.to_bits());
 }

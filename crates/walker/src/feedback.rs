@@ -49,4 +49,8 @@ impl Feedback for TapeFeedback {
             .eval(sensors, out, &mut self.scratch)
             .map_err(|e| FeedbackError(format!("feedback networks: {e}")))
     }
+
+    fn sensors_read(&self) -> usize {
+        self.tape.num_inputs()
+    }
 }

@@ -50,7 +50,7 @@ pub struct WalkProblem {
 
 impl WalkProblem {
     /// A problem over `walker` with `cfg`; `prims[k]` is the primitive set of position `k`
-    /// (oscillator `k`), whose variables must be `walker.sensor_names()` in order.
+    /// (oscillator `k`), whose variables must be `walker.terminal_names()` in order.
     pub fn new(
         walker: Walker,
         cfg: WalkConfig,
@@ -64,7 +64,7 @@ impl WalkProblem {
                 found: prims.len(),
             });
         }
-        let sensors = walker.sensor_names();
+        let sensors = walker.terminal_names();
         for (position, p) in prims.iter().enumerate() {
             if p.var_names.as_slice() != sensors {
                 let first_difference = sensors
@@ -88,7 +88,7 @@ impl WalkProblem {
     /// `erc_range`, all terminals weighted equally. The sets share one name list.
     pub fn paper_primitives(walker: &Walker, erc_range: (f64, f64)) -> Vec<PrimitiveSet> {
         let set = PrimitiveSet::new(
-            walker.sensor_names().to_vec(),
+            walker.terminal_names().to_vec(),
             PrimitiveSet::paper_functions(),
             Some(erc_range),
         );

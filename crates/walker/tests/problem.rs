@@ -147,7 +147,7 @@ fn construction_checks_sets_and_config() {
     let w = Walker::default_3d();
     let prims = WalkProblem::paper_primitives(&w, (-1.0, 1.0));
     assert_eq!(prims.len(), 12);
-    assert_eq!(prims[0].num_vars(), w.sensor_names().len());
+    assert_eq!(prims[0].num_vars(), w.terminal_names().len());
     assert!(prims[0].terminals.contains(&gp_core::Terminal::Erc));
     let err = WalkProblem::new(w.clone(), short(1.0), prims[..11].to_vec()).unwrap_err();
     assert_eq!(
@@ -177,4 +177,28 @@ fn construction_checks_sets_and_config() {
 fn problem_is_send_and_sync() {
     fn check<T: Send + Sync>() {}
     check::<WalkProblem>();
+}
+
+/// Controller files can read the extra sensor `r5` (the trunk orientation), which the GP's
+/// terminal set (`paper_primitives`) does not offer.
+#[test]
+fn controller_files_read_r5_which_is_no_gp_terminal() {
+    let w = biped_sim::Walker::planar();
+    let mut text = String::from("f0 = (* -3.0 r5y)\n");
+    for k in 1..12 {
+        text.push_str(&format!("f{} = (* 0.0 gx)\n", 2 * k));
+    }
+    let c = walker::ctl::parse_ctl(&text, "r5.ctl", w.sensor_names(), 12).unwrap();
+    assert_eq!(c.networks.len(), 12);
+    let prims = walker::problem::WalkProblem::paper_primitives(&w, (-1.0, 1.0));
+    assert!(!prims[0].var_names.iter().any(|n| n.starts_with("r5")));
+    assert!(w.sensor_names().iter().any(|n| n == "dr5y"));
+    // The walk reads the trunk pitch: the feedback is not zero, so the walk differs.
+    let cfg = biped_sim::WalkConfig {
+        seconds: 0.3,
+        ..biped_sim::WalkConfig::default()
+    };
+    let r = biped_sim::simulate(&w, &cfg, &mut walker::TapeFeedback::new(&c.networks), None);
+    let zero = biped_sim::simulate(&w, &cfg, &mut biped_sim::ZeroFeedback, None);
+    assert_ne!(r.distance.to_bits(), zero.distance.to_bits());
 }

@@ -7,7 +7,7 @@ use super::{EndReason, WalkConfig, WalkDivergence, Walker};
 use crate::muscle::MuscleState;
 use crate::neural::NeuralState;
 use crate::state::{SimConfig, SimState};
-use crate::terminals::NUM_SENSORS;
+use crate::terminals::NUM_READABLE_SENSORS;
 use crate::timers::StageTimers;
 
 /// Everything that changes during a walk. Create with [`WalkData::new`], advance with
@@ -81,7 +81,7 @@ impl WalkData {
         WalkData {
             neurons,
             muscles,
-            sensors: vec![0.0; NUM_SENSORS],
+            sensors: vec![0.0; NUM_READABLE_SENSORS],
             feedback: vec![0.0; walker.num_oscillators()],
             tau: vec![0.0; body.nv()],
             timers: None,

@@ -117,6 +117,14 @@ pub trait Feedback {
     /// oscillators) from the sensor vector (ordered as Walker::sensor_names()). Err ends the
     /// simulation as a diverged result carrying the error.
     fn feedback(&mut self, sensors: &[f64], out: &mut [f64]) -> Result<(), FeedbackError>;
+
+    /// How many leading entries of the sensor vector the networks read (sensors beyond it may
+    /// hold stale values). Default: all. The sensor stage computes the extra sensors after the
+    /// GP terminals ([`crate::terminals::NUM_EXTRA_SENSORS`], `r5`) only for a controller that
+    /// reads them (or while recording).
+    fn sensors_read(&self) -> usize {
+        usize::MAX
+    }
 }
 
 /// A controller's feedback networks failed (a tree reading a sensor the walker lacks, a group
@@ -145,6 +153,10 @@ impl Feedback for ZeroFeedback {
     fn feedback(&mut self, _sensors: &[f64], out: &mut [f64]) -> Result<(), FeedbackError> {
         out.iter_mut().for_each(|x| *x = 0.0);
         Ok(())
+    }
+
+    fn sensors_read(&self) -> usize {
+        0
     }
 }
 

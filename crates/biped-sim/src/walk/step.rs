@@ -5,6 +5,7 @@
 use super::gait::fallen;
 use super::{EndReason, Feedback, Frame, Recorder, WalkConfig, WalkData, WalkDivergence, Walker};
 use crate::sim::StepOutcome;
+use crate::terminals::{NUM_READABLE_SENSORS, NUM_SENSORS};
 use crate::timers::Stage;
 use crate::{muscle, neural};
 
@@ -70,8 +71,10 @@ fn step_observed(
     if let Some(t) = data.timers.as_mut() {
         t.begin_step();
     }
-    // 1. Sensors: the sensor vector from the body state and the neuron outputs.
-    if let Err(end) = sensors(walker, data) {
+    // 1. Sensors: the sensor vector from the body state and the neuron outputs (the extra
+    //    sensors only for a controller or a recorder that reads them).
+    let all = rec.is_some() || fb.sensors_read() > NUM_SENSORS;
+    if let Err(end) = sensors(walker, data, all) {
         return ended(data, end);
     }
     if let Some(r) = rec {
@@ -118,14 +121,19 @@ fn lap(data: &mut WalkData, stage: Stage) {
     }
 }
 
-/// Sensor stage: fills `data.sensors`; a non-finite sensor ends the walk as diverged.
+/// Sensor stage: fills `data.sensors` (the GP terminals, and with `all` the extra sensors); a
+/// non-finite sensor ends the walk as diverged.
 #[inline(always)]
-fn sensors(walker: &Walker, data: &mut WalkData) -> Result<(), EndReason> {
+fn sensors(walker: &Walker, data: &mut WalkData, all: bool) -> Result<(), EndReason> {
     let y = &data.neurons.y;
-    walker
-        .layout()
-        .fill(walker.body(), &data.state, y, &mut data.sensors);
-    match data.sensors.iter().position(|x| !x.is_finite()) {
+    let n = if all {
+        NUM_READABLE_SENSORS
+    } else {
+        NUM_SENSORS
+    };
+    let out = &mut data.sensors[..n];
+    walker.layout().fill(walker.body(), &data.state, y, out);
+    match out.iter().position(|x| !x.is_finite()) {
         None => Ok(()),
         Some(i) => Err(EndReason::Diverged(WalkDivergence::Sensor {
             name: walker.sensor_names()[i].clone(),

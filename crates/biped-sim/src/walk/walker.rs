@@ -8,7 +8,9 @@ use crate::model::{BodyKind, BodyModel, RootKind};
 use crate::muscle::{MuscleError, Musculature};
 use crate::neural::{NeuralModel, NeuralModelError};
 use crate::state::SimState;
-use crate::terminals::{sensor_table, MissingSegment, SensorLayout};
+use crate::terminals::{
+    extra_sensor_table, sensor_table, MissingSegment, SensorLayout, NUM_SENSORS,
+};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
@@ -191,7 +193,11 @@ impl Walker {
             muscles,
             neural,
             initial,
-            sensor_names: sensor_table().into_iter().map(|s| s.name).collect(),
+            sensor_names: sensor_table()
+                .into_iter()
+                .chain(extra_sensor_table())
+                .map(|s| s.name)
+                .collect(),
             oscillator_names: OSCILLATORS.iter().map(|s| s.to_string()).collect(),
             layout,
             tips,
@@ -231,9 +237,16 @@ impl Walker {
         &self.initial
     }
 
-    /// GP terminals, input-vector order ([`crate::terminals`]; the same for every body).
+    /// The sensors a controller file can read, sensor-vector order ([`crate::terminals`]; the
+    /// same for every body): the GP terminals ([`Walker::terminal_names`]), then the extra
+    /// sensors (`r5`).
     pub fn sensor_names(&self) -> &[String] {
         &self.sensor_names
+    }
+
+    /// The GP's terminal set: the first [`NUM_SENSORS`] sensors, the paper's Table 3.
+    pub fn terminal_names(&self) -> &[String] {
+        &self.sensor_names[..NUM_SENSORS]
     }
 
     /// Number of oscillators (12).
