@@ -1,0 +1,157 @@
+//! The muscle stage ([`muscles`]) and its mutable state ([`MuscleState`]): neuron output ->
+//! activation -> fibre force -> joint torques, with the damping stabilisation of the [`super`]
+//! module doc.
+
+use super::Musculature;
+use crate::model::BodyModel;
+use crate::state::SimState;
+
+/// Mutable muscle state and outputs, allocated once ([`MuscleState::new`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct MuscleState {
+    /// Activation per muscle, dimensionless in [0, 1] (written by [`muscles`]).
+    pub activation: Vec<f64>,
+    /// Muscle force per muscle, N (written by [`muscles`]).
+    pub force: Vec<f64>,
+    /// Normalised fibre length `l_ce / l_opt` per muscle (written by [`muscles`]).
+    pub fibre_length: Vec<f64>,
+    /// Muscle-tendon shortening velocity `-l'` per muscle, m/s (written by [`muscles`]).
+    pub shortening_velocity: Vec<f64>,
+    /// Positive mechanical work done by all muscles since the reset, J (written by [`muscles`]).
+    pub positive_work: f64,
+    /// Scratch: each span's moment arm this step (m), muscle by muscle, and where each
+    /// muscle's spans start in it.
+    arm: Vec<f64>,
+    span_start: Vec<usize>,
+    /// Per muscle: `rho / l_opt` (1/m), `rho / (v_max l_opt)` (s/m), `F_max rho / (v_max
+    /// l_opt)` (N s/m), so the stage does not divide.
+    coef: Vec<[f64; 3]>,
+    /// Scratch per joint DOF: static torque, velocity torque, damping.
+    tau_static: Vec<f64>,
+    tau_vel: Vec<f64>,
+    damping: Vec<f64>,
+}
+
+impl MuscleState {
+    /// A state for `mus` on `body`, activations at the minimum.
+    pub fn new(mus: &Musculature, body: &BodyModel) -> MuscleState {
+        let n = mus.len();
+        let nd = body.dofs.len();
+        let mut s = MuscleState {
+            activation: vec![0.0; n],
+            force: vec![0.0; n],
+            fibre_length: vec![1.0; n],
+            shortening_velocity: vec![0.0; n],
+            positive_work: 0.0,
+            arm: vec![0.0; mus.muscles.iter().map(|m| m.spans.len()).sum()],
+            span_start: mus
+                .muscles
+                .iter()
+                .scan(0, |acc, m| {
+                    let start = *acc;
+                    *acc += m.spans.len();
+                    Some(start)
+                })
+                .collect(),
+            coef: mus
+                .muscles
+                .iter()
+                .map(|m| {
+                    let kv = m.rho / (m.v_max * m.l_opt);
+                    [m.rho / m.l_opt, kv, m.f_max * kv]
+                })
+                .collect(),
+            tau_static: vec![0.0; nd],
+            tau_vel: vec![0.0; nd],
+            damping: vec![0.0; nd],
+        };
+        s.reset(mus);
+        s
+    }
+
+    /// Activations back to the minimum, work to zero, without allocating.
+    pub fn reset(&mut self, mus: &Musculature) {
+        self.activation
+            .iter_mut()
+            .for_each(|a| *a = mus.activation.min);
+        self.force.iter_mut().for_each(|f| *f = 0.0);
+        self.positive_work = 0.0;
+    }
+}
+
+/// Muscle stage: advances activations one Euler step of `dt` (s) from the neuron outputs `y`,
+/// computes muscle forces from the body state `st`, and writes the joint torques into `tau`
+/// (length `body.nv()`; root entries set to zero). `mus` must be resolved against `body`.
+pub fn muscles(
+    mus: &Musculature,
+    body: &BodyModel,
+    st: &SimState,
+    y: &[f64],
+    ms: &mut MuscleState,
+    tau: &mut [f64],
+    dt: f64,
+) {
+    let (qo, vo) = (body.qpos_offset(), body.qvel_offset());
+    let c = &mus.curves;
+    ms.tau_static.iter_mut().for_each(|x| *x = 0.0);
+    ms.tau_vel.iter_mut().for_each(|x| *x = 0.0);
+    ms.damping.iter_mut().for_each(|x| *x = 0.0);
+    let k_act = dt / c.tau_activation;
+    let ln_c = c.c.ln();
+    let inv_width = 1.0 / c.width;
+    let m_start = &ms.span_start;
+    let mut power = 0.0;
+    for (i, m) in mus.muscles.iter().enumerate() {
+        // 1-2. Excitation and activation dynamics.
+        let e = mus.activation.excitation(y[m.neuron]);
+        let a = ms.activation[i] + k_act * (e - ms.activation[i]);
+        ms.activation[i] = a;
+        // 3. Muscle-tendon length change and velocity from the spanned joints.
+        let mut dl = 0.0;
+        let mut ldot = 0.0;
+        let arms = &mut ms.arm[m_start[i]..m_start[i] + m.spans.len()];
+        for (s, arm) in m.spans.iter().zip(arms.iter_mut()) {
+            if let Some(j) = s.index {
+                let (d, r) = s.eval(st.qpos[qo + j]);
+                dl += d;
+                ldot -= r * st.qvel[vo + j];
+                *arm = r;
+            }
+        }
+        // 4. Fibre state and force (rigid tendon).
+        let [kl, kv, kd] = ms.coef[i];
+        let l = 1.0 + kl * dl;
+        let v = kv * ldot;
+        let fl = c.force_length_ln_c(l, ln_c, inv_width);
+        let fpe = c.passive(l);
+        let f0 = m.f_max * (a * fl + fpe);
+        let (fv, slope) = c.force_velocity_and_slope(v);
+        let f = m.f_max * (a * fl * fv + fpe);
+        // dF/dl' (N s/m): the muscle's damping along its own length.
+        let dfdl = kd * a * fl * slope;
+        ms.force[i] = f;
+        ms.fibre_length[i] = l;
+        ms.shortening_velocity[i] = -ldot;
+        power += (f * -ldot).max(0.0);
+        // 5. Joint torques.
+        for (s, &r) in m.spans.iter().zip(&ms.arm[m_start[i]..]) {
+            if let Some(j) = s.index {
+                ms.tau_static[j] += r * f0;
+                ms.tau_vel[j] += r * (f - f0);
+                ms.damping[j] += r * r * dfdl;
+            }
+        }
+    }
+    ms.positive_work += power * dt;
+    tau[..vo].iter_mut().for_each(|x| *x = 0.0);
+    for j in 0..body.dofs.len() {
+        // Implicit-Euler response of the muscle damping on the DOF's articulated inertia
+        // (module doc); dinv is 0 before the first ABA, which leaves the plain torque.
+        let g = if mus.stabilize_damping {
+            1.0 + dt * ms.damping[j] * st.dinv[j]
+        } else {
+            1.0
+        };
+        tau[vo + j] = ms.tau_static[j] + ms.tau_vel[j] / g;
+    }
+}
