@@ -76,6 +76,7 @@ pub use state::{ContactState, Integrator, Sensors, SimConfig, SimState};
 pub use terminals::{sensor_table, SensorInfo};
 pub use timers::{Stage, StageTimers};
 pub use walk::{
-    simulate, walk_step, EndReason, FallRules, Feedback, FitnessWeights, Frame, InitialPosture,
-    Recorder, StepRules, StepStatus, WalkConfig, WalkData, WalkResult, Walker, ZeroFeedback,
+    simulate, walk_step, EndReason, FallRules, Feedback, FeedbackError, FitnessWeights, Frame,
+    InitialPosture, Recorder, StepRules, StepStatus, WalkConfig, WalkData, WalkResult, Walker,
+    WalkerError, ZeroFeedback,
 };

@@ -24,7 +24,7 @@ pub struct Frame<'a> {
     pub sensors: &'a [f64],
     /// Muscle activations (as `walker.muscles().muscles`), 0-1.
     pub activations: &'a [f64],
-    /// Neuron outputs `y` (24).
+    /// Neuron outputs `y` ([`crate::oscillators::NUM_NEURONS`]).
     pub neurons: &'a [f64],
 }
 

@@ -139,7 +139,7 @@ impl Walker {
     }
 
     /// Builds a walker from its parts: resolves the muscles against the body, validates the
-    /// network (12 oscillators, as the sensor vector has 24 neuron outputs) and the start, and
+    /// network (one oscillator per entry of [`crate::oscillators::LAYOUT`], as the sensor vector has their neuron outputs) and the start, and
     /// looks up the segments the walk needs (`upper_torso`, `foot_r`, `foot_l`, the thighs of
     /// the sensors): a body without them is an error, never a silent default.
     pub fn new(
