@@ -9,16 +9,17 @@ use biped_sim::{BodyModel, SimState};
 
 fn main() {
     let body = BodyModel::default_3d();
-    let mut all = Musculature::default_walker();
-    all.resolve(&body, 24).unwrap();
+    let all = Musculature::default_walker().resolve(&body, 24).unwrap();
     let deg = std::f64::consts::PI / 180.0;
     // Joint torque at full activation of one muscle, with `angles` (DOF name, rad) set.
     let torque = |name: &str, angles: &[(&str, f64)]| -> Vec<(String, f64)> {
         let m = all.muscles[all.index(name).unwrap()].clone();
         let mus = Musculature {
             muscles: vec![m.clone()],
-            ..all.clone()
-        };
+            ..all.spec().clone()
+        }
+        .resolve(&body, 24)
+        .unwrap();
         let mut st = SimState::new(&body);
         for (d, q) in angles {
             st.qpos[body.qpos_offset() + body.dof_index(d).unwrap()] = *q;

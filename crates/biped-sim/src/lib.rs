@@ -67,7 +67,7 @@ pub use model::{
     BodyKind, BodyModel, ContactParams, Dof, DofKind, ModelError, PassiveParams, RootKind, Segment,
     Side,
 };
-pub use muscle::{MuscleState, Musculature};
+pub use muscle::{MuscleState, Musculature, ResolvedMusculature};
 pub use neural::{NeuralModel, NeuralState};
 pub use posture::PostureController;
 pub use sensors::{energy, momentum, Energy};

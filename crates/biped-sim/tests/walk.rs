@@ -402,11 +402,12 @@ struct Motion {
 fn single_muscle_motion(model: &BodyModel, name: &str) -> Motion {
     let all = Musculature::default_walker();
     let m = all.muscles[all.index(name).unwrap()].clone();
-    let mut mus = Musculature {
+    let mus = Musculature {
         muscles: vec![m],
         ..all
-    };
-    mus.resolve(model, 24).unwrap();
+    }
+    .resolve(model, 24)
+    .unwrap();
     let mut st = airborne(model);
     let mut ms = MuscleState::new(&mus, model);
     let y = vec![6.2; 24];
@@ -556,7 +557,7 @@ fn ankle_cocontraction(stabilize: bool) -> Option<f64> {
     model.gravity = 0.0;
     let all = Musculature::default_walker();
     let pick = ["soleus_r", "tibialis_ant_r", "gastrocnemius_r"];
-    let mut mus = Musculature {
+    let mus = Musculature {
         muscles: all
             .muscles
             .iter()
@@ -565,8 +566,9 @@ fn ankle_cocontraction(stabilize: bool) -> Option<f64> {
             .collect(),
         stabilize_damping: stabilize,
         ..all
-    };
-    mus.resolve(&model, 24).unwrap();
+    }
+    .resolve(&model, 24)
+    .unwrap();
     let mut st = SimState::with_config(
         &model,
         SimConfig {

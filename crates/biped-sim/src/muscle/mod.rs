@@ -268,10 +268,24 @@ impl Musculature {
         self.muscles.iter().position(|m| m.name == name)
     }
 
-    /// Looks up every span's DOF in `body` (spans about DOFs the body lacks, such as the planar
-    /// body's lateral ones, get `None` and act on nothing) and checks the numbers. `neurons` is
-    /// the number of neurons available to drive the muscles.
-    pub fn resolve(&mut self, body: &BodyModel, neurons: usize) -> Result<(), MuscleError> {
+    /// These muscles resolved against `body`, what the muscle stage runs: every span's DOF looked
+    /// up (spans about DOFs the body lacks, such as the planar body's lateral ones, get `None`
+    /// and act on nothing) and the numbers checked. `neurons` is the number of neurons
+    /// available to drive the muscles.
+    pub fn resolve(
+        mut self,
+        body: &BodyModel,
+        neurons: usize,
+    ) -> Result<ResolvedMusculature, MuscleError> {
+        self.check_shared()?;
+        for (i, m) in self.muscles.iter_mut().enumerate() {
+            m.resolve(i, body, neurons)?;
+        }
+        Ok(ResolvedMusculature(self))
+    }
+
+    /// Checks the curve constants and the activation mapping.
+    fn check_shared(&self) -> Result<(), MuscleError> {
         let c = &self.curves;
         for (name, v) in [
             ("width", c.width),
@@ -297,10 +311,34 @@ impl Musculature {
             let problem = format!("must be in [0, 1), got {}", a.min);
             return Err(MuscleError::new("muscles.activation.min", problem));
         }
-        for (i, m) in self.muscles.iter_mut().enumerate() {
-            m.resolve(i, body, neurons)?;
-        }
         Ok(())
+    }
+}
+
+/// A [`Musculature`] resolved against one body ([`Musculature::resolve`], the only way to make
+/// one): every span's DOF looked up and every number checked, so the muscle stage
+/// ([`muscles`]) cannot run unresolved muscles. Read-only (it dereferences to the
+/// [`Musculature`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ResolvedMusculature(Musculature);
+
+impl std::ops::Deref for ResolvedMusculature {
+    type Target = Musculature;
+
+    fn deref(&self) -> &Musculature {
+        &self.0
+    }
+}
+
+impl ResolvedMusculature {
+    /// The muscles as data (what a controller file's `[muscles]` table edits).
+    pub fn spec(&self) -> &Musculature {
+        &self.0
+    }
+
+    /// The muscles as data, to change and resolve again.
+    pub fn into_spec(self) -> Musculature {
+        self.0
     }
 }
 
@@ -462,14 +500,14 @@ mod tests {
 
     #[test]
     fn default_table_has_32_muscles_with_unique_names_and_valid_neurons() {
-        let mut m = Musculature::default_walker();
+        let m = Musculature::default_walker();
         assert_eq!(m.len(), 32);
         let mut names: Vec<_> = m.muscles.iter().map(|x| x.name.clone()).collect();
         names.sort();
         names.dedup();
         assert_eq!(names.len(), 32);
         let body = BodyModel::default_3d();
-        m.resolve(&body, crate::oscillators::NUM_NEURONS).unwrap();
+        let m = m.resolve(&body, crate::oscillators::NUM_NEURONS).unwrap();
         assert!(m
             .muscles
             .iter()
@@ -481,7 +519,7 @@ mod tests {
                 "neuron {n} drives nothing"
             );
         }
-        let err = m.resolve(&body, 20).unwrap_err();
+        let err = m.into_spec().resolve(&body, 20).unwrap_err();
         assert!(err.to_string().contains("neuron"), "{err}");
     }
 }

@@ -2,7 +2,7 @@
 //! activation -> fibre force -> joint torques, with the damping stabilisation of the [`super`]
 //! module doc.
 
-use super::Musculature;
+use super::{Musculature, ResolvedMusculature};
 use crate::model::BodyModel;
 use crate::state::SimState;
 
@@ -81,9 +81,9 @@ impl MuscleState {
 
 /// Muscle stage: advances activations one Euler step of `dt` (s) from the neuron outputs `y`,
 /// computes muscle forces from the body state `st`, and writes the joint torques into `tau`
-/// (length `body.nv()`; root entries set to zero). `mus` must be resolved against `body`.
+/// (length `body.nv()`; root entries set to zero). `mus` is resolved against `body`.
 pub fn muscles(
-    mus: &Musculature,
+    mus: &ResolvedMusculature,
     body: &BodyModel,
     st: &SimState,
     y: &[f64],

@@ -180,7 +180,7 @@ pub fn record_final(walker: &Walker, data: &mut WalkData, rec: &mut dyn Recorder
 #[inline(always)]
 fn muscles(walker: &Walker, cfg: &WalkConfig, data: &mut WalkData) {
     muscle::muscles(
-        walker.muscles(),
+        walker.resolved_muscles(),
         walker.body(),
         &data.state,
         &data.neurons.y,

@@ -5,7 +5,7 @@
 
 use super::OSCILLATORS;
 use crate::model::{BodyKind, BodyModel, RootKind};
-use crate::muscle::{MuscleError, Musculature};
+use crate::muscle::{MuscleError, Musculature, ResolvedMusculature};
 use crate::neural::{NeuralModel, NeuralModelError};
 use crate::state::SimState;
 use crate::terminals::{
@@ -92,7 +92,7 @@ pub enum WalkerError {
 pub struct Walker {
     body: BodyModel,
     /// Resolved against `body`.
-    muscles: Musculature,
+    muscles: ResolvedMusculature,
     neural: NeuralModel,
     initial: InitialPosture,
     sensor_names: Vec<String>,
@@ -144,7 +144,7 @@ impl Walker {
     /// the sensors): a body without them is an error, never a silent default.
     pub fn new(
         body: BodyModel,
-        mut muscles: Musculature,
+        muscles: Musculature,
         neural: NeuralModel,
         initial: InitialPosture,
     ) -> Result<Walker, WalkerError> {
@@ -155,7 +155,7 @@ impl Walker {
             });
         }
         neural.validate().map_err(WalkerError::Neural)?;
-        muscles.resolve(&body, neural.num_neurons())?;
+        let muscles = muscles.resolve(&body, neural.num_neurons())?;
         for (field, v) in [
             ("forward_speed", initial.forward_speed),
             ("lateral_speed", initial.lateral_speed),
@@ -214,7 +214,12 @@ impl Walker {
 
     /// The parts, for building a changed walker with [`Walker::new`].
     pub fn into_parts(self) -> (BodyModel, Musculature, NeuralModel, InitialPosture) {
-        (self.body, self.muscles, self.neural, self.initial)
+        (
+            self.body,
+            self.muscles.into_spec(),
+            self.neural,
+            self.initial,
+        )
     }
 
     /// The body.
@@ -222,8 +227,14 @@ impl Walker {
         &self.body
     }
 
-    /// The muscles (resolved against [`Walker::body`]).
+    /// The muscles as data ([`Walker::resolved_muscles`] is what the muscle stage runs).
     pub fn muscles(&self) -> &Musculature {
+        self.muscles.spec()
+    }
+
+    /// The muscles resolved against [`Walker::body`], for the muscle stage
+    /// ([`crate::muscle::muscles`]).
+    pub fn resolved_muscles(&self) -> &ResolvedMusculature {
         &self.muscles
     }
 
