@@ -12,7 +12,7 @@
 //!   step target is credited the whole horizon); a speed band and effort shape the gaits that
 //!   already walk. Weights in [`ForwardWeights`].
 
-use crate::walk::HeelStrike;
+use crate::walk::{ConfigError, HeelStrike};
 use serde::{Deserialize, Serialize};
 
 /// Which objective scores a walk (module doc). TOML: `objective = { kind = "paper" }` or
@@ -72,7 +72,13 @@ impl Default for ForwardWeights {
 
 impl Objective {
     /// Checks the weights; the error names the field.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        let bad = |field: &str, problem: String| {
+            Err(ConfigError {
+                field: format!("objective.{field}"),
+                problem,
+            })
+        };
         let Objective::Forward(w) = self else {
             return Ok(());
         };
@@ -86,22 +92,23 @@ impl Objective {
         ];
         for (name, v) in fields {
             if !(v.is_finite() && v >= 0.0) {
-                return Err(format!(
-                    "objective.{name}: must be finite and >= 0, got {v}"
-                ));
+                return bad(name, format!("must be finite and >= 0, got {v}"));
             }
         }
         if !(w.min_progress.is_finite() && w.min_progress > 0.0) {
-            return Err(format!(
-                "objective.min_progress: must be positive, got {}",
-                w.min_progress
-            ));
+            return bad(
+                "min_progress",
+                format!("must be positive, got {}", w.min_progress),
+            );
         }
         if !(w.speed_max.is_finite() && w.speed_max >= w.speed_min) {
-            return Err(format!(
-                "objective.speed_max: must be finite and >= speed_min ({}), got {}",
-                w.speed_min, w.speed_max
-            ));
+            return bad(
+                "speed_max",
+                format!(
+                    "must be finite and >= speed_min ({}), got {}",
+                    w.speed_min, w.speed_max
+                ),
+            );
         }
         Ok(())
     }
@@ -231,7 +238,7 @@ mod tests {
             speed_max: 0.1,
             ..ForwardWeights::default()
         });
-        assert!(o.validate().unwrap_err().contains("speed_max"));
+        assert_eq!(o.validate().unwrap_err().field, "objective.speed_max");
         assert!(Objective::Paper.validate().is_ok());
     }
 }

@@ -14,28 +14,35 @@
 //! | `s_r s_l` | 2 | 1 | foot contact, 1 if any contact point of that foot is on the ground, else 0 |
 //! | `gx gy gz` | 3 | m | centre-of-mass position, world (x forward, y left, z up; origin: the reference posture's pelvis projected on the ground) |
 //! | `dgx dgy dgz` | 3 | m/s | centre-of-mass velocity, world |
-//! | `r5x r5y r5z` | 3 | rad | the trunk (upper torso) orientation in the world, ZYX Euler angles as for the thighs: the paper's `r_5` |
-//! | `dr5x dr5y dr5z` | 3 | rad/s | their time derivatives |
 //!
-//! 122 sensors. The first 116 ([`TABLE3_SENSORS`]) are the categories the paper's Table 3 lists,
-//! with its counts (24, 6, 6, 36, 36, 2, 3, 3), plus the ephemeral random constant; its text says
-//! the terminals "sum up to 121" ([`PAPER_TERMINAL_COUNT`]). The last six are `r5`: the paper's
-//! hand-tuned waist network is `f0 = 134.5 (r5^v - r2^y) + 10.8 (dr5^v - dr2^y) - ...` and its
-//! evolved f0 and f2 (Fig. 8) read `r5^x`, so its GP had an `r_5` terminal. Joint 5 of its
-//! numbering is no joint of this body's (see below); the `v` ("vertical") and the formula read
-//! as the trunk's angle against the vertical: `r5^v - r2^y` is then a world-frame posture of the
-//! trunk and pelvis, the quantity the waist oscillator must hold (this project's tuned f0,
-//! `-3.18 (r1y + r2y) - 0.106 (dr1y + dr2y)`, uses the same world trunk pitch, since on the
-//! planar body `r5y = r1y + r2y`, tested). That reading is an inference, not a statement of the
-//! paper. Controller files can read `r5`; the GP draws it only when a run asks for it
-//! (`problem.trunk_terminals`), so the paper's terminal set stays the default.
+//! 116 sensors. The paper's Table 3 lists the same categories with the same counts (24, 6, 6,
+//! 36, 36, 2, 3, 3: 116 in all) plus the ephemeral random constant, yet its text says "sums up to
+//! 121"; the 5 missing terminals are not identifiable from the paper ([`PAPER_TERMINAL_COUNT`]).
 //!
 //! ## Joints (the paper's numbering, inferred from its hand-tuned formulas)
 //! The paper's f2/f8 mirror each other with r7, r8 <-> r11, r12 (hip, knee), f6/f12 use r9/r13 as
 //! the ankles, f14 pairs r14 with r16 (shoulders), f0 and f2 use r2 (the waist), f16 uses r1 with
 //! the centre of gravity (the pelvis orientation). Unused numbers (3-6, 10) belonged to segments
-//! of the paper's body that this one does not have (r5 appears in the hand-tuned f0 and has no
-//! counterpart here).
+//! of the paper's body that this one does not have, with one exception, `r5` (below).
+//!
+//! ## r5: the trunk (an extra sensor, not a GP terminal)
+//! The paper's formulas read `r5`: the hand-tuned waist network `f0 = 134.5 (r5y - r2y) + 10.8
+//! (dr5y - dr2y) - (n2 + n9 - n3 - n8)` and the evolved networks printed with Figs. 8 and 9
+//! (`dr5y` in the evolved f0; `r5x` in the full run's f0 and f2), yet Table 3's 36 relative
+//! angles (12 joints x 3 axes) leave no room for it. Read from the formulas: f0 is a
+//! proportional-derivative law with equal gains on the angle and its rate, so `r5` is an angle
+//! that changes during the walk (the rate term would be void for a constant such as a standing
+//! posture angle), compared with the waist angle r2; in Taga's and Hase's controllers the waist
+//! holds the trunk upright, and the numbers 3-6 between the waist (2) and the right hip (7) are
+//! those of the upper body above the waist, which the paper's Table 1 lumps into one "upper
+//! torso" with head and neck. `r5` is therefore taken as the upper torso's (the trunk's)
+//! orientation in the world, measured as r1 is for the pelvis (ZYX Euler angles, `r5x` roll,
+//! `r5y` pitch, `r5z` yaw, and their rates `dr5x`..). This is an inference, not a statement of
+//! the paper; the sign convention of the paper's angles is unknown (their r5 may be ours
+//! negated). The six values follow the terminal set in the vector ([`offset::TRUNK_ANGLE`],
+//! [`extra_sensor_table`]): controller files can read them, the GP's terminal set
+//! ([`sensor_table`], [`NUM_SENSORS`]) is unchanged, and the sensor stage computes them only for
+//! a controller that reads them ([`crate::walk::Feedback::sensors_read`]).
 //!
 //! | i | joint | x | y | z |
 //! |---|---|---|---|---|
@@ -69,17 +76,22 @@
 //! Taga's hip feedback uses the thigh angle).
 
 use crate::model::BodyModel;
+use crate::oscillators::NUM_NEURONS;
 use crate::state::SimState;
 use nalgebra::{Matrix3, Vector3};
 
 /// The count the paper's text gives for its terminal set.
 pub const PAPER_TERMINAL_COUNT: usize = 121;
 
-/// Number of sensors.
-pub const NUM_SENSORS: usize = 122;
+/// Number of sensors in the GP's terminal set (the paper's Table 3), the first ones of the vector.
+pub const NUM_SENSORS: usize = 116;
 
-/// Sensors of the paper's Table 3 categories, the first of the vector (the trunk's `r5` follows).
-pub const TABLE3_SENSORS: usize = 116;
+/// Sensors after the terminal set, readable by controller files but not GP terminals (adding a
+/// terminal would change every run): `r5x r5y r5z dr5x dr5y dr5z` (module doc, "r5").
+pub const NUM_EXTRA_SENSORS: usize = 6;
+
+/// Length of the sensor vector: the terminals, then the extra sensors.
+pub const NUM_READABLE_SENSORS: usize = NUM_SENSORS + NUM_EXTRA_SENSORS;
 
 /// The joints of the relative-angle sensors: paper index, joint name, DOF names about x, y, z
 /// (empty: no DOF). Index 1 (the root) is computed from the pelvis orientation.
@@ -111,7 +123,7 @@ pub mod offset {
     /// `n0`.
     pub const NEURONS: usize = 0;
     /// `ax_r`.
-    pub const ABS_ANGLE: usize = 24;
+    pub const ABS_ANGLE: usize = NEURONS + crate::oscillators::NUM_NEURONS;
     /// `dax_r`.
     pub const ABS_RATE: usize = 30;
     /// `r1x`.
@@ -124,9 +136,9 @@ pub mod offset {
     pub const COM: usize = 110;
     /// `dgx`.
     pub const COM_VEL: usize = 113;
-    /// Trunk orientation in the world, `r5x r5y r5z` (3).
+    /// `r5x` (an extra sensor, after the terminal set).
     pub const TRUNK_ANGLE: usize = 116;
-    /// Its rates, `dr5x dr5y dr5z` (3).
+    /// `dr5x`.
     pub const TRUNK_RATE: usize = 119;
 }
 
@@ -151,7 +163,7 @@ pub fn sensor_table() -> Vec<SensorInfo> {
             description,
         })
     };
-    for i in 0..24 {
+    for i in 0..NUM_NEURONS {
         let kind = if i % 2 == 0 { "flexor" } else { "extensor" };
         push(
             format!("n{i}"),
@@ -216,21 +228,24 @@ pub fn sensor_table() -> Vec<SensorInfo> {
             format!("centre-of-mass velocity {a}, world"),
         );
     }
-    for (a, what) in axes {
-        push(
-            format!("r5{a}"),
-            "rad",
-            format!("trunk (upper torso) {what} in the world (the paper's r5)"),
-        );
-    }
-    for (a, what) in axes {
-        push(
-            format!("dr5{a}"),
-            "rad/s",
-            format!("rate of the trunk {what} in the world"),
-        );
-    }
     t
+}
+
+/// The extra sensors (after the terminal set, [`NUM_EXTRA_SENSORS`]): `r5`, the upper torso's
+/// orientation in the world, and its rates (module doc).
+pub fn extra_sensor_table() -> Vec<SensorInfo> {
+    let axes = [("x", "roll"), ("y", "pitch"), ("z", "yaw")];
+    let angle = axes.iter().map(|(a, what)| SensorInfo {
+        name: format!("r5{a}"),
+        unit: "rad",
+        description: format!("upper torso (trunk) {what} in the world (not a GP terminal)"),
+    });
+    let rate = axes.iter().map(|(a, what)| SensorInfo {
+        name: format!("dr5{a}"),
+        unit: "rad/s",
+        description: format!("rate of the upper torso {what} in the world (not a GP terminal)"),
+    });
+    angle.chain(rate).collect()
 }
 
 /// The sensor stage's lookup tables for one body (built once by [`SensorLayout::new`]).
@@ -240,6 +255,7 @@ pub struct SensorLayout {
     rel: [Option<usize>; 36],
     /// Thigh segment of each side (0 right, 1 left).
     thigh: [usize; 2],
+    /// The upper torso segment (`r5`).
     trunk: usize,
 }
 
@@ -259,9 +275,14 @@ pub fn euler_and_rates(r: &Matrix3<f64>, w: &Vector3<f64>) -> (Vector3<f64>, Vec
     (angles, Vector3::new(roll_dot, pitch_dot, yaw_dot))
 }
 
+/// A body lacks a segment the walk needs (named).
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("the body has no segment `{0}`")]
+pub struct MissingSegment(pub String);
+
 impl SensorLayout {
     /// Looks up the DOFs and thighs of `body`. Fails if the body has no `thigh_r`/`thigh_l`.
-    pub fn new(body: &BodyModel) -> Result<SensorLayout, String> {
+    pub fn new(body: &BodyModel) -> Result<SensorLayout, MissingSegment> {
         let mut rel = [None; 36];
         for (k, (_, _, dofs)) in JOINTS.iter().enumerate() {
             for a in 0..3 {
@@ -272,7 +293,7 @@ impl SensorLayout {
         }
         let seg = |n: &str| {
             body.segment_index(n)
-                .ok_or_else(|| format!("sensors: the body has no segment `{n}`"))
+                .ok_or_else(|| MissingSegment(n.to_string()))
         };
         Ok(SensorLayout {
             rel,
@@ -281,11 +302,12 @@ impl SensorLayout {
         })
     }
 
-    /// Writes the sensor vector (length [`NUM_SENSORS`]) for the body state `st` (after a step
-    /// or a refresh) and the neuron outputs `y` (24).
+    /// Writes the sensor vector (length [`NUM_READABLE_SENSORS`], or [`NUM_SENSORS`] for the
+    /// GP terminals alone) for the body state `st` (after a step
+    /// or a refresh) and the neuron outputs `y` ([`NUM_NEURONS`]).
     pub fn fill(&self, body: &BodyModel, st: &SimState, y: &[f64], out: &mut [f64]) {
         let (qo, vo) = (body.qpos_offset(), body.qvel_offset());
-        out[offset::NEURONS..offset::NEURONS + 24].copy_from_slice(&y[..24]);
+        out[offset::NEURONS..offset::NEURONS + NUM_NEURONS].copy_from_slice(&y[..NUM_NEURONS]);
         for (side, &b) in self.thigh.iter().enumerate() {
             let w = Vector3::new(st.xvel[b][0], st.xvel[b][1], st.xvel[b][2]);
             let (a, da) = euler_and_rates(&st.xrot[b], &w);
@@ -308,19 +330,23 @@ impl SensorLayout {
             out[offset::REL_ANGLE + s] = q;
             out[offset::REL_RATE + s] = qd;
         }
-        let b = self.trunk;
-        let w = Vector3::new(st.xvel[b][0], st.xvel[b][1], st.xvel[b][2]);
-        let (a, da) = euler_and_rates(&st.xrot[b], &w);
-        for k in 0..3 {
-            out[offset::TRUNK_ANGLE + k] = a[k];
-            out[offset::TRUNK_RATE + k] = da[k];
-        }
         let c = &st.sensors;
         out[offset::CONTACT] = if c.foot_contact[0] { 1.0 } else { 0.0 };
         out[offset::CONTACT + 1] = if c.foot_contact[1] { 1.0 } else { 0.0 };
         for k in 0..3 {
             out[offset::COM + k] = c.com[k];
             out[offset::COM_VEL + k] = c.com_velocity[k];
+        }
+        // The extra sensors (r5), when asked for.
+        if out.len() < NUM_READABLE_SENSORS {
+            return;
+        }
+        let t = self.trunk;
+        let wt = Vector3::new(st.xvel[t][0], st.xvel[t][1], st.xvel[t][2]);
+        let (a, da) = euler_and_rates(&st.xrot[t], &wt);
+        for k in 0..3 {
+            out[offset::TRUNK_ANGLE + k] = a[k];
+            out[offset::TRUNK_RATE + k] = da[k];
         }
     }
 }

@@ -2,7 +2,9 @@
 //! sensors against finite differences and geometry, muscle moment-arm signs, configuration.
 
 use biped_sim::muscle::{muscles, MuscleState, Musculature};
-use biped_sim::terminals::{offset, sensor_table, JOINTS, NUM_SENSORS, PAPER_TERMINAL_COUNT};
+use biped_sim::terminals::{
+    offset, sensor_table, JOINTS, NUM_READABLE_SENSORS, NUM_SENSORS, PAPER_TERMINAL_COUNT,
+};
 use biped_sim::walk::{HeelStrike, StepCounter};
 use biped_sim::*;
 
@@ -25,7 +27,7 @@ impl Recorder for Tape {
 struct Constant(Vec<f64>);
 
 impl Feedback for Constant {
-    fn feedback(&mut self, _s: &[f64], out: &mut [f64]) -> Result<(), String> {
+    fn feedback(&mut self, _s: &[f64], out: &mut [f64]) -> Result<(), walk::FeedbackError> {
         out.copy_from_slice(&self.0);
         Ok(())
     }
@@ -39,7 +41,7 @@ fn index(w: &Walker, name: &str) -> usize {
 fn zero_feedback_falls_and_scores_low() {
     for w in [Walker::default_3d(), Walker::planar()] {
         let r = simulate(&w, &WalkConfig::default(), &mut ZeroFeedback, None);
-        assert!(r.fell, "{}: {:?}", w.body.name, r.end);
+        assert!(r.fell, "{}: {:?}", w.body().name, r.end);
         assert_eq!(r.steps, 0, "{:?}", r.heel_strikes);
         assert!(r.time < 3.0, "fell late: {}", r.time);
         assert_eq!(r.time_to_fall, Some(r.time));
@@ -161,7 +163,7 @@ fn walk_result_measures_are_consistent_with_its_heel_strikes() {
 struct FailAfter(usize);
 
 impl Feedback for FailAfter {
-    fn feedback(&mut self, _s: &[f64], out: &mut [f64]) -> Result<(), String> {
+    fn feedback(&mut self, _s: &[f64], out: &mut [f64]) -> Result<(), walk::FeedbackError> {
         if self.0 == 0 {
             return Err("tape exploded".into());
         }
@@ -174,7 +176,7 @@ impl Feedback for FailAfter {
 struct Huge;
 
 impl Feedback for Huge {
-    fn feedback(&mut self, _s: &[f64], out: &mut [f64]) -> Result<(), String> {
+    fn feedback(&mut self, _s: &[f64], out: &mut [f64]) -> Result<(), walk::FeedbackError> {
         out.iter_mut().for_each(|x| *x = f64::NAN);
         Ok(())
     }
@@ -198,7 +200,7 @@ fn errors_and_bad_configs_are_diverged_results_not_panics() {
         dt: -1.0,
         ..WalkConfig::default()
     };
-    assert!(bad.validate().unwrap_err().starts_with("dt"));
+    assert!(bad.validate().unwrap_err().to_string().starts_with("dt"));
     let r = simulate(&w, &bad, &mut ZeroFeedback, None);
     assert!(r.diverged && r.end.detail().contains("dt"), "{}", r.end);
 }
@@ -232,10 +234,15 @@ fn sensor_table_names_and_count() {
     ] {
         assert_eq!(index(&w, name), at, "{name}");
     }
+    // The GP terminals are the paper's 116; the extra sensors (r5) follow them.
+    assert_eq!(w.terminal_names().len(), NUM_SENSORS);
+    assert!(w.terminal_names().iter().zip(&t).all(|(n, s)| *n == s.name));
+    assert_eq!(index(&w, "r5x"), offset::TRUNK_ANGLE);
+    assert_eq!(index(&w, "dr5z"), offset::TRUNK_RATE + 2);
     let mut names = w.sensor_names().to_vec();
     names.sort();
     names.dedup();
-    assert_eq!(names.len(), NUM_SENSORS);
+    assert_eq!(names.len(), NUM_READABLE_SENSORS);
     assert!(t
         .iter()
         .all(|s| !s.unit.is_empty() && !s.description.is_empty()));
@@ -398,11 +405,12 @@ struct Motion {
 fn single_muscle_motion(model: &BodyModel, name: &str) -> Motion {
     let all = Musculature::default_walker();
     let m = all.muscles[all.index(name).unwrap()].clone();
-    let mut mus = Musculature {
+    let mus = Musculature {
         muscles: vec![m],
         ..all
-    };
-    mus.resolve(model, 24).unwrap();
+    }
+    .resolve(model, 24)
+    .unwrap();
     let mut st = airborne(model);
     let mut ms = MuscleState::new(&mus, model);
     let y = vec![6.2; 24];
@@ -510,9 +518,9 @@ fn each_muscle_turns_its_joints_the_way_its_moment_arms_say() {
 #[test]
 fn planar_walker_drops_the_lateral_spans() {
     let w = Walker::planar();
-    let m = &w.muscles.muscles[w.muscles.index("gluteus_med_r").unwrap()];
+    let m = &w.muscles().muscles[w.muscles().index("gluteus_med_r").unwrap()];
     assert!(m.spans.iter().all(|s| s.index.is_none()));
-    let m = &w.muscles.muscles[w.muscles.index("tibialis_ant_r").unwrap()];
+    let m = &w.muscles().muscles[w.muscles().index("tibialis_ant_r").unwrap()];
     assert_eq!(m.spans.iter().filter(|s| s.index.is_some()).count(), 1);
     let s = first_frame(&w);
     for n in ["ax_r", "r7x", "r7z", "r2x", "gy", "dgy"] {
@@ -552,7 +560,7 @@ fn ankle_cocontraction(stabilize: bool) -> Option<f64> {
     model.gravity = 0.0;
     let all = Musculature::default_walker();
     let pick = ["soleus_r", "tibialis_ant_r", "gastrocnemius_r"];
-    let mut mus = Musculature {
+    let mus = Musculature {
         muscles: all
             .muscles
             .iter()
@@ -561,8 +569,9 @@ fn ankle_cocontraction(stabilize: bool) -> Option<f64> {
             .collect(),
         stabilize_damping: stabilize,
         ..all
-    };
-    mus.resolve(&model, 24).unwrap();
+    }
+    .resolve(&model, 24)
+    .unwrap();
     let mut st = SimState::with_config(
         &model,
         SimConfig {
@@ -656,6 +665,18 @@ fn each_fall_rule_fires_and_without_them_the_body_sinks_as_a_diverged_result() {
     let r = simulate(&w, &only(off), &mut ZeroFeedback, None);
     assert!(r.diverged && !r.fell, "{}", r.end);
     assert!(r.end.detail().contains("BelowGround"), "{}", r.end);
+    // The body's own divergence reaches the end reason typed.
+    assert!(
+        matches!(
+            r.end,
+            EndReason::Diverged(walk::WalkDivergence::Body {
+                divergence: Divergence::BelowGround { .. },
+                ..
+            })
+        ),
+        "{:?}",
+        r.end
+    );
     assert!(r.fitness.is_finite());
 }
 
@@ -761,11 +782,11 @@ fn steps_are_counted_on_a_scripted_gait_with_real_contact_detection() {
 #[test]
 fn initial_posture_puts_both_flat_feet_at_the_ground() {
     for w in [Walker::default_3d(), Walker::planar()] {
-        let mut st = SimState::new(&w.body);
+        let mut st = SimState::new(w.body());
         w.initial_state(&mut st);
         let mut low = [f64::INFINITY; 2];
         let mut high = [f64::NEG_INFINITY; 2];
-        for (c, p) in st.contacts.iter().zip(&w.body.contact_points) {
+        for (c, p) in st.contacts.iter().zip(&w.body().contact_points) {
             let side = match p.side {
                 Some(Side::Right) => 0,
                 _ => 1,
@@ -795,14 +816,18 @@ fn initial_posture_puts_both_flat_feet_at_the_ground() {
 #[test]
 fn initial_speeds_set_the_centre_of_mass_velocity() {
     for planar in [false, true] {
-        let mut w = if planar {
+        let w = if planar {
             Walker::planar()
         } else {
             Walker::default_3d()
         };
-        w.initial.forward_speed = 1.1;
-        w.initial.lateral_speed = -0.2;
-        let mut st = SimState::new(&w.body);
+        let initial = InitialPosture {
+            forward_speed: 1.1,
+            lateral_speed: -0.2,
+            ..w.initial().clone()
+        };
+        let w = w.with_initial(initial).unwrap();
+        let mut st = SimState::new(w.body());
         w.initial_state(&mut st);
         let v = st.sensors.com_velocity;
         assert!((v.x - 1.1).abs() < 1e-12, "{v}");
@@ -811,9 +836,53 @@ fn initial_speeds_set_the_centre_of_mass_velocity() {
         assert!((v.y - vy).abs() < 1e-12, "{v}");
         assert!(v.z.abs() < 1e-12, "{v}");
     }
-    let mut w = Walker::default_3d();
-    w.initial.lateral_speed = f64::NAN;
-    assert!(Walker::new(w.body, w.muscles, w.neural, w.initial).is_err());
+    let (body, muscles, neural, mut initial) = Walker::default_3d().into_parts();
+    initial.lateral_speed = f64::NAN;
+    assert!(Walker::new(body, muscles, neural, initial).is_err());
+}
+
+/// Reads `r5y` and `dr5y` (the trunk pitch and its rate) and the pelvis and waist pitches at
+/// every step; drives nothing.
+struct TrunkProbe(Vec<[f64; 6]>);
+
+impl Feedback for TrunkProbe {
+    fn feedback(&mut self, s: &[f64], out: &mut [f64]) -> Result<(), walk::FeedbackError> {
+        let at = |o: usize| s[o + 1];
+        self.0.push([
+            at(offset::TRUNK_ANGLE),
+            at(offset::TRUNK_RATE),
+            at(offset::REL_ANGLE),
+            at(offset::REL_RATE),
+            at(offset::REL_ANGLE + 3),
+            at(offset::REL_RATE + 3),
+        ]);
+        out.iter_mut().for_each(|x| *x = 0.0);
+        Ok(())
+    }
+}
+
+/// `r5` is the upper torso's orientation in the world: in the planar body, where pitches add,
+/// the trunk pitch is the pelvis pitch plus the waist flexion (`r5y = r1y + r2y`), and its rate
+/// likewise; a controller reading it changes nothing in the walk.
+#[test]
+fn r5_is_the_trunk_orientation_and_reading_it_changes_nothing() {
+    let w = Walker::planar();
+    let cfg = WalkConfig {
+        seconds: 0.3,
+        ..WalkConfig::default()
+    };
+    let mut probe = TrunkProbe(Vec::new());
+    let r = simulate(&w, &cfg, &mut probe, None);
+    assert!(probe.0.len() > 100);
+    let moved = probe.0.iter().any(|v| v[0].abs() > 1e-3);
+    assert!(moved, "the trunk never pitched");
+    for v in &probe.0 {
+        assert!((v[0] - (v[2] + v[4])).abs() < 1e-9, "{v:?}");
+        assert!((v[1] - (v[3] + v[5])).abs() < 1e-9, "{v:?}");
+    }
+    let zero = simulate(&w, &cfg, &mut ZeroFeedback, None);
+    assert_eq!(r.distance.to_bits(), zero.distance.to_bits());
+    assert_eq!(r.time.to_bits(), zero.time.to_bits());
 }
 
 /// The trunk's world pitch `r5y` is the pelvis pitch plus the waist flexion on the planar body

@@ -14,9 +14,10 @@
 //! `best.ctl` are the same bit for bit whatever the thread or rank count, and a resumed run
 //! equals one that never stopped.
 
-use crate::runconfig::{network_position, Body, RunConfig, BUILTIN_DIR, QUICK_TOML, REFERENCE_CTL};
+use crate::runconfig::{network_position, RunConfig, BUILTIN_DIR, QUICK_TOML, REFERENCE_CTL};
 use crate::rundir::RunDir;
 use anyhow::{anyhow, bail, Context, Result};
+use biped_sim::walk::score;
 use gp_core::{Batch, EvalError, Evaluation, Evaluator, Group, Termination};
 use gp_core::{Engine, GenerationStats};
 use std::io::IsTerminal;
@@ -123,10 +124,7 @@ fn parse_fixed(
 /// walker, since the fixed networks were designed for those oscillators; its `[walk]` table is
 /// ignored (the run's `[walk]` defines the experiment).
 pub fn build_problem(cfg: &RunConfig, fixed_ctl: Option<&str>) -> Result<WalkProblem> {
-    let mut walker = match cfg.problem.body {
-        Body::ThreeD => biped_sim::walk::Walker::default_3d(),
-        Body::Planar => biped_sim::walk::Walker::planar(),
-    };
+    let mut walker = biped_sim::walk::Walker::builtin(cfg.problem.body);
     if let Some(text) = fixed_ctl {
         let ctl = parse_fixed(cfg, text, &walker)?;
         if let Some(params) = &ctl.params {
@@ -158,7 +156,7 @@ pub fn build_problem(cfg: &RunConfig, fixed_ctl: Option<&str>) -> Result<WalkPro
 /// The evaluation of a group that could not be scored (its simulation panicked): NaN fitness,
 /// which ranks below every other, and the score `failed = 1`.
 pub fn failed_evaluation() -> Evaluation {
-    Evaluation::new(f64::NAN).with_score("failed", 1.0)
+    Evaluation::new(f64::NAN).with_score(score::FAILED, 1.0)
 }
 
 /// Evaluate one group with the batch's horizon, turning a panic into [`failed_evaluation`]
@@ -460,16 +458,13 @@ pub fn best_ctl(session: &Session) -> String {
         return String::new();
     };
     let ev = &best.evaluation;
-    let score = |k: &str| {
+    let shown = |k: &str| {
         ev.scores
             .get(k)
             .map(|v| format!("{v}"))
             .unwrap_or_else(|| "-".into())
     };
-    let body = match session.config.problem.body {
-        Body::ThreeD => "3d",
-        Body::Planar => "planar",
-    };
+    let body = session.config.problem.body.name();
     let horizon = best_horizon(session);
     let mut header = vec![
         format!("body: {body}"),
@@ -478,8 +473,8 @@ pub fn best_ctl(session: &Session) -> String {
             state.seed,
             best.generation,
             ev.fitness,
-            score("steps"),
-            score("distance")
+            shown(score::STEPS),
+            shown(score::DISTANCE)
         ),
         format!(
             "run hash {:016x}",
@@ -565,10 +560,14 @@ impl Progress {
             .as_ref()
             .map(|b| b.evaluation.fitness)
             .unwrap_or(f64::NAN);
-        let steps = stats.best_scores.get("steps").copied().unwrap_or(f64::NAN);
+        let steps = stats
+            .best_scores
+            .get(score::STEPS)
+            .copied()
+            .unwrap_or(f64::NAN);
         let dist = stats
             .best_scores
-            .get("distance")
+            .get(score::DISTANCE)
             .copied()
             .unwrap_or(f64::NAN);
         match &self.bar {
@@ -721,7 +720,7 @@ pub fn finish(session: &Session, t: Termination) -> Result<String> {
 pub fn summary(session: &Session, t: Termination) -> String {
     let s = session.engine.state();
     let best = s.best.as_ref();
-    let score = |k: &str| {
+    let shown = |k: &str| {
         best.and_then(|b| b.evaluation.scores.get(k).copied())
             .map(|v| format!("{v}"))
             .unwrap_or_else(|| "-".into())
@@ -737,8 +736,8 @@ pub fn summary(session: &Session, t: Termination) -> String {
         },
         s.evaluations_done,
         best.map(|b| b.evaluation.fitness).unwrap_or(f64::NAN),
-        score("steps"),
-        score("distance"),
+        shown(score::STEPS),
+        shown(score::DISTANCE),
         best.map(|b| b.generation).unwrap_or(0),
         session.dir.path.join("best.ctl").display()
     )

@@ -8,7 +8,6 @@
 //! running the same build (tested).
 
 use crate::feedback::TapeFeedback;
-use biped_sim::terminals::TABLE3_SENSORS;
 use biped_sim::{simulate, Recorder, WalkConfig, WalkResult, Walker};
 use gp_core::{Evaluation, Group, PrimitiveSet};
 
@@ -38,7 +37,7 @@ pub enum WalkProblemError {
     },
     /// The walk configuration failed its validation.
     #[error("walk configuration: {0}")]
-    Config(String),
+    Config(biped_sim::walk::ConfigError),
 }
 
 /// The walking problem: walker, walk configuration and the primitive set of each position.
@@ -52,7 +51,8 @@ pub struct WalkProblem {
 
 impl WalkProblem {
     /// A problem over `walker` with `cfg`; `prims[k]` is the primitive set of position `k`
-    /// (oscillator `k`), whose variables must be `walker.sensor_names()` in order.
+    /// (oscillator `k`), whose variables must be `walker.terminal_names()` (or all of
+    /// `walker.sensor_names()`) in order.
     pub fn new(
         walker: Walker,
         cfg: WalkConfig,
@@ -66,9 +66,12 @@ impl WalkProblem {
                 found: prims.len(),
             });
         }
-        let sensors = walker.sensor_names();
+        // The GP terminals, or every readable sensor (`with_trunk_terminals`): either way a
+        // variable index means the same slot of the sensor vector.
+        let sensors = walker.terminal_names();
+        let all = walker.sensor_names();
         for (position, p) in prims.iter().enumerate() {
-            if p.var_names.as_slice() != sensors {
+            if p.var_names.as_slice() != sensors && p.var_names.as_slice() != all {
                 let first_difference = sensors
                     .iter()
                     .zip(p.var_names.iter())
@@ -94,35 +97,28 @@ impl WalkProblem {
     /// functions `+ - * H K` and every sensor plus an ephemeral random constant drawn from
     /// `erc_range`, all terminals weighted equally. The sets share one name list.
     ///
-    /// The sensors after the paper's Table 3 categories (the trunk's `r5`, see
-    /// [`biped_sim::terminals`]) are variables of the set with terminal weight 0, so trees may
-    /// read them but the paper's GP never draws them; [`WalkProblem::with_trunk_terminals`]'s
-    /// sets draw them like any other sensor.
+    /// The variables are the walker's GP terminals (`Walker::terminal_names`, the paper's
+    /// Table 3 set), so the trunk's `r5` is not among them;
+    /// [`WalkProblem::with_trunk_terminals`]'s sets have it.
     pub fn paper_primitives(walker: &Walker, erc_range: (f64, f64)) -> Vec<PrimitiveSet> {
-        let mut set = PrimitiveSet::new(
+        let set = PrimitiveSet::new(
+            walker.terminal_names().to_vec(),
+            PrimitiveSet::paper_functions(),
+            Some(erc_range),
+        );
+        vec![set; walker.num_oscillators()]
+    }
+
+    /// [`WalkProblem::paper_primitives`] over every sensor a controller can read
+    /// (`Walker::sensor_names`): the GP terminals and the trunk's world orientation `r5`, the
+    /// paper's `r_5`, drawn as often as any sensor.
+    pub fn with_trunk_terminals(walker: &Walker, erc_range: (f64, f64)) -> Vec<PrimitiveSet> {
+        let set = PrimitiveSet::new(
             walker.sensor_names().to_vec(),
             PrimitiveSet::paper_functions(),
             Some(erc_range),
         );
-        for (w, t) in set.terminal_weights.iter_mut().zip(&set.terminals) {
-            if matches!(t, gp_core::Terminal::Var(v) if *v as usize >= TABLE3_SENSORS) {
-                *w = 0.0;
-            }
-        }
         vec![set; walker.num_oscillators()]
-    }
-
-    /// [`WalkProblem::paper_primitives`] with the trunk's `r5` drawn as often as any sensor.
-    pub fn with_trunk_terminals(walker: &Walker, erc_range: (f64, f64)) -> Vec<PrimitiveSet> {
-        let mut sets = WalkProblem::paper_primitives(walker, erc_range);
-        for set in &mut sets {
-            for (w, t) in set.terminal_weights.iter_mut().zip(&set.terminals) {
-                if matches!(t, gp_core::Terminal::Var(_)) {
-                    *w = 1.0;
-                }
-            }
-        }
-        sets
     }
 
     /// The primitive set of each position.
@@ -206,22 +202,23 @@ pub fn ranked_fitness(r: &WalkResult, diverged_last: bool) -> f64 {
 /// `stride_period` (s), `step_width` (m), `energy` (J), `diverged` (0 or 1), and
 /// `time_to_fall` (s) only when it fell.
 pub fn scores(r: &WalkResult) -> Vec<(&'static str, f64)> {
+    use biped_sim::walk::score;
     let mut v = vec![
-        ("distance", r.distance),
-        ("steps", f64::from(r.steps)),
-        ("forward_steps", r.forward_steps),
-        ("time", r.time),
-        ("fell", if r.fell { 1.0 } else { 0.0 }),
-        ("speed", r.speed),
-        ("cadence", r.cadence),
-        ("stride_length", r.stride_length),
-        ("stride_period", r.stride_period),
-        ("step_width", r.step_width),
-        ("energy", r.energy),
-        ("diverged", if r.diverged { 1.0 } else { 0.0 }),
+        (score::DISTANCE, r.distance),
+        (score::STEPS, f64::from(r.steps)),
+        (score::FORWARD_STEPS, r.forward_steps),
+        (score::TIME, r.time),
+        (score::FELL, if r.fell { 1.0 } else { 0.0 }),
+        (score::SPEED, r.speed),
+        (score::CADENCE, r.cadence),
+        (score::STRIDE_LENGTH, r.stride_length),
+        (score::STRIDE_PERIOD, r.stride_period),
+        (score::STEP_WIDTH, r.step_width),
+        (score::ENERGY, r.energy),
+        (score::DIVERGED, if r.diverged { 1.0 } else { 0.0 }),
     ];
     if let Some(t) = r.time_to_fall {
-        v.push(("time_to_fall", t));
+        v.push((score::TIME_TO_FALL, t));
     }
     v
 }
