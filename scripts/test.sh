@@ -40,5 +40,7 @@ cargo clippy --workspace --all-targets --locked --features evobiped/mpi -- -D wa
 log "cargo test (no MPI)"
 cargo test --workspace --locked
 
-log "cargo test --features mpi"
-cargo test --workspace --locked --features evobiped/mpi
+# The `mpi` feature changes only the evobiped crate (its MPI binaries, `dist`'s MPI code and
+# tests/mpi.rs); every other test ran above with identical code, so only those run again.
+log "cargo test --features mpi (evobiped: library and the MPI tests)"
+cargo test -p evobiped --locked --features mpi --lib --test mpi

@@ -654,15 +654,18 @@ impl Engine {
             return Ok(TuningReport::default());
         };
         let frozen: Vec<bool> = self.state.frozen.iter().map(Option::is_some).collect();
+        let ctx = memetic::Context {
+            limits: self.config.limits(),
+            frozen: &frozen,
+            seed: self.state.seed,
+            generation,
+            horizon: self.state.horizon,
+        };
         Ok(memetic::tune(
             cfg,
-            &self.config.limits(),
-            &frozen,
+            &ctx,
             population,
             evaluations,
-            self.state.seed,
-            generation,
-            self.state.horizon,
             evaluator,
         )?)
     }

@@ -229,21 +229,39 @@ pub struct TuningReport {
     pub improved: usize,
 }
 
-/// Tune the constants of the best groups of `population` (module doc) in place. `frozen[k]`
-/// marks positions that are never tuned; `limits` are the run's tree limits (for the affine
-/// wrapping). The population and evaluations are unchanged if the evaluator fails.
-#[allow(clippy::too_many_arguments)]
+/// Where a generation's tuning happens: the run's tree limits (for the affine wrapping), the
+/// frozen positions (never tuned), and what every batch carries.
+#[derive(Clone, Copy, Debug)]
+pub struct Context<'a> {
+    /// The run's tree limits.
+    pub limits: Limits,
+    /// `frozen[k]`: position `k` is fixed.
+    pub frozen: &'a [bool],
+    /// Run seed.
+    pub seed: u64,
+    /// The generation being tuned.
+    pub generation: u64,
+    /// The evaluation horizon of the generation ([`Batch::horizon`]).
+    pub horizon: Option<f64>,
+}
+
+/// Tune the constants of the best groups of `population` (module doc) in place. The population
+/// and evaluations are unchanged if the evaluator fails.
 pub fn tune(
     config: &MemeticConfig,
-    limits: &Limits,
-    frozen: &[bool],
+    ctx: &Context<'_>,
     population: &mut [Group],
     evaluations: &mut [Evaluation],
-    seed: u64,
-    generation: u64,
-    horizon: Option<f64>,
     evaluator: &mut dyn Evaluator,
 ) -> Result<TuningReport, EvalError> {
+    let Context {
+        limits,
+        frozen,
+        seed,
+        generation,
+        horizon,
+    } = *ctx;
+    let limits = &limits;
     let mut report = TuningReport::default();
     let chosen = choose(
         config,
@@ -490,6 +508,16 @@ mod tests {
         (pop, evs)
     }
 
+    fn ctx<'a>(limits: &Limits, frozen: &'a [bool], seed: u64, generation: u64) -> Context<'a> {
+        Context {
+            limits: *limits,
+            frozen,
+            seed,
+            generation,
+            horizon: None,
+        }
+    }
+
     fn lim() -> Limits {
         Limits {
             max_depth: 10,
@@ -516,13 +544,9 @@ mod tests {
         let mut ev = SerialEvaluator(|g: &Group| Evaluation::new(score(g)));
         let r = tune(
             &cfg,
-            &lim(),
-            &[false],
+            &ctx(&lim(), &[false], 5, 3),
             &mut pop,
             &mut evs,
-            5,
-            3,
-            None,
             &mut ev,
         )
         .unwrap();
@@ -540,13 +564,9 @@ mod tests {
         let (mut pop2, mut evs2) = population();
         tune(
             &cfg,
-            &lim(),
-            &[false],
+            &ctx(&lim(), &[false], 5, 3),
             &mut pop2,
             &mut evs2,
-            5,
-            3,
-            None,
             &mut ev,
         )
         .unwrap();
@@ -555,13 +575,9 @@ mod tests {
         let (mut pop3, mut evs3) = population();
         let r3 = tune(
             &cfg,
-            &lim(),
-            &[true],
+            &ctx(&lim(), &[true], 5, 3),
             &mut pop3,
             &mut evs3,
-            5,
-            3,
-            None,
             &mut ev,
         )
         .unwrap();
@@ -585,13 +601,9 @@ mod tests {
         let mut ev = SerialEvaluator(|g: &Group| Evaluation::new(score(g)));
         let r = tune(
             &cfg,
-            &lim(),
-            &[false],
+            &ctx(&lim(), &[false], 1, 0),
             &mut pop,
             &mut evs,
-            1,
-            0,
-            None,
             &mut ev,
         )
         .unwrap();
@@ -601,13 +613,9 @@ mod tests {
         assert!(evs[0].fitness > -1e-3, "{:?}", evs[0]);
         tune(
             &cfg,
-            &lim(),
-            &[false],
+            &ctx(&lim(), &[false], 1, 1),
             &mut pop,
             &mut evs,
-            1,
-            1,
-            None,
             &mut ev,
         )
         .unwrap();
@@ -625,13 +633,9 @@ mod tests {
         let mut evs2: Vec<Evaluation> = pop2.iter().map(|g| Evaluation::new(score(g))).collect();
         let r2 = tune(
             &cfg,
-            &tight,
-            &[false],
+            &ctx(&tight, &[false], 1, 0),
             &mut pop2,
             &mut evs2,
-            1,
-            0,
-            None,
             &mut ev,
         )
         .unwrap();
