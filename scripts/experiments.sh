@@ -28,6 +28,8 @@ RUNS=(
   "off-gain-sweep|configs/waist-only.toml|1 2 3|gp.generations=38 gp.memetic.sweep=[] gp.memetic.explore=0 gp.memetic.explore_first=0"
   "off-forward-objective|configs/waist-only.toml|1 2 3|walk.objective={kind=\"paper\"}"
   "off-horizon|configs/waist-only.toml|1 2 3|problem.horizon.start=20"
+  "off3d-trunk-terminals|configs/waist-only-3d.toml|1 2 3|problem.trunk_terminals=false"
+  "off3d-memetic|configs/waist-only-3d.toml|1 2 3|gp.generations=40 gp.memetic.groups=0 gp.memetic.explore=0 gp.memetic.explore_first=0"
 )
 
 one() {

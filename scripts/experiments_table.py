@@ -78,21 +78,25 @@ def main():
                 f"{'yes' if r['ok'] else 'no'} | {r['wall']:.0f} |")
         n_ok = sum(r["ok"] for r in rows)
         lines.append(f"\n{n_ok} of {len(rows)} seeds reach 8 steps and 4 m.\n")
-    lines.append("### Each mechanism switched off (waist-only, planar)\n")
-    lines.append("| variant | seeds reaching 8 steps and 4 m within the budget | median walks to 8 steps (those that did) | walks to 8 steps per seed |")
-    lines.append("|---|---|---|---|")
-    for name in ["waist-only"] + sorted(n for n in groups if n.startswith("off-")):
-        rows = sorted(groups.get(name, []), key=lambda r: r["seed"])
-        if name == "waist-only":
-            rows = [r for r in rows if r["seed"] <= 3]
-        if not rows:
+    for body, base, prefix in [("planar", "waist-only", "off-"), ("3D", "waist-only-3d", "off3d-")]:
+        variants = sorted(n for n in groups if n.startswith(prefix))
+        if not variants:
             continue
-        hit = [r["walks_to_8"] for r in rows if r["walks_to_8"] is not None]
-        med = f"{statistics.median(hit):.0f}" if hit else "-"
-        per = ", ".join(str(r["walks_to_8"]) if r["walks_to_8"] is not None else "never" for r in rows)
-        label = "all on (seeds 1-3)" if name == "waist-only" else name.removeprefix("off-") + " off"
-        lines.append(f"| {label} | {len(hit)} of {len(rows)} | {med} | {per} |")
-    lines.append("")
+        lines.append(f"### Each mechanism switched off (waist-only, {body})\n")
+        lines.append("| variant | seeds reaching 8 steps and 4 m within the budget | median walks to 8 steps (those that did) | walks to 8 steps per seed (1, 2, 3) |")
+        lines.append("|---|---|---|---|")
+        for name in [base] + variants:
+            rows = sorted(groups.get(name, []), key=lambda r: r["seed"])
+            if name == base:
+                rows = [r for r in rows if r["seed"] <= 3]
+            if not rows:
+                continue
+            hit = [r["walks_to_8"] for r in rows if r["walks_to_8"] is not None]
+            med = f"{statistics.median(hit):.0f}" if hit else "-"
+            per = ", ".join(str(r["walks_to_8"]) if r["walks_to_8"] is not None else "never" for r in rows)
+            label = "all on (seeds 1-3)" if name == base else name.removeprefix(prefix) + " off"
+            lines.append(f"| {label} | {len(hit)} of {len(rows)} | {med} | {per} |")
+        lines.append("")
     lines.append("### Evolved waist networks (simplified f0 of each best.ctl)\n")
     for name in ["waist-only", "waist-only-3d"]:
         for r in sorted(groups.get(name, []), key=lambda r: r["seed"]):

@@ -209,8 +209,7 @@ fn errors_and_bad_configs_are_diverged_results_not_panics() {
 fn sensor_table_names_and_count() {
     let t = sensor_table();
     assert_eq!(t.len(), NUM_SENSORS);
-    assert_eq!(NUM_SENSORS, 122);
-    assert_eq!(biped_sim::terminals::TABLE3_SENSORS, 116);
+    assert_eq!(NUM_SENSORS, 116);
     assert_eq!(PAPER_TERMINAL_COUNT, 121);
     let w = Walker::default_3d();
     let p = Walker::planar();
@@ -229,8 +228,6 @@ fn sensor_table_names_and_count() {
         ("s_r", offset::CONTACT),
         ("gx", offset::COM),
         ("dgz", offset::COM_VEL + 2),
-        ("r5x", offset::TRUNK_ANGLE),
-        ("dr5z", offset::TRUNK_RATE + 2),
     ] {
         assert_eq!(index(&w, name), at, "{name}");
     }
@@ -883,39 +880,4 @@ fn r5_is_the_trunk_orientation_and_reading_it_changes_nothing() {
     let zero = simulate(&w, &cfg, &mut ZeroFeedback, None);
     assert_eq!(r.distance.to_bits(), zero.distance.to_bits());
     assert_eq!(r.time.to_bits(), zero.time.to_bits());
-}
-
-/// The trunk's world pitch `r5y` is the pelvis pitch plus the waist flexion on the planar body
-/// (both hinges about the same axis), and its rate the sum of theirs, all along a walk with
-/// feedback-free oscillators; in 3D it is the trunk segment's own ZYX pitch.
-#[test]
-fn trunk_world_pitch_is_pelvis_pitch_plus_waist_flexion_in_the_plane() {
-    use biped_sim::walk::{Frame, Recorder};
-    struct Check(f64, usize);
-    impl Recorder for Check {
-        fn interval(&self) -> f64 {
-            0.0
-        }
-        fn record(&mut self, f: &Frame<'_>) {
-            let s = f.sensors;
-            let r = |i: usize| s[i];
-            let e = (r(offset::TRUNK_ANGLE + 1)
-                - r(offset::REL_ANGLE + 1)
-                - r(offset::REL_ANGLE + 4))
-            .abs()
-                + (r(offset::TRUNK_RATE + 1) - r(offset::REL_RATE + 1) - r(offset::REL_RATE + 4))
-                    .abs();
-            self.0 = self.0.max(e);
-            self.1 += 1;
-        }
-    }
-    let w = Walker::planar();
-    let cfg = WalkConfig {
-        seconds: 0.5,
-        ..WalkConfig::default()
-    };
-    let mut c = Check(0.0, 0);
-    simulate(&w, &cfg, &mut ZeroFeedback, Some(&mut c));
-    assert!(c.1 > 100, "{} frames", c.1);
-    assert!(c.0 < 1e-9, "largest mismatch {}", c.0);
 }

@@ -489,3 +489,29 @@ fn one_network_evolves_the_others_come_from_the_controller_file() {
     }
     assert!(positions[0]["distinct"].as_f64().unwrap() > 1.0 / 8.0);
 }
+
+/// The smoke run's `stats.jsonl` and `best.ctl` are pinned byte for byte in
+/// `tests/pinned/smoke/`: a refactoring must not change a run. A change that alters results on
+/// purpose regenerates them with
+/// `EVOBIPED_REPIN=1 cargo test -p evobiped --test evolve smoke_run_is_pinned` and says so in
+/// CHANGELOG.md.
+#[test]
+fn smoke_run_is_pinned() {
+    let dir = scratch("evolve-pinned");
+    let out = dir.join("run");
+    ok(&evolve(&["--config", &smoke(), "--out", out.to_str().unwrap()]));
+    let pinned = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/pinned/smoke");
+    for f in ["stats.jsonl", "best.ctl"] {
+        let got = read(&out.join(f));
+        if std::env::var_os("EVOBIPED_REPIN").is_some() {
+            std::fs::create_dir_all(&pinned).unwrap();
+            std::fs::write(pinned.join(f), &got).unwrap();
+            continue;
+        }
+        let want = read(&pinned.join(f));
+        assert!(
+            got == want,
+            "{f} differs from tests/pinned/smoke/{f} (regenerate with EVOBIPED_REPIN=1 only if the change is meant to alter results)"
+        );
+    }
+}

@@ -1,13 +1,13 @@
 # evobiped controller v1
 # body: 3d
-# best of evobiped evolve: seed 1, generation 2, fitness 576.8161297039419, steps 6, distance 3.905869127814675 m
+# best of evobiped evolve: seed 1, generation 15, fitness 896.9839054482647, steps 8, distance 5.103634289439543 m
 # run hash 7f3c3ea70b9cf022
 #
 # Networks: fN = lil-gp s-expression (exact); the comment above each is its simplified
 # infix formula, for reading only.
 
-# f0 = 4*K((r7z - r11x)*r16y)
-f0 = (* 4.0 (K (* (- r7z r11x) r16y)))
+# f0 = 2*(4*K((dr17z + (r7z - r11x))*((r7z - r11x)*r16y)))
+f0 = (* 2.0 (* 4.0 (K (* (+ dr17z (- r7z r11x)) (* (- r7z r11x) r16y)))))
 
 # f2 = (0.907461 - s_r)*(1.17249*(ay_r + 0.848381 + (-0.197018)*(dgx*cos(r1z) + dgy*sin(r1z)))) + s_r*(0.540968*(r1y - 2.05835) + (-0.221572)*dr1y) + (0.241865*(ay_r - ay_l) + s_r*s_l*(2.13884*H(ay_r - ay_l)))
 f2 = (+ (+ (* (- 0.9074614885174894 s_r) (* 1.1724917596737234 (+ (+ ay_r 0.8483806167737176) (* -0.19701825231504905 (+ (* dgx (cos r1z)) (* dgy (sin r1z))))))) (* s_r (+ (* 0.5409678776021104 (- r1y 2.0583455290183394)) (* -0.2215716270588617 dr1y)))) (+ (* 0.2418651093756447 (- ay_r ay_l)) (* (* s_r s_l) (* 2.1388355633103027 (H (- ay_r ay_l))))))

@@ -1,13 +1,13 @@
 # evobiped controller v1
 # body: 3d
-# best of evobiped evolve: seed 2, generation 4, fitness 574.6800617005417, steps 5, distance 3.4680061700541733 m
+# best of evobiped evolve: seed 2, generation 16, fitness 969.3622598243572, steps 8, distance 5.15135645219689 m
 # run hash 0d8ebeaaf4017bd8
 #
 # Networks: fN = lil-gp s-expression (exact); the comment above each is its simplified
 # infix formula, for reading only.
 
-# f0 = 0.5*(K(K(r8z + dr1z)*H(dr13x - r11x))*H(dr13x - r11x)*(0.5*r11z))
-f0 = (+ (* 0.5 (* (* (K (* (K (+ r8z dr1z)) (H (- dr13x r11x)))) (H (- dr13x r11x))) (* 0.5 r11z))) 0.0)
+# f0 = 4*((dr1x + r16x + dr17y*r7x)*(r12z - n16 - 0.5*(0.5*r11z))*((H(daz_r) + (s_r + n22))*(H(n6)*(n7 - r2z)))*(K(0.5*K(K(dr9x - gz)*H((H(daz_r) + (s_r + n22))*(H(n6)*(n7 - r2z))) + 0.5*r11z)) - (r11y + dr8z - K(n22) + (K(n19) - (dr5z + n17))))) + 0.5*r11z
+f0 = (+ (+ (+ (* 4.0 (* (* (* (+ (+ dr1x r16x) (* dr17y r7x)) (- (- r12z n16) (* 0.5 (* 0.5 r11z)))) (* (+ (H daz_r) (+ s_r n22)) (* (H n6) (- n7 r2z)))) (- (K (* 0.5 (K (+ (* (K (- dr9x gz)) (H (* (+ (H daz_r) (+ s_r n22)) (* (H n6) (- n7 r2z))))) (* 0.5 r11z))))) (+ (- (+ r11y dr8z) (K n22)) (- (K n19) (+ dr5z n17)))))) (* 0.5 r11z)) 0.0) 0.0)
 
 # f2 = (0.907461 - s_r)*(1.17249*(ay_r + 0.848381 + (-0.197018)*(dgx*cos(r1z) + dgy*sin(r1z)))) + s_r*(0.540968*(r1y - 2.05835) + (-0.221572)*dr1y) + (0.241865*(ay_r - ay_l) + s_r*s_l*(2.13884*H(ay_r - ay_l)))
 f2 = (+ (+ (* (- 0.9074614885174894 s_r) (* 1.1724917596737234 (+ (+ ay_r 0.8483806167737176) (* -0.19701825231504905 (+ (* dgx (cos r1z)) (* dgy (sin r1z))))))) (* s_r (+ (* 0.5409678776021104 (- r1y 2.0583455290183394)) (* -0.2215716270588617 dr1y)))) (+ (* 0.2418651093756447 (- ay_r ay_l)) (* (* s_r s_l) (* 2.1388355633103027 (H (- ay_r ay_l))))))

@@ -1,8 +1,8 @@
 //! The walk's settings ([`WalkConfig`]) and their parts: fitness weights, fall and step rules,
 //! and the tuning-only balance aid ([`Assist`], a stage of its own in [`super::walk_step`]).
 
-use crate::objective::Objective;
 use crate::model::{BodyModel, RootKind};
+use crate::objective::Objective;
 use crate::state::SimState;
 use serde::{Deserialize, Serialize};
 

@@ -1,9 +1,9 @@
 //! A walk's outcome: why it ended ([`EndReason`]) and its score and gait measures
 //! ([`WalkResult`]), built from the walk's data by [`WalkData::result`].
 
-use crate::objective::{self, Objective};
 use super::gait::HeelStrike;
 use super::{ConfigError, FeedbackError, WalkConfig, WalkData, Walker};
+use crate::objective::{self, Objective};
 use crate::sim::Divergence;
 use serde::Serialize;
 
