@@ -15,7 +15,7 @@
 //! equals one that never stopped.
 
 use crate::runconfig::{network_position, Body, RunConfig, BUILTIN_DIR, QUICK_TOML, REFERENCE_CTL};
-use crate::rundir::RunDir;
+use crate::rundir::{Depends, RunDir};
 use anyhow::{anyhow, bail, Context, Result};
 use gp_core::{Batch, EvalError, Evaluation, Evaluator, Group, Termination};
 use gp_core::{Engine, GenerationStats};
@@ -64,6 +64,8 @@ pub struct Session {
     /// Text of the controller file the fixed networks and walker parameters come from
     /// (`problem.fixed_from`; on resume the run folder's copy `fixed.ctl`).
     pub fixed_ctl: Option<String>,
+    /// The run's tag ([`Depends::tag`]), stored in every checkpoint it writes.
+    pub run_tag: u64,
 }
 
 /// Name of the copy of `problem.fixed_from` kept in the run folder.
@@ -235,10 +237,11 @@ fn default_out(args: &EvolveArgs, seed: u64) -> PathBuf {
 /// written on an error.
 pub fn prepare(args: &EvolveArgs) -> Result<Session> {
     if let Some(dir) = &args.resume {
-        let (rd, text) = RunDir::open(dir)?;
+        let (rd, text, recorded, config_hash) = RunDir::open(dir)?;
         let origin = rd.path.join("config.toml").display().to_string();
         let config = RunConfig::parse(&text, &origin, &[], &rd.path)?;
-        if config.to_toml() != text {
+        let resolves_same = config.to_toml() == text;
+        if !resolves_same {
             tracing::warn!(
                 "{origin}: this build resolves the configuration differently from the build that started the run (new or changed defaults); results may differ from an uninterrupted run"
             );
@@ -256,9 +259,29 @@ pub fn prepare(args: &EvolveArgs) -> Result<Session> {
             }
         };
         let problem = build_problem(&config, fixed_ctl.as_deref())?;
+        let now = Depends::of(&text, fixed_ctl.as_deref(), problem.walker());
+        for w in recorded.check_against(&now, &rd.path)? {
+            tracing::warn!("{w}");
+        }
+        let expected_hash = format!("{:016x}", run_hash(&config, fixed_ctl.as_deref()));
+        if resolves_same && config_hash != expected_hash {
+            bail!(
+                "{}: `config_hash` {config_hash} does not match the run's config.toml and fixed controller ({expected_hash}); refusing to resume",
+                rd.path.join("run.json").display()
+            );
+        }
+        let run_tag = recorded.tag();
+        rd.clean_temporaries()?;
         let engine = match rd.load_checkpoint()? {
             Some(ck) => {
                 let p = rd.checkpoint_path();
+                if ck.run_tag != run_tag {
+                    bail!(
+                        "{}: the checkpoint belongs to another run (its run tag {:016x}, this run's {run_tag:016x}: written with another configuration, fixed controller or model, e.g. copied from another run folder); refusing to resume (the file is left as it is)",
+                        p.display(),
+                        ck.run_tag
+                    );
+                }
                 if ck.config != config.gp {
                     bail!(
                         "{}: the checkpoint's [gp] settings differ from {origin}; refusing to resume",
@@ -288,7 +311,19 @@ pub fn prepare(args: &EvolveArgs) -> Result<Session> {
                 Engine::from_checkpoint(ck)
                     .with_context(|| format!("{}: cannot restore the run", p.display()))?
             }
-            None => fresh_engine(&config, fixed_ctl.as_deref(), &problem)?,
+            None => {
+                // No generation finished (killed during generation 0) is a fresh start; a run
+                // that has statistics but no checkpoint lost it.
+                for f in ["stats.jsonl", "best.ctl"] {
+                    if rd.path.join(f).exists() {
+                        bail!(
+                            "{}: missing, but the run has finished generations ({f} exists); cannot resume. Start afresh with `evobiped evolve --config {origin} --out NEW_DIR`",
+                            rd.checkpoint_path().display()
+                        );
+                    }
+                }
+                fresh_engine(&config, fixed_ctl.as_deref(), &problem)?
+            }
         };
         return Ok(Session {
             config,
@@ -297,6 +332,7 @@ pub fn prepare(args: &EvolveArgs) -> Result<Session> {
             problem: Arc::new(problem),
             resumed: true,
             fixed_ctl,
+            run_tag,
         });
     }
     let mut sets = args.set.clone();
@@ -319,12 +355,18 @@ pub fn prepare(args: &EvolveArgs) -> Result<Session> {
         .out
         .clone()
         .unwrap_or_else(|| default_out(args, config.run.seed));
+    let config_toml = config.to_toml();
+    let depends = Depends::of(&config_toml, fixed_ctl.as_deref(), problem.walker());
     let dir = RunDir::create(&out)?;
     if let Some(text) = &fixed_ctl {
         // The run's own copy: a resumed run must not depend on the original file staying put.
         crate::fsutil::write_atomic(&dir.path.join(FIXED_CTL), text.as_bytes())?;
     }
-    dir.write_start(&config.to_toml(), run_hash(&config, fixed_ctl.as_deref()))?;
+    dir.write_start(
+        &config_toml,
+        run_hash(&config, fixed_ctl.as_deref()),
+        &depends,
+    )?;
     Ok(Session {
         config,
         dir,
@@ -332,6 +374,7 @@ pub fn prepare(args: &EvolveArgs) -> Result<Session> {
         problem: Arc::new(problem),
         resumed: false,
         fixed_ctl,
+        run_tag: depends.tag(),
     })
 }
 
@@ -644,9 +687,9 @@ pub fn drive(session: &mut Session, evaluator: &mut dyn RunEvaluator) -> Result<
         }
         let seconds = t0.elapsed().as_secs_f64();
         let t1 = Instant::now();
-        session
-            .dir
-            .save_generation(&session.engine.checkpoint(), &best_ctl(session))?;
+        let mut ck = session.engine.checkpoint();
+        ck.run_tag = session.run_tag;
+        session.dir.save_generation(&ck, &best_ctl(session))?;
         let save_seconds = t1.elapsed().as_secs_f64();
         let s = session.engine.state();
         let evaluated = s.evaluations_done - before;

@@ -1,7 +1,10 @@
 //! The run folder: what an evolution run writes, and the rules that keep it safe.
 //!
 //! ```text
-//! DIR/run.json         marker: format, build version, config hash (written once)
+//! DIR/run.json         marker: format, build version, config hash, what the run depends on
+//!                      (`depends`: build, git commit, hashes of config.toml, fixed.ctl, the
+//!                      body, muscle and neural models; written once; `--resume` checks it),
+//!                      and the milestones when a run ends (`result`)
 //! DIR/config.toml      the resolved configuration (written once; `--resume` reads it)
 //! DIR/fixed.ctl        copy of `problem.fixed_from`, if the run has fixed networks (written once)
 //! DIR/checkpoint.bin   gp-core checkpoint of the last finished generation
@@ -26,8 +29,141 @@ use std::path::{Path, PathBuf};
 
 /// Value of `format` in `run.json`.
 pub const RUN_FORMAT: &str = "evobiped-run";
-/// Version of the run folder layout.
-pub const RUN_FORMAT_VERSION: u32 = 1;
+/// Version of the run folder layout (2: `run.json` records `depends`, the checkpoint carries
+/// the run's tag).
+pub const RUN_FORMAT_VERSION: u32 = 2;
+
+/// The build that writes run folders: package version and, when built from a git checkout, the
+/// commit.
+pub fn build_id() -> (String, Option<String>) {
+    (
+        env!("CARGO_PKG_VERSION").to_string(),
+        option_env!("EVOBIPED_GIT_COMMIT").map(str::to_string),
+    )
+}
+
+/// FNV-1a 64 of `bytes` as 16 hex digits, the form `run.json` records hashes in.
+pub fn hash_hex(bytes: &[u8]) -> String {
+    format!("{:016x}", gp_core::checkpoint::fnv1a64(bytes))
+}
+
+/// What a run depends on, recorded in `run.json` (`depends`) when it starts and checked by
+/// `--resume`: a resume with any of the hashes different is refused, naming what differs; a
+/// different build only warns (a rebuilt binary with the same models gives the same bits).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Depends {
+    /// Package version of the build that started the run.
+    pub build: String,
+    /// Git commit the starting build was made from, if known.
+    pub git_commit: Option<String>,
+    /// Hash of `config.toml` as written (the canonical resolved configuration).
+    pub config_toml: String,
+    /// Hash of `fixed.ctl` (the fixed controller), if the run has one.
+    pub fixed_ctl: Option<String>,
+    /// Hash of the walker's body model (segments, DOFs, contact points).
+    pub body_model: String,
+    /// Hash of the walker's muscle model.
+    pub muscle_model: String,
+    /// Hash of the walker's oscillator network and initial posture.
+    pub neural_model: String,
+}
+
+impl Depends {
+    /// What a run with this configuration text, fixed controller and walker depends on, for
+    /// this build.
+    pub fn of(config_toml: &str, fixed_ctl: Option<&str>, walker: &biped_sim::Walker) -> Depends {
+        let (build, git_commit) = build_id();
+        let json = |v: serde_json::Value| hash_hex(v.to_string().as_bytes());
+        Depends {
+            build,
+            git_commit,
+            config_toml: hash_hex(config_toml.as_bytes()),
+            fixed_ctl: fixed_ctl.map(|t| hash_hex(t.as_bytes())),
+            // `Debug` of the model prints every float in its shortest exact form.
+            body_model: hash_hex(format!("{:?}", walker.body).as_bytes()),
+            muscle_model: json(serde_json::to_value(&walker.muscles).expect("muscles serialize")),
+            neural_model: json(serde_json::json!([
+                serde_json::to_value(&walker.neural).expect("the network serializes"),
+                serde_json::to_value(&walker.initial).expect("the posture serializes"),
+            ])),
+        }
+    }
+
+    /// The run's tag, stored in every checkpoint it writes: a hash of the hashes (not of the
+    /// build), so a checkpoint of another run is recognised.
+    pub fn tag(&self) -> u64 {
+        let text = format!(
+            "{}\n{}\n{}\n{}\n{}",
+            self.config_toml,
+            self.fixed_ctl.as_deref().unwrap_or("-"),
+            self.body_model,
+            self.muscle_model,
+            self.neural_model
+        );
+        gp_core::checkpoint::fnv1a64(text.as_bytes())
+    }
+
+    /// Compare with what the run recorded (`self`): the refusal naming every hash that differs,
+    /// and warnings for a different build.
+    pub fn check_against(&self, now: &Depends, dir: &Path) -> Result<Vec<String>> {
+        let mut differ = Vec::new();
+        if self.config_toml != now.config_toml {
+            differ.push(format!(
+                "{}: edited since the run started (hash {}, run.json records {})",
+                dir.join("config.toml").display(),
+                now.config_toml,
+                self.config_toml
+            ));
+        }
+        if self.fixed_ctl != now.fixed_ctl {
+            let show = |h: &Option<String>| h.clone().unwrap_or_else(|| "none".to_string());
+            differ.push(format!(
+                "{}: the fixed controller differs from the one the run started with (hash {}, run.json records {})",
+                dir.join("fixed.ctl").display(),
+                show(&now.fixed_ctl),
+                show(&self.fixed_ctl)
+            ));
+        }
+        for (what, was, is) in [
+            ("body model", &self.body_model, &now.body_model),
+            ("muscle model", &self.muscle_model, &now.muscle_model),
+            (
+                "oscillator network or initial posture",
+                &self.neural_model,
+                &now.neural_model,
+            ),
+        ] {
+            if was != is {
+                differ.push(format!(
+                    "the walker's {what} differs from the one the run started with (hash {is}, run.json records {was}; a build or fixed-controller tail with other model values)"
+                ));
+            }
+        }
+        if !differ.is_empty() {
+            bail!(
+                "--resume {}: refusing to resume, the run's inputs changed:\n  - {}\n(restore them, or start a new run with --config {} --out NEW_DIR)",
+                dir.display(),
+                differ.join("\n  - "),
+                dir.join("config.toml").display()
+            );
+        }
+        let mut warnings = Vec::new();
+        if self.build != now.build || self.git_commit != now.git_commit {
+            let show = |b: &str, c: &Option<String>| match c {
+                Some(c) => format!("{b} (commit {c})"),
+                None => b.to_string(),
+            };
+            warnings.push(format!(
+                "{}: started by evobiped {}, resumed by evobiped {}; the models and configuration are unchanged",
+                dir.display(),
+                show(&self.build, &self.git_commit),
+                show(&now.build, &now.git_commit)
+            ));
+        }
+        Ok(warnings)
+    }
+}
 
 /// Files whose presence marks a folder as holding a run.
 const RUN_FILES: [&str; 4] = ["run.json", "config.toml", "checkpoint.bin", "stats.jsonl"];
@@ -62,8 +198,9 @@ impl RunDir {
         })
     }
 
-    /// Open the folder of an existing run for `--resume`; returns it and its config text.
-    pub fn open(path: &Path) -> Result<(RunDir, String)> {
+    /// Open the folder of an existing run for `--resume`; returns it, its config text and the
+    /// marker's record of what the run depends on and its config hash.
+    pub fn open(path: &Path) -> Result<(RunDir, String, Depends, String)> {
         let marker = path.join("run.json");
         let text = std::fs::read_to_string(&marker).with_context(|| {
             format!(
@@ -79,11 +216,24 @@ impl RunDir {
         }
         if v["version"] != RUN_FORMAT_VERSION {
             bail!(
-                "{}: run folder layout version {}, this build reads version {RUN_FORMAT_VERSION}",
+                "{}: run folder layout version {}, this build reads version {RUN_FORMAT_VERSION} (resume it with the build that started it, evobiped {}; or start afresh with --config {} --out NEW_DIR)",
                 marker.display(),
-                v["version"]
+                v["version"],
+                v["build"].as_str().unwrap_or("?"),
+                path.join("config.toml").display()
             );
         }
+        let depends: Depends = serde_json::from_value(v["depends"].clone())
+            .with_context(|| format!("{}: invalid run marker (`depends`)", marker.display()))?;
+        let config_hash = v["config_hash"]
+            .as_str()
+            .with_context(|| {
+                format!(
+                    "{}: invalid run marker (no `config_hash`)",
+                    marker.display()
+                )
+            })?
+            .to_string();
         let cfg = path.join("config.toml");
         let config = std::fs::read_to_string(&cfg)
             .with_context(|| format!("{}: cannot read the run's configuration", cfg.display()))?;
@@ -92,17 +242,25 @@ impl RunDir {
                 path: path.to_path_buf(),
             },
             config,
+            depends,
+            config_hash,
         ))
     }
 
     /// Write the marker and the resolved configuration of a new run.
-    pub fn write_start(&self, config_toml: &str, config_hash: u64) -> Result<()> {
+    pub fn write_start(
+        &self,
+        config_toml: &str,
+        config_hash: u64,
+        depends: &Depends,
+    ) -> Result<()> {
         write_atomic(&self.path.join("config.toml"), config_toml.as_bytes())?;
         let marker = serde_json::json!({
             "format": RUN_FORMAT,
             "version": RUN_FORMAT_VERSION,
             "build": env!("CARGO_PKG_VERSION"),
             "config_hash": format!("{config_hash:016x}"),
+            "depends": depends,
         });
         write_atomic(
             &self.path.join("run.json"),
@@ -121,6 +279,35 @@ impl RunDir {
             .with_context(|| format!("{}: invalid run marker", p.display()))?;
         v["result"] = result;
         write_atomic(&p, format!("{v:#}\n").as_bytes())
+    }
+
+    /// Remove the temporary files a killed writer left in the folder (`.checkpoint.bin.tmp<pid>`
+    /// of a checkpoint save, `.<name>.<pid>.tmp` of the other files), unless the process that
+    /// made them is still running. Called by `--resume` before anything is written.
+    pub fn clean_temporaries(&self) -> Result<()> {
+        let entries = std::fs::read_dir(&self.path)
+            .with_context(|| format!("{}: cannot list the run folder", self.path.display()))?;
+        for entry in entries.flatten() {
+            let name = entry.file_name().to_string_lossy().into_owned();
+            let Some(pid) = temporary_pid(&name) else {
+                continue;
+            };
+            if pid != std::process::id() && Path::new(&format!("/proc/{pid}")).exists() {
+                tracing::warn!(
+                    "{}: left alone, process {pid} that writes it is running (is the run being resumed elsewhere?)",
+                    entry.path().display()
+                );
+                continue;
+            }
+            std::fs::remove_file(entry.path()).with_context(|| {
+                format!(
+                    "{}: cannot remove a temporary file a killed run left",
+                    entry.path().display()
+                )
+            })?;
+            tracing::info!("removed {}, left by a killed run", entry.path().display());
+        }
+        Ok(())
     }
 
     /// Path of the checkpoint file.
@@ -164,6 +351,26 @@ impl RunDir {
         f.write_all(format!("{line}\n").as_bytes())
             .with_context(|| format!("{}: cannot write", p.display()))
     }
+}
+
+/// The writer's process id if `name` is a temporary file of a run-folder write: the
+/// checkpoint's `.checkpoint.bin.tmp<pid>` or [`write_atomic`]'s `.<file>.<pid>.tmp` for one of
+/// the run's files.
+fn temporary_pid(name: &str) -> Option<u32> {
+    if let Some(pid) = name.strip_prefix(".checkpoint.bin.tmp") {
+        return pid.parse().ok();
+    }
+    let rest = name.strip_prefix('.')?.strip_suffix(".tmp")?;
+    let (file, pid) = rest.rsplit_once('.')?;
+    const WRITTEN: [&str; 6] = [
+        "run.json",
+        "config.toml",
+        "fixed.ctl",
+        "checkpoint.bin",
+        "stats.jsonl",
+        "best.ctl",
+    ];
+    WRITTEN.contains(&file).then(|| pid.parse().ok()).flatten()
 }
 
 /// One `stats.jsonl` line: gp-core's statistics with the walker's headline scores lifted to

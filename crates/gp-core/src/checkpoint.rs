@@ -26,7 +26,7 @@ use std::path::{Path, PathBuf};
 /// First 16 bytes of every checkpoint file.
 pub const MAGIC: &[u8; 16] = b"EVOBIPED-GPCKPT\n";
 /// Version of the layout and payload encoding written by this build.
-pub const FORMAT_VERSION: u32 = 2;
+pub const FORMAT_VERSION: u32 = 3;
 const HEADER_LEN: usize = 36;
 
 /// Everything needed to resume a run exactly.
@@ -40,6 +40,10 @@ pub struct Checkpoint {
     pub prims: Vec<PrimitiveSet>,
     /// Population, generation, statistics, best so far, seed, frozen trees.
     pub state: EngineState,
+    /// Identity of the run the checkpoint belongs to, chosen by the application (evobiped: a
+    /// hash of what the run depends on) so that a checkpoint copied into another run is
+    /// recognised; gp-core stores it and never interprets it. 0 when unset. (Format 3.)
+    pub run_tag: u64,
 }
 
 mod config_as_json {

@@ -578,6 +578,7 @@ impl Engine {
             config: self.config.clone(),
             prims: self.prims.clone(),
             state: self.state.clone(),
+            run_tag: 0,
         }
     }
 

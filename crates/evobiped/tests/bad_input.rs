@@ -1,0 +1,154 @@
+//! Bad input and foreign state (issue 12): every case is refused with a message naming the
+//! file and the problem, or handled; nothing is lost, replaced or left half-written.
+
+mod common;
+
+use common::{evobiped, fails, ok, read, scratch, smoke, write};
+use std::path::Path;
+
+/// A finished smoke run in `dir/name` with extra `--set` pairs.
+fn smoke_run(dir: &Path, name: &str, sets: &[&str]) -> std::path::PathBuf {
+    let out = dir.join(name);
+    let (cfg, o) = (smoke(), out.to_str().unwrap().to_string());
+    let mut args = vec!["evolve", "--config", &cfg, "--out", &o];
+    for s in sets {
+        args.extend(["--set", s]);
+    }
+    ok(&evobiped(&args));
+    out
+}
+
+/// `--resume dir` fails with every `expect` in its message, and leaves the checkpoint and the
+/// statistics as they were.
+fn resume_refused(dir: &Path, expect: &[&str]) -> String {
+    let ck = std::fs::read(dir.join("checkpoint.bin")).ok();
+    let stats = std::fs::read(dir.join("stats.jsonl")).ok();
+    let err = fails(&evobiped(&["evolve", "--resume", dir.to_str().unwrap()]));
+    for e in expect {
+        assert!(err.contains(e), "expected `{e}` in: {err}");
+    }
+    assert!(!err.contains("panicked"), "{err}");
+    assert_eq!(
+        std::fs::read(dir.join("checkpoint.bin")).ok(),
+        ck,
+        "checkpoint changed"
+    );
+    assert_eq!(
+        std::fs::read(dir.join("stats.jsonl")).ok(),
+        stats,
+        "stats changed"
+    );
+    err
+}
+
+#[test]
+fn run_json_records_what_the_run_depends_on() {
+    let dir = scratch("bad-depends");
+    let run = smoke_run(&dir, "a", &[]);
+    let v: serde_json::Value = serde_json::from_str(&read(&run.join("run.json"))).unwrap();
+    assert_eq!(v["version"], 2);
+    let d = &v["depends"];
+    for k in [
+        "build",
+        "config_toml",
+        "body_model",
+        "muscle_model",
+        "neural_model",
+    ] {
+        assert!(d[k].is_string(), "{k} in {d}");
+    }
+    assert!(d["fixed_ctl"].is_null());
+    assert!(v["result"].is_object(), "the result key stays");
+    // An unchanged run resumes (it is finished: nothing to do).
+    ok(&evobiped(&["evolve", "--resume", run.to_str().unwrap()]));
+}
+
+#[test]
+fn a_foreign_checkpoint_is_refused() {
+    let dir = scratch("bad-foreign");
+    let a = smoke_run(&dir, "a", &[]);
+    for (name, set) in [("b", "walk.seconds=0.7"), ("c", "problem.body=3d")] {
+        let b = smoke_run(&dir, name, &[set]);
+        std::fs::copy(b.join("checkpoint.bin"), a.join("checkpoint.bin")).unwrap();
+        resume_refused(&a, &["checkpoint.bin", "another run"]);
+    }
+}
+
+#[test]
+fn an_edited_config_or_marker_is_refused() {
+    let dir = scratch("bad-edited");
+    let a = smoke_run(&dir, "a", &[]);
+    let cfg = a.join("config.toml");
+    let text = read(&cfg);
+    std::fs::write(&cfg, text.replace("seconds = 0.5", "seconds = 0.7")).unwrap();
+    resume_refused(&a, &["config.toml", "edited"]);
+    std::fs::write(&cfg, &text).unwrap();
+
+    let marker = a.join("run.json");
+    let m = read(&marker);
+    let v: serde_json::Value = serde_json::from_str(&m).unwrap();
+    let hash = v["config_hash"].as_str().unwrap();
+    std::fs::write(&marker, m.replace(hash, "0000000000000000")).unwrap();
+    resume_refused(&a, &["run.json", "config_hash"]);
+
+    let old = m.replace("\"version\": 2", "\"version\": 1");
+    std::fs::write(&marker, old).unwrap();
+    resume_refused(&a, &["run.json", "version 1", "version 2"]);
+    std::fs::write(&marker, &m).unwrap();
+    ok(&evobiped(&["evolve", "--resume", a.to_str().unwrap()]));
+}
+
+#[test]
+fn an_edited_fixed_controller_is_refused() {
+    let dir = scratch("bad-fixed");
+    let a = dir.join("a");
+    let cfg = write(
+        &dir,
+        "waist.toml",
+        &format!(
+            "[problem]\nbody = \"planar\"\nfixed_from = \"{}\"\nevolve = [\"f0\"]\n\
+             [gp]\npopulation_size = 4\ngenerations = 1\nmax_depth = 5\ninit_depth_max = 3\n\
+             [walk]\nseconds = 0.2\n",
+            common::configs().join("reference.ctl").display()
+        ),
+    );
+    ok(&evobiped(&[
+        "evolve",
+        "--config",
+        &cfg,
+        "--out",
+        a.to_str().unwrap(),
+    ]));
+    let fixed = a.join("fixed.ctl");
+    let text = read(&fixed);
+    std::fs::write(&fixed, text.replacen("0.", "0.1", 1)).unwrap();
+    resume_refused(&a, &["fixed.ctl", "fixed controller differs"]);
+}
+
+#[test]
+fn a_missing_checkpoint_is_refused_saying_how_to_start_afresh() {
+    let dir = scratch("bad-missing-ck");
+    let a = smoke_run(&dir, "a", &[]);
+    std::fs::remove_file(a.join("checkpoint.bin")).unwrap();
+    resume_refused(&a, &["checkpoint.bin", "missing", "--out NEW_DIR"]);
+}
+
+#[test]
+fn resume_removes_temporaries_a_killed_writer_left() {
+    let dir = scratch("bad-tmp");
+    let a = smoke_run(&dir, "a", &[]);
+    // A pid above Linux's largest (2^22), so no running process has it.
+    let stale = [".checkpoint.bin.tmp4999999", ".stats.jsonl.4999999.tmp"];
+    for f in stale {
+        std::fs::write(a.join(f), "half written").unwrap();
+    }
+    std::fs::write(a.join("notes.tmp"), "mine").unwrap();
+    ok(&evobiped(&["evolve", "--resume", a.to_str().unwrap()]));
+    for f in stale {
+        assert!(!a.join(f).exists(), "{f} left behind");
+    }
+    assert!(
+        a.join("notes.tmp").exists(),
+        "a file of the user's was removed"
+    );
+}
