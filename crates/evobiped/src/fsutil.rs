@@ -1,12 +1,66 @@
 //! Output files are written atomically: into a temporary file in the same directory, flushed,
 //! then renamed over the target, so a failed or killed run never leaves a partial file.
+//!
+//! What is at the path is respected: a symbolic link is followed and its target written (the
+//! link stays), a FIFO or device (`/dev/stdout`, `/dev/full`) is written directly, never
+//! replaced, a folder or a read-only file is an error.
 
-use anyhow::{Context, Result};
+use anyhow::{bail, Context, Result};
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
-/// Write `bytes` to `path` atomically (temp file + fsync + rename).
+/// Follow symbolic links from `path` to the file they name (which may not exist yet).
+fn resolve_links(path: &Path) -> Result<PathBuf> {
+    let mut p = path.to_path_buf();
+    for _ in 0..40 {
+        match std::fs::symlink_metadata(&p) {
+            Ok(m) if m.file_type().is_symlink() => {
+                let target = std::fs::read_link(&p)
+                    .with_context(|| format!("{}: cannot read the link", path.display()))?;
+                p = match p.parent() {
+                    Some(dir) if target.is_relative() => dir.join(target),
+                    _ => target,
+                };
+            }
+            _ => return Ok(p),
+        }
+    }
+    bail!("{}: too many levels of symbolic links", path.display())
+}
+
+/// Write `bytes` to `path` atomically (temp file + fsync + rename); through a symbolic link to
+/// its target; directly into a FIFO or device. A folder or a read-only file at `path` is an
+/// error naming it.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    let target = resolve_links(path)?;
+    let via = if target == path {
+        String::new()
+    } else {
+        format!(" (link to {})", target.display())
+    };
+    if let Ok(m) = std::fs::metadata(&target) {
+        if m.is_dir() {
+            bail!("{}{via}: is a folder, not a file", path.display());
+        }
+        if !m.is_file() {
+            // A FIFO, a terminal, a device: write into it, as a shell redirection would.
+            let mut f = std::fs::OpenOptions::new()
+                .write(true)
+                .open(&target)
+                .with_context(|| format!("{}{via}: cannot open for writing", path.display()))?;
+            return f
+                .write_all(bytes)
+                .and_then(|()| f.flush())
+                .with_context(|| format!("{}{via}: cannot write", path.display()));
+        }
+        if m.permissions().readonly() {
+            bail!(
+                "{}{via}: the file is read-only; refusing to replace it (make it writable or remove it)",
+                path.display()
+            );
+        }
+    }
+    let path = target.as_path();
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),

@@ -152,3 +152,62 @@ fn resume_removes_temporaries_a_killed_writer_left() {
         "a file of the user's was removed"
     );
 }
+
+#[cfg(unix)]
+#[test]
+fn outputs_write_through_links_and_into_fifos_never_replacing_them() {
+    let dir = scratch("bad-outputs");
+    // A symbolic link: its target is written, the link stays a link.
+    let target = dir.join("target.xml");
+    let link = dir.join("link.xml");
+    std::os::unix::fs::symlink("target.xml", &link).unwrap();
+    ok(&evobiped(&["model", "--mjcf", link.to_str().unwrap()]));
+    assert!(std::fs::symlink_metadata(&link)
+        .unwrap()
+        .file_type()
+        .is_symlink());
+    assert!(
+        read(&target).contains("<mujoco"),
+        "the link's target was not written"
+    );
+    // A FIFO: written into, not replaced by a regular file.
+    let fifo = dir.join("fifo.xml");
+    let made = std::process::Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .unwrap();
+    assert!(made.success());
+    let reader = {
+        let fifo = fifo.clone();
+        std::thread::spawn(move || std::fs::read_to_string(fifo).unwrap())
+    };
+    ok(&evobiped(&["model", "--mjcf", fifo.to_str().unwrap()]));
+    // Checked before joining the reader, which would wait for ever on a replaced FIFO.
+    use std::os::unix::fs::FileTypeExt;
+    assert!(std::fs::symlink_metadata(&fifo)
+        .unwrap()
+        .file_type()
+        .is_fifo());
+    assert!(reader.join().unwrap().contains("<mujoco"));
+    // A folder is an error naming it.
+    let err = fails(&evobiped(&["model", "--mjcf", dir.to_str().unwrap()]));
+    assert!(err.contains("is a folder"), "{err}");
+}
+
+#[cfg(unix)]
+#[test]
+fn a_read_only_output_is_refused_not_replaced() {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = scratch("bad-readonly");
+    let file = dir.join("ro.xml");
+    std::fs::write(&file, "keep me").unwrap();
+    std::fs::set_permissions(&file, std::fs::Permissions::from_mode(0o444)).unwrap();
+    let err = fails(&evobiped(&["model", "--mjcf", file.to_str().unwrap()]));
+    assert!(err.contains("ro.xml") && err.contains("read-only"), "{err}");
+    assert_eq!(read(&file), "keep me");
+    // The same for a run's stats.jsonl on --resume.
+    let a = smoke_run(&dir, "a", &[]);
+    let stats = a.join("stats.jsonl");
+    std::fs::set_permissions(&stats, std::fs::Permissions::from_mode(0o444)).unwrap();
+    resume_refused(&a, &["stats.jsonl", "read-only"]);
+}
