@@ -379,6 +379,16 @@ impl Default for StepRules {
     }
 }
 
+/// Longest walk [`WalkConfig::validate`] accepts, simulated seconds (an hour; the paper's
+/// walks last 20 s).
+pub const MAX_SECONDS: f64 = 3600.0;
+/// Smallest time step [`WalkConfig::validate`] accepts, s.
+pub const MIN_DT: f64 = 1e-6;
+/// Largest time step [`WalkConfig::validate`] accepts, s.
+pub const MAX_DT: f64 = 0.01;
+/// Most simulation steps of one walk (`seconds / dt`) [`WalkConfig::validate`] accepts.
+pub const MAX_WALK_STEPS: f64 = 1e8;
+
 /// Walking-evaluation settings.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -467,11 +477,24 @@ impl Default for WalkConfig {
 impl WalkConfig {
     /// Checks the settings; the error names the field.
     pub fn validate(&self) -> Result<(), String> {
-        if !(self.seconds.is_finite() && self.seconds > 0.0) {
-            return Err(format!("seconds: must be positive, got {}", self.seconds));
+        if !(self.seconds.is_finite() && self.seconds > 0.0 && self.seconds <= MAX_SECONDS) {
+            return Err(format!(
+                "seconds: must be in (0, {MAX_SECONDS}] s, got {}",
+                self.seconds
+            ));
         }
-        if !(self.dt.is_finite() && self.dt > 0.0 && self.dt <= 0.01) {
-            return Err(format!("dt: must be in (0, 0.01] s, got {}", self.dt));
+        if !(self.dt.is_finite() && (MIN_DT..=MAX_DT).contains(&self.dt)) {
+            return Err(format!(
+                "dt: must be in [{MIN_DT}, {MAX_DT}] s, got {}",
+                self.dt
+            ));
+        }
+        let steps = self.seconds / self.dt;
+        if steps > MAX_WALK_STEPS {
+            return Err(format!(
+                "seconds / dt: a walk of {} s at dt {} s is {steps:.3e} steps, at most {MAX_WALK_STEPS:e} (shorten seconds or raise dt)",
+                self.seconds, self.dt
+            ));
         }
         let f = &self.fitness;
         for (n, v) in [

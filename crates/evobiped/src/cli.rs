@@ -99,8 +99,8 @@ struct ForwardArgs {
 struct BenchArgs {
     #[command(flatten)]
     body: BodyArgs,
-    /// Simulation steps to time.
-    #[arg(long, default_value_t = 20_000, value_parser = clap::value_parser!(u64).range(100..))]
+    /// Simulation steps to time (100 to 10 000 000).
+    #[arg(long, default_value_t = 20_000, value_parser = clap::value_parser!(u64).range(100..=10_000_000))]
     steps: u64,
     /// Print the report as one JSON object.
     #[arg(long)]

@@ -41,13 +41,17 @@ pub struct EvolveArgs {
     /// Continue the run in DIR from its last checkpoint (its own configuration is used).
     #[arg(long, value_name = "DIR")]
     pub resume: Option<PathBuf>,
-    /// Evaluation threads in local mode; default: all cores. Does not change results.
-    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    /// Evaluation threads in local mode (1 to 1024); default: all cores. Does not change
+    /// results.
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..=MAX_THREADS))]
     pub threads: Option<u64>,
     /// Override a configuration key, e.g. `--set gp.population_size=50` (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE", conflicts_with = "resume")]
     pub set: Vec<String>,
 }
+
+/// Most evaluation threads `--threads` accepts (`evolve`, `tune`).
+pub const MAX_THREADS: u64 = 1024;
 
 /// A prepared run: everything [`drive`] needs.
 pub struct Session {

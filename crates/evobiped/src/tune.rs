@@ -38,11 +38,11 @@ pub struct TuneArgs {
     /// Run seed.
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Generations.
-    #[arg(long, default_value_t = 30)]
+    /// Generations (at most 100 000).
+    #[arg(long, default_value_t = 30, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(0..=100_000))]
     generations: usize,
-    /// Candidates per generation (0 = CMA-ES default 4 + 3 ln n).
-    #[arg(long, default_value_t = 0)]
+    /// Candidates per generation (0 = CMA-ES default 4 + 3 ln n; at most 10 000).
+    #[arg(long, default_value_t = 0, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(0..=10_000))]
     population: usize,
     /// Initial step size, relative to each number (|value|, at least --min-scale).
     #[arg(long, default_value_t = 0.2)]
@@ -83,8 +83,8 @@ pub struct TuneArgs {
     /// Simulated seconds per evaluation (the walk runs this long unless it falls).
     #[arg(long, default_value_t = 8.0)]
     seconds: f64,
-    /// Worker threads (default: all cores). Results do not depend on it.
-    #[arg(long)]
+    /// Worker threads (1 to 1024; default: all cores). Results do not depend on it.
+    #[arg(long, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..=evobiped::evolve::MAX_THREADS))]
     threads: Option<usize>,
     /// Also tune these numbers of the TOML tail (dotted paths, array elements by index), e.g.
     /// `neural.oscillators.1.tau+neural.oscillators.4.tau,initial.forward_speed` (`+` ties paths
@@ -129,8 +129,9 @@ pub struct TuneArgs {
 
 /// Run `evobiped tune`.
 pub fn run(args: TuneArgs) -> Result<()> {
-    if !(args.seconds.is_finite() && args.seconds > 0.0) {
-        bail!("--seconds: must be positive, got {}", args.seconds);
+    let max = biped_sim::walk::MAX_SECONDS;
+    if !(args.seconds.is_finite() && args.seconds > 0.0 && args.seconds <= max) {
+        bail!("--seconds: must be in (0, {max}] s, got {}", args.seconds);
     }
     if !(args.sigma.is_finite() && args.sigma > 0.0) {
         bail!("--sigma: must be positive, got {}", args.sigma);

@@ -211,3 +211,177 @@ fn a_read_only_output_is_refused_not_replaced() {
     std::fs::set_permissions(&stats, std::fs::Permissions::from_mode(0o444)).unwrap();
     resume_refused(&a, &["stats.jsonl", "read-only"]);
 }
+
+/// Run `evobiped args`, killing it after `secs` seconds (a hang is a failure, not a stuck test).
+fn within(secs: u64, args: &[&str]) -> std::process::Output {
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(common::EVOBIPED)
+        .args(args)
+        .env("EVOBIPED_LOG", "warn")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let start = std::time::Instant::now();
+    while child.try_wait().unwrap().is_none() {
+        if start.elapsed().as_secs() >= secs {
+            child.kill().unwrap();
+            let _ = child.wait();
+            panic!("evobiped {args:?} did not finish within {secs} s");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    child.wait_with_output().unwrap()
+}
+
+/// The reference controller with `text` appended to its `[walk]` tail (its last table).
+fn reference_with_walk(dir: &Path, name: &str, text: &str) -> String {
+    let reference = read(&common::configs().join("reference.ctl"));
+    write(dir, name, &format!("{reference}{text}\n"))
+}
+
+#[test]
+fn sizes_and_times_are_bounded_with_errors_naming_the_bound() {
+    let dir = scratch("bad-bounds");
+    let out = dir.join("out");
+    let o = out.to_str().unwrap();
+    let cfg = smoke();
+    let ctl = common::configs().join("reference.ctl");
+    let ctl = ctl.to_str().unwrap();
+    let tiny_dt = reference_with_walk(&dir, "tiny-dt.ctl", "dt = 1e-300");
+    let tune_out = dir.join("t.ctl");
+    let t = tune_out.to_str().unwrap();
+    let cases: Vec<(Vec<&str>, &[&str])> = vec![
+        (
+            vec![
+                "evolve",
+                "--config",
+                &cfg,
+                "--out",
+                o,
+                "--set",
+                "walk.dt=1e-300",
+            ],
+            &["walk.dt", "0.000001"],
+        ),
+        (
+            vec![
+                "evolve",
+                "--config",
+                &cfg,
+                "--out",
+                o,
+                "--set",
+                "walk.dt=0.5",
+            ],
+            &["walk.dt", "0.01"],
+        ),
+        (
+            vec![
+                "evolve",
+                "--config",
+                &cfg,
+                "--out",
+                o,
+                "--set",
+                "walk.seconds=1e308",
+            ],
+            &["walk.seconds", "3600"],
+        ),
+        (
+            vec![
+                "evolve",
+                "--config",
+                &cfg,
+                "--out",
+                o,
+                "--set",
+                "walk.seconds=3000",
+                "--set",
+                "walk.dt=1e-5",
+            ],
+            &["seconds / dt", "1e8"],
+        ),
+        (
+            vec![
+                "evolve",
+                "--config",
+                &cfg,
+                "--out",
+                o,
+                "--threads",
+                "100000",
+            ],
+            &["--threads", "1024"],
+        ),
+        (
+            vec!["simulate", "--body", "planar", "--controller", &tiny_dt],
+            &["dt", "0.000001"],
+        ),
+        (
+            vec![
+                "simulate",
+                "--body",
+                "planar",
+                "--controller",
+                ctl,
+                "--seconds",
+                "1e308",
+            ],
+            &["seconds", "3600"],
+        ),
+        (
+            vec![
+                "tune",
+                "--controller",
+                ctl,
+                "--out",
+                t,
+                "--seconds",
+                "1e308",
+            ],
+            &["--seconds", "3600"],
+        ),
+        (
+            vec![
+                "tune",
+                "--controller",
+                ctl,
+                "--out",
+                t,
+                "--population",
+                "100000000",
+            ],
+            &["--population", "10000"],
+        ),
+        (
+            vec![
+                "tune",
+                "--controller",
+                ctl,
+                "--out",
+                t,
+                "--threads",
+                "100000",
+            ],
+            &["--threads", "1024"],
+        ),
+        (
+            vec![
+                "bench",
+                "--body",
+                "planar",
+                "--steps",
+                "18446744073709551615",
+            ],
+            &["--steps", "10000000"],
+        ),
+    ];
+    for (args, expect) in cases {
+        let err = fails(&within(60, &args));
+        for e in expect {
+            assert!(err.contains(e), "{args:?}: expected `{e}` in: {err}");
+        }
+        assert!(!out.exists() && !tune_out.exists(), "{args:?} wrote output");
+    }
+}

@@ -81,7 +81,7 @@ fn wrong_types_syntax_and_invalid_values_name_their_line() {
     check_err(
         "[walk]\nstop_after_steps = 8\nseconds = -2.0\n",
         15,
-        "seconds: must be positive",
+        "seconds: must be in (0, 3600] s",
     );
     check_err(
         "[neural]\noscillators = [{ tau = 0.05 }]\n",
