@@ -362,15 +362,22 @@ pub fn prepare(args: &EvolveArgs) -> Result<Session> {
     let config_toml = config.to_toml();
     let depends = Depends::of(&config_toml, fixed_ctl.as_deref(), problem.walker());
     let dir = RunDir::create(&out)?;
-    if let Some(text) = &fixed_ctl {
-        // The run's own copy: a resumed run must not depend on the original file staying put.
-        crate::fsutil::write_atomic(&dir.path.join(FIXED_CTL), text.as_bytes())?;
+    let started = (|| -> Result<()> {
+        if let Some(text) = &fixed_ctl {
+            // The run's own copy: a resumed run must not depend on the original file staying
+            // put.
+            crate::fsutil::write_atomic(&dir.path.join(FIXED_CTL), text.as_bytes())?;
+        }
+        dir.write_start(
+            &config_toml,
+            run_hash(&config, fixed_ctl.as_deref()),
+            &depends,
+        )
+    })();
+    if let Err(e) = started {
+        dir.remove_unstarted();
+        return Err(e);
     }
-    dir.write_start(
-        &config_toml,
-        run_hash(&config, fixed_ctl.as_deref()),
-        &depends,
-    )?;
     Ok(Session {
         config,
         dir,
@@ -382,11 +389,49 @@ pub fn prepare(args: &EvolveArgs) -> Result<Session> {
     })
 }
 
+/// A low estimate of the memory a population of `config` holds, bytes: two generations (the
+/// current one and the one being bred) of groups of `positions` trees, each tree at least a
+/// full binary tree of half the initial depth (24-byte nodes), plus each group's evaluation.
+pub fn population_bytes(config: &RunConfig, positions: usize) -> f64 {
+    let depth = (config.gp.init_depth_min + config.gp.init_depth_max) as f64 / 2.0;
+    let nodes = 2f64.powf(depth.min(30.0) + 1.0) - 1.0;
+    let tree = 24.0 + 24.0 * nodes;
+    let group = positions as f64 * tree + 256.0;
+    2.0 * config.gp.population_size as f64 * group
+}
+
+/// Memory this machine has available (Linux `MemAvailable`), bytes; `None` where unknown.
+fn available_memory() -> Option<f64> {
+    let text = std::fs::read_to_string("/proc/meminfo").ok()?;
+    let line = text.lines().find(|l| l.starts_with("MemAvailable:"))?;
+    let kb: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb * 1024.0)
+}
+
+/// Refuse a population that cannot fit in memory, before anything is allocated or written
+/// (an allocation failure aborts the process, leaving a run folder behind).
+fn check_memory(config: &RunConfig, positions: usize) -> Result<()> {
+    let need = population_bytes(config, positions);
+    let gb = |b: f64| b / 1e9;
+    if let Some(have) = available_memory() {
+        if need > have {
+            bail!(
+                "invalid configuration: `gp.population_size` = {} needs at least {:.3} GB for the population ({positions} trees per group, two generations), more than the {:.3} GB this machine has available; use a smaller population or the MPI master on a larger machine",
+                config.gp.population_size,
+                gb(need),
+                gb(have)
+            );
+        }
+    }
+    Ok(())
+}
+
 fn fresh_engine(
     config: &RunConfig,
     fixed_ctl: Option<&str>,
     problem: &WalkProblem,
 ) -> Result<Engine> {
+    check_memory(config, problem.primitive_sets().len())?;
     let prims = problem.primitive_sets().to_vec();
     let fixed = read_fixed(config, fixed_ctl, problem)?;
     let mut engine = Engine::new(config.gp.clone(), prims, config.run.seed)
@@ -643,8 +688,20 @@ impl Progress {
     }
 }
 
-/// Run generations until a termination criterion holds, saving after each one.
+/// Run generations until a termination criterion holds, saving after each one. A new run that
+/// fails before its first checkpoint leaves no run folder behind.
 pub fn drive(session: &mut Session, evaluator: &mut dyn RunEvaluator) -> Result<Termination> {
+    let result = drive_generations(session, evaluator);
+    if result.is_err() && !session.resumed && !session.dir.checkpoint_path().exists() {
+        session.dir.remove_unstarted();
+    }
+    result
+}
+
+fn drive_generations(
+    session: &mut Session,
+    evaluator: &mut dyn RunEvaluator,
+) -> Result<Termination> {
     let progress = Progress::new(
         session.config.gp.generations,
         session.engine.state().generation,

@@ -173,6 +173,8 @@ const RUN_FILES: [&str; 4] = ["run.json", "config.toml", "checkpoint.bin", "stat
 pub struct RunDir {
     /// The folder.
     pub path: PathBuf,
+    /// True when [`RunDir::create`] made the folder (so a failed start may remove it).
+    created: bool,
 }
 
 impl RunDir {
@@ -191,11 +193,25 @@ impl RunDir {
                 }
             }
         }
+        let created = !path.exists();
         std::fs::create_dir_all(path)
             .with_context(|| format!("--out {}: cannot create the folder", path.display()))?;
         Ok(RunDir {
             path: path.to_path_buf(),
+            created,
         })
+    }
+
+    /// Undo a start that failed before the first checkpoint: remove the files a new run
+    /// writes, and the folder if this run created it and it is then empty (best effort).
+    pub fn remove_unstarted(&self) {
+        // The later files (statistics, best, timings) are only written after a checkpoint.
+        for f in ["run.json", "config.toml", "fixed.ctl"] {
+            let _ = std::fs::remove_file(self.path.join(f));
+        }
+        if self.created {
+            let _ = std::fs::remove_dir(&self.path);
+        }
     }
 
     /// Open the folder of an existing run for `--resume`; returns it, its config text and the
@@ -240,6 +256,7 @@ impl RunDir {
         Ok((
             RunDir {
                 path: path.to_path_buf(),
+                created: false,
             },
             config,
             depends,

@@ -385,3 +385,24 @@ fn sizes_and_times_are_bounded_with_errors_naming_the_bound() {
         assert!(!out.exists() && !tune_out.exists(), "{args:?} wrote output");
     }
 }
+
+#[test]
+fn a_population_too_large_for_memory_is_refused_up_front_leaving_no_folder() {
+    let dir = scratch("bad-population");
+    let out = dir.join("out");
+    let args = [
+        "evolve",
+        "--config",
+        &smoke(),
+        "--out",
+        out.to_str().unwrap(),
+        "--set",
+        "gp.population_size=2147483648",
+    ];
+    let err = fails(&within(60, &args));
+    assert!(
+        err.contains("gp.population_size") && err.contains("GB"),
+        "{err}"
+    );
+    assert!(!out.exists(), "a failed start left {}", out.display());
+}
