@@ -254,10 +254,27 @@ impl RunConfig {
         Ok(cfg)
     }
 
-    /// Read a config file (see [`RunConfig::parse`]).
+    /// Read a config file (see [`RunConfig::parse`]). A file without a single key (empty, only
+    /// comments or empty tables) is an error: it would silently mean the cluster-sized defaults.
     pub fn load(path: &Path, sets: &[String]) -> Result<RunConfig> {
         let text = std::fs::read_to_string(path)
             .with_context(|| format!("{}: cannot read config file", path.display()))?;
+        if let Ok(table) = toml::from_str::<toml::Table>(&text) {
+            fn keys(t: &toml::Table) -> usize {
+                t.values()
+                    .map(|v| match v {
+                        toml::Value::Table(t) => keys(t),
+                        _ => 1,
+                    })
+                    .sum()
+            }
+            if keys(&table) == 0 {
+                bail!(
+                    "{}: the configuration file sets no key (it is empty, or only comments and empty tables); every default would be the paper's 3D run of 1000 groups x 1000 generations. Give the settings you mean, or leave out --config for the built-in configs/quick.toml",
+                    path.display()
+                );
+            }
+        }
         let base = path.parent().unwrap_or(Path::new("."));
         RunConfig::parse(&text, &path.display().to_string(), sets, base)
     }

@@ -406,3 +406,22 @@ fn a_population_too_large_for_memory_is_refused_up_front_leaving_no_folder() {
     );
     assert!(!out.exists(), "a failed start left {}", out.display());
 }
+
+#[test]
+fn an_empty_or_keyless_config_is_an_error() {
+    let dir = scratch("bad-empty-config");
+    let out = dir.join("out");
+    for (name, text) in [
+        ("empty.toml", ""),
+        ("comments.toml", "# nothing here\n\n"),
+        ("tables.toml", "[gp]\n[walk]\n"),
+    ] {
+        let cfg = write(&dir, name, text);
+        let err = fails(&within(
+            60,
+            &["evolve", "--config", &cfg, "--out", out.to_str().unwrap()],
+        ));
+        assert!(err.contains(name) && err.contains("sets no key"), "{err}");
+        assert!(!out.exists());
+    }
+}
