@@ -301,13 +301,15 @@ struct RawSegment {
     joint: Option<String>,
     #[serde(default)]
     foot: Option<String>,
-    #[serde(default)]
+    #[serde(default, deserialize_with = "crate::exact::option_array")]
     pos: Option<[f64; 3]>,
     mass: f64,
+    #[serde(deserialize_with = "crate::exact::array")]
     inertia: [f64; 3],
+    #[serde(deserialize_with = "crate::exact::array")]
     com: [f64; 3],
     length: f64,
-    #[serde(default)]
+    #[serde(default, deserialize_with = "crate::exact::vec_array")]
     contacts: Vec<[f64; 3]>,
     #[serde(default)]
     dofs: Vec<RawDof>,
@@ -319,7 +321,9 @@ struct RawDof {
     name: String,
     #[serde(default)]
     kind: Option<String>,
+    #[serde(deserialize_with = "crate::exact::array")]
     axis: [f64; 3],
+    #[serde(deserialize_with = "crate::exact::array")]
     range: [f64; 2],
     #[serde(default)]
     passive: Option<PassiveParams>,

@@ -79,6 +79,7 @@ pub struct ProblemSection {
     /// Built-in body, `"3d"` (default) or `"planar"`.
     pub body: Body,
     /// Range of the ephemeral random constants, `[low, high]`. Default `[-1.0, 1.0]`.
+    #[serde(deserialize_with = "biped_sim::exact::array")]
     pub erc_range: [f64; 2],
     /// Controller file the fixed (not evolved) networks come from; relative paths are relative
     /// to the config file's folder. Required when `evolve` is given.
@@ -205,9 +206,20 @@ fn section<T: for<'de> Deserialize<'de> + Default>(
 ) -> Result<T> {
     match table.remove(name) {
         None => Ok(T::default()),
-        Some(v @ toml::Value::Table(_)) => {
-            T::deserialize(v).map_err(|e| anyhow!("[{name}]: {}", e.message().trim()))
-        }
+        Some(toml::Value::Table(t)) => T::deserialize(toml::Value::Table(t.clone())).map_err(|e| {
+            // Name the key: the first one that fails on its own (every key has a default).
+            let key = t.iter().find_map(|(k, v)| {
+                let mut one = toml::Table::new();
+                one.insert(k.clone(), v.clone());
+                T::deserialize(toml::Value::Table(one))
+                    .is_err()
+                    .then_some(k)
+            });
+            match key {
+                Some(k) => anyhow!("`{name}.{k}`: {}", e.message().trim()),
+                None => anyhow!("[{name}]: {}", e.message().trim()),
+            }
+        }),
         Some(_) => bail!("`{name}` must be a table [{name}]"),
     }
 }
@@ -393,7 +405,7 @@ mod tests {
         assert!(err("", &["gp.max_depth=0"]).contains("gp.max_depth"));
         assert!(err("[walk]\nsecondz = 3\n", &[]).contains("secondz"));
         assert!(err("[extra]\n", &[]).contains("extra"));
-        assert!(err("[gp]\npopulation_size = \"x\"\n", &[]).contains("[gp]"));
+        assert!(err("[gp]\npopulation_size = \"x\"\n", &[]).contains("`gp.population_size`"));
         assert!(err("[problem]\nevolve = [\"f0\"]\n", &[]).contains("fixed_from"));
         assert!(err("[problem]\nerc_range = [1.0, -1.0]\n", &[]).contains("erc_range"));
     }

@@ -425,3 +425,53 @@ fn an_empty_or_keyless_config_is_an_error() {
         assert!(!out.exists());
     }
 }
+
+/// The built-in 3D body model file.
+const BODY3D: &str = include_str!("../../biped-sim/models/body3d.toml");
+
+#[test]
+fn extra_array_elements_in_model_and_config_files_are_rejected() {
+    let dir = scratch("bad-arrays");
+    for (name, from, to) in [
+        (
+            "inertia.toml",
+            "inertia = [0.0425, 0.0410, 0.0500]",
+            "inertia = [0.0425, 0.0410, 0.0500, 1.0]",
+        ),
+        (
+            "pos.toml",
+            "pos = [0.0, -0.085, 0.0]",
+            "pos = [0.0, -0.085, 0.0, 7.0]",
+        ),
+        (
+            "axis.toml",
+            "axis = [0.0, -1.0, 0.0]",
+            "axis = [0.0, -1.0, 0.0, 0.0]",
+        ),
+    ] {
+        assert!(BODY3D.contains(from), "{from}");
+        let file = write(&dir, name, &BODY3D.replacen(from, to, 1));
+        let err = fails(&evobiped(&["model", "--model", &file]));
+        assert!(
+            err.contains(name) && err.contains("3 numbers, found 4"),
+            "{err}"
+        );
+    }
+    let cfg = write(
+        &dir,
+        "erc.toml",
+        "[problem]\nbody = \"planar\"\nerc_range = [-1.0, 1.0, 5.0]\n",
+    );
+    let out = dir.join("out");
+    let err = fails(&evobiped(&[
+        "evolve",
+        "--config",
+        &cfg,
+        "--out",
+        out.to_str().unwrap(),
+    ]));
+    assert!(
+        err.contains("erc_range") && err.contains("2 numbers, found 3"),
+        "{err}"
+    );
+}
