@@ -59,11 +59,11 @@ fn fmt3(v: &nalgebra::Vector3<f64>) -> String {
 /// contacts (geoms do not collide), gravity along -z. Passive moments are not exported.
 pub fn to_mjcf(model: &BodyModel) -> String {
     let mut s = String::new();
-    let _ = writeln!(s, "<mujoco model=\"{}\">", model.name);
+    let _ = writeln!(s, "<mujoco model=\"{}\">", xml_attr(&model.name));
     let _ = writeln!(
         s,
         "  <!-- exported by biped-sim::to_mjcf; {} -->",
-        model.description.replace("--", "-")
+        xml_comment(&model.description)
     );
     let _ = writeln!(
         s,
@@ -81,13 +81,55 @@ pub fn to_mjcf(model: &BodyModel) -> String {
     s
 }
 
+/// Text as an XML attribute value (between double quotes): markup characters as entities,
+/// characters XML cannot hold (control characters) as U+FFFD.
+pub fn xml_attr(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            '\t' => out.push_str("&#9;"),
+            '\n' => out.push_str("&#10;"),
+            '\r' => out.push_str("&#13;"),
+            c if c.is_control() => out.push('\u{fffd}'),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// Text that can stand inside an XML comment: no `--`, no trailing `-`, no control characters.
+fn xml_comment(text: &str) -> String {
+    let mut out: String = text
+        .chars()
+        .map(|c| {
+            if c.is_control() && c != '\n' && c != '\t' {
+                '\u{fffd}'
+            } else {
+                c
+            }
+        })
+        .collect();
+    while out.contains("--") {
+        out = out.replace("--", "-");
+    }
+    if out.ends_with('-') {
+        out.push(' ');
+    }
+    out
+}
+
 fn write_body(model: &BodyModel, b: usize, depth: usize, s: &mut String) {
     let seg = &model.segments[b];
     let ind = "  ".repeat(depth);
     let _ = writeln!(
         s,
         "{ind}<body name=\"{}\" pos=\"{}\">",
-        seg.name,
+        xml_attr(&seg.name),
         fmt3(&seg.pos)
     );
     let _ = writeln!(
@@ -113,7 +155,7 @@ fn write_body(model: &BodyModel, b: usize, depth: usize, s: &mut String) {
         let _ = writeln!(
             s,
             "{ind}  <joint name=\"{}\" type=\"{kind}\" pos=\"0 0 0\" axis=\"{}\" limited=\"false\"{range}/>",
-            d.name,
+            xml_attr(&d.name),
             fmt3(&d.axis)
         );
     }

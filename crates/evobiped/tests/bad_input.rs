@@ -475,3 +475,32 @@ fn extra_array_elements_in_model_and_config_files_are_rejected() {
         "{err}"
     );
 }
+
+#[test]
+fn mjcf_export_escapes_names_and_comments() {
+    let dir = scratch("bad-mjcf");
+    let name = r#"arm"<x>&amp;'l"#;
+    let text = BODY3D
+        .replacen(
+            "name = \"forearm_r\"",
+            &format!("name = {}", toml::Value::String(name.into())),
+            1,
+        )
+        .replacen("name = \"body3d\"", "name = \"a<b>\"", 1)
+        .replacen("description = \"", "description = \"x --> y ---", 1);
+    let file = write(&dir, "odd.toml", &text);
+    let o = evobiped(&["model", "--model", &file, "--mjcf", "-"]);
+    ok(&o);
+    let xml = common::stdout(&o);
+    assert!(
+        xml.contains(r#"<body name="arm&quot;&lt;x&gt;&amp;amp;&apos;l""#),
+        "{xml}"
+    );
+    assert!(xml.contains(r#"<mujoco model="a&lt;b&gt;">"#), "{xml}");
+    assert!(!xml.contains(name), "{xml}");
+    // One comment, closed once, without `--` inside.
+    let start = xml.find("<!--").unwrap() + 4;
+    let end = xml.find("-->").unwrap();
+    assert!(!xml[start..end].contains("--"), "{xml}");
+    assert_eq!(xml.matches("-->").count(), 1, "{xml}");
+}
