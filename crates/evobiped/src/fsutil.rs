@@ -28,6 +28,31 @@ fn resolve_links(path: &Path) -> Result<PathBuf> {
     bail!("{}: too many levels of symbolic links", path.display())
 }
 
+/// Check, before any long work, that [`write_atomic`] can write `path` (named `what` in
+/// errors, e.g. `--out`): not a folder, not a read-only file, in an existing folder.
+pub fn check_writable(path: &Path, what: &str) -> Result<()> {
+    let target = resolve_links(path)?;
+    let shown = format!("{what} {}", path.display());
+    if let Ok(m) = std::fs::metadata(&target) {
+        if m.is_dir() {
+            bail!("{shown}: is a folder, not a file");
+        }
+        if m.is_file() && m.permissions().readonly() {
+            bail!("{shown}: the file is read-only; refusing to replace it");
+        }
+        return Ok(());
+    }
+    let dir = match target.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    match std::fs::metadata(dir) {
+        Ok(m) if m.is_dir() => Ok(()),
+        Ok(_) => bail!("{shown}: {} is not a folder", dir.display()),
+        Err(e) => bail!("{shown}: folder {}: {e}", dir.display()),
+    }
+}
+
 /// Write `bytes` to `path` atomically (temp file + fsync + rename); through a symbolic link to
 /// its target; directly into a FIFO or device. A folder or a read-only file at `path` is an
 /// error naming it.

@@ -149,6 +149,13 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
     if args.svg_interval == 0.0 && args.svg.is_some() {
         anyhow::bail!("--svg-interval: must be positive (a figure per 0.5 ms step is unreadable)");
     }
+    // Outputs are checked before the walk, not after it.
+    if let Some(p) = &args.csv {
+        crate::fsutil::check_writable(p, "--csv")?;
+    }
+    if let Some(p) = &args.svg {
+        crate::fsutil::check_writable(p, "--svg")?;
+    }
     let (base, body_name, ctl) =
         load_walker_and_controller(&args.controller, args.model.as_deref(), args.body)?;
     let mut cfg = WalkConfig::default();

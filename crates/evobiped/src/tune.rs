@@ -139,6 +139,45 @@ pub fn run(args: TuneArgs) -> Result<()> {
     if args.population == 1 {
         bail!("--population: needs at least 2 candidates (or 0 for the default)");
     }
+    for (name, v) in [
+        ("--survival", args.survival),
+        ("--speed-min", args.speed_min),
+        ("--speed-max", args.speed_max),
+        ("--speed-penalty", args.speed_penalty),
+        ("--period-penalty", args.period_penalty),
+        ("--energy-penalty", args.energy_penalty),
+    ] {
+        if !v.is_finite() {
+            bail!("{name}: must be a finite number, got {v}");
+        }
+    }
+    if !(args.period.is_finite() && args.period > 0.0) {
+        bail!(
+            "--period: must be a positive number of seconds, got {}",
+            args.period
+        );
+    }
+    if !(args.min_scale.is_finite() && args.min_scale > 0.0) {
+        bail!("--min-scale: must be positive, got {}", args.min_scale);
+    }
+    if args.speed_min > args.speed_max {
+        bail!(
+            "--speed-min {} is above --speed-max {}: the speed band must be [low, high]",
+            args.speed_min,
+            args.speed_max
+        );
+    }
+    if let Some(v) = args.keep.iter().find(|v| !v.is_finite()) {
+        bail!("--keep: must be finite numbers, got {v}");
+    }
+    if let Some(v) = args.assist.iter().find(|v| !v.is_finite()) {
+        bail!("--assist: must be finite numbers, got {v}");
+    }
+    // Outputs are checked now, not after the whole tuning.
+    crate::fsutil::check_writable(&args.out, "--out")?;
+    if let Some(log) = &args.log {
+        crate::fsutil::check_writable(log, "--log")?;
+    }
     let (base, body_name, ctl) =
         load_walker_and_controller(&args.controller, args.model.as_deref(), args.body)?;
     // The tail is checked once here, so a bad file is an error and not a run of INVALIDs.

@@ -504,3 +504,54 @@ fn mjcf_export_escapes_names_and_comments() {
     assert!(!xml[start..end].contains("--"), "{xml}");
     assert_eq!(xml.matches("-->").count(), 1, "{xml}");
 }
+
+#[test]
+fn tune_rejects_nan_and_inverted_ranges_and_checks_outputs_first() {
+    let dir = scratch("bad-tune");
+    let ctl = common::configs().join("reference.ctl");
+    let ctl = ctl.to_str().unwrap();
+    let out = dir.join("t.ctl");
+    let o = out.to_str().unwrap();
+    let d = dir.to_str().unwrap();
+    let cases: Vec<(Vec<&str>, &[&str])> = vec![
+        (
+            vec!["--out", o, "--survival", "nan"],
+            &["--survival", "NaN"],
+        ),
+        (vec!["--out", o, "--period", "nan"], &["--period"]),
+        (vec!["--out", o, "--speed-min", "nan"], &["--speed-min"]),
+        (
+            vec!["--out", o, "--speed-min", "2", "--speed-max", "1"],
+            &["--speed-min 2", "--speed-max 1"],
+        ),
+        (vec!["--out", o, "--keep", "nan"], &["--keep"]),
+        (vec!["--out", d], &["--out", "is a folder"]),
+        (
+            vec!["--out", "/nonexistent-evobiped-dir/x.ctl"],
+            &["--out", "/nonexistent-evobiped-dir"],
+        ),
+    ];
+    for (more, expect) in cases {
+        let mut args = vec![
+            "tune",
+            "--controller",
+            ctl,
+            "--generations",
+            "2",
+            "--seconds",
+            "2",
+        ];
+        args.extend(&more);
+        let err = fails(&within(30, &args));
+        for e in expect {
+            assert!(err.contains(e), "{more:?}: expected `{e}` in: {err}");
+        }
+        assert!(!out.exists(), "{more:?} wrote a controller");
+    }
+    // simulate checks its outputs before the walk, too.
+    let err = fails(&within(30, &["simulate", "--controller", ctl, "--csv", d]));
+    assert!(
+        err.contains("--csv") && err.contains("is a folder"),
+        "{err}"
+    );
+}
