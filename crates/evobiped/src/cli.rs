@@ -81,7 +81,8 @@ struct ModelArgs {
 struct ForwardArgs {
     #[command(flatten)]
     body: BodyArgs,
-    /// State file: `{"qpos": [nq], "qvel": [nv], "qfrc": [nv]}` in MuJoCo's conventions.
+    /// State file: `{"qpos": [nq], "qvel": [nv], "qfrc": [nv]}` in MuJoCo's conventions; a
+    /// missing `qfrc` means no applied forces (zeros).
     #[arg(long, value_name = "FILE", required_unless_present = "batch")]
     state: Option<PathBuf>,
     /// Read one state object per line on standard input and print one result line each.

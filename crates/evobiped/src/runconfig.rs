@@ -162,6 +162,14 @@ pub fn network_position(name: &str, positions: usize) -> Option<usize> {
     (n % 2 == 0 && n / 2 < positions && name == format!("f{n}")).then_some(n / 2)
 }
 
+/// `text` cut to at most `max` characters for an error message (`...` marks the cut).
+pub fn cut(text: &str, max: usize) -> String {
+    match text.char_indices().nth(max) {
+        Some((i, _)) => format!("{}...", &text[..i]),
+        None => text.to_string(),
+    }
+}
+
 /// Apply one `key=value` override to a TOML table.
 fn apply_set(table: &mut toml::Table, assignment: &str) -> Result<()> {
     let (key, value) = assignment
@@ -169,6 +177,12 @@ fn apply_set(table: &mut toml::Table, assignment: &str) -> Result<()> {
         .ok_or_else(|| anyhow!("--set {assignment}: expected key=value"))?;
     let key = key.trim();
     let value = value.trim();
+    if assignment.contains(['\n', '\r']) {
+        bail!(
+            "--set {}: a value must be one line (it contains a line break; give each key its own --set)",
+            cut(assignment.lines().next().unwrap_or(""), 80)
+        );
+    }
     let parts: Vec<&str> = key.split('.').collect();
     if parts.len() < 2 || parts.iter().any(|p| p.is_empty()) {
         bail!(
@@ -339,7 +353,10 @@ impl RunConfig {
                 if names.is_empty() {
                     bail!("invalid configuration: `problem.evolve` must name at least one network");
                 }
-                for n in names {
+                for (i, n) in names.iter().enumerate() {
+                    if names[..i].contains(n) {
+                        bail!("invalid configuration: `problem.evolve`: `{n}` is given twice");
+                    }
                     if network_position(n, OSCILLATORS).is_none() {
                         bail!(
                             "invalid configuration: `problem.evolve`: `{n}` is not a network name (f0, f2, ... f{})",

@@ -555,3 +555,95 @@ fn tune_rejects_nan_and_inverted_ranges_and_checks_outputs_first() {
         "{err}"
     );
 }
+
+#[test]
+fn duplicate_networks_leading_zeros_and_multi_line_sets_are_rejected() {
+    let dir = scratch("bad-names");
+    let out = dir.join("out");
+    let o = out.to_str().unwrap();
+    let reference = common::configs().join("reference.ctl");
+    let cfg = write(
+        &dir,
+        "dup.toml",
+        &format!(
+            "[problem]\nbody = \"planar\"\nfixed_from = \"{}\"\nevolve = [\"f0\", \"f0\"]\n",
+            reference.display()
+        ),
+    );
+    let err = fails(&evobiped(&["evolve", "--config", &cfg, "--out", o]));
+    assert!(
+        err.contains("problem.evolve") && err.contains("`f0` is given twice"),
+        "{err}"
+    );
+    let err = fails(&evobiped(&[
+        "evolve",
+        "--config",
+        &smoke(),
+        "--out",
+        o,
+        "--set",
+        "walk.seconds=0.5\nseed = 3",
+    ]));
+    assert!(err.contains("one line"), "{err}");
+    assert!(!out.exists());
+    // `f00 =` is no name for f0.
+    let text = read(&reference).replacen("\nf0 =", "\nf00 =", 1);
+    let ctl = write(&dir, "f00.ctl", &text);
+    let err = fails(&evobiped(&[
+        "simulate",
+        "--body",
+        "planar",
+        "--controller",
+        &ctl,
+    ]));
+    assert!(
+        err.contains("f00") && err.contains("leading zeros"),
+        "{err}"
+    );
+    // The help says what a missing qfrc means.
+    let help = common::stdout(&evobiped(&["forward", "--help"]));
+    assert!(help.contains("missing `qfrc`"), "{help}");
+}
+
+#[test]
+fn controller_files_networks_after_the_tail_bom_and_cr_line_ends() {
+    let dir = scratch("bad-ctl");
+    let reference = read(&common::configs().join("reference.ctl"));
+    let tail = reference.find("\n[").unwrap() + 1;
+    // A network moved after the tail.
+    let f4 = reference.lines().find(|l| l.starts_with("f4 =")).unwrap();
+    let moved = format!(
+        "{}{}\n",
+        reference[..tail].replace(&format!("{f4}\n"), ""),
+        &reference[tail..]
+    ) + f4
+        + "\n";
+    let ctl = write(&dir, "moved.ctl", &moved);
+    let err = fails(&evobiped(&[
+        "simulate",
+        "--body",
+        "planar",
+        "--controller",
+        &ctl,
+    ]));
+    assert!(
+        err.contains("moved.ctl:") && err.contains("networks must come before"),
+        "{err}"
+    );
+    // A byte-order mark and CR-only line ends read as the plain file.
+    let plain = common::configs().join("reference.ctl");
+    let want = common::simulate_planar_json(&plain)["distance"]
+        .as_f64()
+        .unwrap();
+    for (name, text) in [
+        ("bom.ctl", format!("\u{feff}{reference}")),
+        ("cr.ctl", reference.replace('\n', "\r")),
+    ] {
+        let p = dir.join(name);
+        std::fs::write(&p, text).unwrap();
+        let got = common::simulate_planar_json(&p)["distance"]
+            .as_f64()
+            .unwrap();
+        assert_eq!(got, want, "{name}");
+    }
+}

@@ -144,6 +144,20 @@ pub enum CtlErrorKind {
         /// Oscillators of the walker.
         oscillators: usize,
     },
+    /// `fN` written with a leading zero (`f00`, `f02`): not read as another network's name.
+    #[error("network `f{number}`: write network numbers without leading zeros (`f{}`)", number.trim_start_matches('0').parse::<u64>().unwrap_or(0))]
+    LeadingZero {
+        /// The number as written.
+        number: String,
+    },
+    /// A network line after the TOML tail started.
+    #[error("network f{number} after the parameter tail (which starts at line {tail_line}): networks must come before the first `[section]`")]
+    NetworkAfterTail {
+        /// The number as written.
+        number: String,
+        /// First line of the tail.
+        tail_line: usize,
+    },
     /// The same network twice.
     #[error("network f{number} given twice (first at line {first_line})")]
     DuplicateNetwork {
@@ -238,6 +252,16 @@ pub fn parse_ctl(
         kind,
     };
 
+    // A UTF-8 byte-order mark is no content (as for config files); a file with only carriage
+    // returns as line ends (classic Mac) has lines too.
+    let src = src.strip_prefix('\u{feff}').unwrap_or(src);
+    let cr_only;
+    let src = if src.contains('\r') && !src.contains('\n') {
+        cr_only = src.replace('\r', "\n");
+        cr_only.as_str()
+    } else {
+        src
+    };
     let mut found: BTreeMap<usize, (usize, Tree)> = BTreeMap::new();
     let mut pending: Option<Pending> = None;
     let mut params = None;
@@ -315,6 +339,21 @@ pub fn parse_ctl(
         if trimmed.starts_with('[') {
             // The TOML tail: this line and every line after it.
             let start = src.split('\n').take(i).map(|l| l.len() + 1).sum::<usize>();
+            // A network line in the tail is a network misplaced, not a TOML key (no table of
+            // the tail has keys named like networks).
+            for (j, later) in src.split('\n').enumerate().skip(i + 1) {
+                let later = later.split('#').next().unwrap_or("");
+                if let Some((_, digits, _)) = parse_header(later) {
+                    return Err(fail(
+                        j + 1,
+                        None,
+                        CtlErrorKind::NetworkAfterTail {
+                            number: digits,
+                            tail_line: line_no,
+                        },
+                    ));
+                }
+            }
             params = Some(ParamsText {
                 text: src[start.min(src.len())..].to_string(),
                 first_line: line_no,
@@ -332,6 +371,13 @@ pub fn parse_ctl(
                 CtlErrorKind::BadLine { found: shown },
             ));
         };
+        if digits.len() > 1 && digits.starts_with('0') {
+            return Err(fail(
+                line_no,
+                None,
+                CtlErrorKind::LeadingZero { number: digits },
+            ));
+        }
         // Range first: a huge number (saturated) is out of range whatever its parity.
         if number >= 2 * oscillators as u64 {
             return Err(fail(
