@@ -199,8 +199,15 @@ fn apply_set(table: &mut toml::Table, assignment: &str) -> Result<()> {
     }
     let parsed = toml::from_str::<toml::Table>(&format!("v = {value}"))
         .ok()
-        .and_then(|mut t| t.remove("v"))
-        .unwrap_or_else(|| toml::Value::String(value.to_string()));
+        .and_then(|mut t| t.remove("v"));
+    let digits = value.strip_prefix(['-', '+']).unwrap_or(value);
+    if parsed.is_none() && !digits.is_empty() && digits.chars().all(|c| c.is_ascii_digit()) {
+        bail!(
+            "--set {key}={}: out of range (integers are 64-bit: -9223372036854775808 to 9223372036854775807)",
+            cut(value, 40)
+        );
+    }
+    let parsed = parsed.unwrap_or_else(|| toml::Value::String(value.to_string()));
     let mut here = table;
     for p in &parts[..parts.len() - 1] {
         let entry = here
@@ -214,7 +221,59 @@ fn apply_set(table: &mut toml::Table, assignment: &str) -> Result<()> {
     Ok(())
 }
 
-fn section<T: for<'de> Deserialize<'de> + Default>(
+/// What key `k` of `T` takes, for an error message: the type and default value and, for a
+/// choice (an enum, or a table tagged by one), the choices serde lists.
+/// Choices already in `message` are not repeated.
+fn expected<T: for<'de> Deserialize<'de> + Default + Serialize>(k: &str, message: &str) -> String {
+    let Some(default) = toml::Value::try_from(T::default())
+        .ok()
+        .and_then(|v| v.get(k).cloned())
+    else {
+        return String::new();
+    };
+    let ty = match &default {
+        toml::Value::Integer(_) => "an integer",
+        toml::Value::Float(_) => "a number",
+        toml::Value::Boolean(_) => "true or false",
+        toml::Value::String(_) => "a string",
+        toml::Value::Array(_) => "an array",
+        toml::Value::Table(_) => "a table",
+        toml::Value::Datetime(_) => "a date",
+    };
+    // Deserialize an impossible choice to make serde list the possible ones.
+    let probe = |v: toml::Value| -> Option<String> {
+        let mut one = toml::Table::new();
+        one.insert(k.to_string(), v);
+        let msg = T::deserialize(toml::Value::Table(one))
+            .err()?
+            .message()
+            .to_string();
+        let i = msg.find("expected")?;
+        Some(msg[i..].trim().to_string())
+    };
+    let choices = match &default {
+        toml::Value::String(_) => probe(toml::Value::String("?".into())),
+        toml::Value::Table(t) => t.iter().find_map(|(f, v)| {
+            v.is_str()
+                .then(|| {
+                    let mut tag = toml::Table::new();
+                    tag.insert(f.clone(), toml::Value::String("?".into()));
+                    probe(toml::Value::Table(tag)).map(|c| format!("`{f}` {c}"))
+                })
+                .flatten()
+        }),
+        _ => None,
+    };
+    let shown = cut(&default.to_string(), 120);
+    match choices {
+        Some(c) if !message.contains(c.trim_start_matches(|ch| ch != 'e')) => {
+            format!(" (expected {ty}; {c}; default `{k} = {shown}`)")
+        }
+        _ => format!(" (expected {ty}, e.g. the default `{k} = {shown}`)"),
+    }
+}
+
+fn section<T: for<'de> Deserialize<'de> + Default + Serialize>(
     table: &mut toml::Table,
     name: &str,
 ) -> Result<T> {
@@ -230,8 +289,12 @@ fn section<T: for<'de> Deserialize<'de> + Default>(
                     .then_some(k)
             });
             match key {
-                Some(k) => anyhow!("`{name}.{k}`: {}", e.message().trim()),
-                None => anyhow!("[{name}]: {}", e.message().trim()),
+                Some(k) => anyhow!(
+                    "`{name}.{k}`: {}{}",
+                    cut(e.message().trim(), 300),
+                    expected::<T>(k, e.message())
+                ),
+                None => anyhow!("[{name}]: {}", cut(e.message().trim(), 300)),
             }
         }),
         Some(_) => bail!("`{name}` must be a table [{name}]"),
@@ -242,8 +305,11 @@ impl RunConfig {
     /// Parse TOML `text` (named `origin` in errors) with `--set` overrides; relative paths
     /// resolve against `base_dir`. The result is validated.
     pub fn parse(text: &str, origin: &str, sets: &[String], base_dir: &Path) -> Result<RunConfig> {
-        let mut table: toml::Table =
-            toml::from_str(text).with_context(|| format!("{origin}: invalid TOML"))?;
+        let mut table: toml::Table = toml::from_str(text).map_err(|e| {
+            // toml echoes the offending line: cut long ones.
+            let msg: Vec<String> = e.to_string().lines().map(|l| cut(l, 200)).collect();
+            anyhow!("{origin}: invalid TOML: {}", msg.join("\n"))
+        })?;
         for s in sets {
             apply_set(&mut table, s)?;
         }

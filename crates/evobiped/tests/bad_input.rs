@@ -647,3 +647,66 @@ fn controller_files_networks_after_the_tail_bom_and_cr_line_ends() {
         assert_eq!(got, want, "{name}");
     }
 }
+
+#[test]
+fn type_errors_say_what_is_expected_and_point_at_the_line() {
+    let dir = scratch("bad-types");
+    let out = dir.join("out");
+    let o = out.to_str().unwrap();
+    let cfg = smoke();
+    for (set, expect) in [
+        (
+            "run.seed=18446744073709551616",
+            &["run.seed", "out of range", "64-bit"][..],
+        ),
+        (
+            "gp.selection=5",
+            &[
+                "gp.selection",
+                "expected a table",
+                "tournament",
+                "proportionate",
+            ][..],
+        ),
+        (
+            "gp.max_depth=x",
+            &["gp.max_depth", "expected an integer"][..],
+        ),
+        ("problem.body=2d", &["problem.body", "`3d` or `planar`"][..]),
+    ] {
+        let err = fails(&evobiped(&[
+            "evolve", "--config", &cfg, "--out", o, "--set", set,
+        ]));
+        for e in expect {
+            assert!(err.contains(e), "{set}: expected `{e}` in: {err}");
+        }
+    }
+    // A semantic error in a .ctl tail names the offending key's line, not the tail's first.
+    let reference = read(&common::configs().join("reference.ctl"));
+    let ctl = reference_with_walk(&dir, "dt.ctl", "seconds = 5.0\ndt = 0.5");
+    let line = reference.lines().count() + 2;
+    let err = fails(&evobiped(&[
+        "simulate",
+        "--body",
+        "planar",
+        "--controller",
+        &ctl,
+    ]));
+    assert!(
+        err.contains(&format!("dt.ctl:{line}:")) && err.contains("dt"),
+        "{err}"
+    );
+    // A TOML error does not echo a 200 KB line.
+    let long = write(
+        &dir,
+        "long.toml",
+        &format!("[gp]\npopulation_size = {}\n", "x".repeat(200_000)),
+    );
+    let err = fails(&evobiped(&["evolve", "--config", &long, "--out", o]));
+    assert!(
+        err.contains("long.toml") && err.len() < 2_000,
+        "{} bytes",
+        err.len()
+    );
+    assert!(!out.exists());
+}

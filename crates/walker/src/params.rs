@@ -80,9 +80,21 @@ pub fn apply_params(
     let initial =
         section(&user, "initial", &walker.initial).map_err(|m| fail(section_line("initial"), m))?;
     let new_cfg = section(&user, "walk", cfg).map_err(|m| fail(section_line("walk"), m))?;
-    new_cfg
-        .validate()
-        .map_err(|e| fail(section_line("walk"), format!("[walk]: {e}")))?;
+    new_cfg.validate().map_err(|e| {
+        // The line of the offending key (`dt: ...`, `fitness.distance: ...`) when the file
+        // sets it, else the table's.
+        let key = e
+            .split(':')
+            .next()
+            .unwrap_or("")
+            .rsplit('.')
+            .next()
+            .unwrap_or("");
+        fail(
+            key_line(params, "walk", key).unwrap_or(section_line("walk")),
+            format!("[walk]: {e}"),
+        )
+    })?;
     let changed_walker = ["neural", "muscles", "initial"]
         .iter()
         .find(|k| user.contains_key(**k));
@@ -94,6 +106,25 @@ pub fn apply_params(
     };
     *cfg = new_cfg;
     Ok(new_walker)
+}
+
+/// The file line where `key = ...` is set in the tail, at or after table `section`'s header.
+fn key_line(params: &ParamsText, section: &str, key: &str) -> Option<usize> {
+    if key.is_empty() {
+        return None;
+    }
+    let from = params.section_line(section)? - params.first_line;
+    params
+        .text
+        .lines()
+        .enumerate()
+        .skip(from)
+        .find(|(_, l)| {
+            l.trim_start()
+                .strip_prefix(key)
+                .is_some_and(|r| r.trim_start().starts_with('='))
+        })
+        .map(|(i, _)| params.first_line + i)
 }
 
 /// `base` with the keys of `overrides` (a TOML table) merged in.

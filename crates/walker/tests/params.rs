@@ -80,7 +80,7 @@ fn wrong_types_syntax_and_invalid_values_name_their_line() {
     check_err("[walk]\nseconds = \n", 16, "");
     check_err(
         "[walk]\nstop_after_steps = 8\nseconds = -2.0\n",
-        15,
+        17,
         "seconds: must be in (0, 3600] s",
     );
     check_err(
