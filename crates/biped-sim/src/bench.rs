@@ -32,6 +32,9 @@ pub struct BenchReport {
     /// Vertical ground reaction force over body weight at the end of the timed run (should be
     /// about 1: a check that the body really stood).
     pub grf_over_weight: f64,
+    /// The first step of the settling or the timed run that did not succeed (diverged or bad
+    /// input), as `step N: outcome`; the timings of such a run mean nothing.
+    pub failed_step: Option<String>,
 }
 
 /// Settles the body on the ground for 1 s under a PD posture controller, then times `steps`
@@ -42,27 +45,34 @@ pub fn bench_standing(model: &BodyModel, steps: usize) -> BenchReport {
     let pd = PostureController::new(model, 2000.0, 20.0, cfg.dt).balance(model, 2000.0, 1000.0);
     let mut st = SimState::with_config(model, cfg);
     let mut tau = vec![0.0; model.nv()];
-    for _ in 0..2000 {
+    let mut failed_step = None;
+    for i in 0..2000 {
         pd.torques(model, &st, &mut tau);
-        let _ = crate::sim::step(model, &mut st, &tau);
+        let outcome = crate::sim::step(model, &mut st, &tau);
+        if !outcome.is_ok() && failed_step.is_none() {
+            failed_step = Some(format!("settling step {}: {outcome:?}", i + 1));
+        }
     }
     let settled = st.clone();
 
-    let run = |st: &mut SimState, tau: &mut [f64]| {
+    let run = |st: &mut SimState, tau: &mut [f64], failed: &mut Option<String>| {
         let t0 = Instant::now();
-        for _ in 0..steps {
+        for i in 0..steps {
             pd.torques(model, st, tau);
-            let _ = crate::sim::step(model, st, tau);
+            let outcome = crate::sim::step(model, st, tau);
+            if !outcome.is_ok() && failed.is_none() {
+                *failed = Some(format!("timed step {}: {outcome:?}", i + 1));
+            }
         }
         t0.elapsed().as_secs_f64() * 1e6 / steps as f64
     };
-    let us_per_step = run(&mut st, &mut tau);
+    let us_per_step = run(&mut st, &mut tau, &mut failed_step);
     let weight = model.total_mass() * model.gravity;
     let grf_over_weight = st.sensors.grf.z / weight;
 
     let mut st2 = settled.clone();
     st2.config.contact = false;
-    let us_per_step_no_contact = run(&mut st2, &mut tau);
+    let us_per_step_no_contact = run(&mut st2, &mut tau, &mut None);
 
     let mut st3 = settled.clone();
     st3.config.contact = false;
@@ -79,7 +89,7 @@ pub fn bench_standing(model: &BodyModel, steps: usize) -> BenchReport {
 
     let mut st4 = settled;
     st4.config.timers = true;
-    let _ = run(&mut st4, &mut tau);
+    let _ = run(&mut st4, &mut tau, &mut None);
     let stages_us = st4
         .timers
         .per_step_us()
@@ -98,5 +108,6 @@ pub fn bench_standing(model: &BodyModel, steps: usize) -> BenchReport {
         ratio_to_aba: us_per_step / us_per_aba,
         stages_us,
         grf_over_weight,
+        failed_step,
     }
 }

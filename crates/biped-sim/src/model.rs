@@ -771,6 +771,25 @@ fn build(raw: RawFile, origin: &str) -> Result<BodyModel, ModelError> {
             foot,
         });
     }
+    // One segment per foot side: per-side contact outputs (and the walker's sensors) index
+    // the feet by side.
+    for side in [Side::Right, Side::Left] {
+        let feet: Vec<&str> = segments
+            .iter()
+            .filter(|s| s.foot == Some(side))
+            .map(|s| s.name.as_str())
+            .collect();
+        if feet.len() > 1 {
+            return Err(err(
+                format!("segments.{}.foot", feet[1]),
+                format!(
+                    "a second {} foot (`{}` is one already); a body has at most one foot per side",
+                    if side == Side::Right { "right" } else { "left" },
+                    feet[0]
+                ),
+            ));
+        }
+    }
     let mut m = BodyModel {
         name: h.name.clone(),
         description: h.description.clone(),

@@ -54,14 +54,15 @@
 //! minimum.
 
 pub use crate::model::BodyModel;
+use crate::model::{RootKind, Side};
 pub use crate::muscle::Musculature;
 use crate::muscle::{self, MuscleState};
 pub use crate::neural::NeuralModel;
 use crate::neural::{self, NeuralState};
 use crate::objective::{self, Objective};
+use crate::sim::StepOutcome;
 use crate::state::{SimConfig, SimState};
 use crate::terminals::{sensor_table, SensorLayout, NUM_SENSORS};
-use crate::{model::RootKind, sim::StepOutcome};
 use serde::{Deserialize, Serialize};
 use std::time::Instant;
 
@@ -205,6 +206,19 @@ impl Walker {
         for (name, v) in &initial.angles {
             if !v.is_finite() {
                 return Err(format!("initial.angles: `{name}` must be finite"));
+            }
+        }
+        for (side, name) in [(Side::Right, "right"), (Side::Left, "left")] {
+            let Some(foot) = body.segments.iter().position(|s| s.foot == Some(side)) else {
+                return Err(format!(
+                    "the body has no {name} foot (a segment with foot = \"{name}\")"
+                ));
+            };
+            if !body.contact_points.iter().any(|c| c.segment == foot) {
+                return Err(format!(
+                    "the {name} foot `{}` has no contact points: the walker would sink through the ground",
+                    body.segments[foot].name
+                ));
             }
         }
         let layout = SensorLayout::new(&body)?;

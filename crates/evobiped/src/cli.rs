@@ -122,6 +122,9 @@ pub fn run(cli: Cli) -> Result<()> {
 
 fn model(args: ModelArgs) -> Result<()> {
     let model = args.body.load()?;
+    if let Err(e) = biped_sim::walk::Walker::with_body(model.clone()) {
+        eprintln!("warning: {}: the body cannot be walked: {e}", model.name);
+    }
     match &args.mjcf {
         Some(path) if path == Path::new("-") => {
             emit(&biped_sim::to_mjcf(&model))?;
@@ -203,6 +206,12 @@ fn forward(args: ForwardArgs) -> Result<()> {
 fn bench(args: BenchArgs) -> Result<()> {
     let model = args.body.load()?;
     let report = biped_sim::bench_standing(&model, args.steps as usize);
+    if let Some(step) = &report.failed_step {
+        bail!(
+            "{}: the simulation failed ({step}); the timings of a diverged run mean nothing, check the model's masses, inertias and geometry",
+            model.name
+        );
+    }
     if args.json {
         emit(&format!("{}\n", serde_json::to_string(&report)?))?;
     } else {

@@ -710,3 +710,52 @@ fn type_errors_say_what_is_expected_and_point_at_the_line() {
     );
     assert!(!out.exists());
 }
+
+#[test]
+fn model_structure_is_checked_at_load_and_bench_refuses_a_diverged_run() {
+    let dir = scratch("bad-structure");
+    let two = write(
+        &dir,
+        "two-right.toml",
+        &BODY3D.replacen("foot = \"left\"", "foot = \"right\"", 1),
+    );
+    let err = fails(&evobiped(&["model", "--model", &two]));
+    assert!(
+        err.contains("two-right.toml") && err.contains("second right foot"),
+        "{err}"
+    );
+    // Feet without contact points: `model` warns, `simulate` refuses the body.
+    let contacts = "contacts = [[-0.05, -0.025, -0.08], [-0.05, 0.025, -0.08], [0.14, -0.04, -0.08], [0.14, 0.04, -0.08]]\n";
+    assert!(BODY3D.contains(contacts));
+    let none = write(&dir, "no-contacts.toml", &BODY3D.replace(contacts, ""));
+    let o = evobiped(&["model", "--model", &none]);
+    ok(&o);
+    assert!(
+        common::stderr(&o).contains("no contact points"),
+        "{}",
+        common::stderr(&o)
+    );
+    let ctl = common::configs().join("reference.ctl");
+    let err = fails(&evobiped(&[
+        "simulate",
+        "--model",
+        &none,
+        "--controller",
+        ctl.to_str().unwrap(),
+    ]));
+    assert!(
+        err.contains("no-contacts.toml") && err.contains("no contact points"),
+        "{err}"
+    );
+    // A body that diverges at once: bench says so instead of printing timings.
+    let heavy = write(
+        &dir,
+        "heavy.toml",
+        &BODY3D.replacen("mass = 29.482", "mass = 1e308", 1),
+    );
+    let err = fails(&within(60, &["bench", "--model", &heavy, "--steps", "100"]));
+    assert!(
+        err.contains("simulation failed") && err.contains("step"),
+        "{err}"
+    );
+}
