@@ -42,6 +42,7 @@
 pub mod bench;
 pub mod contact;
 pub mod dynamics;
+pub mod exact;
 pub mod integrate;
 pub mod kinematics;
 pub mod mjcf;

@@ -301,13 +301,15 @@ struct RawSegment {
     joint: Option<String>,
     #[serde(default)]
     foot: Option<String>,
-    #[serde(default)]
+    #[serde(default, deserialize_with = "crate::exact::option_array")]
     pos: Option<[f64; 3]>,
     mass: f64,
+    #[serde(deserialize_with = "crate::exact::array")]
     inertia: [f64; 3],
+    #[serde(deserialize_with = "crate::exact::array")]
     com: [f64; 3],
     length: f64,
-    #[serde(default)]
+    #[serde(default, deserialize_with = "crate::exact::vec_array")]
     contacts: Vec<[f64; 3]>,
     #[serde(default)]
     dofs: Vec<RawDof>,
@@ -319,7 +321,9 @@ struct RawDof {
     name: String,
     #[serde(default)]
     kind: Option<String>,
+    #[serde(deserialize_with = "crate::exact::array")]
     axis: [f64; 3],
+    #[serde(deserialize_with = "crate::exact::array")]
     range: [f64; 2],
     #[serde(default)]
     passive: Option<PassiveParams>,
@@ -819,6 +823,25 @@ fn build(raw: RawFile, origin: &str) -> Result<BodyModel, ModelError> {
             dofs: start..dofs.len(),
             foot,
         });
+    }
+    // One segment per foot side: per-side contact outputs (and the walker's sensors) index
+    // the feet by side.
+    for side in [Side::Right, Side::Left] {
+        let feet: Vec<&str> = segments
+            .iter()
+            .filter(|s| s.foot == Some(side))
+            .map(|s| s.name.as_str())
+            .collect();
+        if feet.len() > 1 {
+            return Err(err(
+                format!("segments.{}.foot", feet[1]),
+                format!(
+                    "a second {} foot (`{}` is one already); a body has at most one foot per side",
+                    if side == Side::Right { "right" } else { "left" },
+                    feet[0]
+                ),
+            ));
+        }
     }
     let mut m = BodyModel {
         name: h.name.clone(),

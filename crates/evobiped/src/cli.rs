@@ -68,7 +68,8 @@ struct ModelArgs {
 struct ForwardArgs {
     #[command(flatten)]
     body: BodyArgs,
-    /// State file: `{"qpos": [nq], "qvel": [nv], "qfrc": [nv]}` in MuJoCo's conventions.
+    /// State file: `{"qpos": [nq], "qvel": [nv], "qfrc": [nv]}` in MuJoCo's conventions; a
+    /// missing `qfrc` means no applied forces (zeros).
     #[arg(long, value_name = "FILE", required_unless_present = "batch")]
     state: Option<PathBuf>,
     /// Read one state object per line on standard input and print one result line each.
@@ -86,8 +87,8 @@ struct ForwardArgs {
 struct BenchArgs {
     #[command(flatten)]
     body: BodyArgs,
-    /// Simulation steps to time.
-    #[arg(long, default_value_t = 20_000, value_parser = clap::value_parser!(u64).range(100..))]
+    /// Simulation steps to time (100 to 10 000 000).
+    #[arg(long, default_value_t = 20_000, value_parser = clap::value_parser!(u64).range(100..=10_000_000))]
     steps: u64,
     /// Print the report as one JSON object.
     #[arg(long)]
@@ -108,6 +109,9 @@ pub fn run(cli: Cli) -> Result<()> {
 
 fn model(args: ModelArgs) -> Result<()> {
     let model = args.body.load()?;
+    if let Err(e) = biped_sim::walk::Walker::with_body(model.clone()) {
+        eprintln!("warning: {}: the body cannot be walked: {e}", model.name);
+    }
     match &args.mjcf {
         Some(path) if path == Path::new("-") => {
             emit(&biped_sim::to_mjcf(&model))?;
@@ -189,6 +193,12 @@ fn forward(args: ForwardArgs) -> Result<()> {
 fn bench(args: BenchArgs) -> Result<()> {
     let model = args.body.load()?;
     let report = biped_sim::bench_standing(&model, args.steps as usize);
+    if let Some(step) = &report.failed_step {
+        bail!(
+            "{}: the simulation failed ({step}); the timings of a diverged run mean nothing, check the model's masses, inertias and geometry",
+            model.name
+        );
+    }
     if args.json {
         emit(&format!("{}\n", serde_json::to_string(&report)?))?;
     } else {

@@ -15,7 +15,7 @@
 //! equals one that never stopped.
 
 use crate::runconfig::{network_position, RunConfig, BUILTIN_DIR, QUICK_TOML, REFERENCE_CTL};
-use crate::rundir::RunDir;
+use crate::rundir::{Depends, RunDir};
 use anyhow::{anyhow, bail, Context, Result};
 use biped_sim::walk::score;
 use gp_core::{Batch, EvalError, Evaluation, Evaluator, Group, Termination};
@@ -42,13 +42,17 @@ pub struct EvolveArgs {
     /// Continue the run in DIR from its last checkpoint (its own configuration is used).
     #[arg(long, value_name = "DIR")]
     pub resume: Option<PathBuf>,
-    /// Evaluation threads in local mode; default: all cores. Does not change results.
-    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    /// Evaluation threads in local mode (1 to 1024); default: all cores. Does not change
+    /// results.
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..=MAX_THREADS))]
     pub threads: Option<u64>,
     /// Override a configuration key, e.g. `--set gp.population_size=50` (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE", conflicts_with = "resume")]
     pub set: Vec<String>,
 }
+
+/// Most evaluation threads `--threads` accepts (`evolve`, `tune`).
+pub const MAX_THREADS: u64 = 1024;
 
 /// A prepared run: everything [`drive`] needs.
 pub struct Session {
@@ -65,6 +69,8 @@ pub struct Session {
     /// Text of the controller file the fixed networks and walker parameters come from
     /// (`problem.fixed_from`; on resume the run folder's copy `fixed.ctl`).
     pub fixed_ctl: Option<String>,
+    /// The run's tag ([`Depends::tag`]), stored in every checkpoint it writes.
+    pub run_tag: u64,
 }
 
 /// Name of the copy of `problem.fixed_from` kept in the run folder.
@@ -233,10 +239,11 @@ fn default_out(args: &EvolveArgs, seed: u64) -> PathBuf {
 /// written on an error.
 pub fn prepare(args: &EvolveArgs) -> Result<Session> {
     if let Some(dir) = &args.resume {
-        let (rd, text) = RunDir::open(dir)?;
+        let (rd, text, recorded, config_hash) = RunDir::open(dir)?;
         let origin = rd.path.join("config.toml").display().to_string();
         let config = RunConfig::parse(&text, &origin, &[], &rd.path)?;
-        if config.to_toml() != text {
+        let resolves_same = config.to_toml() == text;
+        if !resolves_same {
             tracing::warn!(
                 "{origin}: this build resolves the configuration differently from the build that started the run (new or changed defaults); results may differ from an uninterrupted run"
             );
@@ -254,9 +261,29 @@ pub fn prepare(args: &EvolveArgs) -> Result<Session> {
             }
         };
         let problem = build_problem(&config, fixed_ctl.as_deref())?;
+        let now = Depends::of(&text, fixed_ctl.as_deref(), problem.walker());
+        for w in recorded.check_against(&now, &rd.path)? {
+            tracing::warn!("{w}");
+        }
+        let expected_hash = format!("{:016x}", run_hash(&config, fixed_ctl.as_deref()));
+        if resolves_same && config_hash != expected_hash {
+            bail!(
+                "{}: `config_hash` {config_hash} does not match the run's config.toml and fixed controller ({expected_hash}); refusing to resume",
+                rd.path.join("run.json").display()
+            );
+        }
+        let run_tag = recorded.tag();
+        rd.clean_temporaries()?;
         let engine = match rd.load_checkpoint()? {
             Some(ck) => {
                 let p = rd.checkpoint_path();
+                if ck.run_tag != run_tag {
+                    bail!(
+                        "{}: the checkpoint belongs to another run (its run tag {:016x}, this run's {run_tag:016x}: written with another configuration, fixed controller or model, e.g. copied from another run folder); refusing to resume (the file is left as it is)",
+                        p.display(),
+                        ck.run_tag
+                    );
+                }
                 if ck.config != config.gp {
                     bail!(
                         "{}: the checkpoint's [gp] settings differ from {origin}; refusing to resume",
@@ -286,7 +313,19 @@ pub fn prepare(args: &EvolveArgs) -> Result<Session> {
                 Engine::from_checkpoint(ck)
                     .with_context(|| format!("{}: cannot restore the run", p.display()))?
             }
-            None => fresh_engine(&config, fixed_ctl.as_deref(), &problem)?,
+            None => {
+                // No generation finished (killed during generation 0) is a fresh start; a run
+                // that has statistics but no checkpoint lost it.
+                for f in ["stats.jsonl", "best.ctl"] {
+                    if rd.path.join(f).exists() {
+                        bail!(
+                            "{}: missing, but the run has finished generations ({f} exists); cannot resume. Start afresh with `evobiped evolve --config {origin} --out NEW_DIR`",
+                            rd.checkpoint_path().display()
+                        );
+                    }
+                }
+                fresh_engine(&config, fixed_ctl.as_deref(), &problem)?
+            }
         };
         return Ok(Session {
             config,
@@ -295,6 +334,7 @@ pub fn prepare(args: &EvolveArgs) -> Result<Session> {
             problem: Arc::new(problem),
             resumed: true,
             fixed_ctl,
+            run_tag,
         });
     }
     let mut sets = args.set.clone();
@@ -317,12 +357,25 @@ pub fn prepare(args: &EvolveArgs) -> Result<Session> {
         .out
         .clone()
         .unwrap_or_else(|| default_out(args, config.run.seed));
+    let config_toml = config.to_toml();
+    let depends = Depends::of(&config_toml, fixed_ctl.as_deref(), problem.walker());
     let dir = RunDir::create(&out)?;
-    if let Some(text) = &fixed_ctl {
-        // The run's own copy: a resumed run must not depend on the original file staying put.
-        crate::fsutil::write_atomic(&dir.path.join(FIXED_CTL), text.as_bytes())?;
+    let started = (|| -> Result<()> {
+        if let Some(text) = &fixed_ctl {
+            // The run's own copy: a resumed run must not depend on the original file staying
+            // put.
+            crate::fsutil::write_atomic(&dir.path.join(FIXED_CTL), text.as_bytes())?;
+        }
+        dir.write_start(
+            &config_toml,
+            run_hash(&config, fixed_ctl.as_deref()),
+            &depends,
+        )
+    })();
+    if let Err(e) = started {
+        dir.remove_unstarted();
+        return Err(e);
     }
-    dir.write_start(&config.to_toml(), run_hash(&config, fixed_ctl.as_deref()))?;
     Ok(Session {
         config,
         dir,
@@ -330,7 +383,45 @@ pub fn prepare(args: &EvolveArgs) -> Result<Session> {
         problem: Arc::new(problem),
         resumed: false,
         fixed_ctl,
+        run_tag: depends.tag(),
     })
+}
+
+/// A low estimate of the memory a population of `config` holds, bytes: two generations (the
+/// current one and the one being bred) of groups of `positions` trees, each tree at least a
+/// full binary tree of half the initial depth (24-byte nodes), plus each group's evaluation.
+pub fn population_bytes(config: &RunConfig, positions: usize) -> f64 {
+    let depth = (config.gp.init_depth_min + config.gp.init_depth_max) as f64 / 2.0;
+    let nodes = 2f64.powf(depth.min(30.0) + 1.0) - 1.0;
+    let tree = 24.0 + 24.0 * nodes;
+    let group = positions as f64 * tree + 256.0;
+    2.0 * config.gp.population_size as f64 * group
+}
+
+/// Memory this machine has available (Linux `MemAvailable`), bytes; `None` where unknown.
+fn available_memory() -> Option<f64> {
+    let text = std::fs::read_to_string("/proc/meminfo").ok()?;
+    let line = text.lines().find(|l| l.starts_with("MemAvailable:"))?;
+    let kb: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb * 1024.0)
+}
+
+/// Refuse a population that cannot fit in memory, before anything is allocated or written
+/// (an allocation failure aborts the process, leaving a run folder behind).
+fn check_memory(config: &RunConfig, positions: usize) -> Result<()> {
+    let need = population_bytes(config, positions);
+    let gb = |b: f64| b / 1e9;
+    if let Some(have) = available_memory() {
+        if need > have {
+            bail!(
+                "invalid configuration: `gp.population_size` = {} needs at least {:.3} GB for the population ({positions} trees per group, two generations), more than the {:.3} GB this machine has available; use a smaller population or the MPI master on a larger machine",
+                config.gp.population_size,
+                gb(need),
+                gb(have)
+            );
+        }
+    }
+    Ok(())
 }
 
 fn fresh_engine(
@@ -338,6 +429,7 @@ fn fresh_engine(
     fixed_ctl: Option<&str>,
     problem: &WalkProblem,
 ) -> Result<Engine> {
+    check_memory(config, problem.primitive_sets().len())?;
     let prims = problem.primitive_sets().to_vec();
     let fixed = read_fixed(config, fixed_ctl, problem)?;
     let mut engine = Engine::new(config.gp.clone(), prims, config.run.seed)
@@ -595,8 +687,20 @@ impl Progress {
     }
 }
 
-/// Run generations until a termination criterion holds, saving after each one.
+/// Run generations until a termination criterion holds, saving after each one. A new run that
+/// fails before its first checkpoint leaves no run folder behind.
 pub fn drive(session: &mut Session, evaluator: &mut dyn RunEvaluator) -> Result<Termination> {
+    let result = drive_generations(session, evaluator);
+    if result.is_err() && !session.resumed && !session.dir.checkpoint_path().exists() {
+        session.dir.remove_unstarted();
+    }
+    result
+}
+
+fn drive_generations(
+    session: &mut Session,
+    evaluator: &mut dyn RunEvaluator,
+) -> Result<Termination> {
     let progress = Progress::new(
         session.config.gp.generations,
         session.engine.state().generation,
@@ -643,9 +747,9 @@ pub fn drive(session: &mut Session, evaluator: &mut dyn RunEvaluator) -> Result<
         }
         let seconds = t0.elapsed().as_secs_f64();
         let t1 = Instant::now();
-        session
-            .dir
-            .save_generation(&session.engine.checkpoint(), &best_ctl(session))?;
+        let mut ck = session.engine.checkpoint();
+        ck.run_tag = session.run_tag;
+        session.dir.save_generation(&ck, &best_ctl(session))?;
         let save_seconds = t1.elapsed().as_secs_f64();
         let s = session.engine.state();
         let evaluated = s.evaluations_done - before;

@@ -70,6 +70,7 @@ pub struct ProblemSection {
     /// Built-in body, `"3d"` (default) or `"planar"`.
     pub body: Body,
     /// Range of the ephemeral random constants, `[low, high]`. Default `[-1.0, 1.0]`.
+    #[serde(deserialize_with = "biped_sim::exact::array")]
     pub erc_range: [f64; 2],
     /// Controller file the fixed (not evolved) networks come from; relative paths are relative
     /// to the config file's folder. Required when `evolve` is given.
@@ -152,6 +153,14 @@ pub fn network_position(name: &str, positions: usize) -> Option<usize> {
     (n % 2 == 0 && n / 2 < positions && name == format!("f{n}")).then_some(n / 2)
 }
 
+/// `text` cut to at most `max` characters for an error message (`...` marks the cut).
+pub fn cut(text: &str, max: usize) -> String {
+    match text.char_indices().nth(max) {
+        Some((i, _)) => format!("{}...", &text[..i]),
+        None => text.to_string(),
+    }
+}
+
 /// Apply one `key=value` override to a TOML table.
 fn apply_set(table: &mut toml::Table, assignment: &str) -> Result<()> {
     let (key, value) = assignment
@@ -159,6 +168,12 @@ fn apply_set(table: &mut toml::Table, assignment: &str) -> Result<()> {
         .ok_or_else(|| anyhow!("--set {assignment}: expected key=value"))?;
     let key = key.trim();
     let value = value.trim();
+    if assignment.contains(['\n', '\r']) {
+        bail!(
+            "--set {}: a value must be one line (it contains a line break; give each key its own --set)",
+            cut(assignment.lines().next().unwrap_or(""), 80)
+        );
+    }
     let parts: Vec<&str> = key.split('.').collect();
     if parts.len() < 2 || parts.iter().any(|p| p.is_empty()) {
         bail!(
@@ -175,8 +190,15 @@ fn apply_set(table: &mut toml::Table, assignment: &str) -> Result<()> {
     }
     let parsed = toml::from_str::<toml::Table>(&format!("v = {value}"))
         .ok()
-        .and_then(|mut t| t.remove("v"))
-        .unwrap_or_else(|| toml::Value::String(value.to_string()));
+        .and_then(|mut t| t.remove("v"));
+    let digits = value.strip_prefix(['-', '+']).unwrap_or(value);
+    if parsed.is_none() && !digits.is_empty() && digits.chars().all(|c| c.is_ascii_digit()) {
+        bail!(
+            "--set {key}={}: out of range (integers are 64-bit: -9223372036854775808 to 9223372036854775807)",
+            cut(value, 40)
+        );
+    }
+    let parsed = parsed.unwrap_or_else(|| toml::Value::String(value.to_string()));
     let mut here = table;
     for p in &parts[..parts.len() - 1] {
         let entry = here
@@ -190,15 +212,82 @@ fn apply_set(table: &mut toml::Table, assignment: &str) -> Result<()> {
     Ok(())
 }
 
-fn section<T: for<'de> Deserialize<'de> + Default>(
+/// What key `k` of `T` takes, for an error message: the type and default value and, for a
+/// choice (an enum, or a table tagged by one), the choices serde lists.
+/// Choices already in `message` are not repeated.
+fn expected<T: for<'de> Deserialize<'de> + Default + Serialize>(k: &str, message: &str) -> String {
+    let Some(default) = toml::Value::try_from(T::default())
+        .ok()
+        .and_then(|v| v.get(k).cloned())
+    else {
+        return String::new();
+    };
+    let ty = match &default {
+        toml::Value::Integer(_) => "an integer",
+        toml::Value::Float(_) => "a number",
+        toml::Value::Boolean(_) => "true or false",
+        toml::Value::String(_) => "a string",
+        toml::Value::Array(_) => "an array",
+        toml::Value::Table(_) => "a table",
+        toml::Value::Datetime(_) => "a date",
+    };
+    // Deserialize an impossible choice to make serde list the possible ones.
+    let probe = |v: toml::Value| -> Option<String> {
+        let mut one = toml::Table::new();
+        one.insert(k.to_string(), v);
+        let msg = T::deserialize(toml::Value::Table(one))
+            .err()?
+            .message()
+            .to_string();
+        let i = msg.find("expected")?;
+        Some(msg[i..].trim().to_string())
+    };
+    let choices = match &default {
+        toml::Value::String(_) => probe(toml::Value::String("?".into())),
+        toml::Value::Table(t) => t.iter().find_map(|(f, v)| {
+            v.is_str()
+                .then(|| {
+                    let mut tag = toml::Table::new();
+                    tag.insert(f.clone(), toml::Value::String("?".into()));
+                    probe(toml::Value::Table(tag)).map(|c| format!("`{f}` {c}"))
+                })
+                .flatten()
+        }),
+        _ => None,
+    };
+    let shown = cut(&default.to_string(), 120);
+    match choices {
+        Some(c) if !message.contains(c.trim_start_matches(|ch| ch != 'e')) => {
+            format!(" (expected {ty}; {c}; default `{k} = {shown}`)")
+        }
+        _ => format!(" (expected {ty}, e.g. the default `{k} = {shown}`)"),
+    }
+}
+
+fn section<T: for<'de> Deserialize<'de> + Default + Serialize>(
     table: &mut toml::Table,
     name: &str,
 ) -> Result<T> {
     match table.remove(name) {
         None => Ok(T::default()),
-        Some(v @ toml::Value::Table(_)) => {
-            T::deserialize(v).map_err(|e| anyhow!("[{name}]: {}", e.message().trim()))
-        }
+        Some(toml::Value::Table(t)) => T::deserialize(toml::Value::Table(t.clone())).map_err(|e| {
+            // Name the key: the first one that fails on its own (every key has a default).
+            let key = t.iter().find_map(|(k, v)| {
+                let mut one = toml::Table::new();
+                one.insert(k.clone(), v.clone());
+                T::deserialize(toml::Value::Table(one))
+                    .is_err()
+                    .then_some(k)
+            });
+            match key {
+                Some(k) => anyhow!(
+                    "`{name}.{k}`: {}{}",
+                    cut(e.message().trim(), 300),
+                    expected::<T>(k, e.message())
+                ),
+                None => anyhow!("[{name}]: {}", cut(e.message().trim(), 300)),
+            }
+        }),
         Some(_) => bail!("`{name}` must be a table [{name}]"),
     }
 }
@@ -207,8 +296,11 @@ impl RunConfig {
     /// Parse TOML `text` (named `origin` in errors) with `--set` overrides; relative paths
     /// resolve against `base_dir`. The result is validated.
     pub fn parse(text: &str, origin: &str, sets: &[String], base_dir: &Path) -> Result<RunConfig> {
-        let mut table: toml::Table =
-            toml::from_str(text).with_context(|| format!("{origin}: invalid TOML"))?;
+        let mut table: toml::Table = toml::from_str(text).map_err(|e| {
+            // toml echoes the offending line: cut long ones.
+            let msg: Vec<String> = e.to_string().lines().map(|l| cut(l, 200)).collect();
+            anyhow!("{origin}: invalid TOML: {}", msg.join("\n"))
+        })?;
         for s in sets {
             apply_set(&mut table, s)?;
         }
@@ -245,10 +337,27 @@ impl RunConfig {
         Ok(cfg)
     }
 
-    /// Read a config file (see [`RunConfig::parse`]).
+    /// Read a config file (see [`RunConfig::parse`]). A file without a single key (empty, only
+    /// comments or empty tables) is an error: it would silently mean the cluster-sized defaults.
     pub fn load(path: &Path, sets: &[String]) -> Result<RunConfig> {
         let text = std::fs::read_to_string(path)
             .with_context(|| format!("{}: cannot read config file", path.display()))?;
+        if let Ok(table) = toml::from_str::<toml::Table>(&text) {
+            fn keys(t: &toml::Table) -> usize {
+                t.values()
+                    .map(|v| match v {
+                        toml::Value::Table(t) => keys(t),
+                        _ => 1,
+                    })
+                    .sum()
+            }
+            if keys(&table) == 0 {
+                bail!(
+                    "{}: the configuration file sets no key (it is empty, or only comments and empty tables); every default would be the paper's 3D run of 1000 groups x 1000 generations. Give the settings you mean, or leave out --config for the built-in configs/quick.toml",
+                    path.display()
+                );
+            }
+        }
         let base = path.parent().unwrap_or(Path::new("."));
         RunConfig::parse(&text, &path.display().to_string(), sets, base)
     }
@@ -301,7 +410,10 @@ impl RunConfig {
                 if names.is_empty() {
                     bail!("invalid configuration: `problem.evolve` must name at least one network");
                 }
-                for n in names {
+                for (i, n) in names.iter().enumerate() {
+                    if names[..i].contains(n) {
+                        bail!("invalid configuration: `problem.evolve`: `{n}` is given twice");
+                    }
                     if network_position(n, OSCILLATORS).is_none() {
                         bail!(
                             "invalid configuration: `problem.evolve`: `{n}` is not a network name (f0, f2, ... f{})",
@@ -367,7 +479,7 @@ mod tests {
         assert!(err("", &["gp.max_depth=0"]).contains("gp.max_depth"));
         assert!(err("[walk]\nsecondz = 3\n", &[]).contains("secondz"));
         assert!(err("[extra]\n", &[]).contains("extra"));
-        assert!(err("[gp]\npopulation_size = \"x\"\n", &[]).contains("[gp]"));
+        assert!(err("[gp]\npopulation_size = \"x\"\n", &[]).contains("`gp.population_size`"));
         assert!(err("[problem]\nevolve = [\"f0\"]\n", &[]).contains("fixed_from"));
         assert!(err("[problem]\nerc_range = [1.0, -1.0]\n", &[]).contains("erc_range"));
     }

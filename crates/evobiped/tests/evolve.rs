@@ -499,7 +499,12 @@ fn one_network_evolves_the_others_come_from_the_controller_file() {
 fn smoke_run_is_pinned() {
     let dir = scratch("evolve-pinned");
     let out = dir.join("run");
-    ok(&evolve(&["--config", &smoke(), "--out", out.to_str().unwrap()]));
+    ok(&evolve(&[
+        "--config",
+        &smoke(),
+        "--out",
+        out.to_str().unwrap(),
+    ]));
     let pinned = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/pinned/smoke");
     for f in ["stats.jsonl", "best.ctl"] {
         let got = read(&out.join(f));

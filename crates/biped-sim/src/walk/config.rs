@@ -185,14 +185,40 @@ fn err(field: impl Into<String>, problem: impl Into<String>) -> Result<(), Confi
     })
 }
 
+/// Longest walk [`WalkConfig::validate`] accepts, simulated seconds (an hour; the paper's
+/// walks last 20 s).
+pub const MAX_SECONDS: f64 = 3600.0;
+/// Smallest time step [`WalkConfig::validate`] accepts, s.
+pub const MIN_DT: f64 = 1e-6;
+/// Largest time step [`WalkConfig::validate`] accepts, s.
+pub const MAX_DT: f64 = 0.01;
+/// Most simulation steps of one walk (`seconds / dt`) [`WalkConfig::validate`] accepts.
+pub const MAX_WALK_STEPS: f64 = 1e8;
+
 impl WalkConfig {
     /// Checks the settings; the error names the field.
     pub fn validate(&self) -> Result<(), ConfigError> {
-        if !(self.seconds.is_finite() && self.seconds > 0.0) {
-            return err("seconds", format!("must be positive, got {}", self.seconds));
+        if !(self.seconds.is_finite() && self.seconds > 0.0 && self.seconds <= MAX_SECONDS) {
+            return err(
+                "seconds",
+                format!("must be in (0, {MAX_SECONDS}] s, got {}", self.seconds),
+            );
         }
-        if !(self.dt.is_finite() && self.dt > 0.0 && self.dt <= 0.01) {
-            return err("dt", format!("must be in (0, 0.01] s, got {}", self.dt));
+        if !(self.dt.is_finite() && (MIN_DT..=MAX_DT).contains(&self.dt)) {
+            return err(
+                "dt",
+                format!("must be in [{MIN_DT}, {MAX_DT}] s, got {}", self.dt),
+            );
+        }
+        let steps = self.seconds / self.dt;
+        if steps > MAX_WALK_STEPS {
+            return err(
+                "seconds / dt",
+                format!(
+                    "a walk of {} s at dt {} s is {steps:.3e} steps, at most {MAX_WALK_STEPS:e} (shorten seconds or raise dt)",
+                    self.seconds, self.dt
+                ),
+            );
         }
         self.objective.validate()?;
         let f = &self.fitness;

@@ -91,7 +91,10 @@ pub use crate::model::BodyModel;
 pub use crate::muscle::Musculature;
 pub use crate::neural::NeuralModel;
 use crate::oscillators::{LAYOUT, NUM_OSCILLATORS};
-pub use config::{Assist, ConfigError, FallRules, FitnessWeights, StepRules, WalkConfig};
+pub use config::{
+    Assist, ConfigError, FallRules, FitnessWeights, StepRules, WalkConfig, MAX_DT, MAX_SECONDS,
+    MAX_WALK_STEPS, MIN_DT,
+};
 pub use data::WalkData;
 pub use gait::{HeelStrike, StepCounter};
 pub use record::{Frame, Recorder};

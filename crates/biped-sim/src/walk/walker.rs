@@ -84,6 +84,9 @@ pub enum WalkerError {
     /// The fall rules or the step counter need a segment the body lacks.
     #[error("{0}")]
     Segment(MissingSegment),
+    /// A foot without contact points: the walker would sink through the ground.
+    #[error("the foot `{0}` has no contact points: the walker would sink through the ground")]
+    FootWithoutContacts(String),
 }
 
 /// A complete walker: body, muscles, nervous system, start posture, and the lookup tables built
@@ -188,6 +191,13 @@ impl Walker {
         };
         let trunk = segment("upper_torso")?;
         let feet = [segment("foot_r")?, segment("foot_l")?];
+        for &f in &feet {
+            if !body.contact_points.iter().any(|c| c.segment == f) {
+                return Err(WalkerError::FootWithoutContacts(
+                    body.segments[f].name.clone(),
+                ));
+            }
+        }
         Ok(Walker {
             body,
             muscles,
