@@ -59,7 +59,7 @@ fn check_mpi_equals_local(name: &str, cfg: &str, sets: &[&str]) {
     let dir = scratch(name);
     let cfg = cfg.to_string();
     let local = dir.join("local");
-    evolve_local(&cfg, &local, &sets);
+    evolve_local(&cfg, &local, sets);
     let check = |run: &Path| {
         assert_eq!(
             read(&run.join("stats.jsonl")),
