@@ -259,7 +259,7 @@ pub fn tune(
         frozen,
         seed,
         generation,
-        horizon,
+        ..
     } = *ctx;
     let limits = &limits;
     let mut report = TuningReport::default();
@@ -297,23 +297,7 @@ pub fn tune(
                 owner.push(k);
             }
         }
-        let out = run_batch(
-            evaluator,
-            seed,
-            generation,
-            horizon,
-            &searches,
-            &owner,
-            &groups,
-            &mut report,
-        )?;
-        for ((g, e), &k) in groups.into_iter().zip(out).zip(&owner) {
-            let s = &mut searches[k];
-            if rank_key(e.fitness) > s.best_key {
-                s.best_key = rank_key(e.fitness);
-                s.best = Some((g, e));
-            }
-        }
+        evaluate_candidates(ctx, evaluator, &mut searches, &owner, groups, &mut report)?;
         for s in &mut searches {
             if let Some((g, _)) = &s.best {
                 s.start = g.clone();
@@ -353,24 +337,11 @@ pub fn tune(
         if groups.is_empty() {
             break;
         }
-        let out = run_batch(
-            evaluator,
-            seed,
-            generation,
-            horizon,
-            &searches,
-            &owner,
-            &groups,
-            &mut report,
-        )?;
+        let fitness =
+            evaluate_candidates(ctx, evaluator, &mut searches, &owner, groups, &mut report)?;
         let mut fits: Vec<Vec<f64>> = vec![Vec::new(); searches.len()];
-        for ((g, e), &k) in groups.into_iter().zip(out).zip(&owner) {
-            fits[k].push(e.fitness);
-            let s = &mut searches[k];
-            if rank_key(e.fitness) > s.best_key {
-                s.best_key = rank_key(e.fitness);
-                s.best = Some((g, e));
-            }
+        for (f, &k) in fitness.into_iter().zip(&owner) {
+            fits[k].push(f);
         }
         for ((s, ys), fs) in searches.iter_mut().zip(&asked).zip(&fits) {
             if let Some(es) = &mut s.es {
@@ -451,26 +422,24 @@ fn scale_gains(group: &Group, frozen: &[bool], factor: f64) -> Group {
     g
 }
 
-/// Evaluate one batch of tuning candidates (`owner[j]` is the search candidate `j` belongs to).
-#[allow(clippy::too_many_arguments)]
-fn run_batch(
+/// Evaluate one batch of tuning candidates (`owner[j]` is the search candidate `j` belongs to),
+/// keep each search's best, and return every candidate's fitness in order.
+fn evaluate_candidates(
+    ctx: &Context<'_>,
     evaluator: &mut dyn Evaluator,
-    seed: u64,
-    generation: u64,
-    horizon: Option<f64>,
-    searches: &[Search],
+    searches: &mut [Search],
     owner: &[usize],
-    groups: &[Group],
+    groups: Vec<Group>,
     report: &mut TuningReport,
-) -> Result<Vec<Evaluation>, EvalError> {
+) -> Result<Vec<f64>, EvalError> {
     let refs: Vec<&Group> = groups.iter().collect();
     let indices: Vec<usize> = owner.iter().map(|&k| searches[k].index).collect();
     let batch = Batch {
-        seed,
-        generation,
+        seed: ctx.seed,
+        generation: ctx.generation,
         indices: &indices,
         groups: &refs,
-        horizon,
+        horizon: ctx.horizon,
     };
     let out = evaluator.evaluate(&batch)?;
     if out.len() != groups.len() {
@@ -482,7 +451,15 @@ fn run_batch(
     }
     report.evaluated += out.len();
     report.nonfinite += out.iter().filter(|e| !e.fitness.is_finite()).count();
-    Ok(out)
+    let fitness = out.iter().map(|e| e.fitness).collect();
+    for ((g, e), &k) in groups.into_iter().zip(out).zip(owner) {
+        let s = &mut searches[k];
+        if rank_key(e.fitness) > s.best_key {
+            s.best_key = rank_key(e.fitness);
+            s.best = Some((g, e));
+        }
+    }
+    Ok(fitness)
 }
 
 #[cfg(test)]

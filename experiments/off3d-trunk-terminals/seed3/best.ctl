@@ -1,14 +1,14 @@
 # evobiped controller v1
 # body: 3d
-# best of evobiped evolve: seed 3, generation 6, fitness 761.7852898990707, steps 7, distance 4.746112688129232 m
+# best of evobiped evolve: seed 3, generation 11, fitness 901.0994539743145, steps 8, distance 5.350652327989984 m
 # run hash 2b343cf299a84d63
-# scored over the run's horizon then, 4 s ([walk] seconds below); `evobiped simulate --seconds 20` walks the full time
+# scored over the run's horizon then, 8 s ([walk] seconds below); `evobiped simulate --seconds 20` walks the full time
 #
 # Networks: fN = lil-gp s-expression (exact); the comment above each is its simplified
 # infix formula, for reading only.
 
-# f0 = 4*((-0.5*(r2z*n12)*(r2z*n12) - r11z)*(r13z - r16z))
-f0 = (* 4.0 (* (- (* (+ (* -0.5 (* r2z n12)) 0.0) (* r2z n12)) r11z) (- r13z r16z)))
+# f0 = 4*(((-0.5*(r2z*n12) + dgz*r8z)*(r2z*n12) - r11z)*(r16z*r2z - r16z))
+f0 = (+ (* 4.0 (* (- (* (+ (* -0.5 (* r2z n12)) (* dgz r8z)) (* r2z n12)) r11z) (- (* r16z r2z) r16z))) 0.0)
 
 # f2 = (0.907461 - s_r)*(1.17249*(ay_r + 0.848381 + (-0.197018)*(dgx*cos(r1z) + dgy*sin(r1z)))) + s_r*(0.540968*(r1y - 2.05835) + (-0.221572)*dr1y) + (0.241865*(ay_r - ay_l) + s_r*s_l*(2.13884*H(ay_r - ay_l)))
 f2 = (+ (+ (* (- 0.9074614885174894 s_r) (* 1.1724917596737234 (+ (+ ay_r 0.8483806167737176) (* -0.19701825231504905 (+ (* dgx (cos r1z)) (* dgy (sin r1z))))))) (* s_r (+ (* 0.5409678776021104 (- r1y 2.0583455290183394)) (* -0.2215716270588617 dr1y)))) (+ (* 0.2418651093756447 (- ay_r ay_l)) (* (* s_r s_l) (* 2.1388355633103027 (H (- ay_r ay_l))))))
@@ -193,7 +193,7 @@ w = 2.0
 
 [walk]
 dt = 0.0005
-seconds = 4.0
+seconds = 8.0
 stop_after_steps = 8
 
 [walk.assist]
