@@ -18,6 +18,16 @@ fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
+/// The quick variant of an evolve command: one generation of 4 groups, 0.05 s walks.
+const TINY: [&str; 6] = [
+    "--set",
+    "gp.population_size=4",
+    "--set",
+    "gp.generations=1",
+    "--set",
+    "walk.seconds=0.05",
+];
+
 /// One tiny generation of `evobiped evolve` on every `configs/*.toml`: the waist-only config
 /// failed to start when its fixed networks used functions the GP does not breed (issue 12,
 /// item 1), so a config that does not start must fail here, not in a user's hands.
@@ -34,19 +44,19 @@ fn every_shipped_config_starts() {
     for cfg in names {
         let stem = cfg.file_stem().unwrap().to_string_lossy().into_owned();
         let out = dir.join(&stem);
-        let o = evobiped(&[
-            "evolve",
-            "--config",
-            cfg.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-            "--set",
-            "gp.population_size=4",
-            "--set",
-            "gp.generations=1",
-            "--set",
-            "walk.seconds=0.05",
-        ]);
+        let o = evobiped(
+            &[
+                &[
+                    "evolve",
+                    "--config",
+                    cfg.to_str().unwrap(),
+                    "--out",
+                    out.to_str().unwrap(),
+                ][..],
+                &TINY,
+            ]
+            .concat(),
+        );
         assert!(
             o.status.success(),
             "{stem}: {}",
@@ -79,14 +89,6 @@ fn readme_commands_run() {
         ok(&o);
         o
     };
-    let tiny = [
-        "--set",
-        "gp.population_size=4",
-        "--set",
-        "gp.generations=1",
-        "--set",
-        "walk.seconds=0.05",
-    ];
     let waist = d("waist3");
     run(&[
         &[
@@ -98,7 +100,7 @@ fn readme_commands_run() {
             "--out",
             &waist,
         ][..],
-        &tiny,
+        &TINY,
     ]
     .concat());
     run(&[
@@ -109,7 +111,7 @@ fn readme_commands_run() {
             "--out",
             &d("paper"),
         ][..],
-        &tiny,
+        &TINY,
     ]
     .concat());
     // --resume continues (here: nothing left to do, the generation limit is reached).
