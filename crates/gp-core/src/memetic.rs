@@ -168,7 +168,7 @@ fn affine(group: &Group, frozen: &[bool], limits: &Limits) -> Group {
         if frozen[k] || is_affine(t) {
             continue;
         }
-        if t.depth() + 2 > limits.max_depth || limits.max_nodes.is_some_and(|m| t.len() + 4 > m) {
+        if !wrappable(t, limits) {
             continue;
         }
         let mut kinds = vec![
@@ -181,6 +181,24 @@ fn affine(group: &Group, frozen: &[bool], limits: &Limits) -> Group {
         *t = Tree::from_prefix(&kinds).expect("a wrapped valid tree is valid");
     }
     g
+}
+
+/// Whether wrapping `t` as `(+ (* a T) b)` stays within the limits (two levels, four nodes more).
+fn wrappable(t: &Tree, limits: &Limits) -> bool {
+    t.depth() + 2 <= limits.max_depth && !limits.max_nodes.is_some_and(|m| t.len() + 4 > m)
+}
+
+/// Whether `group` has something to tune: a finite constant in an evolved tree, or (with
+/// `affine`) an evolved tree that [`affine`] can wrap. The same as `slots` of the start group
+/// being non-empty, without building it.
+fn tunable(group: &Group, frozen: &[bool], limits: &Limits, affine: bool) -> bool {
+    group.trees.iter().enumerate().any(|(k, t)| {
+        !frozen[k]
+            && ((affine && !is_affine(t) && wrappable(t, limits))
+                || t.nodes()
+                    .iter()
+                    .any(|n| matches!(n.kind, NodeKind::Const(c) if c.is_finite())))
+    })
 }
 
 /// The constants of `group` outside the frozen positions, at most `max` (0 = all).
@@ -371,6 +389,7 @@ fn choose(
     generation: u64,
 ) -> Vec<(usize, Group, bool)> {
     let fitness: Vec<f64> = evaluations.iter().map(|e| e.fitness).collect();
+    // Only the chosen groups are wrapped (copied); the rest are only looked at.
     let start = |i: usize| {
         if config.affine {
             affine(&population[i], frozen, limits)
@@ -386,14 +405,13 @@ fn choose(
         if !rank_key(fitness[i]).is_finite() || !seen.insert(group_hash(&population[i])) {
             continue;
         }
-        let g = start(i);
-        if slots(&g, frozen, 1).is_empty() {
+        if !tunable(&population[i], frozen, limits, config.affine) {
             continue;
         }
         if out.len() < config.groups {
-            out.push((i, g, true));
+            out.push((i, start(i), true));
         } else {
-            rest.push((i, g));
+            rest.push(i);
         }
     }
     let mut rng = stream(seed, generation, 0, MEMETIC.at(1));
@@ -403,8 +421,8 @@ fn choose(
     };
     for _ in 0..explore.min(rest.len()) {
         let k = rng.random_range(0..rest.len());
-        let (i, g) = rest.swap_remove(k);
-        out.push((i, g, false));
+        let i = rest.swap_remove(k);
+        out.push((i, start(i), false));
     }
     out
 }
