@@ -213,6 +213,17 @@ fn a_read_only_output_is_refused_not_replaced() {
 }
 
 /// Run `evobiped args`, killing it after `secs` seconds (a hang is a failure, not a stuck test).
+/// `evobiped simulate --body planar --controller ctl`, which must fail; its standard error.
+fn simulate_planar_fails(ctl: &str) -> String {
+    fails(&evobiped(&[
+        "simulate",
+        "--body",
+        "planar",
+        "--controller",
+        ctl,
+    ]))
+}
+
 fn within(secs: u64, args: &[&str]) -> std::process::Output {
     use std::process::{Command, Stdio};
     let mut child = Command::new(common::EVOBIPED)
@@ -589,13 +600,7 @@ fn duplicate_networks_leading_zeros_and_multi_line_sets_are_rejected() {
     // `f00 =` is no name for f0.
     let text = read(&reference).replacen("\nf0 =", "\nf00 =", 1);
     let ctl = write(&dir, "f00.ctl", &text);
-    let err = fails(&evobiped(&[
-        "simulate",
-        "--body",
-        "planar",
-        "--controller",
-        &ctl,
-    ]));
+    let err = simulate_planar_fails(&ctl);
     assert!(
         err.contains("f00") && err.contains("leading zeros"),
         "{err}"
@@ -619,13 +624,7 @@ fn controller_files_networks_after_the_tail_bom_and_cr_line_ends() {
     ) + f4
         + "\n";
     let ctl = write(&dir, "moved.ctl", &moved);
-    let err = fails(&evobiped(&[
-        "simulate",
-        "--body",
-        "planar",
-        "--controller",
-        &ctl,
-    ]));
+    let err = simulate_planar_fails(&ctl);
     assert!(
         err.contains("moved.ctl:") && err.contains("networks must come before"),
         "{err}"
@@ -685,13 +684,7 @@ fn type_errors_say_what_is_expected_and_point_at_the_line() {
     let reference = read(&common::configs().join("reference.ctl"));
     let ctl = reference_with_walk(&dir, "dt.ctl", "seconds = 5.0\ndt = 0.5");
     let line = reference.lines().count() + 2;
-    let err = fails(&evobiped(&[
-        "simulate",
-        "--body",
-        "planar",
-        "--controller",
-        &ctl,
-    ]));
+    let err = simulate_planar_fails(&ctl);
     assert!(
         err.contains(&format!("dt.ctl:{line}:")) && err.contains("dt"),
         "{err}"
