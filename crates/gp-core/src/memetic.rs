@@ -185,7 +185,7 @@ fn affine(group: &Group, frozen: &[bool], limits: &Limits) -> Group {
 
 /// Whether wrapping `t` as `(+ (* a T) b)` stays within the limits (two levels, four nodes more).
 fn wrappable(t: &Tree, limits: &Limits) -> bool {
-    t.depth() + 2 <= limits.max_depth && !limits.max_nodes.is_some_and(|m| t.len() + 4 > m)
+    t.depth() + 2 <= limits.max_depth && limits.max_nodes.is_none_or(|m| t.len() + 4 <= m)
 }
 
 /// Whether `group` has something to tune: a finite constant in an evolved tree, or (with
