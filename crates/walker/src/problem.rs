@@ -165,17 +165,23 @@ impl WalkProblem {
     /// is shorter than the configured one (the engine's growing horizon, [`gp_core::Batch`]).
     /// A diverged walk gets NaN fitness (see [`WalkProblem::with_diverged_last`]).
     pub fn evaluate_at(&self, group: &Group, horizon: Option<f64>) -> Evaluation {
-        let r = match horizon {
+        let cut;
+        let cfg = match horizon {
             Some(h) if h < self.cfg.seconds => {
-                let cfg = WalkConfig {
+                cut = WalkConfig {
                     seconds: h,
                     ..self.cfg.clone()
                 };
-                let mut fb = TapeFeedback::new(&group.trees);
-                simulate(&self.walker, &cfg, &mut fb, None)
+                &cut
             }
-            _ => self.simulate_group(group, None),
+            _ => &self.cfg,
         };
+        let r = simulate(
+            &self.walker,
+            cfg,
+            &mut TapeFeedback::new(&group.trees),
+            None,
+        );
         let success = self.cfg.stop_after_steps > 0 && r.steps >= self.cfg.stop_after_steps;
         let fitness = ranked_fitness(&r, self.diverged_last);
         let mut e = Evaluation::new(fitness).with_success(success);
