@@ -138,6 +138,34 @@ impl PassiveParams {
     };
 }
 
+/// Where the gimbal guard of a three-hinge joint's middle DOF begins, |q| in rad (69 deg, 0.37
+/// rad short of the singular pi/2). Three successive orthogonal hinges (Euler angles, as
+/// MuJoCo's chain of hinge joints) cannot represent a rotation whose middle angle is +-pi/2
+/// with three independent axes: there the first and the third axis coincide, the joint's
+/// mass matrix is singular, and a walk that swings a limb through that posture diverges
+/// (the shoulders' abduction range reaches -2.8 rad; random controllers fling the arms
+/// there). The guard is a stop beyond this angle that is exactly zero inside it, so every
+/// posture a walker reaches before it is simulated unchanged. In the paper's body it guards
+/// shoulder abduction (beyond 69 deg, which a walking arm never reaches: the shoulder
+/// elevates further only with the scapula, which this model lacks), hip abduction and waist
+/// lateral bend (both far inside their own soft range limits).
+pub const GIMBAL_GUARD_ANGLE: f64 = 1.2;
+
+/// The index (0..3) of the middle hinge of `dofs` when they are a joint of exactly three
+/// mutually orthogonal hinges (singular at a middle angle of +-pi/2).
+fn gimbal_middle(dofs: &[Dof]) -> Option<usize> {
+    let orthogonal = |a: &Vector3<f64>, b: &Vector3<f64>| a.dot(b).abs() < 1e-9;
+    match dofs {
+        [a, b, c] if dofs.iter().all(|d| d.kind == DofKind::Hinge) => {
+            (orthogonal(&a.axis, &b.axis)
+                && orthogonal(&b.axis, &c.axis)
+                && orthogonal(&a.axis, &c.axis))
+            .then_some(1)
+        }
+        _ => None,
+    }
+}
+
 /// One joint degree of freedom.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Dof {
@@ -153,6 +181,10 @@ pub struct Dof {
     pub range: [f64; 2],
     /// Passive moment parameters.
     pub passive: PassiveParams,
+    /// Gimbal guard angle, rad (derived, see [`GIMBAL_GUARD_ANGLE`]): set on the middle hinge
+    /// of a joint of three mutually orthogonal hinges, whose chain loses a DOF at a middle angle
+    /// of +-pi/2 (gimbal lock); `passive` adds a stop beyond it ([`crate::passive::guard_moment`]).
+    pub guard: Option<f64>,
     /// Index of the segment this DOF moves.
     pub segment: usize,
     /// Index of the DOF this one is attached to (the previous DOF of the same segment, or the
@@ -418,7 +450,11 @@ impl BodyModel {
                 let dofs = self.dofs[s.dofs.clone()]
                     .iter()
                     .filter(|d| d.axis.y.abs() > 1.0 - 1e-9)
-                    .cloned()
+                    // One hinge left of a three-hinge joint: no gimbal to guard.
+                    .map(|d| Dof {
+                        guard: None,
+                        ..d.clone()
+                    })
                     .collect();
                 (s.clone(), dofs)
             })
@@ -434,6 +470,7 @@ impl BodyModel {
                 axis,
                 range: inf,
                 passive: PassiveParams::NONE,
+                guard: None,
                 segment: 0,
                 parent: None,
             };
@@ -795,9 +832,13 @@ fn build(raw: RawFile, origin: &str) -> Result<BodyModel, ModelError> {
                 axis: axis / n,
                 range: rd.range,
                 passive,
+                guard: None,
                 segment: i,
                 parent: None,
             });
+        }
+        if let Some(mid) = gimbal_middle(&dofs[start..]) {
+            dofs[start + mid].guard = Some(GIMBAL_GUARD_ANGLE);
         }
         for (k, cp) in rs.contacts.iter().enumerate() {
             if !cp.iter().all(|x| x.is_finite()) {

@@ -7,14 +7,24 @@ use crate::model::{BodyModel, RootKind};
 use crate::timers::StageTimers;
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 
-/// Time integration scheme.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// Time integration scheme (in files: `"euler"`, `"rk4"`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 pub enum Integrator {
     /// Semi-implicit (symplectic) Euler: `v += dt a(q, v); q += dt v`. First order, one force
     /// evaluation per step. The default.
+    #[default]
+    #[serde(rename = "euler")]
     SemiImplicitEuler,
     /// Classical fourth-order Runge-Kutta, four force evaluations per step.
+    #[serde(rename = "rk4")]
     Rk4,
+}
+
+impl Integrator {
+    /// Whether this is the default (semi-implicit Euler).
+    pub fn is_default(&self) -> bool {
+        *self == Integrator::default()
+    }
 }
 
 /// Run-time options of a simulation (not part of the body description).

@@ -7,6 +7,7 @@
 //! - `tune`: CMA-ES over the constants of a fixed-structure controller.
 //! - `model`: check a body model and export it as MuJoCo MJCF.
 //! - `forward`: generalized accelerations for one state, in MuJoCo's conventions, as JSON.
+//! - `stability`: walk N random generation-0 groups, count the diverged walks.
 //! - `bench`: microseconds per simulation step of the full body, against a baseline.
 //!
 //! Every error is printed as one `error: ...` line chain naming the file and the problem, and
@@ -16,6 +17,7 @@ mod cli;
 // The library's module, so `crate::fsutil` names the same code in the binary and the library.
 use evobiped::fsutil;
 mod simulate;
+mod stability;
 mod tune;
 
 use clap::Parser;

@@ -102,6 +102,10 @@ pub struct WalkConfig {
     pub steps: StepRules,
     /// Time step of body, neurons and muscles, s. Default 0.0005 (the paper's).
     pub dt: f64,
+    /// The body's integrator (`"euler"`, the default, or `"rk4"`; neurons and muscles always
+    /// step with Euler at `dt`). Written to files only when not the default.
+    #[serde(skip_serializing_if = "crate::state::Integrator::is_default")]
+    pub integrator: crate::state::Integrator,
     /// A balance aid for tuning curricula; off (all zero) by default. A walk with it on is not
     /// an unaided walk.
     pub assist: Assist,
@@ -162,6 +166,7 @@ impl Default for WalkConfig {
             fall: FallRules::default(),
             steps: StepRules::default(),
             dt: 0.0005,
+            integrator: crate::state::Integrator::default(),
             assist: Assist::default(),
         }
     }

@@ -63,6 +63,7 @@ impl WalkData {
             body,
             SimConfig {
                 dt: cfg.dt,
+                integrator: cfg.integrator,
                 ..SimConfig::default()
             },
         );
