@@ -62,6 +62,13 @@ pub struct SimulateArgs {
     /// paper's termination criterion).
     #[arg(long, value_name = "N")]
     stop_after_steps: Option<u32>,
+    /// Time step, s (overrides the file's [walk] dt; default 0.0005): a gait must not depend
+    /// on the integrator's error, so try 0.00025.
+    #[arg(long, value_name = "S")]
+    dt: Option<f64>,
+    /// The body's integrator (overrides the file's [walk] integrator; default euler).
+    #[arg(long, value_enum)]
+    integrator: Option<IntegratorArg>,
     /// Print the measures as one JSON object.
     #[arg(long)]
     json: bool,
@@ -78,6 +85,15 @@ pub struct SimulateArgs {
     /// use every second, third, ... pose).
     #[arg(long, value_name = "S", default_value_t = 0.25)]
     svg_interval: f64,
+}
+
+/// `--integrator` values.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+enum IntegratorArg {
+    /// Semi-implicit Euler (the default).
+    Euler,
+    /// Classical fourth-order Runge-Kutta.
+    Rk4,
 }
 
 /// Both recorders behind the simulator's single recorder slot.
@@ -146,8 +162,18 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
     if let Some(n) = args.stop_after_steps {
         cfg.stop_after_steps = n;
     }
-    cfg.validate()
-        .map_err(|e| anyhow::anyhow!("walk settings (--seconds or the file's [walk]): {e}"))?;
+    if let Some(dt) = args.dt {
+        cfg.dt = dt;
+    }
+    if let Some(i) = args.integrator {
+        cfg.integrator = match i {
+            IntegratorArg::Euler => biped_sim::Integrator::SemiImplicitEuler,
+            IntegratorArg::Rk4 => biped_sim::Integrator::Rk4,
+        };
+    }
+    cfg.validate().map_err(|e| {
+        anyhow::anyhow!("walk settings (--seconds, --dt or the file's [walk]): {e}")
+    })?;
 
     let mut rec = Both {
         csv: args
