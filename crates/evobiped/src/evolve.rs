@@ -69,6 +69,8 @@ pub struct Session {
     /// Text of the controller file the fixed networks and walker parameters come from
     /// (`problem.fixed_from`; on resume the run folder's copy `fixed.ctl`).
     pub fixed_ctl: Option<String>,
+    /// That controller, parsed once when the run is prepared ([`parse_fixed`]).
+    pub fixed: Option<walker::Controller>,
     /// The run's tag ([`Depends::tag`]), stored in every checkpoint it writes.
     pub run_tag: u64,
 }
@@ -104,12 +106,13 @@ fn read_fixed_text(cfg: &RunConfig, builtin: bool) -> Result<Option<String>> {
     })
 }
 
-/// Parse the fixed controller's text against `walker`'s sensors.
-fn parse_fixed(
-    cfg: &RunConfig,
-    text: &str,
-    walker: &biped_sim::walk::Walker,
-) -> Result<walker::ctl::Controller> {
+/// Parse the fixed controller's text against the sensors of the run's walker, once per run
+/// (or per MPI worker).
+pub fn parse_fixed(cfg: &RunConfig, text: Option<&str>) -> Result<Option<walker::Controller>> {
+    let Some(text) = text else {
+        return Ok(None);
+    };
+    let walker = biped_sim::walk::Walker::builtin(cfg.problem.body);
     let origin = cfg
         .problem
         .fixed_from
@@ -122,6 +125,7 @@ fn parse_fixed(
         walker.sensor_names(),
         walker.num_oscillators(),
     )
+    .map(Some)
     .with_context(|| format!("`problem.fixed_from` = {origin}"))
 }
 
@@ -129,16 +133,14 @@ fn parse_fixed(
 /// fixed controller, its parameter tail (`[neural]`, `[muscles]`, `[initial]`) configures the
 /// walker, since the fixed networks were designed for those oscillators; its `[walk]` table is
 /// ignored (the run's `[walk]` defines the experiment).
-pub fn build_problem(cfg: &RunConfig, fixed_ctl: Option<&str>) -> Result<WalkProblem> {
-    let mut walker = biped_sim::walk::Walker::builtin(cfg.problem.body);
-    if let Some(text) = fixed_ctl {
-        let ctl = parse_fixed(cfg, text, &walker)?;
-        if let Some(params) = &ctl.params {
-            let mut ignored = cfg.walk.clone();
-            walker = walker::params::apply_params(params, &ctl.origin, &walker, &mut ignored)
-                .with_context(|| "`problem.fixed_from`: its parameter tail".to_string())?;
-        }
-    }
+pub fn build_problem(cfg: &RunConfig, fixed: Option<&walker::Controller>) -> Result<WalkProblem> {
+    let base = biped_sim::walk::Walker::builtin(cfg.problem.body);
+    let over = walker::Overrides {
+        walk: Some(cfg.walk.clone()),
+        ..walker::Overrides::default()
+    };
+    let (walker, _) = walker::resolve(&base, fixed.and_then(|c| c.tail.as_ref()), &over)
+        .with_context(|| "`problem.fixed_from`: its parameter tail".to_string())?;
     let [lo, hi] = cfg.problem.erc_range;
     let mut prims = if cfg.problem.trunk_terminals {
         WalkProblem::with_trunk_terminals(&walker, (lo, hi))
@@ -192,10 +194,10 @@ pub fn guarded(evaluate: impl FnOnce() -> Evaluation) -> (Evaluation, Option<Str
 
 fn read_fixed(
     cfg: &RunConfig,
-    fixed_ctl: Option<&str>,
+    fixed: Option<&walker::Controller>,
     problem: &WalkProblem,
 ) -> Result<Vec<(usize, gp_core::Tree)>> {
-    let (Some(text), Some(names)) = (fixed_ctl, &cfg.problem.evolve) else {
+    let (Some(ctl), Some(names)) = (fixed, &cfg.problem.evolve) else {
         return Ok(Vec::new());
     };
     let prims = problem.primitive_sets();
@@ -215,11 +217,10 @@ fn read_fixed(
     // parse errors keep the controller file's own lines and columns. Its variables are the
     // walker's sensors in order, which are the GP's variables (checked by `WalkProblem::new`),
     // so the tree is used as parsed.
-    let ctl = parse_fixed(cfg, text, problem.walker())?;
     let mut out = Vec::new();
-    for (pos, tree) in ctl.networks.into_iter().enumerate() {
+    for (pos, tree) in ctl.networks.iter().enumerate() {
         if !evolved[pos] {
-            out.push((pos, tree));
+            out.push((pos, tree.clone()));
         }
     }
     Ok(out)
@@ -260,7 +261,8 @@ pub fn prepare(args: &EvolveArgs) -> Result<Session> {
                 })?)
             }
         };
-        let problem = build_problem(&config, fixed_ctl.as_deref())?;
+        let fixed = parse_fixed(&config, fixed_ctl.as_deref())?;
+        let problem = build_problem(&config, fixed.as_ref())?;
         let now = Depends::of(&text, fixed_ctl.as_deref(), problem.walker());
         for w in recorded.check_against(&now, &rd.path)? {
             tracing::warn!("{w}");
@@ -324,7 +326,7 @@ pub fn prepare(args: &EvolveArgs) -> Result<Session> {
                         );
                     }
                 }
-                fresh_engine(&config, fixed_ctl.as_deref(), &problem)?
+                fresh_engine(&config, fixed.as_ref(), &problem)?
             }
         };
         return Ok(Session {
@@ -334,6 +336,7 @@ pub fn prepare(args: &EvolveArgs) -> Result<Session> {
             problem: Arc::new(problem),
             resumed: true,
             fixed_ctl,
+            fixed,
             run_tag,
         });
     }
@@ -351,8 +354,9 @@ pub fn prepare(args: &EvolveArgs) -> Result<Session> {
         )?,
     };
     let fixed_ctl = read_fixed_text(&config, args.config.is_none())?;
-    let problem = build_problem(&config, fixed_ctl.as_deref())?;
-    let engine = fresh_engine(&config, fixed_ctl.as_deref(), &problem)?;
+    let fixed = parse_fixed(&config, fixed_ctl.as_deref())?;
+    let problem = build_problem(&config, fixed.as_ref())?;
+    let engine = fresh_engine(&config, fixed.as_ref(), &problem)?;
     let out = args
         .out
         .clone()
@@ -383,6 +387,7 @@ pub fn prepare(args: &EvolveArgs) -> Result<Session> {
         problem: Arc::new(problem),
         resumed: false,
         fixed_ctl,
+        fixed,
         run_tag: depends.tag(),
     })
 }
@@ -426,7 +431,7 @@ fn check_memory(config: &RunConfig, positions: usize) -> Result<()> {
 
 fn fresh_engine(
     config: &RunConfig,
-    fixed_ctl: Option<&str>,
+    fixed_ctl: Option<&walker::Controller>,
     problem: &WalkProblem,
 ) -> Result<Engine> {
     check_memory(config, problem.primitive_sets().len())?;
@@ -603,21 +608,10 @@ fn best_tail(session: &Session, horizon: Option<f64>) -> String {
     if let Some(h) = horizon {
         walk_cfg.seconds = h;
     }
-    let walk = walker::params::tail_toml(None, Some(&walk_cfg)).expect("walk settings serialize");
-    let fixed_tail = session.fixed_ctl.as_deref().and_then(|text| {
-        parse_fixed(&session.config, text, session.problem.walker())
-            .ok()
-            .and_then(|c| c.params)
-    });
-    let Some(fixed_tail) = fixed_tail else {
-        return walk;
-    };
-    // Both parsed when the run started, so they parse again.
-    let mut table: toml::Table = toml::from_str(&fixed_tail.text).expect("checked tail");
-    let walk: toml::Table = toml::from_str(&walk).expect("written tail");
-    table.remove("walk");
-    table.extend(walk);
-    toml::to_string(&table).expect("a TOML table serializes")
+    match session.fixed.as_ref().and_then(|c| c.tail.as_ref()) {
+        Some(tail) => tail.with_walk(&walk_cfg),
+        None => walker::params::tail_toml(None, Some(&walk_cfg)).expect("walk settings serialize"),
+    }
 }
 
 /// Progress display: a bar on a terminal, `tracing` lines otherwise.

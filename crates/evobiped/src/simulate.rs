@@ -135,17 +135,13 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
     }
     let (base, body_name, ctl) =
         load_walker_and_controller(&args.controller, args.model.as_deref(), args.body)?;
-    let mut cfg = WalkConfig::default();
-    let walker = match &ctl.params {
-        Some(p) => walker::apply_params(p, &ctl.origin, &base, &mut cfg)?,
-        None => base,
+    let over = walker::Overrides {
+        seconds: args.seconds,
+        stop_after_steps: args.stop_after_steps,
+        ..walker::Overrides::default()
     };
-    if let Some(s) = args.seconds {
-        cfg.seconds = s;
-    }
-    if let Some(n) = args.stop_after_steps {
-        cfg.stop_after_steps = n;
-    }
+    let (walker, params) = walker::resolve(&base, ctl.tail.as_ref(), &over)?;
+    let cfg = params.walk;
     cfg.validate()
         .map_err(|e| anyhow::anyhow!("walk settings (--seconds or the file's [walk]): {e}"))?;
 

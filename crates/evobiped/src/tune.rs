@@ -11,7 +11,7 @@
 use crate::fsutil::write_atomic;
 use crate::simulate::{load_walker_and_controller, WalkerBody};
 use anyhow::{bail, Context, Result};
-use biped_sim::{WalkConfig, Walker};
+use biped_sim::Walker;
 use clap::Args;
 use rayon::prelude::*;
 use std::io::Write;
@@ -180,11 +180,6 @@ pub fn run(args: TuneArgs) -> Result<()> {
     }
     let (base, body_name, ctl) =
         load_walker_and_controller(&args.controller, args.model.as_deref(), args.body)?;
-    // The tail is checked once here, so a bad file is an error and not a run of INVALIDs.
-    let mut check_cfg = WalkConfig::default();
-    if let Some(p) = &ctl.params {
-        walker::apply_params(p, &ctl.origin, &base, &mut check_cfg)?;
-    }
     let ties = args
         .tie
         .iter()
@@ -196,8 +191,37 @@ pub fn run(args: TuneArgs) -> Result<()> {
         })
         .collect::<Result<Vec<(usize, usize)>>>()
         .context("--tie: oscillator numbers")?;
+    let assist = match args.assist.as_slice() {
+        [] => biped_sim::walk::Assist::default(),
+        &[roll, roll_damping, yaw, yaw_damping] => biped_sim::walk::Assist {
+            roll,
+            roll_damping,
+            yaw,
+            yaw_damping,
+        },
+        other => bail!(
+            "--assist: expected four numbers ROLL,ROLL_DAMPING,YAW,YAW_DAMPING, got {}",
+            other.len()
+        ),
+    };
+    // The tuner decides the walk length and the balance aid, and walks without the step stop
+    // rule. The tail is resolved once here (a bad file is an error, not a run of INVALIDs);
+    // each candidate edits these typed parameters.
+    let over = walker::Overrides {
+        seconds: Some(args.seconds),
+        stop_after_steps: Some(0),
+        assist: Some(assist),
+        walk: None,
+    };
+    let (_, params) = walker::resolve(&base, ctl.tail.as_ref(), &over)?;
+    params
+        .walk
+        .validate()
+        .map_err(|e| anyhow::anyhow!("--assist or --seconds: {e}"))?;
+    let cfg = &params.walk;
     let space = TuneSpace::new(
         &ctl,
+        &params,
         &SpaceOptions {
             networks: args.networks.clone(),
             params: args.params.clone(),
@@ -212,7 +236,7 @@ pub fn run(args: TuneArgs) -> Result<()> {
         variants.extend(tune::Variant::parse(spec).map_err(|e| anyhow::anyhow!("--vary {e}"))?);
     }
     for v in &variants {
-        v.check(space.tail())
+        v.check(&space)
             .map_err(|e| anyhow::anyhow!("--vary: {}: {e}", ctl.origin))?;
     }
     if space.dim() == 0 {
@@ -230,25 +254,6 @@ pub fn run(args: TuneArgs) -> Result<()> {
         period_penalty: args.period_penalty,
         energy_penalty: args.energy_penalty,
     };
-    let cfg = WalkConfig {
-        seconds: args.seconds,
-        assist: match args.assist.as_slice() {
-            [] => biped_sim::walk::Assist::default(),
-            &[roll, roll_damping, yaw, yaw_damping] => biped_sim::walk::Assist {
-                roll,
-                roll_damping,
-                yaw,
-                yaw_damping,
-            },
-            other => bail!(
-                "--assist: expected four numbers ROLL,ROLL_DAMPING,YAW,YAW_DAMPING, got {}",
-                other.len()
-            ),
-        },
-        ..WalkConfig::default()
-    };
-    cfg.validate()
-        .map_err(|e| anyhow::anyhow!("--assist or --seconds: {e}"))?;
     let opts = CmaesOptions {
         seed: args.seed,
         population: args.population,
@@ -270,9 +275,9 @@ pub fn run(args: TuneArgs) -> Result<()> {
     };
     // The candidate's fitness, and its walk in the tuned body.
     let score = |c: &walker::tune::Candidate| -> (f64, Option<biped_sim::WalkResult>) {
-        let (own, walk) = tune::evaluate_robust(&base, &cfg, &objective, c, &variants);
+        let (own, walk) = tune::evaluate_robust(&base, &objective, c, &variants);
         let fitness = match &planar {
-            Some(p) => own.min(tune::evaluate(p, &cfg, &objective, c).0),
+            Some(p) => own.min(tune::evaluate(p, &objective, c).0),
             None => own,
         };
         (fitness, walk)
@@ -392,7 +397,8 @@ pub fn run(args: TuneArgs) -> Result<()> {
         header.push("changed numbers (structure file -> tuned):".into());
         header.extend(changed.iter().map(|c| format!("  {c}")));
     }
-    let text = walker::write_ctl(&best.networks, &ctl.prims, &header, best.tail.as_deref());
+    let tail = space.tail_text(&best);
+    let text = walker::write_ctl(&best.networks, &ctl.prims, &header, tail.as_deref());
     write_atomic(&args.out, text.as_bytes())?;
     eprintln!(
         "wrote {} (fitness {:.3}, start {:.3}; {} evaluations in {:.1} s)",

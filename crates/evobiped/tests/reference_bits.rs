@@ -4,9 +4,9 @@
 //! the body or the controller path that changes a result fails this test; a change that is
 //! meant to change results updates these numbers and says so in CHANGELOG.md.
 
-use biped_sim::{simulate, WalkConfig, WalkResult, Walker};
+use biped_sim::{simulate, WalkResult, Walker};
 use std::path::PathBuf;
-use walker::{apply_params, read_ctl, TapeFeedback};
+use walker::{read_ctl, resolve, Overrides, TapeFeedback};
 
 /// Walks the controller file `name` as `evobiped simulate` does without overrides.
 fn walk(name: &str, base: Walker) -> WalkResult {
@@ -15,12 +15,14 @@ fn walk(name: &str, base: Walker) -> WalkResult {
         .join(name);
     let ctl = read_ctl(&path, base.sensor_names(), base.num_oscillators())
         .unwrap_or_else(|e| panic!("{e}"));
-    let mut cfg = WalkConfig::default();
-    let walker = match &ctl.params {
-        Some(p) => apply_params(p, &ctl.origin, &base, &mut cfg).unwrap_or_else(|e| panic!("{e}")),
-        None => base,
-    };
-    simulate(&walker, &cfg, &mut TapeFeedback::new(&ctl.networks), None)
+    let (walker, params) =
+        resolve(&base, ctl.tail.as_ref(), &Overrides::default()).unwrap_or_else(|e| panic!("{e}"));
+    simulate(
+        &walker,
+        &params.walk,
+        &mut TapeFeedback::new(&ctl.networks),
+        None,
+    )
 }
 
 /// Checks `r` against the recorded distance and step count, bit for bit.

@@ -35,13 +35,14 @@
 //!   `[neural]` (fields of `biped_sim::walk::NeuralModel`) and `[walk]` (fields of
 //!   `biped_sim::walk::WalkConfig`); the keys given override the walker's and the run's values,
 //!   keys not given keep them (tables merge key by key, arrays are replaced whole). Unknown
-//!   tables and keys are errors. Applying the tail is [`crate::params`]' job; this module only
-//!   finds it.
+//!   tables and keys are errors, found when the file is parsed ([`crate::params::Tail`]);
+//!   applying the tail is [`crate::params::resolve`]'s job.
 //!
 //! Errors ([`CtlError`]) name the file, the line (and column, where there is one) and the
 //! reason. [`write_ctl`] followed by [`parse_ctl`] gives trees that are [`Tree::bit_eq`] to
 //! the written ones (constants round-trip bit for bit, NaN and infinities included).
 
+use crate::params::Tail;
 use gp_core::sexpr::{parse_with, to_sexpr, ParseErrorKind, ParseOptions};
 use gp_core::{Func, PrimitiveSet, Tree};
 use std::collections::BTreeMap;
@@ -59,41 +60,13 @@ pub struct Controller {
     pub networks: Vec<Tree>,
     /// The primitive set the networks were parsed with (the sensor names; every function).
     pub prims: PrimitiveSet,
-    /// The TOML parameter tail, if the file has one.
-    pub params: Option<ParamsText>,
+    /// The parameter tail, if the file has one: parsed and checked (tables, keys, types).
+    pub tail: Option<Tail>,
+    /// Byte range of network `k`'s expression in the parsed text (after a byte-order mark),
+    /// comments inside a multi-line expression included: what [`crate::ctl_edit`] edits.
+    pub spans: Vec<std::ops::Range<usize>>,
     /// Where the file came from (its path, or a name given by the caller), for messages.
     pub origin: String,
-}
-
-/// The TOML tail of a controller file, kept as text so that errors found when applying it can
-/// still name file lines.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct ParamsText {
-    /// The TOML source, from the first `[` line to the end of the file.
-    pub text: String,
-    /// 1-based file line of the tail's first line.
-    pub first_line: usize,
-}
-
-impl ParamsText {
-    /// The file line of a byte offset into [`ParamsText::text`].
-    pub fn file_line(&self, offset: usize) -> usize {
-        let offset = offset.min(self.text.len());
-        self.first_line + self.text[..offset].matches('\n').count()
-    }
-
-    /// The file line of the header `[name]` (or `[name.` sub-table) in the tail, if present.
-    pub fn section_line(&self, name: &str) -> Option<usize> {
-        let exact = format!("[{name}]");
-        let sub = format!("[{name}.");
-        self.text
-            .lines()
-            .position(|l| {
-                let t = l.trim_start();
-                t.starts_with(&exact) || t.starts_with(&sub)
-            })
-            .map(|i| self.first_line + i)
-    }
 }
 
 /// A controller file error: where, and why.
@@ -231,6 +204,7 @@ struct Piece {
 struct Pending {
     number: usize,
     line: usize,
+    span: std::ops::Range<usize>,
     text: String,
     pieces: Vec<Piece>,
     depth: i64,
@@ -262,13 +236,14 @@ pub fn parse_ctl(
     } else {
         src
     };
-    let mut found: BTreeMap<usize, (usize, Tree)> = BTreeMap::new();
+    let mut found: BTreeMap<usize, (usize, Tree, std::ops::Range<usize>)> = BTreeMap::new();
     let mut pending: Option<Pending> = None;
     let mut params = None;
     let mut last_line = 0;
     let mut saw_content = false;
 
-    let finish = |p: Pending, found: &mut BTreeMap<usize, (usize, Tree)>| -> Result<(), CtlError> {
+    type Found = BTreeMap<usize, (usize, Tree, std::ops::Range<usize>)>;
+    let finish = |p: Pending, found: &mut Found| -> Result<(), CtlError> {
         let tree = parse_with(&p.text, &prims, &ParseOptions::default()).map_err(|e| {
             // Map gp-core's line/column inside the collected text back to the file. Its line
             // counts the pieces; a position past the last piece (end of input) stays on it.
@@ -300,12 +275,15 @@ pub fn parse_ctl(
             };
             fail(piece.line, Some(piece.column0 + e.column), kind)
         })?;
-        found.insert(p.number / 2, (p.line, tree));
+        found.insert(p.number / 2, (p.line, tree, p.span));
         Ok(())
     };
 
+    let mut next_line_start = 0;
     for (i, raw) in src.split('\n').enumerate() {
         let line_no = i + 1;
+        let line_start = next_line_start;
+        next_line_start += raw.len() + 1;
         last_line = line_no;
         let raw = raw.strip_suffix('\r').unwrap_or(raw);
         // `#` starts a comment: sensor names and numbers never contain it.
@@ -324,6 +302,7 @@ pub fn parse_ctl(
                     column0: 0,
                 });
                 p.depth += paren_balance(code);
+                p.span.end = line_start + code.len();
                 if p.depth <= 0 {
                     finish(pending.take().expect("pending"), &mut found)?;
                 }
@@ -354,10 +333,7 @@ pub fn parse_ctl(
                     ));
                 }
             }
-            params = Some(ParamsText {
-                text: src[start.min(src.len())..].to_string(),
-                first_line: line_no,
-            });
+            params = Some((src[start.min(src.len())..].to_string(), line_no));
             break;
         }
         let Some((number, digits, expr_col)) = header else {
@@ -400,7 +376,7 @@ pub fn parse_ctl(
             ));
         }
         let number = number as usize;
-        if let Some((first_line, _)) = found.get(&(number / 2)) {
+        if let Some((first_line, _, _)) = found.get(&(number / 2)) {
             return Err(fail(
                 line_no,
                 None,
@@ -414,6 +390,7 @@ pub fn parse_ctl(
         let p = Pending {
             number,
             line: line_no,
+            span: line_start + code.len() - expr.len()..line_start + code.len(),
             depth: paren_balance(&expr),
             text: expr,
             pieces: vec![Piece {
@@ -444,13 +421,19 @@ pub fn parse_ctl(
         .map(|k| 2 * k)
         .collect();
     if !missing.is_empty() {
-        let line = params.as_ref().map_or(last_line, |p| p.first_line);
+        let line = params.as_ref().map_or(last_line, |p| p.1);
         return Err(fail(line, None, CtlErrorKind::MissingNetworks { missing }));
     }
+    let tail = match params {
+        Some((text, first_line)) => Some(Tail::parse(&text, origin, first_line)?),
+        None => None,
+    };
+    let (networks, spans) = found.into_values().map(|(_, t, r)| (t, r)).unzip();
     Ok(Controller {
-        networks: found.into_values().map(|(_, t)| t).collect(),
+        networks,
+        spans,
         prims,
-        params,
+        tail,
         origin: origin.to_string(),
     })
 }

@@ -19,6 +19,7 @@
 //! `Walker::sensor_names` are the variable names of every primitive set used here, in order.
 
 pub mod ctl;
+pub mod ctl_edit;
 pub mod feedback;
 pub mod params;
 pub mod problem;
@@ -28,6 +29,6 @@ pub mod tune;
 
 pub use ctl::{parse_ctl, read_ctl, write_ctl, Controller, CtlError, CtlErrorKind};
 pub use feedback::TapeFeedback;
-pub use params::{apply_params, tail_toml};
+pub use params::{resolve, tail_toml, Overrides, Params, Tail};
 pub use problem::{WalkProblem, WalkProblemError};
 pub use record::{CsvRecorder, SvgRecorder};

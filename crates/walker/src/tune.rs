@@ -21,8 +21,9 @@
 //! order (ties broken by index). So a run gives the same bits for a seed whatever the number of
 //! threads or the order in which the batch was evaluated (tested).
 
-use crate::ctl::{Controller, ParamsText};
-use biped_sim::{simulate, WalkConfig, WalkResult, Walker};
+use crate::ctl::Controller;
+use crate::params::{Params, Tail};
+use biped_sim::{simulate, WalkResult, Walker};
 pub use gp_core::cmaes::{run, Cmaes, CmaesOptions, GenerationLog, TuneOutcome};
 use gp_core::{Node, NodeKind, Tree};
 use serde::Serialize;
@@ -96,8 +97,8 @@ pub struct SpaceOptions {
 #[derive(Clone, Debug)]
 pub struct TuneSpace {
     networks: Vec<Tree>,
-    tail: Option<toml::Table>,
-    tail_text: Option<String>,
+    params: Params,
+    tail: Option<Tail>,
     /// The tuned numbers, in coding order.
     pub slots: Vec<Slot>,
     /// Their values in the structure file.
@@ -106,21 +107,26 @@ pub struct TuneSpace {
     pub scale: Vec<f64>,
 }
 
-/// A decoded candidate: networks and the tail text to apply.
+/// A decoded candidate: networks and typed parameters.
 #[derive(Clone, Debug)]
 pub struct Candidate {
     /// The networks with the candidate's constants.
     pub networks: Vec<Tree>,
-    /// The tail (TOML) with the candidate's parameters; the structure file's text verbatim when
-    /// no tail parameter is tuned.
-    pub tail: Option<String>,
+    /// The walk's parameters with the candidate's tuned numbers.
+    pub params: Params,
 }
 
 impl TuneSpace {
     /// The space of `ctl` ([`SpaceOptions`]): every `Const` leaf of the chosen networks (tied
     /// mirror networks through their first network), then the tail numbers named in
-    /// `params` (each must exist and be a number).
-    pub fn new(ctl: &Controller, opts: &SpaceOptions) -> Result<TuneSpace, String> {
+    /// `opts.params` (each one the file's tail writes, and a number [`Params::number_mut`]
+    /// names). `params` are the file's resolved parameters ([`crate::params::resolve`]), the
+    /// start of every candidate.
+    pub fn new(
+        ctl: &Controller,
+        params: &Params,
+        opts: &SpaceOptions,
+    ) -> Result<TuneSpace, String> {
         let min_scale = opts.min_scale;
         if !(min_scale.is_finite() && min_scale > 0.0) {
             return Err(format!("min_scale: must be positive, got {min_scale}"));
@@ -207,30 +213,19 @@ impl TuneSpace {
                 }
             }
         }
-        let tail: Option<toml::Table> = match &ctl.params {
-            Some(p) => Some(
-                toml::from_str(&p.text)
-                    .map_err(|e| format!("{}: parameter tail: {}", ctl.origin, e.message()))?,
-            ),
-            None => None,
-        };
         for p in &opts.params {
-            let table = tail
-                .as_ref()
-                .ok_or_else(|| format!("--params {p}: the controller file has no TOML tail"))?;
             let paths: Vec<String> = p.split('+').map(|s| s.trim().to_string()).collect();
-            let v = get_path(table, &paths[0])?;
-            for q in &paths[1..] {
-                get_path(table, q)?;
+            for q in &paths {
+                tail_number(ctl.tail.as_ref(), params, q)?;
             }
+            x0.push(tail_number(ctl.tail.as_ref(), params, &paths[0])?);
             slots.push(Slot::Param(paths));
-            x0.push(v);
         }
         let scale = x0.iter().map(|v| v.abs().max(min_scale)).collect();
         Ok(TuneSpace {
             networks,
-            tail,
-            tail_text: ctl.params.as_ref().map(|p| p.text.clone()),
+            params: params.clone(),
+            tail: ctl.tail.clone(),
             slots,
             x0,
             scale,
@@ -242,9 +237,33 @@ impl TuneSpace {
         self.slots.len()
     }
 
-    /// The structure file's TOML tail, parsed (None if it has none).
-    pub fn tail(&self) -> Option<&toml::Table> {
+    /// The structure file's tail (None if it has none).
+    pub fn tail(&self) -> Option<&Tail> {
         self.tail.as_ref()
+    }
+
+    /// The structure file's resolved parameters.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// The tail to write with `cand`: the structure file's, with the tuned numbers set (then
+    /// re-serialised) when any tail number is tuned, else verbatim.
+    pub fn tail_text(&self, cand: &Candidate) -> Option<String> {
+        let paths: Vec<String> = self
+            .slots
+            .iter()
+            .filter_map(|s| match s {
+                Slot::Param(p) => Some(p.clone()),
+                Slot::Const { .. } => None,
+            })
+            .flatten()
+            .collect();
+        let tail = self.tail.as_ref()?;
+        Some(match paths.is_empty() {
+            true => tail.text(),
+            false => tail.with_numbers(&paths, &cand.params).text(),
+        })
     }
 
     /// The values `x0 + s y`.
@@ -261,8 +280,7 @@ impl TuneSpace {
     pub fn decode(&self, y: &[f64]) -> Candidate {
         let values = self.values(y);
         let mut nodes: Vec<Vec<Node>> = self.networks.iter().map(|t| t.nodes().to_vec()).collect();
-        let mut tail = self.tail.clone();
-        let mut any_param = false;
+        let mut params = self.params.clone();
         for (slot, v) in self.slots.iter().zip(&values) {
             match slot {
                 Slot::Const {
@@ -276,11 +294,10 @@ impl TuneSpace {
                     }
                 }
                 Slot::Param(paths) => {
-                    any_param = true;
-                    if let Some(t) = tail.as_mut() {
-                        for p in paths {
-                            // The paths were checked in `new`, so this cannot fail.
-                            let _ = set_path(t, p, *v);
+                    for p in paths {
+                        // The paths were checked in `new`.
+                        if let Some(slot) = params.number_mut(p) {
+                            *slot = *v;
                         }
                     }
                 }
@@ -290,52 +307,26 @@ impl TuneSpace {
             .into_iter()
             .map(|n| Tree::from_nodes(n).expect("only constant values changed"))
             .collect();
-        let tail = if any_param {
-            tail.map(|t| toml::to_string(&t).expect("a TOML table serialises"))
-        } else {
-            self.tail_text.clone()
-        };
-        Candidate { networks, tail }
+        Candidate { networks, params }
     }
 }
 
-/// The number at a dotted path of a TOML table (`a.b.3.c`: array elements by index).
-pub fn get_path(table: &toml::Table, path: &str) -> Result<f64, String> {
-    let mut cur: &toml::Value = &toml::Value::Table(table.clone());
-    for part in path.split('.') {
-        cur = match cur {
-            toml::Value::Table(t) => t.get(part),
-            toml::Value::Array(a) => part.parse::<usize>().ok().and_then(|i| a.get(i)),
-            _ => None,
-        }
-        .ok_or_else(|| format!("--params {path}: `{part}` not found in the TOML tail"))?;
+/// The number at a dotted path of the tail, checked: the file's tail writes it and it is a
+/// typed number of [`Params`]; its value in `params`.
+fn tail_number(tail: Option<&Tail>, params: &Params, path: &str) -> Result<f64, String> {
+    let tail = tail.ok_or_else(|| format!("{path}: the controller file has no TOML tail"))?;
+    if tail.number(path).is_none() {
+        return Err(format!(
+            "{path}: not a number the file's TOML tail writes (set it first: `evobiped ctl set`)"
+        ));
     }
-    match cur.clone() {
-        toml::Value::Float(f) => Ok(f),
-        toml::Value::Integer(i) => Ok(i as f64),
-        other => Err(format!(
-            "--params {path}: not a number (a {})",
-            other.type_str()
-        )),
-    }
-}
-
-/// Sets the number at a dotted path (it must exist).
-pub fn set_path(table: &mut toml::Table, path: &str, v: f64) -> Result<(), String> {
-    let parts: Vec<&str> = path.split('.').collect();
-    let mut cur: &mut toml::Value = table
-        .get_mut(parts[0])
-        .ok_or_else(|| format!("{path}: not found"))?;
-    for part in &parts[1..] {
-        cur = match cur {
-            toml::Value::Table(t) => t.get_mut(*part),
-            toml::Value::Array(a) => part.parse::<usize>().ok().and_then(|i| a.get_mut(i)),
-            _ => None,
-        }
-        .ok_or_else(|| format!("{path}: not found"))?;
-    }
-    *cur = toml::Value::Float(v);
-    Ok(())
+    params.number(path).ok_or_else(|| {
+        format!(
+            "{path}: not a tunable number (initial.forward_speed, initial.lateral_speed, \
+             neural.oscillators.K.{{tau,tau_prime,beta,u0,w}}, neural.sigmoid.{{gain,range}}, \
+             neural.connections.K.weight)"
+        )
+    })
 }
 
 /// The tuning objective (maximised):
@@ -420,37 +411,19 @@ impl Objective {
 /// score: far below any walk, yet finite so logs stay valid JSON.
 pub const INVALID: f64 = -1e12;
 
-/// Simulate one candidate on `walker` (the structure file's tail is applied per candidate, so
-/// pass the built-in walker) with `cfg`; the fitness and the walk (None if the tail was
-/// invalid).
+/// Simulate one candidate on `base`'s body (the walker built from the candidate's
+/// parameters, which also give the walk settings); the fitness and the walk (None if the
+/// parameters do not build a walker).
 pub fn evaluate(
-    walker: &Walker,
-    cfg: &WalkConfig,
+    base: &Walker,
     objective: &Objective,
     cand: &Candidate,
 ) -> (f64, Option<WalkResult>) {
-    let mut cfg = cfg.clone();
-    let (seconds, assist) = (cfg.seconds, cfg.assist);
-    let w = match &cand.tail {
-        Some(text) => {
-            let p = ParamsText {
-                text: text.clone(),
-                first_line: 1,
-            };
-            match crate::params::apply_params(&p, "candidate", walker, &mut cfg) {
-                Ok(w) => w,
-                Err(_) => return (INVALID, None),
-            }
-        }
-        None => walker.clone(),
+    let Ok(w) = cand.params.walker(base) else {
+        return (INVALID, None);
     };
-    // The tuner decides the walk length and the balance aid, and runs without the step stop
-    // rule.
-    cfg.seconds = seconds;
-    cfg.assist = assist;
-    cfg.stop_after_steps = 0;
     let mut fb = crate::TapeFeedback::new(&cand.networks);
-    let r = simulate(&w, &cfg, &mut fb, None);
+    let r = simulate(&w, &cand.params.walk, &mut fb, None);
     (objective.score(&r), Some(r))
 }
 
@@ -497,30 +470,20 @@ impl Variant {
             .collect()
     }
 
-    /// Checks that `path` names a number in `tail` (the structure file's TOML tail).
-    pub fn check(&self, tail: Option<&toml::Table>) -> Result<(), String> {
-        let t = tail.ok_or_else(|| {
-            format!(
-                "{}: the controller file has no TOML tail to vary",
-                self.path
-            )
-        })?;
-        get_path(t, &self.path).map(|_| ())
+    /// Checks that `path` names a number the structure file's tail writes (and a typed one).
+    pub fn check(&self, space: &TuneSpace) -> Result<(), String> {
+        tail_number(space.tail(), space.params(), &self.path).map(|_| ())
     }
 
     /// The candidate with this variant's start: its tail number moved by `delta`.
     pub fn apply(&self, cand: &Candidate) -> Result<Candidate, String> {
-        let text = cand
-            .tail
-            .as_deref()
-            .ok_or_else(|| format!("{}: no TOML tail", self.path))?;
-        let mut t: toml::Table = text.parse().map_err(|e| format!("tail: {e}"))?;
-        let v = get_path(&t, &self.path)?;
-        set_path(&mut t, &self.path, v + self.delta)?;
-        Ok(Candidate {
-            networks: cand.networks.clone(),
-            tail: Some(toml::to_string(&t).map_err(|e| format!("tail: {e}"))?),
-        })
+        let mut c = cand.clone();
+        let v = c
+            .params
+            .number_mut(&self.path)
+            .ok_or_else(|| format!("{}: not a tunable number", self.path))?;
+        *v += self.delta;
+        Ok(c)
     }
 }
 
@@ -528,20 +491,19 @@ impl Variant {
 /// (an unbuildable variant scores [`INVALID`]) and the walk from the candidate's own start.
 /// With no variants this is [`evaluate`].
 pub fn evaluate_robust(
-    walker: &Walker,
-    cfg: &WalkConfig,
+    base: &Walker,
     objective: &Objective,
     cand: &Candidate,
     variants: &[Variant],
 ) -> (f64, Option<WalkResult>) {
-    let (own, walk) = evaluate(walker, cfg, objective, cand);
+    let (own, walk) = evaluate(base, objective, cand);
     if variants.is_empty() {
         return (own, walk);
     }
     let mut sum = own;
     for v in variants {
         sum += match v.apply(cand) {
-            Ok(c) => evaluate(walker, cfg, objective, &c).0,
+            Ok(c) => evaluate(base, objective, &c).0,
             Err(_) => INVALID,
         };
     }
@@ -552,18 +514,47 @@ pub fn evaluate_robust(
 mod tests {
     use super::*;
 
+    /// The parameters of a test controller with `n` oscillators: defaults, then its tail.
+    fn params(ctl: &Controller, n: usize) -> Params {
+        let p = Params {
+            neural: biped_sim::NeuralModel::uniform(n),
+            muscles: biped_sim::Musculature::default(),
+            initial: biped_sim::InitialPosture::default(),
+            walk: biped_sim::WalkConfig::default(),
+        };
+        match &ctl.tail {
+            Some(t) => p.with_tail(t).unwrap(),
+            None => p,
+        }
+    }
+
     #[test]
-    fn tail_paths_read_and_write_numbers() {
-        let mut t: toml::Table = toml::from_str(
-            "[neural]\noscillators = [{ tau = 0.05 }, { tau = 0.025 }]\n[initial]\nforward_speed = 1\n",
-        )
-        .unwrap();
-        assert_eq!(get_path(&t, "neural.oscillators.1.tau").unwrap(), 0.025);
-        assert_eq!(get_path(&t, "initial.forward_speed").unwrap(), 1.0);
-        assert!(get_path(&t, "neural.oscillators.2.tau").is_err());
-        assert!(get_path(&t, "neural.oscillators").is_err());
-        set_path(&mut t, "neural.oscillators.0.tau", 0.07).unwrap();
-        assert_eq!(get_path(&t, "neural.oscillators.0.tau").unwrap(), 0.07);
+    fn tail_paths_read_and_write_typed_numbers() {
+        let names: Vec<String> = vec!["a".into()];
+        let src = "f0 = a\nf2 = a\n[neural]\noscillators = [{ tau = 0.05 }, { tau = 0.025 }]\n\
+                   [initial]\nforward_speed = 1\n";
+        let ctl = crate::parse_ctl(src, "test", &names, 2).unwrap();
+        let mut p = params(&ctl, 2);
+        let tail = ctl.tail.as_ref().unwrap();
+        assert_eq!(
+            tail_number(Some(tail), &p, "neural.oscillators.1.tau"),
+            Ok(0.025)
+        );
+        assert_eq!(
+            tail_number(Some(tail), &p, "initial.forward_speed"),
+            Ok(1.0)
+        );
+        assert!(tail_number(Some(tail), &p, "neural.oscillators.2.tau").is_err());
+        assert!(tail_number(Some(tail), &p, "neural.oscillators").is_err());
+        assert!(
+            tail_number(Some(tail), &p, "initial.lateral_speed").is_err(),
+            "not in the file"
+        );
+        *p.number_mut("neural.oscillators.0.tau").unwrap() = 0.07;
+        let edited = tail.with_numbers(&["neural.oscillators.0.tau".into()], &p);
+        assert_eq!(edited.number("neural.oscillators.0.tau"), Some(0.07));
+        assert_eq!(edited.number("initial.forward_speed"), Some(1.0));
+        assert_eq!(tail.text(), "[neural]\noscillators = [{ tau = 0.05 }, { tau = 0.025 }]\n[initial]\nforward_speed = 1\n");
     }
 
     /// The constants of `t` in prefix order.
@@ -590,7 +581,7 @@ mod tests {
             min_scale: 0.5,
             keep: Vec::new(),
         };
-        let space = TuneSpace::new(&ctl, &opts).unwrap();
+        let space = TuneSpace::new(&ctl, &params(&ctl, 3), &opts).unwrap();
         // f0's two constants (f2 tied to them), f4 has none, one tail number.
         assert_eq!(space.dim(), 3);
         assert_eq!(space.x0, vec![2.0, 0.5, 1.0]);
@@ -601,14 +592,15 @@ mod tests {
         for (k, t) in c.networks.iter().enumerate() {
             assert_eq!(t.len(), ctl.networks[k].len());
         }
-        let tail: toml::Table = toml::from_str(c.tail.as_deref().unwrap()).unwrap();
-        assert_eq!(get_path(&tail, "neural.sigmoid.gain").unwrap(), 0.75);
+        assert_eq!(c.params.neural.sigmoid.gain, 0.75);
+        let tail = Tail::parse(&space.tail_text(&c).unwrap(), "t", 1).unwrap();
+        assert_eq!(tail.number("neural.sigmoid.gain"), Some(0.75));
         // Networks of different shape cannot be tied.
         let bad = SpaceOptions {
             ties: vec![(0, 2)],
             ..opts
         };
-        assert!(TuneSpace::new(&ctl, &bad).is_err());
+        assert!(TuneSpace::new(&ctl, &params(&ctl, 3), &bad).is_err());
     }
 
     /// A mirror network written with some constants' signs flipped keeps them opposite: the
@@ -625,7 +617,7 @@ mod tests {
             min_scale: 0.5,
             keep: Vec::new(),
         };
-        let space = TuneSpace::new(&ctl, &opts).unwrap();
+        let space = TuneSpace::new(&ctl, &params(&ctl, 2), &opts).unwrap();
         assert_eq!(space.x0, vec![2.0, 0.5]);
         assert_eq!(space.slots[0].name(), "f0[2]=-f2[2]");
         assert_eq!(space.slots[1].name(), "f0[4]=f2[4]");
@@ -635,7 +627,7 @@ mod tests {
         // Zeros: `0.0` against `-0.0` is opposite, `0.0` against `0.0` the same.
         let src = "f0 = (+ (* 0.0 a) (* 0.0 b))\nf2 = (+ (* -0.0 a) (* 0.0 b))\n";
         let ctl = crate::parse_ctl(src, "test", &names, 2).unwrap();
-        let space = TuneSpace::new(&ctl, &opts).unwrap();
+        let space = TuneSpace::new(&ctl, &params(&ctl, 2), &opts).unwrap();
         let c = space.decode(&[1.0, 1.0]);
         let consts: Vec<Vec<f64>> = c.networks.iter().map(tree_consts).collect();
         assert_eq!(consts, vec![vec![0.5, 0.5], vec![-0.5, 0.5]]);
@@ -653,7 +645,7 @@ mod tests {
             min_scale: 0.5,
             keep: vec![1.0],
         };
-        let space = TuneSpace::new(&ctl, &opts).unwrap();
+        let space = TuneSpace::new(&ctl, &params(&ctl, 2), &opts).unwrap();
         assert_eq!(space.x0, vec![2.0, 3.0]);
         let c = space.decode(&[1.0, -1.0]);
         let consts: Vec<Vec<f64>> = c.networks.iter().map(tree_consts).collect();
@@ -691,6 +683,7 @@ mod tests {
         let ctl = crate::parse_ctl(src, "test", &names, 1).unwrap();
         let space = TuneSpace::new(
             &ctl,
+            &params(&ctl, 1),
             &SpaceOptions {
                 networks: None,
                 params: Vec::new(),
@@ -700,25 +693,30 @@ mod tests {
             },
         )
         .unwrap();
-        vs[0].check(space.tail()).unwrap();
+        vs[0].check(&space).unwrap();
         let missing = Variant {
             path: "initial.sideways".into(),
             delta: 1.0,
         };
-        assert!(missing.check(space.tail()).is_err());
+        assert!(missing.check(&space).is_err());
+        let no_tail = crate::parse_ctl("f0 = a\n", "test", &names, 1).unwrap();
+        let bare = TuneSpace::new(
+            &no_tail,
+            &params(&no_tail, 1),
+            &SpaceOptions {
+                min_scale: 0.5,
+                ..SpaceOptions::default()
+            },
+        )
+        .unwrap();
         assert!(
-            vs[0].check(None).is_err(),
+            vs[0].check(&bare).is_err(),
             "a file without a tail has nothing to vary"
         );
         let c = space.decode(&[0.5]);
         let moved = vs[1].apply(&c).unwrap();
-        let t: toml::Table = toml::from_str(moved.tail.as_deref().unwrap()).unwrap();
-        assert_eq!(get_path(&t, "initial.lateral_speed").unwrap(), 0.25 + 0.1);
-        assert_eq!(
-            get_path(&t, "initial.forward_speed").unwrap(),
-            1.2,
-            "the rest stays"
-        );
+        assert_eq!(moved.params.initial.lateral_speed, 0.25 + 0.1);
+        assert_eq!(moved.params.initial.forward_speed, 1.2, "the rest stays");
         assert_eq!(tree_consts(&moved.networks[0]), tree_consts(&c.networks[0]));
         assert_eq!(tree_consts(&c.networks[0]), vec![3.0]);
     }

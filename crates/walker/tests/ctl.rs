@@ -47,18 +47,19 @@ fn parses_networks_in_any_order_with_comments_and_continuations() {
     assert!(c.networks[0].bit_eq(&Tree::leaf(NodeKind::Const(0.0))));
     assert!(c.networks[1].bit_eq(&parse("(H n1)", &prims).unwrap()));
     assert!(c.networks[2].bit_eq(&parse("(+ gx (* 2.5 dgx))", &prims).unwrap()));
-    assert!(c.params.is_none());
+    assert!(c.tail.is_none());
 }
 
 #[test]
 fn finds_the_toml_tail_and_its_line() {
     let src = "f0 = 0\nf2 = 1\nf4 = s_r\n\n[walk]\nseconds = 3.0\n";
     let c = parse_src(src).unwrap();
-    let p = c.params.unwrap();
-    assert_eq!(p.first_line, 5);
-    assert_eq!(p.section_line("walk"), Some(5));
-    assert_eq!(p.section_line("neural"), None);
-    assert_eq!(p.file_line(p.text.find("seconds").unwrap()), 6);
+    let p = c.tail.unwrap();
+    assert_eq!(p.first_line(), 5);
+    assert_eq!(p.line_of("walk"), Some(5));
+    assert_eq!(p.line_of("neural"), None);
+    assert_eq!(p.line_of("walk.seconds"), Some(6));
+    assert_eq!(p.number("walk.seconds"), Some(3.0));
 }
 
 #[test]
@@ -213,6 +214,6 @@ fn write_then_parse_is_bit_identical() {
         for (a, b) in trees.iter().zip(&c.networks) {
             assert!(a.bit_eq(b), "{text}");
         }
-        assert_eq!(c.params.unwrap().text, "[walk]\nseconds = 2.0\n");
+        assert_eq!(c.tail.unwrap().text(), "[walk]\nseconds = 2.0\n");
     }
 }

@@ -3,7 +3,7 @@
 
 use biped_sim::{WalkConfig, Walker};
 use walker::ctl::{parse_ctl, write_ctl, CtlErrorKind};
-use walker::{apply_params, tail_toml, WalkProblem};
+use walker::{resolve, tail_toml, Overrides, WalkProblem};
 
 /// A controller with all-zero networks and the given tail.
 fn ctl(tail: &str) -> String {
@@ -19,9 +19,8 @@ fn ctl(tail: &str) -> String {
 fn apply(tail: &str) -> Result<(Walker, WalkConfig), walker::CtlError> {
     let w = Walker::default_3d();
     let c = parse_ctl(&ctl(tail), "t.ctl", w.sensor_names(), 12)?;
-    let mut cfg = WalkConfig::default();
-    let w = apply_params(c.params.as_ref().unwrap(), "t.ctl", &w, &mut cfg)?;
-    Ok((w, cfg))
+    let (w, p) = resolve(&w, c.tail.as_ref(), &Overrides::default())?;
+    Ok((w, p.walk))
 }
 
 /// The tail starts at file line 15 (comment, 12 networks, blank line).
@@ -83,10 +82,29 @@ fn wrong_types_syntax_and_invalid_values_name_their_line() {
         17,
         "seconds: must be in (0, 3600] s",
     );
+    // Semantic errors of [neural] name the offending key's line (issue 12), not the header's.
     check_err(
         "[neural]\noscillators = [{ tau = 0.05 }]\n",
-        15,
+        16,
         "the walker needs 12 oscillators, got 1",
+    );
+    let mut twelve = String::from("[neural]\nsigmoid = { gain = 1.0 }\noscillators = [\n");
+    for k in 0..12 {
+        let tau = if k == 3 { -0.05 } else { 0.05 };
+        twelve.push_str(&format!("  {{ tau = {tau}, tau_prime = 0.6 }},\n"));
+    }
+    twelve.push_str("]\n");
+    // Header 15, sigmoid 16, `oscillators = [` 17, element k on line 18 + k.
+    check_err(
+        &twelve,
+        21,
+        "oscillators[3]: time constants must be positive",
+    );
+    check_err(
+        "[neural]\nsigmoid = { gain = 1.0 }\n[[neural.connections]]\nto = 2\nfrom = 8\n\
+         weight = -1.0\n[[neural.connections]]\nto = 99\nfrom = 2\nweight = -1.0\n",
+        21,
+        "connections[1]: neurons must be below 24",
     );
 }
 
@@ -107,18 +125,16 @@ fn the_written_tail_reads_back_to_the_same_parameters() {
     let zero = vec![gp_core::Tree::leaf(gp_core::NodeKind::Const(0.0)); 12];
     let text = write_ctl(&zero, prims, &["round trip".into()], Some(&tail));
     let c = parse_ctl(&text, "rt.ctl", w.sensor_names(), 12).unwrap();
-    let mut read = WalkConfig::default();
-    let w2 = apply_params(c.params.as_ref().unwrap(), "rt.ctl", &w, &mut read).unwrap();
-    assert_eq!(read, cfg);
+    let (w2, read) = resolve(&w, c.tail.as_ref(), &Overrides::default()).unwrap();
+    assert_eq!(read.walk, cfg);
     assert_eq!(w2.neural(), &neural);
     // The walk alone, as `evobiped evolve` writes it into best.ctl.
     let tail = tail_toml(None, Some(&cfg)).unwrap();
     assert!(!tail.contains("[neural"), "{tail}");
     let text = write_ctl(&zero, prims, &[], Some(&tail));
     let c = parse_ctl(&text, "rt.ctl", w.sensor_names(), 12).unwrap();
-    let mut read = WalkConfig::default();
-    apply_params(c.params.as_ref().unwrap(), "rt.ctl", &w, &mut read).unwrap();
-    assert_eq!(read, cfg);
+    let (_, read) = resolve(&w, c.tail.as_ref(), &Overrides::default()).unwrap();
+    assert_eq!(read.walk, cfg);
 }
 
 #[test]

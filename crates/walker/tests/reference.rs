@@ -7,10 +7,10 @@
 //! are the hand-designed structure (`configs/reference-structure.ctl`) with only their constants
 //! changed.
 
-use biped_sim::{simulate, WalkConfig, WalkResult, Walker};
+use biped_sim::{simulate, WalkResult, Walker};
 use gp_core::NodeKind;
 use std::path::PathBuf;
-use walker::{apply_params, read_ctl, Controller, TapeFeedback};
+use walker::{read_ctl, resolve, Controller, Overrides, TapeFeedback};
 
 /// Measured with the committed controller (see the module doc); the tolerances below allow for
 /// small model changes, not for a different gait.
@@ -34,14 +34,19 @@ fn load(name: &str, base: &Walker) -> Controller {
 /// Walks the controller file `name` for `seconds` with no step stop rule.
 fn walk(name: &str, base: Walker, seconds: f64) -> WalkResult {
     let ctl = load(name, &base);
-    let mut cfg = WalkConfig::default();
-    let walker = match &ctl.params {
-        Some(p) => apply_params(p, &ctl.origin, &base, &mut cfg).unwrap_or_else(|e| panic!("{e}")),
-        None => base,
+    let over = Overrides {
+        seconds: Some(seconds),
+        stop_after_steps: Some(0),
+        ..Overrides::default()
     };
-    cfg.seconds = seconds;
-    cfg.stop_after_steps = 0;
-    simulate(&walker, &cfg, &mut TapeFeedback::new(&ctl.networks), None)
+    let (walker, params) =
+        resolve(&base, ctl.tail.as_ref(), &over).unwrap_or_else(|e| panic!("{e}"));
+    simulate(
+        &walker,
+        &params.walk,
+        &mut TapeFeedback::new(&ctl.networks),
+        None,
+    )
 }
 
 #[test]
@@ -146,22 +151,25 @@ fn robust_score_is_the_mean_over_the_varied_starts() {
     use walker::tune::{evaluate, evaluate_robust, Candidate, Objective, Variant};
     let base = Walker::planar();
     let ctl = load("reference.ctl", &base);
+    // What `tune` walks: 3 s, no step stop rule.
+    let over = Overrides {
+        seconds: Some(3.0),
+        stop_after_steps: Some(0),
+        ..Overrides::default()
+    };
+    let (_, params) = resolve(&base, ctl.tail.as_ref(), &over).unwrap();
     let cand = Candidate {
         networks: ctl.networks.clone(),
-        tail: ctl.params.as_ref().map(|p| p.text.clone()),
-    };
-    let cfg = WalkConfig {
-        seconds: 3.0,
-        ..WalkConfig::default()
+        params,
     };
     let obj = Objective::default();
     let variants = Variant::parse("initial.forward_speed=-0.6:1.0").unwrap();
-    let (own, walk) = evaluate(&base, &cfg, &obj, &cand);
+    let (own, walk) = evaluate(&base, &obj, &cand);
     let moved: Vec<f64> = variants
         .iter()
-        .map(|v| evaluate(&base, &cfg, &obj, &v.apply(&cand).unwrap()).0)
+        .map(|v| evaluate(&base, &obj, &v.apply(&cand).unwrap()).0)
         .collect();
-    let (robust, robust_walk) = evaluate_robust(&base, &cfg, &obj, &cand, &variants);
+    let (robust, robust_walk) = evaluate_robust(&base, &obj, &cand, &variants);
     assert_eq!(
         robust.to_bits(),
         ((own + moved[0] + moved[1]) / 3.0).to_bits()
@@ -175,6 +183,6 @@ fn robust_score_is_the_mean_over_the_varied_starts() {
         moved.iter().all(|m| (m - own).abs() > 1.0),
         "{own} vs {moved:?}"
     );
-    let none = evaluate_robust(&base, &cfg, &obj, &cand, &[]);
+    let none = evaluate_robust(&base, &obj, &cand, &[]);
     assert_eq!(none.0.to_bits(), own.to_bits());
 }

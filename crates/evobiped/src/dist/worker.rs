@@ -143,6 +143,7 @@ fn setup(m: &Message<'_>) -> Result<(walker::problem::WalkProblem, u64)> {
         &[],
         Path::new("."),
     )?;
-    let problem = build_problem(&cfg, hello.fixed_ctl.as_deref())?;
+    let fixed = crate::evolve::parse_fixed(&cfg, hello.fixed_ctl.as_deref())?;
+    let problem = build_problem(&cfg, fixed.as_ref())?;
     Ok((problem, run_hash(&cfg, hello.fixed_ctl.as_deref())))
 }
