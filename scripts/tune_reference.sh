@@ -28,7 +28,7 @@ mkdir -p "$dir"
 # --params neural.oscillators.1.tau+neural.oscillators.4.tau,...) walks as well but drives the
 # hips out of Matsuoka's oscillation range (tau > tau'), i.e. turns the CPG into a pure reflex
 # loop, which is not the model.
-sagittal="--networks 0,1,2,3,7 --tie 1:4,2:5,3:6,7:11"
+sagittal="--networks 0,1,2,3,7 --tie mirror"   # 1:4,2:5,3:6,7:11 (no hip rolls in the planar body)
 params="initial.forward_speed"
 common="--threads $threads --period-penalty 1500"
 
@@ -48,7 +48,7 @@ $bin tune --controller "$dir/planar2.ctl" --out "$dir/planar3.ctl" --body planar
 # Stage 4, planar: a start at 1.2 m/s instead of the tuned 1.84 (a gentler first step, which
 # the 3D body needs), not tuned; the top of the speed band at 1.2 m/s and a small energy
 # penalty.
-sed 's/^forward_speed = .*/forward_speed = 1.2/' "$dir/planar3.ctl" > "$dir/planar3-slow-start.ctl"
+$bin ctl set "$dir/planar3.ctl" initial.forward_speed 1.2 --out "$dir/planar3-slow-start.ctl"
 $bin tune --controller "$dir/planar3-slow-start.ctl" --out "$dir/planar4.ctl" --body planar \
   $sagittal $common --population 20 --seed 1 --seconds 15 --generations 60 --sigma 0.15 \
   --energy-penalty 0.05 --speed-max 1.2 --log "$dir/planar4.jsonl"
@@ -63,7 +63,7 @@ $bin tune --controller "$dir/planar3-slow-start.ctl" --out "$dir/planar4.ctl" --
 # w (hips tied) and the sideways start speed tuned with the constants; survival weighted
 # double. The horizon grows stage by stage (5, 8, 12, 16, 20, 25 s): each stage's controller walks
 # little longer than the walks it was tuned on, so a stage starts where the previous one falls.
-lateral="--networks 0,7,8,9,10,11 --tie 1:4,2:5,3:6,7:11,9:10"
+lateral="--networks 0,7,8,9,10,11 --tie mirror"   # 1:4,2:5,3:6,7:11,9:10
 p3d="initial.lateral_speed,neural.oscillators.8.u0,neural.oscillators.9.u0+neural.oscillators.10.u0"
 p3d="$p3d,neural.oscillators.8.beta,neural.oscillators.9.beta+neural.oscillators.10.beta"
 p3d="$p3d,neural.oscillators.8.w,neural.oscillators.9.w+neural.oscillators.10.w"
@@ -76,18 +76,12 @@ stage3d() { # name, from, seconds, generations, sigma, seed
 # tunes the unrotated (world-frame) variant, the structure as it was before the rotation was
 # designed in, and its output is rotated before stage 3d2 (a curriculum found by experiment:
 # starting the heading-frame 3D stages from planar4 directly, seeds 3-6, led to chains whose
-# 12 s and 20 s stages walk at most 17.3 s). The two rewrites are exact inverses on these files.
-to_world() {
-  sed -e 's/(+ (\* dgx (cos r1z)) (\* dgy (sin r1z)))/dgx/g' \
-      -e 's/(- (\* dgy (cos r1z)) (\* dgx (sin r1z)))/dgy/g' "$1"
-}
-to_heading() {
-  sed -e 's/(\* \([^ ()]*\) dgx)/(* \1 (+ (* dgx (cos r1z)) (* dgy (sin r1z))))/g' \
-      -e 's/(\* \([^ ()]*\) dgy)/(* \1 (- (* dgy (cos r1z)) (* dgx (sin r1z))))/g' "$1"
-}
-to_world "$dir/planar4.ctl" > "$dir/planar4-world.ctl"
+# 12 s and 20 s stages walk at most 17.3 s). `ctl rotate` rewrites only the velocity terms
+# (the infix comments are left as they were); the two rotations are exact inverses on these
+# files.
+$bin ctl rotate "$dir/planar4.ctl" --to world --out "$dir/planar4-world.ctl"
 stage3d 3d1-world planar4-world 5 150 0.25 3
-to_heading "$dir/3d1-world.ctl" > "$dir/3d1.ctl"
+$bin ctl rotate "$dir/3d1-world.ctl" --to heading --out "$dir/3d1.ctl"
 stage3d 3d2 3d1 8 200 0.15 5
 stage3d 3d3 3d2 12 150 0.1 5
 stage3d 3d4 3d3 16 150 0.1 6   # seed 5: 13.6 s
@@ -95,9 +89,7 @@ stage3d 3d5 3d4 20 150 0.1 5   # seed 6: 19.7 s
 # Stage 3d6: the heading terms of the hip rolls (the pelvis yaw and its rate in the stance
 # part, 0 until here and kept) switched on at 1e-06 (the mirror -1e-06) and tuned, 25 s walks.
 # Tuned from 0 instead (seed 6; seed 5 found nothing in 100 generations) the result walks 28.4 s.
-sed -e 's/(\* 0.0 r1z)/(* 1e-06 r1z)/; s/(\* 0.0 dr1z)/(* 1e-06 dr1z)/' \
-    -e 's/(\* -0.0 r1z)/(* -1e-06 r1z)/; s/(\* -0.0 dr1z)/(* -1e-06 dr1z)/' \
-    "$dir/3d5.ctl" > "$dir/3d5-heading-on.ctl"
+$bin ctl switch-on "$dir/3d5.ctl" --terms r1z,dr1z --value 1e-06 --out "$dir/3d5-heading-on.ctl"
 KEEP=1 stage3d 3d6 3d5-heading-on 25 100 0.1 5
 out_planar="${REFERENCE_OUT:-configs/reference.ctl}"
 out_3d="${REFERENCE_OUT_3D:-configs/reference-3d.ctl}"

@@ -23,15 +23,65 @@ fn ci_runs_exactly_the_readme_test_command() {
     );
 }
 
+/// The workspace members, from the root Cargo.toml.
+fn members() -> Vec<String> {
+    let root: toml::Table = read("Cargo.toml").parse().expect("Cargo.toml parses");
+    root["workspace"]["members"]
+        .as_array()
+        .expect("workspace.members")
+        .iter()
+        .map(|m| m.as_str().expect("a path").to_string())
+        .collect()
+}
+
+/// ARCHITECTURE.md's code map section of `crates/NAME` (up to the next `### `).
+fn section<'a>(arch: &'a str, dir: &str) -> Option<&'a str> {
+    let start = arch.find(&format!("### `{dir}`"))?;
+    let rest = &arch[start + 4..];
+    Some(&rest[..rest.find("\n### ").unwrap_or(rest.len())])
+}
+
+/// Every workspace crate has its code map section in ARCHITECTURE.md, naming its crate name and
+/// every source file and module folder under its `src/` (issue 11 item 7: the document cannot
+/// silently fall behind the tree); the `tests` crate is described under "Elsewhere".
 #[test]
 fn architecture_names_every_workspace_crate() {
     let arch = read("ARCHITECTURE.md");
-    for krate in ["gp-core", "biped-sim", "evobiped"] {
-        assert!(
-            arch.contains(krate),
-            "ARCHITECTURE.md does not mention {krate}"
-        );
+    let mut missing = Vec::new();
+    for member in members() {
+        if member == "tests" {
+            assert!(
+                arch.contains("- `tests/` (crate `evobiped-tests`)"),
+                "ARCHITECTURE.md: the tests crate"
+            );
+            continue;
+        }
+        let Some(text) = section(&arch, &member) else {
+            missing.push(format!("no section ### `{member}`"));
+            continue;
+        };
+        let manifest: toml::Table = read(&format!("{member}/Cargo.toml")).parse().unwrap();
+        let name = manifest["package"]["name"].as_str().unwrap().to_string();
+        if !arch.contains(&format!("`{name}`")) && !text.contains(&name) {
+            missing.push(format!("{member}: the crate name `{name}`"));
+        }
+        let src = workspace_root().join(&member).join("src");
+        for entry in std::fs::read_dir(&src).unwrap().flatten() {
+            let file = entry.file_name().to_string_lossy().into_owned();
+            let shown = if entry.path().is_dir() {
+                format!("{file}/")
+            } else {
+                file.clone()
+            };
+            if !text.contains(&shown) {
+                missing.push(format!("{member}: src/{shown}"));
+            }
+        }
     }
+    assert!(
+        missing.is_empty(),
+        "ARCHITECTURE.md's code map lacks: {missing:#?}"
+    );
     let changelog = read("CHANGELOG.md");
     assert!(changelog.contains("## "), "CHANGELOG.md has no sections");
 }

@@ -33,6 +33,8 @@ enum Command {
     Evolve(evobiped::evolve::EvolveArgs),
     /// Tune the constants of a fixed-structure controller file with CMA-ES (structure kept).
     Tune(Box<crate::tune::TuneArgs>),
+    /// Edit a controller file: set a tail key, rotate the velocity terms, switch terms on.
+    Ctl(crate::ctl::CtlArgs),
 }
 
 /// Where the body model comes from.
@@ -104,6 +106,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Simulate(a) => crate::simulate::simulate(a),
         Command::Evolve(a) => evobiped::evolve::run_local(&a),
         Command::Tune(a) => crate::tune::run(*a),
+        Command::Ctl(a) => crate::ctl::run(a),
     }
 }
 

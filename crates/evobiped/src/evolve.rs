@@ -482,10 +482,13 @@ pub trait RunEvaluator: Evaluator {
     fn take_timing(&mut self) -> serde_json::Map<String, serde_json::Value>;
 }
 
-/// Local evaluation on a rayon pool, each group under [`guarded_evaluate`].
+/// The per-job function of [`LocalEvaluator`].
+type GuardedJob = Box<dyn Fn(&Batch<'_>, usize) -> Evaluation + Send + Sync>;
+
+/// Local evaluation: gp-core's [`gp_core::RayonEvaluator`] on a pool of its own, each group
+/// under [`guarded_evaluate`].
 pub struct LocalEvaluator {
-    problem: Arc<WalkProblem>,
-    pool: rayon::ThreadPool,
+    inner: gp_core::RayonEvaluator<GuardedJob>,
     threads: usize,
 }
 
@@ -502,9 +505,19 @@ impl LocalEvaluator {
             .thread_name(|i| format!("eval-{i}"))
             .build()
             .context("cannot start the evaluation thread pool")?;
+        let job: GuardedJob = Box::new(move |batch: &Batch<'_>, i: usize| {
+            let (e, failure) = guarded_evaluate(&problem, &batch.groups[i], batch.horizon);
+            if let Some(msg) = failure {
+                tracing::warn!(
+                    "generation {} group {}: simulation panicked ({msg}); scored as failed",
+                    batch.generation,
+                    batch.indices[i]
+                );
+            }
+            e
+        });
         Ok(LocalEvaluator {
-            problem,
-            pool,
+            inner: gp_core::RayonEvaluator::per_job(job, Some(Arc::new(pool))),
             threads,
         })
     }
@@ -512,26 +525,7 @@ impl LocalEvaluator {
 
 impl Evaluator for LocalEvaluator {
     fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Vec<Evaluation>, EvalError> {
-        use rayon::prelude::*;
-        let problem = &self.problem;
-        // par_iter().collect() keeps input order, so results never depend on scheduling.
-        Ok(self.pool.install(|| {
-            batch
-                .groups
-                .par_iter()
-                .zip(batch.indices.par_iter())
-                .map(|(g, &i)| {
-                    let (e, failure) = guarded_evaluate(problem, g, batch.horizon);
-                    if let Some(msg) = failure {
-                        tracing::warn!(
-                            "generation {} group {i}: simulation panicked ({msg}); scored as failed",
-                            batch.generation
-                        );
-                    }
-                    e
-                })
-                .collect()
-        }))
+        self.inner.evaluate(batch)
     }
 }
 

@@ -5,6 +5,7 @@
 //!   `rundir`); `evobiped-master`/`evobiped-worker` run the same under MPI.
 //! - `simulate`: one walk of a controller file: measures, CSV trajectory, SVG filmstrip.
 //! - `tune`: CMA-ES over the constants of a fixed-structure controller.
+//! - `ctl`: edit a controller file (a tail key, the velocity frame, switched-off terms).
 //! - `model`: check a body model and export it as MuJoCo MJCF.
 //! - `forward`: generalized accelerations for one state, in MuJoCo's conventions, as JSON.
 //! - `bench`: microseconds per simulation step of the full body, against a baseline.
@@ -13,6 +14,7 @@
 //! the process exits non-zero; nothing here panics on bad input.
 
 mod cli;
+mod ctl;
 // The library's module, so `crate::fsutil` names the same code in the binary and the library.
 use evobiped::fsutil;
 mod simulate;

@@ -11,6 +11,7 @@
 use crate::fsutil::write_atomic;
 use crate::simulate::{load_walker_and_controller, WalkerBody};
 use anyhow::{bail, Context, Result};
+use biped_sim::oscillators::LAYOUT;
 use biped_sim::Walker;
 use clap::Args;
 use rayon::prelude::*;
@@ -93,9 +94,10 @@ pub struct TuneArgs {
     params: Vec<String>,
     /// Tie mirror networks: `A:B` makes oscillator B's constants copies of A's (same shape
     /// required; a constant written in B with exactly the opposite sign of A's stays opposite,
-    /// for the lateral terms of a left/right pair), e.g. `1:4,2:5,3:6,7:11,9:10` for a
-    /// symmetric gait.
-    #[arg(long, value_delimiter = ',', value_name = "A:B,...")]
+    /// for the lateral terms of a left/right pair). `mirror` ties every left/right pair of the
+    /// oscillator table whose joints the body has (a symmetric gait: `1:4,2:5,3:6,7:11,9:10`
+    /// in 3D, without the hip rolls `9:10` in the planar body).
+    #[arg(long, value_delimiter = ',', value_name = "mirror|A:B,...")]
     tie: Vec<String>,
     /// Tune only the constants of these oscillators' networks (0-11), e.g. `0,1,2,3,4,5,6,7,11`
     /// for the sagittal ones; default all.
@@ -180,17 +182,7 @@ pub fn run(args: TuneArgs) -> Result<()> {
     }
     let (base, body_name, ctl) =
         load_walker_and_controller(&args.controller, args.model.as_deref(), args.body)?;
-    let ties = args
-        .tie
-        .iter()
-        .map(|t| {
-            let (a, b) = t
-                .split_once(':')
-                .with_context(|| format!("--tie {t}: expected A:B"))?;
-            Ok((a.trim().parse()?, b.trim().parse()?))
-        })
-        .collect::<Result<Vec<(usize, usize)>>>()
-        .context("--tie: oscillator numbers")?;
+    let ties = parse_ties(&args.tie, &base)?;
     let assist = match args.assist.as_slice() {
         [] => biped_sim::walk::Assist::default(),
         &[roll, roll_damping, yaw, yaw_damping] => biped_sim::walk::Assist {
@@ -337,7 +329,8 @@ pub fn run(args: TuneArgs) -> Result<()> {
             if ties.is_empty() {
                 String::new()
             } else {
-                format!("; ties {}", args.tie.join(","))
+                let shown: Vec<String> = ties.iter().map(|(a, b)| format!("{a}:{b}")).collect();
+                format!("; ties {}", shown.join(","))
             }
         ),
         format!(
@@ -409,6 +402,33 @@ pub fn run(args: TuneArgs) -> Result<()> {
         wall
     );
     Ok(())
+}
+
+/// The `--tie` pairs: `A:B` as given, `mirror` for each left/right pair of
+/// `biped_sim::oscillators::LAYOUT` (right side first) whose joints `walker`'s body has.
+fn parse_ties(specs: &[String], walker: &Walker) -> Result<Vec<(usize, usize)>> {
+    let mut ties = Vec::new();
+    for t in specs {
+        if t.trim() == "mirror" {
+            let body = walker.body();
+            let has = |k: usize| body.dof_index(LAYOUT[k].dof).is_some();
+            ties.extend(
+                (0..LAYOUT.len())
+                    .map(|k| (k, LAYOUT[k].mirror))
+                    .filter(|&(a, b)| a < b && has(a) && has(b)),
+            );
+            continue;
+        }
+        let (a, b) = t
+            .split_once(':')
+            .with_context(|| format!("--tie {t}: expected A:B or `mirror`"))?;
+        let pair = (a.trim().parse(), b.trim().parse());
+        match pair {
+            (Ok(a), Ok(b)) => ties.push((a, b)),
+            _ => bail!("--tie {t}: oscillator numbers expected"),
+        }
+    }
+    Ok(ties)
 }
 
 /// The population size CMA-ES uses for these options (for the header).

@@ -13,14 +13,13 @@
 //! Floats are stored as their bit patterns, so a loaded state is bit-identical to the saved
 //! one. Writing goes to a temporary file in the same directory, which is synced and then
 //! renamed over the target, so a crash never leaves a half-written checkpoint under the real
-//! name. Any bump of [`FORMAT_VERSION`] is a breaking change to note in CHANGELOG.md.
+//! name ([`crate::atomic`], which also follows a symbolic link to its target). Any bump of [`FORMAT_VERSION`] is a breaking change to note in CHANGELOG.md.
 
 use crate::config::GpConfig;
 use crate::engine::EngineState;
 use crate::primitives::PrimitiveSet;
 use serde::{Deserialize, Serialize};
 use std::fs;
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// First 16 bytes of every checkpoint file.
@@ -67,6 +66,9 @@ pub enum CheckpointProblem {
     /// Reading or writing failed.
     #[error("I/O error: {0}")]
     Io(#[from] std::io::Error),
+    /// Writing failed (the writer's message names the file, or the link's target).
+    #[error("{}", .0.kind)]
+    Write(crate::atomic::WriteError),
     /// The file does not start with the magic string.
     #[error("not a gp-core checkpoint (bad magic)")]
     BadMagic,
@@ -193,33 +195,15 @@ impl Checkpoint {
         Ok(ck)
     }
 
-    /// Write to `path` atomically (temporary file in the same directory, synced, renamed).
+    /// Write to `path` atomically ([`crate::atomic::write_atomic`]: temporary file in the same
+    /// directory, synced, renamed; through a symbolic link to its target).
     pub fn save(&self, path: &Path) -> Result<(), CheckpointError> {
         let wrap = |problem| CheckpointError {
             path: path.to_path_buf(),
             problem,
         };
         let bytes = self.to_bytes().map_err(wrap)?;
-        let name = path
-            .file_name()
-            .ok_or_else(|| {
-                wrap(CheckpointProblem::Io(std::io::Error::new(
-                    std::io::ErrorKind::InvalidInput,
-                    "path has no file name",
-                )))
-            })?
-            .to_string_lossy();
-        let tmp = path.with_file_name(format!(".{name}.tmp{}", std::process::id()));
-        let write = || -> std::io::Result<()> {
-            let mut f = fs::File::create(&tmp)?;
-            f.write_all(&bytes)?;
-            f.sync_all()?;
-            fs::rename(&tmp, path)
-        };
-        write().map_err(|e| {
-            let _ = fs::remove_file(&tmp);
-            wrap(CheckpointProblem::Io(e))
-        })
+        crate::atomic::write_atomic(path, &bytes).map_err(|e| wrap(CheckpointProblem::Write(e)))
     }
 
     /// Read and check the checkpoint at `path`.

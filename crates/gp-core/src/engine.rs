@@ -113,32 +113,49 @@ impl<F: FnMut(&Group) -> Evaluation> Evaluator for SerialEvaluator<F> {
     }
 }
 
-/// Evaluates groups in parallel on a rayon thread pool with a `Sync` per-group function.
+/// Evaluates groups in parallel on a rayon thread pool (the one parallel evaluation loop:
+/// `evobiped`'s local evaluator is this with a panic guard). The function scores job `i` of a
+/// batch (`batch.groups[i]`, with the batch's horizon and indices at hand).
 pub struct RayonEvaluator<F> {
     f: F,
     pool: Option<Arc<rayon::ThreadPool>>,
 }
 
-impl<F: Fn(&Group) -> Evaluation + Sync + Send> RayonEvaluator<F> {
-    /// Use rayon's global pool.
-    pub fn new(f: F) -> Self {
-        RayonEvaluator { f, pool: None }
+impl RayonEvaluator<()> {
+    /// Score each group with `f` on rayon's global pool.
+    pub fn new(
+        f: impl Fn(&Group) -> Evaluation + Sync + Send,
+    ) -> RayonEvaluator<impl Fn(&Batch<'_>, usize) -> Evaluation + Sync + Send> {
+        RayonEvaluator::per_job(move |b: &Batch<'_>, i| f(&b.groups[i]), None)
     }
 
-    /// Use the given pool (e.g. one with a fixed number of threads).
-    pub fn with_pool(f: F, pool: Arc<rayon::ThreadPool>) -> Self {
-        RayonEvaluator {
-            f,
-            pool: Some(pool),
-        }
+    /// Score each group with `f` on `pool` (e.g. one with a fixed number of threads).
+    pub fn with_pool(
+        f: impl Fn(&Group) -> Evaluation + Sync + Send,
+        pool: Arc<rayon::ThreadPool>,
+    ) -> RayonEvaluator<impl Fn(&Batch<'_>, usize) -> Evaluation + Sync + Send> {
+        RayonEvaluator::per_job(move |b: &Batch<'_>, i| f(&b.groups[i]), Some(pool))
     }
 }
 
-impl<F: Fn(&Group) -> Evaluation + Sync + Send> Evaluator for RayonEvaluator<F> {
+impl<F: Fn(&Batch<'_>, usize) -> Evaluation + Sync + Send> RayonEvaluator<F> {
+    /// Score job `i` of each batch with `f(batch, i)` on `pool` (rayon's global pool if none).
+    pub fn per_job(f: F, pool: Option<Arc<rayon::ThreadPool>>) -> Self {
+        RayonEvaluator { f, pool }
+    }
+}
+
+impl<F: Fn(&Batch<'_>, usize) -> Evaluation + Sync + Send> Evaluator for RayonEvaluator<F> {
     fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Vec<Evaluation>, EvalError> {
         let f = &self.f;
-        // par_iter().collect() keeps input order, so results never depend on scheduling.
-        let run = || batch.groups.par_iter().map(|g| f(g)).collect();
+        // Collecting an indexed parallel iterator keeps input order, so results never depend
+        // on scheduling.
+        let run = || {
+            (0..batch.groups.len())
+                .into_par_iter()
+                .map(|i| f(batch, i))
+                .collect()
+        };
         Ok(match &self.pool {
             Some(pool) => pool.install(run),
             None => run(),

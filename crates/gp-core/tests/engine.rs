@@ -304,18 +304,24 @@ fn evaluator_returning_wrong_count_is_an_error_and_leaves_state() {
     assert!(!e.is_initialised());
 }
 
-#[test]
-fn bad_checkpoints_give_typed_errors_naming_the_file() {
+/// A 10-group engine after its initial generation.
+fn initialised(seed: u64) -> Engine {
     let mut e = Engine::new(
         GpConfig {
             population_size: 10,
             ..config()
         },
         prims(),
-        2,
+        seed,
     )
     .unwrap();
     e.init(&mut SerialEvaluator(toy)).unwrap();
+    e
+}
+
+#[test]
+fn bad_checkpoints_give_typed_errors_naming_the_file() {
+    let e = initialised(2);
     let bytes = e.checkpoint().to_bytes().unwrap();
     let back = Checkpoint::from_bytes(&bytes).unwrap();
     assert_eq!(back, e.checkpoint());
@@ -502,4 +508,31 @@ fn checkpoint_keeps_config_floats_bit_for_bit() {
             c.fitness_target.unwrap().to_bits()
         );
     }
+}
+
+/// Issue 12: `checkpoint.bin` as a symbolic link is written through (its target replaced
+/// atomically, the link kept), as every other output is.
+#[cfg(unix)]
+#[test]
+fn checkpoint_save_follows_a_symbolic_link_and_keeps_it() {
+    let e = initialised(3);
+    let dir = std::env::temp_dir().join(format!("gp-core-ckpt-link-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("store")).unwrap();
+    let target = dir.join("store/real.bin");
+    std::fs::write(&target, b"old").unwrap();
+    let link = dir.join("checkpoint.bin");
+    std::os::unix::fs::symlink("store/real.bin", &link).unwrap();
+    e.checkpoint().save(&link).unwrap();
+    assert!(std::fs::symlink_metadata(&link)
+        .unwrap()
+        .file_type()
+        .is_symlink());
+    assert_eq!(Checkpoint::load(&target).unwrap(), e.checkpoint());
+    let leftovers: Vec<_> = std::fs::read_dir(dir.join("store"))
+        .unwrap()
+        .flatten()
+        .collect();
+    assert_eq!(leftovers.len(), 1, "no temporary file left");
+    std::fs::remove_dir_all(&dir).unwrap();
 }
