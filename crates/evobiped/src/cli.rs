@@ -35,6 +35,8 @@ enum Command {
     Tune(Box<crate::tune::TuneArgs>),
     /// Walk N random generation-0 groups and count the walks whose body diverged.
     Stability(crate::stability::StabilityArgs),
+    /// Edit a controller file: set a tail key, rotate the velocity terms, switch terms on.
+    Ctl(crate::ctl::CtlArgs),
 }
 
 /// Where the body model comes from.
@@ -107,6 +109,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Evolve(a) => evobiped::evolve::run_local(&a),
         Command::Tune(a) => crate::tune::run(*a),
         Command::Stability(a) => crate::stability::run(a),
+        Command::Ctl(a) => crate::ctl::run(a),
     }
 }
 

@@ -11,7 +11,8 @@
 use crate::fsutil::write_atomic;
 use crate::simulate::{load_walker_and_controller, WalkerBody};
 use anyhow::{bail, Context, Result};
-use biped_sim::{WalkConfig, Walker};
+use biped_sim::oscillators::LAYOUT;
+use biped_sim::Walker;
 use clap::Args;
 use rayon::prelude::*;
 use std::io::Write;
@@ -93,9 +94,10 @@ pub struct TuneArgs {
     params: Vec<String>,
     /// Tie mirror networks: `A:B` makes oscillator B's constants copies of A's (same shape
     /// required; a constant written in B with exactly the opposite sign of A's stays opposite,
-    /// for the lateral terms of a left/right pair), e.g. `1:4,2:5,3:6,7:11,9:10` for a
-    /// symmetric gait.
-    #[arg(long, value_delimiter = ',', value_name = "A:B,...")]
+    /// for the lateral terms of a left/right pair). `mirror` ties every left/right pair of the
+    /// oscillator table whose joints the body has (a symmetric gait: `1:4,2:5,3:6,7:11,9:10`
+    /// in 3D, without the hip rolls `9:10` in the planar body).
+    #[arg(long, value_delimiter = ',', value_name = "mirror|A:B,...")]
     tie: Vec<String>,
     /// Tune only the constants of these oscillators' networks (0-11), e.g. `0,1,2,3,4,5,6,7,11`
     /// for the sagittal ones; default all.
@@ -180,24 +182,38 @@ pub fn run(args: TuneArgs) -> Result<()> {
     }
     let (base, body_name, ctl) =
         load_walker_and_controller(&args.controller, args.model.as_deref(), args.body)?;
-    // The tail is checked once here, so a bad file is an error and not a run of INVALIDs.
-    let mut check_cfg = WalkConfig::default();
-    if let Some(p) = &ctl.params {
-        walker::apply_params(p, &ctl.origin, &base, &mut check_cfg)?;
-    }
-    let ties = args
-        .tie
-        .iter()
-        .map(|t| {
-            let (a, b) = t
-                .split_once(':')
-                .with_context(|| format!("--tie {t}: expected A:B"))?;
-            Ok((a.trim().parse()?, b.trim().parse()?))
-        })
-        .collect::<Result<Vec<(usize, usize)>>>()
-        .context("--tie: oscillator numbers")?;
+    let ties = parse_ties(&args.tie, &base)?;
+    let assist = match args.assist.as_slice() {
+        [] => biped_sim::walk::Assist::default(),
+        &[roll, roll_damping, yaw, yaw_damping] => biped_sim::walk::Assist {
+            roll,
+            roll_damping,
+            yaw,
+            yaw_damping,
+        },
+        other => bail!(
+            "--assist: expected four numbers ROLL,ROLL_DAMPING,YAW,YAW_DAMPING, got {}",
+            other.len()
+        ),
+    };
+    // The tuner decides the walk length and the balance aid, and walks without the step stop
+    // rule. The tail is resolved once here (a bad file is an error, not a run of INVALIDs);
+    // each candidate edits these typed parameters.
+    let over = walker::Overrides {
+        seconds: Some(args.seconds),
+        stop_after_steps: Some(0),
+        assist: Some(assist),
+        ..walker::Overrides::default()
+    };
+    let (_, params) = walker::resolve(&base, ctl.tail.as_ref(), &over)?;
+    params
+        .walk
+        .validate()
+        .map_err(|e| anyhow::anyhow!("--assist or --seconds: {e}"))?;
+    let cfg = &params.walk;
     let space = TuneSpace::new(
         &ctl,
+        &params,
         &SpaceOptions {
             networks: args.networks.clone(),
             params: args.params.clone(),
@@ -212,7 +228,7 @@ pub fn run(args: TuneArgs) -> Result<()> {
         variants.extend(tune::Variant::parse(spec).map_err(|e| anyhow::anyhow!("--vary {e}"))?);
     }
     for v in &variants {
-        v.check(space.tail())
+        v.check(&space)
             .map_err(|e| anyhow::anyhow!("--vary: {}: {e}", ctl.origin))?;
     }
     if space.dim() == 0 {
@@ -230,25 +246,6 @@ pub fn run(args: TuneArgs) -> Result<()> {
         period_penalty: args.period_penalty,
         energy_penalty: args.energy_penalty,
     };
-    let cfg = WalkConfig {
-        seconds: args.seconds,
-        assist: match args.assist.as_slice() {
-            [] => biped_sim::walk::Assist::default(),
-            &[roll, roll_damping, yaw, yaw_damping] => biped_sim::walk::Assist {
-                roll,
-                roll_damping,
-                yaw,
-                yaw_damping,
-            },
-            other => bail!(
-                "--assist: expected four numbers ROLL,ROLL_DAMPING,YAW,YAW_DAMPING, got {}",
-                other.len()
-            ),
-        },
-        ..WalkConfig::default()
-    };
-    cfg.validate()
-        .map_err(|e| anyhow::anyhow!("--assist or --seconds: {e}"))?;
     let opts = CmaesOptions {
         seed: args.seed,
         population: args.population,
@@ -270,9 +267,9 @@ pub fn run(args: TuneArgs) -> Result<()> {
     };
     // The candidate's fitness, and its walk in the tuned body.
     let score = |c: &walker::tune::Candidate| -> (f64, Option<biped_sim::WalkResult>) {
-        let (own, walk) = tune::evaluate_robust(&base, &cfg, &objective, c, &variants);
+        let (own, walk) = tune::evaluate_robust(&base, &objective, c, &variants);
         let fitness = match &planar {
-            Some(p) => own.min(tune::evaluate(p, &cfg, &objective, c).0),
+            Some(p) => own.min(tune::evaluate(p, &objective, c).0),
             None => own,
         };
         (fitness, walk)
@@ -332,7 +329,8 @@ pub fn run(args: TuneArgs) -> Result<()> {
             if ties.is_empty() {
                 String::new()
             } else {
-                format!("; ties {}", args.tie.join(","))
+                let shown: Vec<String> = ties.iter().map(|(a, b)| format!("{a}:{b}")).collect();
+                format!("; ties {}", shown.join(","))
             }
         ),
         format!(
@@ -392,7 +390,8 @@ pub fn run(args: TuneArgs) -> Result<()> {
         header.push("changed numbers (structure file -> tuned):".into());
         header.extend(changed.iter().map(|c| format!("  {c}")));
     }
-    let text = walker::write_ctl(&best.networks, &ctl.prims, &header, best.tail.as_deref());
+    let tail = space.tail_text(&best);
+    let text = walker::write_ctl(&best.networks, &ctl.prims, &header, tail.as_deref());
     write_atomic(&args.out, text.as_bytes())?;
     eprintln!(
         "wrote {} (fitness {:.3}, start {:.3}; {} evaluations in {:.1} s)",
@@ -403,6 +402,33 @@ pub fn run(args: TuneArgs) -> Result<()> {
         wall
     );
     Ok(())
+}
+
+/// The `--tie` pairs: `A:B` as given, `mirror` for each left/right pair of
+/// `biped_sim::oscillators::LAYOUT` (right side first) whose joints `walker`'s body has.
+fn parse_ties(specs: &[String], walker: &Walker) -> Result<Vec<(usize, usize)>> {
+    let mut ties = Vec::new();
+    for t in specs {
+        if t.trim() == "mirror" {
+            let body = walker.body();
+            let has = |k: usize| body.dof_index(LAYOUT[k].dof).is_some();
+            ties.extend(
+                (0..LAYOUT.len())
+                    .map(|k| (k, LAYOUT[k].mirror))
+                    .filter(|&(a, b)| a < b && has(a) && has(b)),
+            );
+            continue;
+        }
+        let (a, b) = t
+            .split_once(':')
+            .with_context(|| format!("--tie {t}: expected A:B or `mirror`"))?;
+        let pair = (a.trim().parse(), b.trim().parse());
+        match pair {
+            (Ok(a), Ok(b)) => ties.push((a, b)),
+            _ => bail!("--tie {t}: oscillator numbers expected"),
+        }
+    }
+    Ok(ties)
 }
 
 /// The population size CMA-ES uses for these options (for the header).
