@@ -75,10 +75,13 @@ fn ctl_writes_through_a_link_and_refuses_bad_edits() {
             .file_type()
             .is_symlink());
         let after = std::fs::read_to_string(&file).unwrap();
+        // One line more, in the file's own [walk] table (planar3.ctl has one, at the end).
+        let walk = before.rfind("[walk]\n").expect("planar3.ctl has a [walk] table");
         assert!(
-            after.starts_with(&before) && after.ends_with("[walk]\nseconds = 5.0\n"),
+            after.starts_with(&before) && after[walk..].ends_with("seconds = 5.0\n"),
             "{after}"
         );
+        assert_eq!(after.lines().count(), before.lines().count() + 1);
         std::fs::copy(stage("planar3.ctl"), &file).unwrap();
     }
     for (key, value, needle) in [
