@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Fuzz every parser (fuzz/: .ctl, s-expression, run config, body model, forward state,
+# checkpoint) for N mutated inputs each (default 100000) after its committed corpus, on stable
+# Rust (bolero under `cargo test`), and print the inputs per target. Not part of CI: `cargo test`
+# runs the same targets for a few hundred inputs each. Extra arguments go to the test binary
+# (e.g. a target name: `scripts/fuzz.sh 20000 ctl`).
+#
+# A failure leaves the input in target/fuzz/<target>/ (crash-<hash> for a panic, last-input for
+# an abort or a hang). FUZZ_TIMEOUT_S bounds one input (default 60 s); BOLERO_RANDOM_SEED=S
+# replays one seed that bolero printed.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+n="${1:-100000}"
+shift || true
+case "$n" in '' | *[!0-9]*) echo "usage: scripts/fuzz.sh [N] [target...]" >&2; exit 2 ;; esac
+
+log="$(mktemp)"
+trap 'rm -f "$log"' EXIT
+start=$(date +%s)
+set +e
+FUZZ_INPUTS="$n" nice -n 19 cargo test -p evobiped-fuzz --test fuzz --locked -- \
+  --nocapture --test-threads 2 "$@" 2>&1 | tee "$log"
+status=${PIPESTATUS[0]}
+set -e
+echo
+echo "=== fuzz: $n mutants per target after the corpus, $(( $(date +%s) - start )) s"
+grep -E '^fuzz [a-z_]+: [0-9]+ inputs' "$log" || true
+if [ "$status" -ne 0 ]; then
+  echo "FAILED (exit $status): see above; the inputs are in target/fuzz/<target>/" >&2
+  exit "$status"
+fi
