@@ -94,7 +94,7 @@ pub enum ParseErrorKind {
         hint_text(hint)
     )]
     UnknownFunction {
-        /// The symbol as written.
+        /// The symbol as written (cut to [`SHOWN_ATOM`] characters).
         name: String,
         /// The nearest allowed function symbol, if one is close.
         hint: Option<String>,
@@ -102,7 +102,7 @@ pub enum ParseErrorKind {
     /// A function this crate knows but the primitive set does not list.
     #[error("expected one of the set's functions ({allowed}) but found `{name}`")]
     FunctionNotInSet {
-        /// The symbol as written.
+        /// The symbol as written (cut to [`SHOWN_ATOM`] characters).
         name: String,
         /// The allowed symbols, space-separated.
         allowed: String,
@@ -113,7 +113,7 @@ pub enum ParseErrorKind {
         hint_text(hint)
     )]
     UnknownVariable {
-        /// The symbol as written.
+        /// The symbol as written (cut to [`SHOWN_ATOM`] characters).
         name: String,
         /// The nearest variable name, if one is close.
         hint: Option<String>,
@@ -137,7 +137,7 @@ pub enum ParseErrorKind {
     /// An atom shaped like a number that is not one.
     #[error("expected a number ([+-]digits[.digits][e[+-]digits]) but found `{text}`")]
     BadNumber {
-        /// The atom as written.
+        /// The atom as written (cut to [`SHOWN_ATOM`] characters).
         text: String,
     },
     /// A node deeper than [`ParseOptions::max_depth`].
@@ -160,6 +160,18 @@ pub enum ParseErrorKind {
         /// Description of what was found.
         found: String,
     },
+}
+
+/// Longest atom an error shows, in characters; a longer one is cut, `...` marking the cut, so a
+/// garbage atom of 100 KB does not make a 100 KB message.
+pub const SHOWN_ATOM: usize = 60;
+
+/// `atom` as an error shows it (see [`SHOWN_ATOM`]).
+fn shown(atom: &str) -> String {
+    match atom.char_indices().nth(SHOWN_ATOM) {
+        Some((i, _)) => format!("{}...", &atom[..i]),
+        None => atom.to_string(),
+    }
 }
 
 fn hint_text(hint: &Option<String>) -> String {
@@ -283,11 +295,11 @@ fn describe(tok: Option<Tok<'_>>, prims: &PrimitiveSet) -> String {
         Some(Tok::Close) => "')'".to_string(),
         Some(Tok::Atom(a)) => {
             if prims.var_index(a).is_some() {
-                format!("variable `{a}`")
+                format!("variable `{}`", shown(a))
             } else if looks_numeric(a) {
-                format!("number `{a}`")
+                format!("number `{}`", shown(a))
             } else {
-                format!("`{a}`")
+                format!("`{}`", shown(a))
             }
         }
     }
@@ -411,7 +423,7 @@ pub fn parse_with(
                         return Err(err(
                             fat,
                             ParseErrorKind::FunctionNotInSet {
-                                name: name.to_string(),
+                                name: shown(name),
                                 allowed,
                             },
                         ));
@@ -421,7 +433,7 @@ pub fn parse_with(
                         return Err(err(
                             fat,
                             ParseErrorKind::UnknownFunction {
-                                name: name.to_string(),
+                                name: shown(name),
                                 hint,
                             },
                         ));
@@ -507,9 +519,7 @@ fn leaf(a: &str, vars: &HashMap<&str, u16>) -> Result<NodeKind, ParseErrorKind> 
     if looks_numeric(a) {
         return parse_number(a)
             .map(NodeKind::Const)
-            .ok_or(ParseErrorKind::BadNumber {
-                text: a.to_string(),
-            });
+            .ok_or_else(|| ParseErrorKind::BadNumber { text: shown(a) });
     }
     if Func::from_symbol(a).is_some() {
         return Err(ParseErrorKind::BareFunction {
@@ -519,7 +529,7 @@ fn leaf(a: &str, vars: &HashMap<&str, u16>) -> Result<NodeKind, ParseErrorKind> 
     // Only compare against names when needed: the hint is for people, not the hot path.
     let hint = nearest(a, vars.keys().copied());
     Err(ParseErrorKind::UnknownVariable {
-        name: a.to_string(),
+        name: shown(a),
         hint,
     })
 }
@@ -533,9 +543,7 @@ fn special_const(a: &str) -> Option<Result<f64, ParseErrorKind>> {
         _ => {}
     }
     let hex = a.strip_prefix("NaN:0x")?;
-    let bad = || ParseErrorKind::BadNumber {
-        text: a.to_string(),
-    };
+    let bad = || ParseErrorKind::BadNumber { text: shown(a) };
     if hex.len() != 16 || !hex.bytes().all(|b| b.is_ascii_hexdigit()) {
         return Some(Err(bad()));
     }
@@ -916,5 +924,27 @@ mod tests {
         assert_eq!((e.offset, e.column), (3, 4));
         let e = parse("(+ x\u{2003}y", &prims()).unwrap_err();
         assert_eq!((e.offset, e.column), (8, 7));
+    }
+
+    /// Found by fuzzing (fuzz/, target sexpr): an error echoed a garbage atom whole, so a
+    /// 260 KB atom made a 260 KB message.
+    #[test]
+    fn long_atoms_are_cut_in_messages() {
+        let long = "q".repeat(100_000);
+        for src in [
+            format!("({long} x)"),
+            format!("(+ x {long})"),
+            format!("(+ x 1{long})"),
+            format!("(+ x NaN:0x{long})"),
+            format!("x 1{long}"),
+            format!("({long}"),
+            format!("(+ x y) {long}"),
+        ] {
+            let e = parse(&src, &prims()).unwrap_err().to_string();
+            assert!(e.len() < 300, "{} characters: {}", e.len(), &e[..200]);
+            assert!(e.contains("qqq..."), "{e}");
+        }
+        let e = parse("(sin x)", &prims()).unwrap_err().to_string();
+        assert!(e.contains("`sin`"), "short names are shown whole: {e}");
     }
 }
