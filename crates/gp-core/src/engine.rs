@@ -595,6 +595,28 @@ impl Engine {
                 s.frozen.len()
             ));
         }
+        // Every tree the state holds (population, frozen trees, best so far) must fit its
+        // position: breeding, evaluation and reports index into them without checks.
+        let check_group = |g: &Group, what: &str| -> Result<(), EngineError> {
+            let bad = |m: String| Err(EngineError::Inconsistent(m));
+            if g.len() != k {
+                return bad(format!("{what} has {} trees, expected {k}", g.len()));
+            }
+            for (pos, t) in g.trees.iter().enumerate() {
+                if let Err(e) = t.validate(engine.prims[pos].num_vars()) {
+                    return bad(format!("{what} position {pos}: {e}"));
+                }
+            }
+            Ok(())
+        };
+        for (pos, t) in s.frozen.iter().enumerate() {
+            if let Some(Err(e)) = t.as_ref().map(|t| t.validate(engine.prims[pos].num_vars())) {
+                return bad(format!("frozen tree of position {pos}: {e}"));
+            }
+        }
+        if let Some(best) = &s.best {
+            check_group(&best.group, "the best group")?;
+        }
         if !s.population.is_empty() {
             if s.population.len() != n || s.evaluations.len() != n {
                 return bad(format!(
@@ -604,14 +626,7 @@ impl Engine {
                 ));
             }
             for (i, g) in s.population.iter().enumerate() {
-                if g.len() != k {
-                    return bad(format!("group {i} has {} trees, expected {k}", g.len()));
-                }
-                for (pos, t) in g.trees.iter().enumerate() {
-                    if let Err(e) = t.validate(engine.prims[pos].num_vars()) {
-                        return bad(format!("group {i} position {pos}: {e}"));
-                    }
-                }
+                check_group(g, &format!("group {i}"))?;
             }
         }
         engine.state = ck.state;

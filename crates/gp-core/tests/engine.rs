@@ -304,6 +304,36 @@ fn evaluator_returning_wrong_count_is_an_error_and_leaves_state() {
     assert!(!e.is_initialised());
 }
 
+/// Found by fuzzing (fuzz/, target checkpoint): `from_checkpoint` validated the population's
+/// trees but not the best group's or the frozen ones, so a damaged checkpoint whose checksum
+/// fits resumed with a tree whose node sizes lie.
+#[test]
+fn resume_refuses_invalid_best_and_frozen_trees() {
+    let mut e = Engine::new(config(), prims(), 2).unwrap();
+    e.init(&mut SerialEvaluator(toy)).unwrap();
+    let ck = e.checkpoint();
+    assert!(Engine::from_checkpoint(ck.clone()).is_ok());
+    // A tree of three nodes whose root claims one: `(+ x y)` with size 1.
+    let mut bad_tree = serde_json::to_value(&ck.state.population[0].trees[0]).unwrap();
+    let broken = serde_json::json!({ "nodes": [
+        { "kind": { "Func": "Add" }, "size": 1 },
+        { "kind": { "Var": 0 }, "size": 1 },
+        { "kind": { "Var": 0 }, "size": 1 },
+    ] });
+    bad_tree["nodes"] = broken["nodes"].clone();
+    let bad_tree: gp_core::Tree = serde_json::from_value(bad_tree).unwrap();
+
+    let mut best = ck.clone();
+    best.state.best.as_mut().unwrap().group.trees[0] = bad_tree.clone();
+    let err = Engine::from_checkpoint(best).err().expect("refused").to_string();
+    assert!(err.contains("best group position 0"), "{err}");
+
+    let mut frozen = ck.clone();
+    frozen.state.frozen[1] = Some(bad_tree);
+    let err = Engine::from_checkpoint(frozen).err().expect("refused").to_string();
+    assert!(err.contains("frozen tree of position 1"), "{err}");
+}
+
 #[test]
 fn bad_checkpoints_give_typed_errors_naming_the_file() {
     let mut e = Engine::new(
