@@ -391,10 +391,10 @@ pub fn state_json(bytes: &[u8]) -> Outcome {
             }
         }
     }
-    let state: StateJson = match serde_json::from_slice(bytes) {
+    let state = match StateJson::from_json(&text(bytes)) {
         Ok(s) => s,
         Err(e) => {
-            let _ = refused("state file", e.to_string());
+            let _ = refused("state file", e);
             return outcome;
         }
     };

@@ -246,6 +246,14 @@ pub struct StateJson {
     pub qfrc: Option<Vec<f64>>,
 }
 
+impl StateJson {
+    /// Read a state from JSON text; the error is serde's message with long lines cut (a
+    /// misspelt key of 30 000 characters is not echoed whole).
+    pub fn from_json(text: &str) -> Result<StateJson, String> {
+        serde_json::from_str(text).map_err(|e| crate::model::cut(&e.to_string(), 300))
+    }
+}
+
 /// Batch mode: reads one JSON state `{"qpos": [...], "qvel": [...], "qfrc": [...]}` per line and
 /// writes one line `{"qacc": [...]}` (or `{"error": "..."}`) per input line. Returns the number
 /// of lines answered, or the first I/O error.
@@ -269,7 +277,7 @@ pub fn forward_batch_json(
         if line.trim().is_empty() {
             continue;
         }
-        let answer = match serde_json::from_str::<StateJson>(&line) {
+        let answer = match StateJson::from_json(&line) {
             Err(e) => serde_json::json!({ "error": format!("bad state JSON: {e}") }),
             Ok(s) => {
                 let qfrc = s.qfrc.unwrap_or_else(|| vec![0.0; model.nv()]);

@@ -402,7 +402,14 @@ impl BodyModel {
         let origin = origin_name.to_string();
         let raw: RawFile = toml::from_str(src).map_err(|e| ModelError::Parse {
             origin: origin.clone(),
-            reason: e.to_string().trim_end().replace('\n', " | "),
+            // toml echoes the offending line (and may name a long key): cut long lines.
+            reason: e
+                .to_string()
+                .trim_end()
+                .lines()
+                .map(|l| cut(l, 200))
+                .collect::<Vec<_>>()
+                .join(" | "),
         })?;
         build(raw, &origin)
     }
@@ -855,6 +862,15 @@ fn build(raw: RawFile, origin: &str) -> Result<BodyModel, ModelError> {
     };
     link_dofs(&mut m);
     Ok(m)
+}
+
+/// `text` cut to at most `max` characters for an error message (`...` marks the cut), so that
+/// a long input line or name does not make an equally long message.
+pub fn cut(text: &str, max: usize) -> String {
+    match text.char_indices().nth(max) {
+        Some((i, _)) => format!("{}...", &text[..i]),
+        None => text.to_string(),
+    }
 }
 
 #[cfg(test)]

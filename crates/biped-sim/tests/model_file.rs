@@ -223,3 +223,43 @@ fn file_errors_name_the_file() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Found by fuzzing (fuzz/, target body_model): a TOML error echoed the offending line whole, so
+/// a 100 KB line made a 100 KB message; serde's unknown-key message names the key whole.
+#[test]
+fn long_lines_and_keys_are_cut_in_messages() {
+    let long = "x".repeat(100_000);
+    for src in [
+        DEFAULT_BODY_TOML.replacen("description = \"", &format!("description = \"{long}\" ?"), 1),
+        format!("{long} = 1\n{DEFAULT_BODY_TOML}"),
+    ] {
+        let e = load(&src).unwrap_err().to_string();
+        assert!(e.len() < 2_000, "{} characters: {}", e.len(), &e[..300]);
+        assert!(e.contains("xxx..."), "{e}");
+    }
+}
+
+/// Found by fuzzing (fuzz/, target state_json): `forward --batch` answered a state with a long
+/// misspelt key with an error echoing the key whole; `forward --state` reads the same way.
+#[test]
+fn long_state_keys_are_cut_in_forward_errors() {
+    let long = "q".repeat(30_000);
+    let line = format!("{{\"{long}\": []}}\n");
+    let mut out = Vec::new();
+    let model = BodyModel::default_3d();
+    let n = biped_sim::forward_batch_json(
+        &model,
+        line.as_bytes(),
+        &mut out,
+        biped_sim::ForwardOptions {
+            contact: true,
+            passive: true,
+        },
+    )
+    .unwrap();
+    assert_eq!(n, 1);
+    let out = String::from_utf8(out).unwrap();
+    assert!(out.len() < 2_000 && out.contains("qqq..."), "{} bytes", out.len());
+    let e = biped_sim::mjcf::StateJson::from_json(&line).unwrap_err();
+    assert!(e.len() < 2_000, "{} bytes", e.len());
+}

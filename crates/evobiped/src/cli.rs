@@ -175,8 +175,8 @@ fn forward(args: ForwardArgs) -> Result<()> {
     };
     let text = std::fs::read_to_string(&path)
         .with_context(|| format!("{}: cannot read state file", path.display()))?;
-    let state: StateJson = serde_json::from_str(&text)
-        .with_context(|| format!("{}: invalid state file", path.display()))?;
+    let state = StateJson::from_json(&text)
+        .map_err(|e| anyhow::anyhow!("{}: invalid state file: {e}", path.display()))?;
     let qfrc = state.qfrc.unwrap_or_else(|| vec![0.0; model.nv()]);
     let qacc = biped_sim::forward_mujoco_convention(&model, &state.qpos, &state.qvel, &qfrc, opts)
         .with_context(|| {

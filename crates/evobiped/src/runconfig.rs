@@ -154,27 +154,24 @@ pub fn network_position(name: &str, positions: usize) -> Option<usize> {
 }
 
 /// `text` cut to at most `max` characters for an error message (`...` marks the cut).
-pub fn cut(text: &str, max: usize) -> String {
-    match text.char_indices().nth(max) {
-        Some((i, _)) => format!("{}...", &text[..i]),
-        None => text.to_string(),
-    }
-}
+pub use biped_sim::model::cut;
 
 /// Apply one `key=value` override to a TOML table.
 fn apply_set(table: &mut toml::Table, assignment: &str) -> Result<()> {
     let (key, value) = assignment
         .split_once('=')
-        .ok_or_else(|| anyhow!("--set {assignment}: expected key=value"))?;
-    let key = key.trim();
+        .ok_or_else(|| anyhow!("--set {}: expected key=value", cut(assignment, 80)))?;
     let value = value.trim();
+    // Messages name the key: a long one is cut (the checks below only use the parts).
+    let full_key = key.trim();
+    let key = cut(full_key, 80);
     if assignment.contains(['\n', '\r']) {
         bail!(
             "--set {}: a value must be one line (it contains a line break; give each key its own --set)",
             cut(assignment.lines().next().unwrap_or(""), 80)
         );
     }
-    let parts: Vec<&str> = key.split('.').collect();
+    let parts: Vec<&str> = full_key.split('.').collect();
     if parts.len() < 2 || parts.iter().any(|p| p.is_empty()) {
         bail!(
             "--set {key}: expected a dotted key `section.name` with section one of {}",
@@ -184,7 +181,7 @@ fn apply_set(table: &mut toml::Table, assignment: &str) -> Result<()> {
     if !SECTIONS.contains(&parts[0]) {
         bail!(
             "--set {key}: unknown section `{}` (known: {})",
-            parts[0],
+            cut(parts[0], 40),
             SECTIONS.join(", ")
         );
     }
@@ -206,7 +203,7 @@ fn apply_set(table: &mut toml::Table, assignment: &str) -> Result<()> {
             .or_insert_with(|| toml::Value::Table(toml::Table::new()));
         here = entry
             .as_table_mut()
-            .ok_or_else(|| anyhow!("--set {key}: `{p}` is not a table"))?;
+            .ok_or_else(|| anyhow!("--set {key}: `{}` is not a table", cut(p, 40)))?;
     }
     here.insert(parts[parts.len() - 1].to_string(), parsed);
     Ok(())
@@ -281,7 +278,8 @@ fn section<T: for<'de> Deserialize<'de> + Default + Serialize>(
             });
             match key {
                 Some(k) => anyhow!(
-                    "`{name}.{k}`: {}{}",
+                    "`{name}.{}`: {}{}",
+                    cut(k, 80),
                     cut(e.message().trim(), 300),
                     expected::<T>(k, e.message())
                 ),
@@ -307,7 +305,8 @@ impl RunConfig {
         let from = if sets.is_empty() {
             origin.to_string()
         } else {
-            format!("{origin} with --set {}", sets.join(" "))
+            let shown: Vec<String> = sets.iter().map(|s| cut(s, 80)).collect();
+            format!("{origin} with --set {}", shown.join(" "))
         };
         let mut cfg = RunConfig {
             run: section(&mut table, "run").with_context(|| from.clone())?,
@@ -317,7 +316,8 @@ impl RunConfig {
         };
         if let Some(name) = table.keys().next() {
             bail!(
-                "{from}: unknown key or table `{name}` (known tables: {})",
+                "{from}: unknown key or table `{}` (known tables: {})",
+                cut(name, 80),
                 SECTIONS.join(", ")
             );
         }
@@ -450,6 +450,26 @@ mod tests {
 
     fn err(text: &str, sets: &[&str]) -> String {
         format!("{:#}", parse(text, sets).expect_err("should be rejected"))
+    }
+
+    /// Found by fuzzing (fuzz/, target runconfig): the `--set` values were echoed whole in
+    /// every message, as were long unknown keys and table names.
+    #[test]
+    fn long_keys_and_sets_are_cut_in_messages() {
+        let long = "k".repeat(50_000);
+        let set = format!("gp.{long}=1");
+        let bad_section = format!("{long}.x=1");
+        for (text, sets) in [
+            ("[gp]\npopulation_size = 0\n".to_string(), vec![set.as_str()]),
+            (String::new(), vec![bad_section.as_str()]),
+            (String::new(), vec![long.as_str()]),
+            (format!("[gp]\n{long} = 1\n"), vec![]),
+            (format!("{long} = 1\n"), vec![]),
+        ] {
+            let e = err(&text, &sets);
+            assert!(e.len() < 2_000, "{} characters: {}", e.len(), &e[..300]);
+            assert!(e.contains("kkk..."), "{e}");
+        }
     }
 
     #[test]
