@@ -28,6 +28,10 @@ pub const MAGIC: &[u8; 16] = b"EVOBIPED-GPCKPT\n";
 /// Version of the layout and payload encoding written by this build.
 pub const FORMAT_VERSION: u32 = 3;
 const HEADER_LEN: usize = 36;
+/// Most bytes of text (strings: names, the config, score keys) a payload may decode to. bincode
+/// allocates a string at the length its prefix states before reading it, so without a bound a
+/// damaged length of 900 MB allocates 900 MB; real checkpoints hold well under 1 MiB of text.
+pub const MAX_TEXT_BYTES: usize = 64 << 20;
 
 /// Everything needed to resume a run exactly.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -182,8 +186,15 @@ impl Checkpoint {
         if actual != stored {
             return Err(CheckpointProblem::Checksum { stored, actual });
         }
-        let (ck, used) = bincode::serde::decode_from_slice(payload, bincode::config::standard())
-            .map_err(|e| CheckpointProblem::Encoding(e.to_string()))?;
+        let config = bincode::config::standard().with_limit::<MAX_TEXT_BYTES>();
+        let (ck, used) =
+            bincode::serde::decode_from_slice(payload, config).map_err(|e| match e {
+                bincode::error::DecodeError::LimitExceeded => CheckpointProblem::Encoding(format!(
+                    "more text than the limit of {} MiB (a damaged length)",
+                    MAX_TEXT_BYTES >> 20
+                )),
+                e => CheckpointProblem::Encoding(e.to_string()),
+            })?;
         if used != payload.len() {
             return Err(CheckpointProblem::Encoding(format!(
                 "payload decoded from {used} of {} bytes",

@@ -334,6 +334,27 @@ fn resume_refuses_invalid_best_and_frozen_trees() {
     assert!(err.contains("frozen tree of position 1"), "{err}");
 }
 
+/// Found by fuzzing (fuzz/, target checkpoint): a string length prefix of 892 MB in a payload
+/// whose checksum fits made bincode allocate 892 MB before finding the bytes missing (and abort
+/// where memory is short). The decoder now refuses text beyond `MAX_TEXT_BYTES`.
+#[test]
+fn a_huge_string_length_is_refused_without_allocating_it() {
+    use gp_core::checkpoint::{fnv1a64, MAGIC, MAX_TEXT_BYTES};
+    // The payload starts with the config's JSON text: a string with a varint length prefix
+    // (0xfd: u64 follows).
+    let mut payload = vec![0xfd];
+    payload.extend_from_slice(&(4 * MAX_TEXT_BYTES as u64).to_le_bytes());
+    payload.extend_from_slice(b"{}");
+    let mut bytes = MAGIC.to_vec();
+    bytes.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+    bytes.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+    bytes.extend_from_slice(&fnv1a64(&payload).to_le_bytes());
+    bytes.extend_from_slice(&payload);
+    let err = Checkpoint::from_bytes(&bytes).unwrap_err();
+    assert!(matches!(err, CheckpointProblem::Encoding(_)), "{err}");
+    assert!(err.to_string().contains("limit"), "{err}");
+}
+
 #[test]
 fn bad_checkpoints_give_typed_errors_naming_the_file() {
     let mut e = Engine::new(
