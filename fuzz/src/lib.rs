@@ -17,7 +17,8 @@
 //! to `target/fuzz/<target>/last-input` before it runs, so an abort (allocation over the cap)
 //! or a hang (the watchdog aborts after `FUZZ_TIMEOUT_S`, default 60 s) leaves the input that
 //! caused it; a panicking input is saved as `target/fuzz/<target>/crash-<hash>`, and bolero
-//! prints the smallest mutation it found.
+//! prints the smallest mutation it found. `FUZZ_REPLAY=FILE` runs one saved input again
+//! (`scripts/fuzz.sh 0 <target>` with it set).
 
 pub mod targets;
 
@@ -431,6 +432,19 @@ impl Harness {
         }
     }
 
+    /// With `FUZZ_REPLAY=FILE`, run only that file (e.g. a saved `last-input` or `crash-...`)
+    /// and return `true`.
+    pub fn replay(&self) -> bool {
+        let Some(path) = std::env::var_os("FUZZ_REPLAY") else {
+            return false;
+        };
+        let bytes = std::fs::read(&path)
+            .unwrap_or_else(|e| panic!("FUZZ_REPLAY={}: {e}", Path::new(&path).display()));
+        let outcome = self.run(&bytes);
+        println!("fuzz {}: replayed {}: {outcome:?}", self.name, Path::new(&path).display());
+        true
+    }
+
     /// Run one mutant.
     pub fn run_mutation(&self, m: &Mutation) {
         self.mutant_runs.fetch_add(1, Ordering::Relaxed);
@@ -465,6 +479,9 @@ macro_rules! fuzz_test {
                 $crate::targets::$name,
                 $tokens,
             );
+            if h.replay() {
+                return;
+            }
             h.run_corpus();
             bolero::check!()
                 .with_iterations(h.inputs())
