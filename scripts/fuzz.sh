@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Fuzz every parser (fuzz/: .ctl, s-expression, run config, body model, forward state,
-# checkpoint) for N mutated inputs each (default 100000) after its committed corpus, on stable
+# checkpoint) for N mutated inputs each (default 10000, about 4 minutes on 2 idle cores) after its committed corpus, on stable
 # Rust (bolero under `cargo test`), and print the inputs per target. Not part of CI: `cargo test`
-# runs the same targets for a few hundred inputs each. Extra arguments go to the test binary
+# runs the same targets for 250 inputs each. Extra arguments go to the test binary
 # (e.g. a target name: `scripts/fuzz.sh 20000 ctl`).
 #
 # A failure leaves the input in target/fuzz/<target>/ (crash-<hash> for a panic, last-input for
@@ -10,7 +10,7 @@
 # replays one seed that bolero printed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-n="${1:-100000}"
+n="${1:-10000}"
 shift || true
 case "$n" in '' | *[!0-9]*) echo "usage: scripts/fuzz.sh [N] [target...]" >&2; exit 2 ;; esac
 

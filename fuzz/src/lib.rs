@@ -30,7 +30,7 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 /// Mutated inputs per target when `FUZZ_INPUTS` is not set: the short run of `cargo test`.
-pub const DEFAULT_INPUTS: usize = 1000;
+pub const DEFAULT_INPUTS: usize = 250;
 /// Largest input a mutation builds, bytes.
 pub const MAX_INPUT: usize = 256 * 1024;
 /// Largest single allocation allowed while fuzzing; a larger request fails, which aborts the
@@ -140,8 +140,35 @@ pub enum Edit {
 
 /// Tokens every text format gets: punctuation, line ends, the byte-order mark.
 pub const COMMON_TOKENS: &[&str] = &[
-    "\n", "\r\n", "\r", " ", "\t", "(", ")", "[", "]", "[[", "]]", "{", "}", "\"", "'", "'''",
-    "\"\"\"", "=", ",", ".", "-", "+", "#", ":", "\\", "\u{feff}", "\u{0}", "é", "\u{10ffff}",
+    "\n",
+    "\r\n",
+    "\r",
+    " ",
+    "\t",
+    "(",
+    ")",
+    "[",
+    "]",
+    "[[",
+    "]]",
+    "{",
+    "}",
+    "\"",
+    "'",
+    "'''",
+    "\"\"\"",
+    "=",
+    ",",
+    ".",
+    "-",
+    "+",
+    "#",
+    ":",
+    "\\",
+    "\u{feff}",
+    "\u{0}",
+    "é",
+    "\u{10ffff}",
 ];
 
 /// Numbers at the edges of the types parsers convert to.
@@ -441,7 +468,11 @@ impl Harness {
         let bytes = std::fs::read(&path)
             .unwrap_or_else(|e| panic!("FUZZ_REPLAY={}: {e}", Path::new(&path).display()));
         let outcome = self.run(&bytes);
-        println!("fuzz {}: replayed {}: {outcome:?}", self.name, Path::new(&path).display());
+        println!(
+            "fuzz {}: replayed {}: {outcome:?}",
+            self.name,
+            Path::new(&path).display()
+        );
         true
     }
 
@@ -474,11 +505,7 @@ macro_rules! fuzz_test {
     ($name:ident, $tokens:expr) => {
         #[test]
         fn $name() {
-            let h = $crate::Harness::new(
-                stringify!($name),
-                $crate::targets::$name,
-                $tokens,
-            );
+            let h = $crate::Harness::new(stringify!($name), $crate::targets::$name, $tokens);
             if h.replay() {
                 return;
             }

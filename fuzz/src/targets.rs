@@ -26,7 +26,8 @@ fn text(bytes: &[u8]) -> Cow<'_, str> {
 /// A refused input: checks that the message is short, then counts the refusal.
 fn refused(what: &str, message: String) -> Outcome {
     assert!(
-        std::env::var_os("FUZZ_NO_MESSAGE_CHECK").is_some() || message.chars().count() <= MAX_MESSAGE,
+        std::env::var_os("FUZZ_NO_MESSAGE_CHECK").is_some()
+            || message.chars().count() <= MAX_MESSAGE,
         "{what}: a {}-character error message (more than {MAX_MESSAGE}): {}...",
         message.chars().count(),
         message.chars().take(300).collect::<String>()
@@ -133,19 +134,52 @@ pub fn ctl(bytes: &[u8]) -> Outcome {
         let c = walker::parse_ctl(&file, "tail.ctl", names, k)
             .unwrap_or_else(|e| panic!("a written tail does not parse: {e}\n{tail}"));
         let mut cfg = WalkConfig::default();
-        let walker = walker::apply_params(c.params.as_ref().expect("tail"), "tail.ctl", w, &mut cfg)
-            .unwrap_or_else(|e| panic!("a written tail does not apply: {e}\n{tail}"));
+        let walker =
+            walker::apply_params(c.params.as_ref().expect("tail"), "tail.ctl", w, &mut cfg)
+                .unwrap_or_else(|e| panic!("a written tail does not apply: {e}\n{tail}"));
         walker::tail_toml(Some(walker.neural()), Some(&cfg)).expect("tail_toml")
     };
-    assert_eq!(reread(&tail1), tail1, "the applied tail changed when written and read");
+    assert_eq!(
+        reread(&tail1),
+        tail1,
+        "the applied tail changed when written and read"
+    );
     Outcome::Accepted
 }
 
 /// Tokens of s-expressions.
 pub const SEXPR_TOKENS: &[&str] = &[
-    "(+ ", "(- ", "(* ", "(% ", "(H ", "(K ", "(sin ", "(cos ", "(", ")", "n0", "n23", "r5y",
-    "dr7y", "s_l", "gx", "NaN", "NaN:0x", "NaN:0xfff8000000000000", "NaN:0x7ff0000000000001",
-    "inf", "-inf", "1e", "1.2.3", ".5", "-.5e-3", "+", "-", "%", "exp", "H1",
+    "(+ ",
+    "(- ",
+    "(* ",
+    "(% ",
+    "(H ",
+    "(K ",
+    "(sin ",
+    "(cos ",
+    "(",
+    ")",
+    "n0",
+    "n23",
+    "r5y",
+    "dr7y",
+    "s_l",
+    "gx",
+    "NaN",
+    "NaN:0x",
+    "NaN:0xfff8000000000000",
+    "NaN:0x7ff0000000000001",
+    "inf",
+    "-inf",
+    "1e",
+    "1.2.3",
+    ".5",
+    "-.5e-3",
+    "+",
+    "-",
+    "%",
+    "exp",
+    "H1",
 ];
 
 /// Every sensor name of the 3D walker, every function: what controller files parse with.
@@ -156,7 +190,11 @@ fn sexpr_prims() -> &'static [PrimitiveSet; 2] {
         [
             PrimitiveSet::new(names.clone(), Func::ALL.to_vec(), None),
             // The paper's GP set: `%`, `sin` and `cos` are not in it.
-            PrimitiveSet::new(names, vec![Func::Add, Func::Sub, Func::Mul, Func::H, Func::K], None),
+            PrimitiveSet::new(
+                names,
+                vec![Func::Add, Func::Sub, Func::Mul, Func::H, Func::K],
+                None,
+            ),
         ]
     })
 }
@@ -187,7 +225,10 @@ pub fn sexpr(bytes: &[u8]) -> Outcome {
             return refused("sexpr::parse", e.to_string());
         }
     };
-    assert!(loose.is_ok(), "allow_unlisted_functions refuses what the full set reads");
+    assert!(
+        loose.is_ok(),
+        "allow_unlisted_functions refuses what the full set reads"
+    );
     if let Err(e) = &restricted {
         let _ = refused("sexpr::parse (paper set)", e.to_string());
     }
@@ -196,7 +237,10 @@ pub fn sexpr(bytes: &[u8]) -> Outcome {
     let printed = to_sexpr(&tree, all);
     let back = parse_with(&printed, all, &ParseOptions::default())
         .unwrap_or_else(|e| panic!("to_sexpr's output does not parse: {e}\n{printed}"));
-    assert!(back.bit_eq(&tree), "round trip changed the tree:\n{src}\n{printed}");
+    assert!(
+        back.bit_eq(&tree),
+        "round trip changed the tree:\n{src}\n{printed}"
+    );
     assert_eq!(to_sexpr(&back, all), printed);
 
     let limited = |depth: usize, nodes: usize| ParseOptions {
@@ -270,9 +314,18 @@ pub fn runconfig(bytes: &[u8]) -> Outcome {
         Err(e) => return refused("RunConfig::parse", format!("{e:#}")),
     };
     let canonical = cfg.to_toml();
-    let back = RunConfig::parse(&canonical, "canonical.toml", &[], std::path::Path::new("/other"))
-        .unwrap_or_else(|e| panic!("the canonical text does not parse: {e:#}\n{canonical}"));
-    assert_eq!(back.to_toml(), canonical, "the canonical text changed when read back");
+    let back = RunConfig::parse(
+        &canonical,
+        "canonical.toml",
+        &[],
+        std::path::Path::new("/other"),
+    )
+    .unwrap_or_else(|e| panic!("the canonical text does not parse: {e:#}\n{canonical}"));
+    assert_eq!(
+        back.to_toml(),
+        canonical,
+        "the canonical text changed when read back"
+    );
     assert_eq!(back.hash(), cfg.hash());
     Outcome::Accepted
 }
@@ -454,7 +507,10 @@ pub fn checkpoint(bytes: &[u8]) -> Outcome {
             .unwrap_or_else(|e| panic!("an accepted checkpoint does not encode: {e}"));
         let again = Checkpoint::from_bytes(&encoded)
             .unwrap_or_else(|e| panic!("an encoded checkpoint does not decode: {e}"));
-        assert!(again.to_bytes().expect("encodes") == encoded, "encoding is not stable");
+        assert!(
+            again.to_bytes().expect("encodes") == encoded,
+            "encoding is not stable"
+        );
         match Engine::from_checkpoint(ck) {
             Ok(engine) => check_trees(&engine),
             Err(e) => {

@@ -230,7 +230,11 @@ fn file_errors_name_the_file() {
 fn long_lines_and_keys_are_cut_in_messages() {
     let long = "x".repeat(100_000);
     for src in [
-        DEFAULT_BODY_TOML.replacen("description = \"", &format!("description = \"{long}\" ?"), 1),
+        DEFAULT_BODY_TOML.replacen(
+            "description = \"",
+            &format!("description = \"{long}\" ?"),
+            1,
+        ),
         format!("{long} = 1\n{DEFAULT_BODY_TOML}"),
     ] {
         let e = load(&src).unwrap_err().to_string();
@@ -259,7 +263,11 @@ fn long_state_keys_are_cut_in_forward_errors() {
     .unwrap();
     assert_eq!(n, 1);
     let out = String::from_utf8(out).unwrap();
-    assert!(out.len() < 2_000 && out.contains("qqq..."), "{} bytes", out.len());
+    assert!(
+        out.len() < 2_000 && out.contains("qqq..."),
+        "{} bytes",
+        out.len()
+    );
     let e = biped_sim::mjcf::StateJson::from_json(&line).unwrap_err();
     assert!(e.len() < 2_000, "{} bytes", e.len());
 }

@@ -306,7 +306,7 @@ impl RunConfig {
             origin.to_string()
         } else {
             let shown: Vec<String> = sets.iter().map(|s| cut(s, 80)).collect();
-            format!("{origin} with --set {}", shown.join(" "))
+            format!("{origin} with --set {}", cut(&shown.join(" "), 300))
         };
         let mut cfg = RunConfig {
             run: section(&mut table, "run").with_context(|| from.clone())?,
@@ -458,9 +458,18 @@ mod tests {
     fn long_keys_and_sets_are_cut_in_messages() {
         let long = "k".repeat(50_000);
         let set = format!("gp.{long}=1");
+        let many: Vec<String> = (0..10_000).map(|i| format!("run.seed={i}")).collect();
+        let e = err(
+            "[gp]\npopulation_size = 0\n",
+            &many.iter().map(|s| s.as_str()).collect::<Vec<_>>(),
+        );
+        assert!(e.len() < 2_000, "{} characters for 10 000 sets", e.len());
         let bad_section = format!("{long}.x=1");
         for (text, sets) in [
-            ("[gp]\npopulation_size = 0\n".to_string(), vec![set.as_str()]),
+            (
+                "[gp]\npopulation_size = 0\n".to_string(),
+                vec![set.as_str()],
+            ),
             (String::new(), vec![bad_section.as_str()]),
             (String::new(), vec![long.as_str()]),
             (format!("[gp]\n{long} = 1\n"), vec![]),

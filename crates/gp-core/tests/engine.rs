@@ -325,12 +325,18 @@ fn resume_refuses_invalid_best_and_frozen_trees() {
 
     let mut best = ck.clone();
     best.state.best.as_mut().unwrap().group.trees[0] = bad_tree.clone();
-    let err = Engine::from_checkpoint(best).err().expect("refused").to_string();
+    let Err(err) = Engine::from_checkpoint(best) else {
+        panic!("best: accepted")
+    };
+    let err = err.to_string();
     assert!(err.contains("best group position 0"), "{err}");
 
     let mut frozen = ck.clone();
     frozen.state.frozen[1] = Some(bad_tree);
-    let err = Engine::from_checkpoint(frozen).err().expect("refused").to_string();
+    let Err(err) = Engine::from_checkpoint(frozen) else {
+        panic!("frozen: accepted")
+    };
+    let err = err.to_string();
     assert!(err.contains("frozen tree of position 1"), "{err}");
 }
 
