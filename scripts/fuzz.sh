@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Fuzz every parser (fuzz/: .ctl, s-expression, run config, body model, forward state,
-# checkpoint) for N mutated inputs each (default 10000, about 4 minutes on 2 idle cores) after its committed corpus, on stable
+# checkpoint) for N mutated inputs each (default 10000, about 3 minutes) after its committed corpus, on stable
 # Rust (bolero under `cargo test`), and print the inputs per target. Not part of CI: `cargo test`
 # runs the same targets for 250 inputs each. Extra arguments go to the test binary
 # (e.g. a target name: `scripts/fuzz.sh 20000 ctl`).

@@ -351,7 +351,7 @@ struct Watch {
 pub struct Harness {
     name: &'static str,
     target: fn(&[u8]) -> Outcome,
-    tokens: &'static [&'static str],
+    tokens: Vec<&'static str>,
     corpus: Vec<(PathBuf, Vec<u8>)>,
     seeds: Vec<Vec<u8>>,
     dir: PathBuf,
@@ -363,11 +363,11 @@ pub struct Harness {
 }
 
 impl Harness {
-    /// A harness for target `name` (its corpus folder's name), with the format's `tokens`.
+    /// A harness for target `name` (its corpus folder's name), with the format's token lists.
     pub fn new(
         name: &'static str,
         target: fn(&[u8]) -> Outcome,
-        tokens: &'static [&'static str],
+        tokens: &[&'static [&'static str]],
     ) -> Harness {
         let corpus = load_corpus(name);
         assert!(!corpus.is_empty(), "fuzz/corpus/{name}/ is empty");
@@ -397,7 +397,7 @@ impl Harness {
         Harness {
             name,
             target,
-            tokens,
+            tokens: tokens.concat(),
             seeds: corpus.iter().map(|(_, b)| b.clone()).collect(),
             corpus,
             dir,
@@ -479,7 +479,7 @@ impl Harness {
     /// Run one mutant.
     pub fn run_mutation(&self, m: &Mutation) {
         self.mutant_runs.fetch_add(1, Ordering::Relaxed);
-        self.run(&m.apply(&self.seeds, self.tokens));
+        self.run(&m.apply(&self.seeds, &self.tokens));
     }
 
     /// The counts as one line (`scripts/fuzz.sh` collects these).
@@ -499,13 +499,13 @@ impl Harness {
 }
 
 /// A `#[test]` running target `$name` (a function of [`targets`], with its corpus folder and
-/// token list `targets::<NAME>_TOKENS`): the corpus, then the mutants, then the counts.
+/// token lists, e.g. `targets::CTL_TOKENS`): the corpus, then the mutants, then the counts.
 #[macro_export]
 macro_rules! fuzz_test {
-    ($name:ident, $tokens:expr) => {
+    ($name:ident, $($tokens:expr),+) => {
         #[test]
         fn $name() {
-            let h = $crate::Harness::new(stringify!($name), $crate::targets::$name, $tokens);
+            let h = $crate::Harness::new(stringify!($name), $crate::targets::$name, &[$($tokens),+]);
             if h.replay() {
                 return;
             }

@@ -4,7 +4,7 @@
 
 use evobiped_fuzz::{fuzz_test, targets};
 
-fuzz_test!(ctl, targets::CTL_TOKENS);
+fuzz_test!(ctl, targets::CTL_TOKENS, targets::SEXPR_TOKENS);
 fuzz_test!(sexpr, targets::SEXPR_TOKENS);
 fuzz_test!(runconfig, targets::RUNCONFIG_TOKENS);
 fuzz_test!(body_model, targets::BODY_MODEL_TOKENS);
