@@ -12,9 +12,16 @@
 //! `cargo test` bolero draws mutations at random (stable Rust, no coverage feedback); the same
 //! tests run coverage-guided with `cargo bolero test` where a nightly toolchain exists.
 //!
+//! Every corpus file must be accepted as it is. The checkpoints come from tiny runs, so a new
+//! checkpoint format needs them made again: `smoke-pop2.bin` is `checkpoint.bin` of `evobiped
+//! evolve --config configs/smoke.toml --set gp.population_size=2 --set gp.generations=1 --set
+//! gp.max_depth=3 --set gp.init_depth_max=2 --set gp.mutation_depth_max=2 --out DIR`, and
+//! `smoke-search-pop4.bin` of `--config configs/smoke-search.toml --set gp.population_size=4
+//! --set gp.generations=1` (whose `best.ctl` is `ctl/smoke-search-best.ctl`).
+//!
 //! `N` is `FUZZ_INPUTS` (default [`DEFAULT_INPUTS`], the bounded run of `cargo test`);
 //! `scripts/fuzz.sh [N]` runs every target for `N` and prints the counts. Each input is written
-//! to `target/fuzz/<target>/last-input` before it runs, so an abort (allocation over the cap)
+//! to `target/fuzz/<target>/last-input` before it runs, so an abort (allocation over the cap, stack overflow)
 //! or a hang (the watchdog aborts after `FUZZ_TIMEOUT_S`, default 60 s) leaves the input that
 //! caused it; a panicking input is saved as `target/fuzz/<target>/crash-<hash>`, and bolero
 //! prints the smallest mutation it found. `FUZZ_REPLAY=FILE` runs one saved input again

@@ -156,6 +156,9 @@ pub fn network_position(name: &str, positions: usize) -> Option<usize> {
 /// `text` cut to at most `max` characters for an error message (`...` marks the cut).
 pub use biped_sim::model::cut;
 
+/// Most dot-separated parts a `--set` key may have.
+const MAX_SET_LEVELS: usize = 8;
+
 /// Apply one `key=value` override to a TOML table.
 fn apply_set(table: &mut toml::Table, assignment: &str) -> Result<()> {
     let (key, value) = assignment
@@ -176,6 +179,14 @@ fn apply_set(table: &mut toml::Table, assignment: &str) -> Result<()> {
         bail!(
             "--set {key}: expected a dotted key `section.name` with section one of {}",
             SECTIONS.join(", ")
+        );
+    }
+    // The deepest real key is three levels (`gp.memetic.sweep`); thousands of levels would
+    // nest tables thousands deep, and reading or dropping them overflows the stack.
+    if parts.len() > MAX_SET_LEVELS {
+        bail!(
+            "--set {key}: {} levels; a key has at most {MAX_SET_LEVELS} (`section.name`, `section.table.name`)",
+            parts.len()
         );
     }
     if !SECTIONS.contains(&parts[0]) {
@@ -479,6 +490,17 @@ mod tests {
             assert!(e.len() < 2_000, "{} characters: {}", e.len(), &e[..300]);
             assert!(e.contains("kkk..."), "{e}");
         }
+    }
+
+    /// Found by fuzzing (fuzz/, target runconfig): a `--set` key of 26 000 dotted parts nested
+    /// tables 26 000 deep, and reading them overflowed the stack (an abort, not an error).
+    #[test]
+    fn a_set_key_of_thousands_of_levels_is_an_error() {
+        let deep = format!("gp.{}=1", vec!["x"; 100_000].join("."));
+        let e = err("", &[&deep]);
+        assert!(e.contains("at most 8"), "{}", &e[..300.min(e.len())]);
+        // Real keys of three levels still work.
+        parse("", &["gp.memetic.groups=2"]).unwrap();
     }
 
     #[test]
