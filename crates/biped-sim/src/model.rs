@@ -564,10 +564,11 @@ fn link_dofs(m: &mut BodyModel) {
 }
 
 fn build(raw: RawFile, origin: &str) -> Result<BodyModel, ModelError> {
+    // Field paths and reasons name segments and values as written: cut long ones.
     let err = |field: String, reason: String| ModelError::Invalid {
         origin: origin.to_string(),
-        field,
-        reason,
+        field: cut(&field, 200),
+        reason: cut(&reason, 300),
     };
     let h = &raw.model;
     let root = match h.root.as_str() {

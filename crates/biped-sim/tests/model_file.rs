@@ -236,6 +236,8 @@ fn long_lines_and_keys_are_cut_in_messages() {
             1,
         ),
         format!("{long} = 1\n{DEFAULT_BODY_TOML}"),
+        // A validation error names the segment as written.
+        DEFAULT_BODY_TOML.replacen("parent = \"pelvis\"", &format!("parent = \"{long}\""), 1),
     ] {
         let e = load(&src).unwrap_err().to_string();
         assert!(e.len() < 2_000, "{} characters: {}", e.len(), &e[..300]);
