@@ -434,7 +434,14 @@ impl BodyModel {
         let origin = origin_name.to_string();
         let raw: RawFile = toml::from_str(src).map_err(|e| ModelError::Parse {
             origin: origin.clone(),
-            reason: e.to_string().trim_end().replace('\n', " | "),
+            // toml echoes the offending line (and may name a long key): cut long lines.
+            reason: e
+                .to_string()
+                .trim_end()
+                .lines()
+                .map(|l| cut(l, 200))
+                .collect::<Vec<_>>()
+                .join(" | "),
         })?;
         build(raw, &origin)
     }
@@ -594,10 +601,11 @@ fn link_dofs(m: &mut BodyModel) {
 }
 
 fn build(raw: RawFile, origin: &str) -> Result<BodyModel, ModelError> {
+    // Field paths and reasons name segments and values as written: cut long ones.
     let err = |field: String, reason: String| ModelError::Invalid {
         origin: origin.to_string(),
-        field,
-        reason,
+        field: cut(&field, 200),
+        reason: cut(&reason, 300),
     };
     let h = &raw.model;
     let root = match h.root.as_str() {
@@ -896,6 +904,15 @@ fn build(raw: RawFile, origin: &str) -> Result<BodyModel, ModelError> {
     };
     link_dofs(&mut m);
     Ok(m)
+}
+
+/// `text` cut to at most `max` characters for an error message (`...` marks the cut), so that
+/// a long input line or name does not make an equally long message.
+pub fn cut(text: &str, max: usize) -> String {
+    match text.char_indices().nth(max) {
+        Some((i, _)) => format!("{}...", &text[..i]),
+        None => text.to_string(),
+    }
 }
 
 #[cfg(test)]

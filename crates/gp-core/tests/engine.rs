@@ -304,6 +304,63 @@ fn evaluator_returning_wrong_count_is_an_error_and_leaves_state() {
     assert!(!e.is_initialised());
 }
 
+/// Found by fuzzing (fuzz/, target checkpoint): `from_checkpoint` validated the population's
+/// trees but not the best group's or the frozen ones, so a damaged checkpoint whose checksum
+/// fits resumed with a tree whose node sizes lie.
+#[test]
+fn resume_refuses_invalid_best_and_frozen_trees() {
+    let mut e = Engine::new(config(), prims(), 2).unwrap();
+    e.init(&mut SerialEvaluator(toy)).unwrap();
+    let ck = e.checkpoint();
+    assert!(Engine::from_checkpoint(ck.clone()).is_ok());
+    // A tree of three nodes whose root claims one: `(+ x y)` with size 1.
+    let mut bad_tree = serde_json::to_value(&ck.state.population[0].trees[0]).unwrap();
+    let broken = serde_json::json!({ "nodes": [
+        { "kind": { "Func": "Add" }, "size": 1 },
+        { "kind": { "Var": 0 }, "size": 1 },
+        { "kind": { "Var": 0 }, "size": 1 },
+    ] });
+    bad_tree["nodes"] = broken["nodes"].clone();
+    let bad_tree: gp_core::Tree = serde_json::from_value(bad_tree).unwrap();
+
+    let mut best = ck.clone();
+    best.state.best.as_mut().unwrap().group.trees[0] = bad_tree.clone();
+    let Err(err) = Engine::from_checkpoint(best) else {
+        panic!("best: accepted")
+    };
+    let err = err.to_string();
+    assert!(err.contains("best group position 0"), "{err}");
+
+    let mut frozen = ck.clone();
+    frozen.state.frozen[1] = Some(bad_tree);
+    let Err(err) = Engine::from_checkpoint(frozen) else {
+        panic!("frozen: accepted")
+    };
+    let err = err.to_string();
+    assert!(err.contains("frozen tree of position 1"), "{err}");
+}
+
+/// Found by fuzzing (fuzz/, target checkpoint): a string length prefix of 892 MB in a payload
+/// whose checksum fits made bincode allocate 892 MB before finding the bytes missing (and abort
+/// where memory is short). The decoder now refuses text beyond `MAX_TEXT_BYTES`.
+#[test]
+fn a_huge_string_length_is_refused_without_allocating_it() {
+    use gp_core::checkpoint::{fnv1a64, MAGIC, MAX_TEXT_BYTES};
+    // The payload starts with the config's JSON text: a string with a varint length prefix
+    // (0xfd: u64 follows).
+    let mut payload = vec![0xfd];
+    payload.extend_from_slice(&(4 * MAX_TEXT_BYTES as u64).to_le_bytes());
+    payload.extend_from_slice(b"{}");
+    let mut bytes = MAGIC.to_vec();
+    bytes.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+    bytes.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+    bytes.extend_from_slice(&fnv1a64(&payload).to_le_bytes());
+    bytes.extend_from_slice(&payload);
+    let err = Checkpoint::from_bytes(&bytes).unwrap_err();
+    assert!(matches!(err, CheckpointProblem::Encoding(_)), "{err}");
+    assert!(err.to_string().contains("limit"), "{err}");
+}
+
 /// A 10-group engine after its initial generation.
 fn initialised(seed: u64) -> Engine {
     let mut e = Engine::new(
