@@ -12,6 +12,13 @@ Setup once:  python3 -m venv /tmp/mjvenv && /tmp/mjvenv/bin/pip install mujoco n
 Run:         /tmp/mjvenv/bin/python scripts/compare_mujoco.py [--n 2000] [--planar] [--seed 1] [--cli]
 (--cli goes through `evobiped model --mjcf FILE` and `evobiped forward --batch` instead.)
 Exit status 1 if the worst relative error exceeds --tol (default 1e-9).
+
+Timing:      /tmp/mjvenv/bin/python scripts/compare_mujoco.py --bench [--steps 20000]
+exports the 3D body with `evobiped model --mjcf FILE --contacts` (the 8 foot points as collision
+spheres on a floor), times MuJoCo's physics-only step (Euler, 0.5 ms, `mj_step` with `nstep` so
+the loop runs inside C) standing on them, with contact and with contact off, interleaved with
+`evobiped bench --json` in the same command, and prints the ratios (best of 5 each; the issue 15
+targets: body step 10x, walking step 8x faster than MuJoCo's step with contacts).
 """
 import argparse
 import json
@@ -19,6 +26,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import time
 
 import mujoco
 import numpy as np
@@ -36,6 +44,60 @@ def cli(args, **kw):
     return subprocess.run(cmd, cwd=ROOT, check=True, **kw)
 
 
+def mujoco_step_us(m, steps, block=200):
+    """Best of 5: microseconds per mj_step standing on the foot spheres. The unactuated body
+    would fall, so the state goes back to the standing one every `block` steps (0.1 s), which
+    keeps all 8 spheres on the floor; returns (us per step, mean contacts)."""
+    d = mujoco.MjData(m)
+    mujoco.mj_forward(m, d)
+    feet = [g for g in range(m.ngeom) if m.geom_type[g] == mujoco.mjtGeom.mjGEOM_SPHERE and m.geom_contype[g] == 1]
+    low = min(d.geom_xpos[g][2] - m.geom_size[g][0] for g in feet) if feet else 0.0
+    qpos0 = d.qpos.copy()
+    qpos0[2] -= low + 0.001  # 1 mm into the floor
+    best, ncon, nblocks = float("inf"), 0, max(steps // block, 1)
+    for _ in range(5):
+        t = 0.0
+        for _ in range(nblocks):
+            mujoco.mj_resetData(m, d)
+            d.qpos[:] = qpos0
+            t0 = time.perf_counter()
+            mujoco.mj_step(m, d, nstep=block)
+            t += time.perf_counter() - t0
+            ncon += d.ncon
+        best = min(best, t * 1e6 / (nblocks * block))
+    return best, ncon / (5 * nblocks)
+
+
+def bench(a):
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "body.xml")
+        cli(["model", "--mjcf", path, "--contacts"])
+        m = mujoco.MjModel.from_xml_path(path)
+    m_off = m  # the same model, contact disabled through the option flag
+    results, ours = [], None
+    for rep in range(2):
+        m.opt.disableflags &= ~int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
+        with_c, ncon = mujoco_step_us(m, a.steps)
+        m_off.opt.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
+        no_c, _ = mujoco_step_us(m_off, a.steps)
+        results.append((with_c, no_c, ncon))
+        if rep == 0:
+            out = cli(["bench", "--json", "--steps", str(a.steps)], capture_output=True, text=True).stdout
+            ours = json.loads(out)
+    with_c = min(r[0] for r in results)
+    no_c = min(r[1] for r in results)
+    ncon = results[0][2]
+    print(f"mujoco {mujoco.__version__}: step with contact {with_c:.3f} us ({ncon:.1f} contacts), contact off {no_c:.3f} us")
+    print(f"evobiped: body step {ours['us_per_step']:.3f} us, walking step {ours['walk_us_per_step']:.3f} us, "
+          f"with {ours['feedback_nodes_1000']} nodes {ours['walk_us_per_step_1000_nodes']:.3f} us, "
+          f"feedback {ours['feedback_ns_per_node']:.3f} ns/node")
+    print(f"ratio mujoco / body step:    {with_c / ours['us_per_step']:.2f}x (target 10)")
+    print(f"ratio mujoco / walking step: {with_c / ours['walk_us_per_step']:.2f}x (target 8)")
+    print(json.dumps({"mujoco_us_per_step": with_c, "mujoco_us_per_step_no_contact": no_c,
+                      "mujoco_contacts": ncon, "ratio_body": with_c / ours["us_per_step"],
+                      "ratio_walk": with_c / ours["walk_us_per_step"], "evobiped": ours}))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--n", type=int, default=2000)
@@ -48,7 +110,12 @@ def main():
     # the middle angle is +-pi/2: the mass matrix loses rank there and qacc grows without bound
     # in both engines, so A < pi/2 keeps the comparison about the dynamics, not conditioning.
     ap.add_argument("--angle-range", type=float, default=1.3)
+    ap.add_argument("--bench", action="store_true",
+                    help="time MuJoCo's step with the foot contacts against `evobiped bench` and print the ratios")
+    ap.add_argument("--steps", type=int, default=20000, help="steps timed per measurement (--bench)")
     a = ap.parse_args()
+    if a.bench:
+        return bench(a)
     extra = ["--planar"] if a.planar else []
 
     with tempfile.TemporaryDirectory() as tmp:

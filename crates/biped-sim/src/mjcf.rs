@@ -55,9 +55,28 @@ fn fmt3(v: &nalgebra::Vector3<f64>) -> String {
     format!("{:?} {:?} {:?}", v.x, v.y, v.z)
 }
 
+/// What [`to_mjcf_with`] adds to the plain export.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct MjcfOptions {
+    /// Each contact point becomes a collision sphere ([`CONTACT_SPHERE_RADIUS`], centred on the
+    /// point) and a floor plane at z = 0 collides with them (spheres do not collide with each
+    /// other, the other geoms with nothing); contact on. MuJoCo's own soft contact, not ours:
+    /// for timing MuJoCo's step with the same contacts, not for comparing forces. Default off:
+    /// no collisions, the points as sites.
+    pub contacts: bool,
+}
+
+/// Radius of the contact spheres of [`MjcfOptions::contacts`], m.
+pub const CONTACT_SPHERE_RADIUS: f64 = 0.01;
+
 /// MJCF text of `model`: same body tree, joint order, axes, masses, inertias and frames; no
 /// contacts (geoms do not collide), gravity along -z. Passive moments are not exported.
 pub fn to_mjcf(model: &BodyModel) -> String {
+    to_mjcf_with(model, MjcfOptions::default())
+}
+
+/// [`to_mjcf`] with options ([`MjcfOptions`]).
+pub fn to_mjcf_with(model: &BodyModel, opts: MjcfOptions) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "<mujoco model=\"{}\">", xml_attr(&model.name));
     let _ = writeln!(
@@ -69,13 +88,24 @@ pub fn to_mjcf(model: &BodyModel) -> String {
         s,
         "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>"
     );
+    let flag = if opts.contacts {
+        ""
+    } else {
+        "<flag contact=\"disable\"/>"
+    };
     let _ = writeln!(
         s,
-        "  <option gravity=\"0 0 {:?}\" timestep=\"0.0005\"><flag contact=\"disable\"/></option>",
+        "  <option gravity=\"0 0 {:?}\" timestep=\"0.0005\">{flag}</option>",
         -model.gravity
     );
     let _ = writeln!(s, "  <worldbody>");
-    write_body(model, 0, 2, &mut s);
+    if opts.contacts {
+        let _ = writeln!(
+            s,
+            "    <geom name=\"floor\" type=\"plane\" size=\"0 0 1\" contype=\"0\" conaffinity=\"1\"/>"
+        );
+    }
+    write_body(model, 0, 2, opts, &mut s);
     let _ = writeln!(s, "  </worldbody>");
     let _ = writeln!(s, "</mujoco>");
     s
@@ -123,7 +153,7 @@ fn xml_comment(text: &str) -> String {
     out
 }
 
-fn write_body(model: &BodyModel, b: usize, depth: usize, s: &mut String) {
+fn write_body(model: &BodyModel, b: usize, depth: usize, opts: MjcfOptions, s: &mut String) {
     let seg = &model.segments[b];
     let ind = "  ".repeat(depth);
     let _ = writeln!(
@@ -165,10 +195,18 @@ fn write_body(model: &BodyModel, b: usize, depth: usize, s: &mut String) {
         fmt3(&seg.com)
     );
     for cp in model.contact_points.iter().filter(|c| c.segment == b) {
-        let _ = writeln!(s, "{ind}  <site size=\"0.01\" pos=\"{}\"/>", fmt3(&cp.pos));
+        if opts.contacts {
+            let _ = writeln!(
+                s,
+                "{ind}  <geom type=\"sphere\" size=\"{CONTACT_SPHERE_RADIUS:?}\" pos=\"{}\" contype=\"1\" conaffinity=\"0\"/>",
+                fmt3(&cp.pos)
+            );
+        } else {
+            let _ = writeln!(s, "{ind}  <site size=\"0.01\" pos=\"{}\"/>", fmt3(&cp.pos));
+        }
     }
     for c in (0..model.segments.len()).filter(|&c| model.segments[c].parent == Some(b)) {
-        write_body(model, c, depth + 1, s);
+        write_body(model, c, depth + 1, opts, s);
     }
     let _ = writeln!(s, "{ind}</body>");
 }

@@ -25,7 +25,8 @@ enum Command {
     Model(ModelArgs),
     /// Generalized accelerations for a state given in MuJoCo's conventions, as JSON.
     Forward(ForwardArgs),
-    /// Microseconds per simulation step of the full body standing with contact.
+    /// Microseconds per step: the body standing with contact, the reference walker's whole
+    /// walking step, the feedback per node; or walks per second on saved populations.
     Bench(BenchArgs),
     /// Walk one controller file (.ctl) and print its gait measures; CSV and SVG outputs.
     Simulate(crate::simulate::SimulateArgs),
@@ -62,6 +63,10 @@ struct ModelArgs {
     /// Write the model as MuJoCo MJCF to FILE (`-` for standard output).
     #[arg(long, value_name = "FILE")]
     mjcf: Option<PathBuf>,
+    /// With --mjcf: the foot contact points as collision spheres on a floor plane, contact on
+    /// (for timing MuJoCo's step with contacts; the plain export keeps them as named sites).
+    #[arg(long, requires = "mjcf")]
+    contacts: bool,
 }
 
 #[derive(Args, Debug)]
@@ -93,6 +98,26 @@ struct BenchArgs {
     /// Print the report as one JSON object.
     #[arg(long)]
     json: bool,
+    /// Only the body step (`bench_standing`), not the walks of the reference walker.
+    #[arg(long)]
+    body_only: bool,
+    /// Instead of the step timings: walks per second on one core on the saved population in
+    /// DIR (repeatable; see `scripts/bench_populations.sh`).
+    #[arg(long, value_name = "DIR", conflicts_with = "save_population")]
+    population: Vec<PathBuf>,
+    /// With --population: evaluate only the first N groups of each.
+    #[arg(long, value_name = "N", requires = "population")]
+    limit: Option<usize>,
+    /// With --population: repetitions (the fastest counts).
+    #[arg(long, value_name = "N", default_value_t = 3, requires = "population")]
+    reps: usize,
+    /// Save the population of run folder RUN's last checkpoint into folder --to (for
+    /// --population), then exit.
+    #[arg(long, value_name = "RUN", requires = "to")]
+    save_population: Option<PathBuf>,
+    /// Destination of --save-population.
+    #[arg(long, value_name = "DIR", requires = "save_population")]
+    to: Option<PathBuf>,
 }
 
 /// Run the parsed command line.
@@ -112,12 +137,15 @@ fn model(args: ModelArgs) -> Result<()> {
     if let Err(e) = biped_sim::walk::Walker::with_body(model.clone()) {
         eprintln!("warning: {}: the body cannot be walked: {e}", model.name);
     }
+    let opts = biped_sim::mjcf::MjcfOptions {
+        contacts: args.contacts,
+    };
     match &args.mjcf {
         Some(path) if path == Path::new("-") => {
-            emit(&biped_sim::to_mjcf(&model))?;
+            emit(&biped_sim::mjcf::to_mjcf_with(&model, opts))?;
         }
         Some(path) => {
-            write_atomic(path, biped_sim::to_mjcf(&model).as_bytes())?;
+            write_atomic(path, biped_sim::mjcf::to_mjcf_with(&model, opts).as_bytes())?;
             eprintln!("wrote {}", path.display());
         }
         None => {
@@ -190,7 +218,37 @@ fn forward(args: ForwardArgs) -> Result<()> {
     Ok(())
 }
 
+/// `evobiped bench --json`: the body step's report with the walk figures beside it.
+#[derive(serde::Serialize)]
+struct FullReport {
+    #[serde(flatten)]
+    body: biped_sim::BenchReport,
+    #[serde(flatten)]
+    walk: Option<evobiped::bench::WalkBench>,
+}
+
 fn bench(args: BenchArgs) -> Result<()> {
+    if let (Some(run), Some(to)) = (&args.save_population, &args.to) {
+        evobiped::bench::save_population(run, to)?;
+        eprintln!("wrote {}", to.join("population.jsonl").display());
+        return Ok(());
+    }
+    if !args.population.is_empty() {
+        let mut text = String::new();
+        for dir in &args.population {
+            let r = evobiped::bench::bench_population(dir, args.limit, args.reps)?;
+            text += &if args.json {
+                serde_json::to_string(&r)?
+            } else {
+                format!(
+                    "{} (generation {}, {} groups): {:.1} walks/s on one core, {:.0} steps per walk, {:.3} us per step",
+                    r.name, r.generation, r.groups, r.walks_per_s, r.steps_per_walk, r.us_per_step
+                )
+            };
+            text.push('\n');
+        }
+        return emit(&text);
+    }
     let model = args.body.load()?;
     let report = biped_sim::bench_standing(&model, args.steps as usize);
     if let Some(step) = &report.failed_step {
@@ -199,8 +257,14 @@ fn bench(args: BenchArgs) -> Result<()> {
             model.name
         );
     }
+    let walk = if args.body_only {
+        None
+    } else {
+        Some(evobiped::bench::bench_walks(args.steps as usize)?)
+    };
     if args.json {
-        emit(&format!("{}\n", serde_json::to_string(&report)?))?;
+        let full = FullReport { body: report, walk };
+        emit(&format!("{}\n", serde_json::to_string(&full)?))?;
     } else {
         let mut text = format!(
             "{} ({} DOF, dt {} ms, {} steps)\n  full step with contact: {:.3} us\n  \
@@ -218,6 +282,18 @@ fn bench(args: BenchArgs) -> Result<()> {
         );
         for (stage, us) in &report.stages_us {
             text.push_str(&format!("    {stage:<12} {us:.3} us\n"));
+        }
+        if let Some(w) = &walk {
+            text.push_str(&format!(
+                "reference-3d walk ({} steps, {:.3} m)\n  whole walking step: {:.3} us\n  \
+                 with a {}-node group: {:.3} us\n  feedback: {:.3} ns per node\n",
+                w.walk_steps,
+                w.walk_distance,
+                w.walk_us_per_step,
+                w.feedback_nodes_1000,
+                w.walk_us_per_step_1000_nodes,
+                w.feedback_ns_per_node
+            ));
         }
         emit(&text)?;
     }

@@ -6,6 +6,7 @@
 //! - [`evolve`]: prepare a run and drive it generation by generation.
 //! - [`dist`]: the MPI master/worker layer and its wire format.
 
+pub mod bench;
 pub mod dist;
 pub mod evolve;
 pub mod fsutil;
