@@ -71,5 +71,5 @@ fn main() {
             c.pos, c.force, c.anchor
         );
     }
-    println!("pelvis angles {:?}", st.sensors.segment_angle[0]);
+    println!("pelvis angles {:?}", st.segment_angle(0));
 }

@@ -1,10 +1,11 @@
-//! Stage 6, outputs: joint angles and rates, absolute segment angles and angular velocities,
+//! Stage 6, outputs: joint angles and rates, absolute segment angular velocities (the angles
+//! are computed when asked, [`SimState::segment_angle`]),
 //! per-foot contact, ground reaction force, centre of mass; plus energy and momentum (for tests).
 //! Writes `sensors` from the kinematics buffers and `contacts`.
 
 use crate::kinematics::point_velocity;
 use crate::model::{BodyModel, Side};
-use crate::spatial::{euler_zyx, top};
+use crate::spatial::top;
 use crate::state::SimState;
 use nalgebra::Vector3;
 use serde::Serialize;
@@ -20,8 +21,6 @@ pub fn sensors(model: &BodyModel, st: &mut SimState) {
     let mut mc = Vector3::zeros();
     let mut mv = Vector3::zeros();
     for (b, seg) in model.segments.iter().enumerate() {
-        let r = &st.xrot[b];
-        s.segment_angle[b] = euler_zyx(r);
         s.segment_angular_velocity[b] = top(&st.xvel[b]);
         m_tot += seg.mass;
         mc += st.xcom[b] * seg.mass;

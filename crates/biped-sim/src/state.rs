@@ -82,9 +82,6 @@ pub struct Sensors {
     pub joint_angle: Vec<f64>,
     /// Joint DOF rates, rad/s (m/s), length `model.dofs.len()`.
     pub joint_velocity: Vec<f64>,
-    /// Absolute segment angles `(roll about x, pitch about y, yaw about z)` with world-from-
-    /// segment `R = Rz(yaw) Ry(pitch) Rx(roll)`, rad, one per segment.
-    pub segment_angle: Vec<Vector3<f64>>,
     /// Absolute segment angular velocity, rad/s, world axes, one per segment.
     pub segment_angular_velocity: Vec<Vector3<f64>>,
     /// Per side (0 right, 1 left): any contact point of that foot on the ground.
@@ -203,7 +200,6 @@ impl SimState {
             sensors: Sensors {
                 joint_angle: vec![0.0; nd],
                 joint_velocity: vec![0.0; nd],
-                segment_angle: vec![z3; nb],
                 segment_angular_velocity: vec![z3; nb],
                 foot_contact: [false; 2],
                 foot_force: [z3; 2],
@@ -262,6 +258,14 @@ impl SimState {
         }
         self.timers = StageTimers::default();
         self.refresh(model);
+    }
+
+    /// Absolute angles of segment `b`, `(roll about x, pitch about y, yaw about z)` with
+    /// world-from-segment `R = Rz(yaw) Ry(pitch) Rx(roll)`, rad, for the kinematics currently in
+    /// the state (after a step or a refresh). Computed when asked (three inverse trigonometric
+    /// calls), not every step: a walk reads only the few its sensors need.
+    pub fn segment_angle(&self, b: usize) -> Vector3<f64> {
+        crate::spatial::euler_zyx(&self.xrot[b])
     }
 
     /// Recomputes kinematics and outputs for the current `qpos`/`qvel` (call after editing them

@@ -41,7 +41,7 @@ fn sagittal_motion_of_the_3d_body_equals_the_planar_body() {
     // Root: x, z and pitch; every shared joint angle; ground reaction forces. (Not bitwise: the
     // 3D body's lateral passive moments at zero angle are tiny but not zero, and the sums differ.)
     assert!((s3.qpos[0] - s2.qpos[0]).abs() < 1e-6 && (s3.qpos[2] - s2.qpos[1]).abs() < 1e-6);
-    assert!((s3.sensors.segment_angle[0].y - s2.qpos[2]).abs() < 1e-6);
+    assert!((s3.segment_angle(0).y - s2.qpos[2]).abs() < 1e-6);
     for (j2, d) in m2.dofs.iter().enumerate().skip(3) {
         let j3 = m3.dof_index(&d.name).unwrap();
         assert!(
@@ -63,5 +63,5 @@ fn sagittal_motion_of_the_3d_body_equals_the_planar_body() {
         "the test must include ground contact"
     );
     // And nothing lateral happened in 3D.
-    assert!(s3.qpos[1].abs() < 1e-12 && s3.sensors.segment_angle[0].x.abs() < 1e-12);
+    assert!(s3.qpos[1].abs() < 1e-12 && s3.segment_angle(0).x.abs() < 1e-12);
 }

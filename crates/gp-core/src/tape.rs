@@ -24,6 +24,8 @@
 //! their children, leaves being level 0) and then by function, so nodes of one level never
 //! depend on each other and each run of equal functions is one tight loop over operand-index
 //! pairs, with no dispatch per node. The per-call cost is copying the inputs into the scratch.
+//! The memory is a `[f64; 65536]` indexed with masked cell numbers, so no read or write needs a
+//! bounds check (safe code; tapes of more cells take a bounds-checked copy of the same loop).
 //!
 //! [`Kernel::Sequential`]: one instruction per function node with the operand kinds encoded
 //! in the opcode (`MulIC` = input times constant), dispatched through one `match`; slots are
@@ -49,6 +51,13 @@ use std::borrow::Borrow;
 /// Number of intermediate-result slots in a [`TapeScratch`]; a power of two, used as a mask.
 const SLOTS: usize = 64;
 const MASK: usize = SLOTS - 1;
+
+/// Memory cells of the batched kernel's fast path: a power of two, so that a cell index masked
+/// with `CELLS - 1` indexes a `[f64; CELLS]` without a bounds check (the compiler sees it is in
+/// range; masking never changes an index the compiler produced, all being below `mem_len`).
+/// A tape with more cells (over 65 000 function nodes) takes the bounds-checked path.
+const CELLS: usize = 1 << 16;
+const CELL_MASK: usize = CELLS - 1;
 
 /// Why a tape could not be evaluated.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
@@ -82,7 +91,8 @@ pub struct TapeScratch {
 }
 
 impl TapeScratch {
-    /// Fresh scratch (512 bytes; the batched kernel's memory grows on first use).
+    /// Fresh scratch (512 bytes; the batched kernel's memory, 512 KiB, is allocated on first
+    /// use; only the cells a tape uses are ever touched).
     pub fn new() -> Self {
         TapeScratch {
             slots: [0.0; SLOTS],
@@ -95,7 +105,7 @@ impl TapeScratch {
     pub fn for_tape(tape: &GroupTape) -> Self {
         let mut s = Self::new();
         if let Code::Batched(b) = &tape.code {
-            s.mem.resize(b.mem_len, 0.0);
+            s.mem.resize(b.cells_needed(), 0.0);
         }
         s
     }
@@ -582,53 +592,120 @@ impl Batched {
         }
     }
 
+    /// Length the scratch memory must have: [`CELLS`] for the fast path, else `mem_len`.
+    fn cells_needed(&self) -> usize {
+        if self.mem_len <= CELLS {
+            CELLS
+        } else {
+            self.mem_len
+        }
+    }
+
     /// `inputs` has exactly the tape's number of inputs.
     fn run(&self, inputs: &[f64], out: &mut [f64], mem: &mut Vec<f64>) {
-        if mem.len() < self.mem_len {
-            mem.resize(self.mem_len, 0.0);
+        if mem.len() < self.cells_needed() {
+            mem.resize(self.cells_needed(), 0.0);
         }
+        if self.mem_len <= CELLS {
+            if let Some(cells) = mem.first_chunk_mut::<CELLS>() {
+                return self.run_in(inputs, out, cells);
+            }
+        }
+        self.run_in(inputs, out, &mut mem[..]);
+    }
+
+    /// The loop over the runs, for either memory ([`Cells`]): the masked `[f64; CELLS]` (no
+    /// bounds checks) or a plain slice for larger tapes. The same [`Func::apply`] calls on the
+    /// same operands in the same order either way.
+    #[inline(always)]
+    fn run_in<M: Cells + ?Sized>(&self, inputs: &[f64], out: &mut [f64], mem: &mut M) {
         let n_in = inputs.len();
-        mem[..n_in].copy_from_slice(inputs);
-        mem[n_in..n_in + self.consts.len()].copy_from_slice(&self.consts);
+        let all = mem.all();
+        all[..n_in].copy_from_slice(inputs);
+        all[n_in..n_in + self.consts.len()].copy_from_slice(&self.consts);
         let mut pos = n_in + self.consts.len();
         let mut ops = &self.operands[..];
         for &(f, len) in &self.runs {
             let len = len as usize;
-            // Operands of a run lie before it (lower levels, inputs, constants): split so the
-            // run's results are written through a plain slice.
-            let (src, rest) = mem.split_at_mut(pos);
-            let dst = &mut rest[..len];
             let (run_ops, tail) = ops.split_at(len);
             match f {
-                Func::Add => binary_run(src, dst, run_ops, |x, y| Func::Add.apply(x, y)),
-                Func::Sub => binary_run(src, dst, run_ops, |x, y| Func::Sub.apply(x, y)),
-                Func::Mul => binary_run(src, dst, run_ops, |x, y| Func::Mul.apply(x, y)),
-                Func::Div => binary_run(src, dst, run_ops, |x, y| Func::Div.apply(x, y)),
-                Func::H => unary_run(src, dst, run_ops, |x| Func::H.apply(x, 0.0)),
-                Func::K => unary_run(src, dst, run_ops, |x| Func::K.apply(x, 0.0)),
-                Func::Sin => unary_run(src, dst, run_ops, |x| Func::Sin.apply(x, 0.0)),
-                Func::Cos => unary_run(src, dst, run_ops, |x| Func::Cos.apply(x, 0.0)),
+                Func::Add => binary_run(mem, pos, run_ops, |x, y| Func::Add.apply(x, y)),
+                Func::Sub => binary_run(mem, pos, run_ops, |x, y| Func::Sub.apply(x, y)),
+                Func::Mul => binary_run(mem, pos, run_ops, |x, y| Func::Mul.apply(x, y)),
+                Func::Div => binary_run(mem, pos, run_ops, |x, y| Func::Div.apply(x, y)),
+                Func::H => unary_run(mem, pos, run_ops, |x| Func::H.apply(x, 0.0)),
+                Func::K => unary_run(mem, pos, run_ops, |x| Func::K.apply(x, 0.0)),
+                Func::Sin => unary_run(mem, pos, run_ops, |x| Func::Sin.apply(x, 0.0)),
+                Func::Cos => unary_run(mem, pos, run_ops, |x| Func::Cos.apply(x, 0.0)),
             }
             pos += len;
             ops = tail;
         }
         for (o, &c) in out.iter_mut().zip(&self.outputs) {
-            *o = mem[c as usize];
+            *o = mem.get(c);
         }
     }
 }
 
-#[inline(always)]
-fn binary_run(src: &[f64], dst: &mut [f64], ops: &[[u32; 2]], f: impl Fn(f64, f64) -> f64) {
-    for (d, &[a, b]) in dst.iter_mut().zip(ops) {
-        *d = f(src[a as usize], src[b as usize]);
+/// The batched kernel's memory cells: read cell `i`, write cell `i`, the whole memory.
+trait Cells {
+    fn get(&self, i: u32) -> f64;
+    fn set(&mut self, i: usize, v: f64);
+    fn all(&mut self) -> &mut [f64];
+}
+
+/// The fast path: indices masked into range, so the compiler drops every bounds check.
+impl Cells for [f64; CELLS] {
+    #[inline(always)]
+    fn get(&self, i: u32) -> f64 {
+        self[i as usize & CELL_MASK]
+    }
+    #[inline(always)]
+    fn set(&mut self, i: usize, v: f64) {
+        self[i & CELL_MASK] = v;
+    }
+    #[inline(always)]
+    fn all(&mut self) -> &mut [f64] {
+        self
     }
 }
 
+/// Tapes of more than [`CELLS`] cells: bounds-checked.
+impl Cells for [f64] {
+    #[inline(always)]
+    fn get(&self, i: u32) -> f64 {
+        self[i as usize]
+    }
+    #[inline(always)]
+    fn set(&mut self, i: usize, v: f64) {
+        self[i] = v;
+    }
+    #[inline(always)]
+    fn all(&mut self) -> &mut [f64] {
+        self
+    }
+}
+
+/// One run of a binary function: the results go to cells `pos..pos + ops.len()`.
 #[inline(always)]
-fn unary_run(src: &[f64], dst: &mut [f64], ops: &[[u32; 2]], f: impl Fn(f64) -> f64) {
-    for (d, &[a, _]) in dst.iter_mut().zip(ops) {
-        *d = f(src[a as usize]);
+fn binary_run<M: Cells + ?Sized>(
+    mem: &mut M,
+    pos: usize,
+    ops: &[[u32; 2]],
+    f: impl Fn(f64, f64) -> f64,
+) {
+    for (k, &[a, b]) in ops.iter().enumerate() {
+        let v = f(mem.get(a), mem.get(b));
+        mem.set(pos + k, v);
+    }
+}
+
+/// One run of a unary function.
+#[inline(always)]
+fn unary_run<M: Cells + ?Sized>(mem: &mut M, pos: usize, ops: &[[u32; 2]], f: impl Fn(f64) -> f64) {
+    for (k, &[a, _]) in ops.iter().enumerate() {
+        let v = f(mem.get(a));
+        mem.set(pos + k, v);
     }
 }
 

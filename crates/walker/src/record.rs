@@ -103,7 +103,7 @@ impl Recorder for CsvRecorder {
         for v in [st.sensors.com, pelvis] {
             let _ = write!(s, ",{},{},{}", v.x, v.y, v.z);
         }
-        for ang in &st.sensors.segment_angle {
+        for ang in (0..st.xrot.len()).map(|b| st.segment_angle(b)) {
             let _ = write!(s, ",{},{},{}", ang.x, ang.y, ang.z);
         }
         for a in frame.activations {

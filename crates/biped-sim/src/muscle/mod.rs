@@ -154,12 +154,17 @@ impl Span {
     /// Needs the span resolved ([`Musculature::resolve`]).
     #[inline]
     pub fn eval(&self, q: f64) -> (f64, f64) {
-        match self.shape {
-            ArmShape::Constant => (-self.r_max * (q - self.q_ref), self.r_max),
-            ArmShape::Cosine { q_max } => {
-                let (sn, cs) = (q - q_max).sin_cos();
-                (-self.r_max * (sn - self.sin_ref), self.r_max * cs)
-            }
+        self.joint_span(0).eval(q)
+    }
+
+    /// The numbers [`Span::eval`] needs, with the DOF index `dof`.
+    fn joint_span(&self, dof: usize) -> JointSpan {
+        JointSpan {
+            dof,
+            shape: self.shape,
+            r_max: self.r_max,
+            q_ref: self.q_ref,
+            sin_ref: self.sin_ref,
         }
     }
 
@@ -281,7 +286,7 @@ impl Musculature {
         for (i, m) in self.muscles.iter_mut().enumerate() {
             m.resolve(i, body, neurons)?;
         }
-        Ok(ResolvedMusculature(self))
+        Ok(ResolvedMusculature::new(self))
     }
 
     /// Checks the curve constants and the activation mapping.
@@ -315,30 +320,79 @@ impl Musculature {
     }
 }
 
+/// A span reduced to what the muscle stage reads each step: the body's DOF index (a span whose
+/// DOF the body lacks is left out) and the arm's numbers, flat and without strings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct JointSpan {
+    pub(crate) dof: usize,
+    shape: ArmShape,
+    r_max: f64,
+    q_ref: f64,
+    sin_ref: f64,
+}
+
+impl JointSpan {
+    /// Length change and moment arm at `q`, `(dl, r)`, m: the one definition [`Span::eval`]
+    /// uses too.
+    #[inline(always)]
+    pub(crate) fn eval(&self, q: f64) -> (f64, f64) {
+        match self.shape {
+            ArmShape::Constant => (-self.r_max * (q - self.q_ref), self.r_max),
+            ArmShape::Cosine { q_max } => {
+                let (sn, cs) = (q - q_max).sin_cos();
+                (-self.r_max * (sn - self.sin_ref), self.r_max * cs)
+            }
+        }
+    }
+}
+
 /// A [`Musculature`] resolved against one body ([`Musculature::resolve`], the only way to make
 /// one): every span's DOF looked up and every number checked, so the muscle stage
 /// ([`muscles`]) cannot run unresolved muscles. Read-only (it dereferences to the
-/// [`Musculature`]).
+/// [`Musculature`]). Also holds the spans the body has, flat in muscle order (`joint_spans`,
+/// muscle `i`'s are `span_end[i - 1]..span_end[i]`), so the stage reads one array.
 #[derive(Clone, Debug, PartialEq)]
-pub struct ResolvedMusculature(Musculature);
+pub struct ResolvedMusculature {
+    spec: Musculature,
+    pub(crate) joint_spans: Vec<JointSpan>,
+    pub(crate) span_end: Vec<usize>,
+}
 
 impl std::ops::Deref for ResolvedMusculature {
     type Target = Musculature;
 
     fn deref(&self) -> &Musculature {
-        &self.0
+        &self.spec
     }
 }
 
 impl ResolvedMusculature {
+    fn new(spec: Musculature) -> ResolvedMusculature {
+        let mut joint_spans = Vec::new();
+        let mut span_end = Vec::with_capacity(spec.muscles.len());
+        for m in &spec.muscles {
+            joint_spans.extend(
+                m.spans
+                    .iter()
+                    .filter_map(|s| s.index.map(|j| s.joint_span(j))),
+            );
+            span_end.push(joint_spans.len());
+        }
+        ResolvedMusculature {
+            spec,
+            joint_spans,
+            span_end,
+        }
+    }
+
     /// The muscles as data (what a controller file's `[muscles]` table edits).
     pub fn spec(&self) -> &Musculature {
-        &self.0
+        &self.spec
     }
 
     /// The muscles as data, to change and resolve again.
     pub fn into_spec(self) -> Musculature {
-        self.0
+        self.spec
     }
 }
 

@@ -19,10 +19,9 @@ pub struct MuscleState {
     pub shortening_velocity: Vec<f64>,
     /// Positive mechanical work done by all muscles since the reset, J (written by [`muscles`]).
     pub positive_work: f64,
-    /// Scratch: each span's moment arm this step (m), muscle by muscle, and where each
-    /// muscle's spans start in it.
+    /// Scratch: each span's moment arm this step (m), in the order of
+    /// `ResolvedMusculature::joint_spans`.
     arm: Vec<f64>,
-    span_start: Vec<usize>,
     /// Per muscle: `rho / l_opt` (1/m), `rho / (v_max l_opt)` (s/m), `F_max rho / (v_max
     /// l_opt)` (N s/m), so the stage does not divide.
     coef: Vec<[f64; 3]>,
@@ -44,15 +43,6 @@ impl MuscleState {
             shortening_velocity: vec![0.0; n],
             positive_work: 0.0,
             arm: vec![0.0; mus.muscles.iter().map(|m| m.spans.len()).sum()],
-            span_start: mus
-                .muscles
-                .iter()
-                .scan(0, |acc, m| {
-                    let start = *acc;
-                    *acc += m.spans.len();
-                    Some(start)
-                })
-                .collect(),
             coef: mus
                 .muscles
                 .iter()
@@ -99,9 +89,11 @@ pub fn muscles(
     let k_act = dt / c.tau_activation;
     let ln_c = c.c.ln();
     let inv_width = 1.0 / c.width;
-    let m_start = &ms.span_start;
     let mut power = 0.0;
+    let mut start = 0;
     for (i, m) in mus.muscles.iter().enumerate() {
+        let end = mus.span_end[i];
+        let spans = &mus.joint_spans[start..end];
         // 1-2. Excitation and activation dynamics.
         let e = mus.activation.excitation(y[m.neuron]);
         let a = ms.activation[i] + k_act * (e - ms.activation[i]);
@@ -109,14 +101,12 @@ pub fn muscles(
         // 3. Muscle-tendon length change and velocity from the spanned joints.
         let mut dl = 0.0;
         let mut ldot = 0.0;
-        let arms = &mut ms.arm[m_start[i]..m_start[i] + m.spans.len()];
-        for (s, arm) in m.spans.iter().zip(arms.iter_mut()) {
-            if let Some(j) = s.index {
-                let (d, r) = s.eval(st.qpos[qo + j]);
-                dl += d;
-                ldot -= r * st.qvel[vo + j];
-                *arm = r;
-            }
+        let arms = &mut ms.arm[start..end];
+        for (s, arm) in spans.iter().zip(arms.iter_mut()) {
+            let (d, r) = s.eval(st.qpos[qo + s.dof]);
+            dl += d;
+            ldot -= r * st.qvel[vo + s.dof];
+            *arm = r;
         }
         // 4. Fibre state and force (rigid tendon).
         let [kl, kv, kd] = ms.coef[i];
@@ -134,24 +124,29 @@ pub fn muscles(
         ms.shortening_velocity[i] = -ldot;
         power += (f * -ldot).max(0.0);
         // 5. Joint torques.
-        for (s, &r) in m.spans.iter().zip(&ms.arm[m_start[i]..]) {
-            if let Some(j) = s.index {
-                ms.tau_static[j] += r * f0;
-                ms.tau_vel[j] += r * (f - f0);
-                ms.damping[j] += r * r * dfdl;
-            }
+        for (s, &r) in spans.iter().zip(&ms.arm[start..end]) {
+            let j = s.dof;
+            ms.tau_static[j] += r * f0;
+            ms.tau_vel[j] += r * (f - f0);
+            ms.damping[j] += r * r * dfdl;
         }
+        start = end;
     }
     ms.positive_work += power * dt;
     tau[..vo].iter_mut().for_each(|x| *x = 0.0);
-    for j in 0..body.dofs.len() {
+    let nd = body.dofs.len();
+    let out = &mut tau[vo..vo + nd];
+    if mus.stabilize_damping {
         // Implicit-Euler response of the muscle damping on the DOF's articulated inertia
         // (module doc); dinv is 0 before the first ABA, which leaves the plain torque.
-        let g = if mus.stabilize_damping {
-            1.0 + dt * ms.damping[j] * st.dinv[j]
-        } else {
-            1.0
-        };
-        tau[vo + j] = ms.tau_static[j] + ms.tau_vel[j] / g;
+        for j in 0..nd {
+            let g = 1.0 + dt * ms.damping[j] * st.dinv[j];
+            out[j] = ms.tau_static[j] + ms.tau_vel[j] / g;
+        }
+    } else {
+        // `x / 1.0` is `x` exactly: the plain torque.
+        for j in 0..nd {
+            out[j] = ms.tau_static[j] + ms.tau_vel[j];
+        }
     }
 }

@@ -138,7 +138,7 @@ impl Assist {
         if !self.is_on() || body.root != RootKind::Free {
             return;
         }
-        let ang = st.sensors.segment_angle[0];
+        let ang = st.segment_angle(0);
         let w = st.sensors.segment_angular_velocity[0];
         let world = nalgebra::Vector3::new(
             -self.roll * ang.x - self.roll_damping * w.x,

@@ -246,7 +246,7 @@ mod tests {
                 0.0
             }
             fn record(&mut self, frame: &Frame<'_>) {
-                let roll = frame.state.sensors.segment_angle[0].x.abs();
+                let roll = frame.state.segment_angle(0).x.abs();
                 self.0 = self.0.max(roll);
             }
         }
