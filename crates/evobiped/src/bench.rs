@@ -286,7 +286,13 @@ pub fn load_population(dir: &Path) -> Result<Population> {
             pop_path.display()
         );
     }
-    let prims = problem.primitive_sets();
+    // Every function: the frozen networks (from a controller file) may use functions the
+    // evolved positions' sets lack; the variables are the same.
+    let prims: Vec<PrimitiveSet> = problem
+        .primitive_sets()
+        .iter()
+        .map(|p| PrimitiveSet::new(p.var_names.to_vec(), gp_core::Func::ALL.to_vec(), None))
+        .collect();
     let opts = ParseOptions::default();
     let parse = |k: usize, s: &str, line: usize| -> Result<Tree> {
         let p = prims

@@ -139,14 +139,14 @@ pub fn muscles(
     if mus.stabilize_damping {
         // Implicit-Euler response of the muscle damping on the DOF's articulated inertia
         // (module doc); dinv is 0 before the first ABA, which leaves the plain torque.
-        for j in 0..nd {
+        for (j, o) in out.iter_mut().enumerate() {
             let g = 1.0 + dt * ms.damping[j] * st.dinv[j];
-            out[j] = ms.tau_static[j] + ms.tau_vel[j] / g;
+            *o = ms.tau_static[j] + ms.tau_vel[j] / g;
         }
     } else {
         // `x / 1.0` is `x` exactly: the plain torque.
-        for j in 0..nd {
-            out[j] = ms.tau_static[j] + ms.tau_vel[j];
+        for ((o, ts), tv) in out.iter_mut().zip(&ms.tau_static).zip(&ms.tau_vel) {
+            *o = ts + tv;
         }
     }
 }
