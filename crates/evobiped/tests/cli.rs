@@ -23,6 +23,22 @@ fn model_exports_mjcf_with_every_segment_and_joint() {
 }
 
 #[test]
+fn mjcf_contacts_export_foot_spheres_on_a_floor() {
+    let plain = stdout(&evobiped(&["model", "--mjcf", "-"]));
+    assert_eq!(plain.matches("<site ").count(), 8, "plain export: 8 sites");
+    assert!(plain.contains("contact=\"disable\""));
+    let o = evobiped(&["model", "--mjcf", "-", "--contacts"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let xml = stdout(&o);
+    assert_eq!(xml.matches("<site ").count(), 0);
+    assert_eq!(xml.matches("contype=\"1\"").count(), 8, "8 foot spheres");
+    assert_eq!(xml.matches("type=\"plane\"").count(), 1, "a floor");
+    assert!(!xml.contains("contact=\"disable\""));
+    // --contacts alone (no export) is a usage error.
+    assert!(!evobiped(&["model", "--contacts"]).status.success());
+}
+
+#[test]
 fn model_summary_reports_mass_and_dofs() {
     let o = evobiped(&["model"]);
     assert!(o.status.success(), "{}", stderr(&o));
@@ -151,12 +167,19 @@ fn bench_json_reports_us_per_step_and_baseline() {
         "us_per_step_no_contact",
         "us_per_aba",
         "ratio_to_aba",
+        "walk_us_per_step",
+        "walk_us_per_step_1000_nodes",
+        "feedback_ns_per_node",
     ] {
         let x = v[key]
             .as_f64()
             .unwrap_or_else(|| panic!("{key} missing: {v}"));
         assert!(x > 0.0 && x.is_finite(), "{key} = {x}");
     }
+    // The padded group walks the reference walk bit for bit, with about 1 000 nodes.
+    assert_eq!(v["walk_distance"], v["walk_distance_1000_nodes"]);
+    let nodes = v["feedback_nodes_1000"].as_u64().unwrap();
+    assert!((1000..1100).contains(&nodes), "{nodes} nodes");
 }
 
 #[test]
@@ -166,4 +189,26 @@ fn unknown_subcommand_and_flag_fail_with_usage() {
     let o = evobiped(&["bench", "--stepz", "3"]);
     assert!(!o.status.success());
     assert!(stderr(&o).contains("--stepz"));
+}
+
+#[test]
+fn saved_populations_load_and_walk() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/populations");
+    for name in ["quick-gen0", "quick-gen40", "paper-gen0"] {
+        let pop = dir.join(name);
+        let o = evobiped(&[
+            "bench",
+            "--json",
+            "--population",
+            pop.to_str().unwrap(),
+            "--limit",
+            "2",
+            "--reps",
+            "1",
+        ]);
+        assert!(o.status.success(), "{name}: {}", stderr(&o));
+        let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+        assert_eq!(v["groups"], 2, "{v}");
+        assert!(v["walks_per_s"].as_f64().unwrap() > 0.0, "{v}");
+    }
 }
