@@ -76,7 +76,9 @@ fn ctl_writes_through_a_link_and_refuses_bad_edits() {
             .is_symlink());
         let after = std::fs::read_to_string(&file).unwrap();
         // One line more, in the file's own [walk] table (planar3.ctl has one, at the end).
-        let walk = before.rfind("[walk]\n").expect("planar3.ctl has a [walk] table");
+        let walk = before
+            .rfind("[walk]\n")
+            .expect("planar3.ctl has a [walk] table");
         assert!(
             after.starts_with(&before) && after[walk..].ends_with("seconds = 5.0\n"),
             "{after}"
