@@ -506,7 +506,7 @@ impl LocalEvaluator {
             .build()
             .context("cannot start the evaluation thread pool")?;
         let job: GuardedJob = Box::new(move |batch: &Batch<'_>, i: usize| {
-            let (e, failure) = guarded_evaluate(&problem, &batch.groups[i], batch.horizon);
+            let (e, failure) = guarded_evaluate(&problem, batch.groups[i], batch.horizon);
             if let Some(msg) = failure {
                 tracing::warn!(
                     "generation {} group {}: simulation panicked ({msg}); scored as failed",

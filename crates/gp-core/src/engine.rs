@@ -126,7 +126,7 @@ impl RayonEvaluator<()> {
     pub fn new(
         f: impl Fn(&Group) -> Evaluation + Sync + Send,
     ) -> RayonEvaluator<impl Fn(&Batch<'_>, usize) -> Evaluation + Sync + Send> {
-        RayonEvaluator::per_job(move |b: &Batch<'_>, i| f(&b.groups[i]), None)
+        RayonEvaluator::per_job(move |b: &Batch<'_>, i| f(b.groups[i]), None)
     }
 
     /// Score each group with `f` on `pool` (e.g. one with a fixed number of threads).
@@ -134,7 +134,7 @@ impl RayonEvaluator<()> {
         f: impl Fn(&Group) -> Evaluation + Sync + Send,
         pool: Arc<rayon::ThreadPool>,
     ) -> RayonEvaluator<impl Fn(&Batch<'_>, usize) -> Evaluation + Sync + Send> {
-        RayonEvaluator::per_job(move |b: &Batch<'_>, i| f(&b.groups[i]), Some(pool))
+        RayonEvaluator::per_job(move |b: &Batch<'_>, i| f(b.groups[i]), Some(pool))
     }
 }
 
