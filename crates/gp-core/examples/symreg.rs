@@ -24,7 +24,7 @@
 
 use clap::{Parser, ValueEnum};
 use gp_core::sexpr::{parse_with, to_sexpr, ParseOptions};
-use gp_core::tape::{Tape, TapeScratch};
+use gp_core::cases::{eval_cases, CasesScratch};
 use gp_core::{
     Adjust, Engine, Evaluation, Func, GpConfig, Group, PrimitiveSet, Selection, SerialEvaluator,
 };
@@ -32,7 +32,35 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 const QUARTIC: &str = "(+ (* (* x x) (* x x)) (+ (* (* x x) x) (+ (* x x) x)))";
+/// Koza's quintic `x^5 - 2x^3 + x` and sextic `x^6 - 2x^4 + x^2`, by name for `--target`.
+const NAMED: [(&str, &str); 3] = [
+    ("quartic", QUARTIC),
+    ("quintic", "(+ (- (* (* (* x x) (* x x)) x) (* 2.0 (* (* x x) x))) x)"),
+    ("sextic", "(+ (- (* (* (* x x) (* x x)) (* x x)) (* 2.0 (* (* x x) (* x x)))) (* x x))"),
+];
 const HIT: f64 = 0.01;
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum CasesArg {
+    /// DEAP's `np.linspace(-1, 1, 20)`: 20 points from -1 to 1, both ends included.
+    Linspace,
+    /// DEAP's older example points x / 10 for x in -10..10: -1.0, -0.9, ..., 0.9.
+    Tenths,
+}
+
+/// The 20 fitness cases.
+fn fitness_cases(cases: CasesArg) -> Vec<f64> {
+    match cases {
+        // numpy's linspace: start + i * step, the last point exactly the end.
+        CasesArg::Linspace => {
+            let step = 2.0 / 19.0;
+            let mut xs: Vec<f64> = (0..20).map(|i| -1.0 + f64::from(i) * step).collect();
+            xs[19] = 1.0;
+            xs
+        }
+        CasesArg::Tenths => (-10..10).map(|i| f64::from(i) / 10.0).collect(),
+    }
+}
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
 enum SelectionArg {
@@ -45,9 +73,13 @@ enum SelectionArg {
 /// Koza-style symbolic regression on 20 points in [-1, 1).
 #[derive(Parser, Debug)]
 struct Args {
-    /// Target function as an s-expression in `x` (any gp-core function may appear).
+    /// Target function as an s-expression in `x` (any gp-core function may appear), or one of
+    /// the names `quartic`, `quintic`, `sextic`.
     #[arg(long, default_value = QUARTIC)]
     target: String,
+    /// Fitness cases.
+    #[arg(long, value_enum, default_value_t = CasesArg::Linspace)]
+    cases: CasesArg,
     /// Run seed.
     #[arg(long, default_value_t = 1)]
     seed: u64,
@@ -58,7 +90,7 @@ struct Args {
     #[arg(long, default_value_t = 50)]
     generations: u64,
     /// Parent selection.
-    #[arg(long, value_enum, default_value_t = SelectionArg::Koza)]
+    #[arg(long, value_enum, default_value_t = SelectionArg::Tournament)]
     selection: SelectionArg,
     /// Tournament size (with `--selection tournament`).
     #[arg(long, default_value_t = 7)]
@@ -72,6 +104,10 @@ struct Args {
     /// Run all generations even once solved (for timing against tools that do not stop).
     #[arg(long)]
     no_early_stop: bool,
+    /// Override any `GpConfig` field, as a TOML `key = value` line (repeatable), e.g.
+    /// `--set crossover_prob=0.9 --set elitism=1`.
+    #[arg(long)]
+    set: Vec<String>,
     /// Print every generation's statistics as JSON lines on stderr.
     #[arg(long)]
     verbose: bool,
@@ -91,14 +127,16 @@ fn main() -> ExitCode {
     }
 }
 
-/// Sum of absolute errors and number of hits of `group`'s tree over the fitness cases.
-fn score(group: &Group, xs: &[f64], ys: &[f64]) -> (f64, usize) {
-    let tape = Tape::compile(&group.trees[0]);
-    let mut scratch = TapeScratch::new();
+/// Sum of absolute errors and number of hits of `group`'s tree over the fitness cases, the tree
+/// being evaluated over all cases at once ([`eval_cases`]).
+fn score(group: &Group, xs: &[f64], ys: &[f64], scratch: &mut Scratch) -> (f64, usize) {
+    let out = &mut scratch.out[..xs.len()];
+    if eval_cases(&group.trees[0], &[xs], out, &mut scratch.cases).is_err() {
+        return (f64::INFINITY, 0);
+    }
     let mut err = 0.0;
     let mut hits = 0;
-    for (&x, &y) in xs.iter().zip(ys) {
-        let out = tape.eval(&[x], &mut scratch).unwrap_or(f64::NAN);
+    for (&out, &y) in out.iter().zip(ys) {
         let e = (out - y).abs();
         // NaN or infinite output: the worst possible error (and no hit).
         if !e.is_finite() {
@@ -108,6 +146,23 @@ fn score(group: &Group, xs: &[f64], ys: &[f64]) -> (f64, usize) {
         hits += usize::from(e < HIT);
     }
     (err, hits)
+}
+
+/// The evaluator's reusable memory: the stack of [`eval_cases`] and the outputs.
+struct Scratch {
+    cases: CasesScratch,
+    out: Vec<f64>,
+}
+
+/// `config` with `--set key=value` overrides applied (TOML values, the keys of `GpConfig`).
+fn with_overrides(config: GpConfig, sets: &[String]) -> Result<GpConfig, String> {
+    if sets.is_empty() {
+        return Ok(config);
+    }
+    let mut table = toml::Table::try_from(&config).map_err(|e| e.to_string())?;
+    let overrides: toml::Table = sets.join("\n").parse().map_err(|e| format!("--set: {e}"))?;
+    table.extend(overrides);
+    table.try_into().map_err(|e| format!("--set: {e}"))
 }
 
 fn run(args: &Args) -> Result<String, String> {
@@ -121,10 +176,12 @@ fn run(args: &Args) -> Result<String, String> {
         allow_unlisted_functions: true,
         ..ParseOptions::default()
     };
-    let target =
-        parse_with(&args.target, &prims, &target_opts).map_err(|e| format!("--target: {e}"))?;
-    // DEAP's points: x / 10 for x in -10..10.
-    let xs: Vec<f64> = (-10..10).map(|i| i as f64 / 10.0).collect();
+    let source = NAMED
+        .iter()
+        .find(|(name, _)| *name == args.target)
+        .map_or(args.target.as_str(), |(_, src)| src);
+    let target = parse_with(source, &prims, &target_opts).map_err(|e| format!("--target: {e}"))?;
+    let xs = fitness_cases(args.cases);
     let ys: Vec<f64> = xs.iter().map(|&x| target.eval(&[x])).collect();
     if ys.iter().any(|y| !y.is_finite()) {
         return Err("--target is not finite at every fitness case".into());
@@ -143,19 +200,26 @@ fn run(args: &Args) -> Result<String, String> {
         },
         SelectionArg::Proportionate => Selection::Proportionate,
     };
-    let config = GpConfig {
-        population_size: args.population,
-        generations: args.generations,
-        max_depth: args.max_depth,
-        selection,
-        adjust: Adjust::InverseError,
-        stop_on_success: !args.no_early_stop,
-        ..GpConfig::default()
-    };
+    let config = with_overrides(
+        GpConfig {
+            population_size: args.population,
+            generations: args.generations,
+            max_depth: args.max_depth,
+            selection,
+            adjust: Adjust::InverseError,
+            stop_on_success: !args.no_early_stop,
+            ..GpConfig::default()
+        },
+        &args.set,
+    )?;
     let mut engine =
         Engine::new(config, vec![prims.clone()], args.seed).map_err(|e| e.to_string())?;
+    let mut scratch = Scratch {
+        cases: CasesScratch::new(),
+        out: vec![0.0; xs.len()],
+    };
     let mut evaluator = SerialEvaluator(|g: &Group| {
-        let (err, hits) = score(g, &xs, &ys);
+        let (err, hits) = score(g, &xs, &ys, &mut scratch);
         Evaluation::new(-err)
             .with_success(hits == xs.len())
             .with_score("hits", hits as f64)
@@ -178,12 +242,17 @@ fn run(args: &Args) -> Result<String, String> {
         .best
         .as_ref()
         .expect("an initialised engine has a best group");
-    let (err, hits) = score(&best.group, &xs, &ys);
+    let mut scratch = Scratch {
+        cases: CasesScratch::new(),
+        out: vec![0.0; xs.len()],
+    };
+    let (err, hits) = score(&best.group, &xs, &ys, &mut scratch);
     let line = serde_json::json!({
         "target": args.target,
         "seed": args.seed,
         "population": args.population,
         "selection": format!("{:?}", args.selection).to_lowercase(),
+        "cases": format!("{:?}", args.cases).to_lowercase(),
         "erc": args.erc,
         "best_fitness": err,
         "hits": hits,

@@ -8,6 +8,7 @@
 //! This crate knows nothing of physics or MPI: problems plug in through an evaluator interface
 //! that scores a batch of groups.
 
+pub mod cases;
 pub mod infix;
 pub mod primitives;
 pub mod sexpr;
