@@ -25,6 +25,7 @@
 use clap::{Parser, ValueEnum};
 use gp_core::sexpr::{parse_with, to_sexpr, ParseOptions};
 use gp_core::cases::{eval_cases, CasesScratch};
+use gp_core::tape::{Tape, TapeScratch};
 use gp_core::{
     Adjust, Engine, Evaluation, Func, GpConfig, Group, PrimitiveSet, Selection, SerialEvaluator,
 };
@@ -60,6 +61,17 @@ fn fitness_cases(cases: CasesArg) -> Vec<f64> {
         }
         CasesArg::Tenths => (-10..10).map(|i| f64::from(i) / 10.0).collect(),
     }
+}
+
+/// How trees are evaluated (all three give bit-identical values, hence identical runs).
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum EvalArg {
+    /// `gp_core::cases::eval_cases`: each tree once over all cases, node by node.
+    Cases,
+    /// `gp_core::tape::Tape`: compiled per tree, then evaluated case by case.
+    Tape,
+    /// `Tree::eval`, the recursive reference interpreter, case by case.
+    Tree,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -104,6 +116,9 @@ struct Args {
     /// Run all generations even once solved (for timing against tools that do not stop).
     #[arg(long)]
     no_early_stop: bool,
+    /// Tree evaluation (to compare speeds; results are identical).
+    #[arg(long, value_enum, default_value_t = EvalArg::Cases)]
+    eval: EvalArg,
     /// Override any `GpConfig` field, as a TOML `key = value` line (repeatable), e.g.
     /// `--set crossover_prob=0.9 --set elitism=1`.
     #[arg(long)]
@@ -130,9 +145,25 @@ fn main() -> ExitCode {
 /// Sum of absolute errors and number of hits of `group`'s tree over the fitness cases, the tree
 /// being evaluated over all cases at once ([`eval_cases`]).
 fn score(group: &Group, xs: &[f64], ys: &[f64], scratch: &mut Scratch) -> (f64, usize) {
+    let tree = &group.trees[0];
     let out = &mut scratch.out[..xs.len()];
-    if eval_cases(&group.trees[0], &[xs], out, &mut scratch.cases).is_err() {
-        return (f64::INFINITY, 0);
+    match scratch.eval {
+        EvalArg::Cases => {
+            if eval_cases(tree, &[xs], out, &mut scratch.cases).is_err() {
+                return (f64::INFINITY, 0);
+            }
+        }
+        EvalArg::Tape => {
+            let tape = Tape::compile(tree);
+            for (o, &x) in out.iter_mut().zip(xs) {
+                *o = tape.eval(&[x], &mut scratch.tape).unwrap_or(f64::NAN);
+            }
+        }
+        EvalArg::Tree => {
+            for (o, &x) in out.iter_mut().zip(xs) {
+                *o = tree.eval(&[x]);
+            }
+        }
     }
     let mut err = 0.0;
     let mut hits = 0;
@@ -150,8 +181,21 @@ fn score(group: &Group, xs: &[f64], ys: &[f64], scratch: &mut Scratch) -> (f64, 
 
 /// The evaluator's reusable memory: the stack of [`eval_cases`] and the outputs.
 struct Scratch {
+    eval: EvalArg,
     cases: CasesScratch,
+    tape: TapeScratch,
     out: Vec<f64>,
+}
+
+impl Scratch {
+    fn new(eval: EvalArg, cases: usize) -> Self {
+        Scratch {
+            eval,
+            cases: CasesScratch::new(),
+            tape: TapeScratch::new(),
+            out: vec![0.0; cases],
+        }
+    }
 }
 
 /// `config` with `--set key=value` overrides applied (TOML values, the keys of `GpConfig`).
@@ -214,10 +258,7 @@ fn run(args: &Args) -> Result<String, String> {
     )?;
     let mut engine =
         Engine::new(config, vec![prims.clone()], args.seed).map_err(|e| e.to_string())?;
-    let mut scratch = Scratch {
-        cases: CasesScratch::new(),
-        out: vec![0.0; xs.len()],
-    };
+    let mut scratch = Scratch::new(args.eval, xs.len());
     let mut evaluator = SerialEvaluator(|g: &Group| {
         let (err, hits) = score(g, &xs, &ys, &mut scratch);
         Evaluation::new(-err)
@@ -242,10 +283,7 @@ fn run(args: &Args) -> Result<String, String> {
         .best
         .as_ref()
         .expect("an initialised engine has a best group");
-    let mut scratch = Scratch {
-        cases: CasesScratch::new(),
-        out: vec![0.0; xs.len()],
-    };
+    let mut scratch = Scratch::new(args.eval, xs.len());
     let (err, hits) = score(&best.group, &xs, &ys, &mut scratch);
     let line = serde_json::json!({
         "target": args.target,

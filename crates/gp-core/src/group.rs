@@ -72,7 +72,16 @@ pub fn group_hash(group: &Group) -> u64 {
     group
         .trees
         .iter()
-        .fold(0x1319_8A2E_0370_7344u64, |h, t| mix64(h ^ tree_hash(t)))
+        .fold(GROUP_HASH_SEED, |h, t| fold_group_hash(h, tree_hash(t)))
+}
+
+/// The start of [`group_hash`]'s fold over its trees' hashes.
+pub const GROUP_HASH_SEED: u64 = 0x1319_8A2E_0370_7344;
+
+/// One step of [`group_hash`]: the hash so far `h` and the next tree's [`tree_hash`].
+#[inline]
+pub fn fold_group_hash(h: u64, tree: u64) -> u64 {
+    mix64(h ^ tree)
 }
 
 #[cfg(test)]

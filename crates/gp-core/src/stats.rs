@@ -5,7 +5,7 @@
 //! continues the same log). Non-finite values serialize as JSON `null`.
 
 use crate::engine::Evaluation;
-use crate::group::{group_hash, tree_hash, Group};
+use crate::group::{fold_group_hash, tree_hash, Group, GROUP_HASH_SEED};
 use crate::select::{rank_key, rank_order};
 use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, HashSet};
@@ -88,30 +88,40 @@ impl GenerationStats {
         };
         let mean_fitness = keys.iter().sum::<f64>() / n as f64;
         let k = population[0].len();
-        let mut seen = HashSet::with_capacity(n);
-        let positions = (0..k)
-            .map(|pos| {
-                seen.clear();
-                let (mut size_sum, mut depth_sum, mut max_size, mut max_depth) = (0, 0, 0, 0);
-                for g in population {
-                    let t = &g.trees[pos];
-                    let d = t.depth();
-                    size_sum += t.len();
-                    depth_sum += d;
-                    max_size = max_size.max(t.len());
-                    max_depth = max_depth.max(d);
-                    seen.insert(tree_hash(t));
-                }
-                PositionStats {
+        // One pass over the trees: each tree is hashed once, for its position's diversity and
+        // (folded as `group_hash` does) for the group's.
+        let mut seen: Vec<HashSet<u64>> = (0..k).map(|_| HashSet::with_capacity(n)).collect();
+        let mut sums = vec![(0, 0, 0, 0); k]; // size sum, depth sum, max size, max depth
+        let mut groups: HashSet<u64> = HashSet::with_capacity(n);
+        for g in population {
+            let mut group = GROUP_HASH_SEED;
+            for ((t, seen), sum) in g.trees.iter().zip(&mut seen).zip(&mut sums) {
+                let d = t.depth();
+                *sum = (
+                    sum.0 + t.len(),
+                    sum.1 + d,
+                    sum.2.max(t.len()),
+                    sum.3.max(d),
+                );
+                let h = tree_hash(t);
+                seen.insert(h);
+                group = fold_group_hash(group, h);
+            }
+            groups.insert(group);
+        }
+        let positions = seen
+            .iter()
+            .zip(&sums)
+            .map(
+                |(seen, &(size_sum, depth_sum, max_size, max_depth))| PositionStats {
                     mean_size: size_sum as f64 / n as f64,
                     max_size,
                     mean_depth: depth_sum as f64 / n as f64,
                     max_depth,
                     distinct: seen.len() as f64 / n as f64,
-                }
-            })
+                },
+            )
             .collect();
-        let groups: HashSet<u64> = population.iter().map(group_hash).collect();
         GenerationStats {
             generation,
             evaluated,
