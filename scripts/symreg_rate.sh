@@ -1,18 +1,20 @@
 #!/usr/bin/env bash
-# Success rate of the symbolic-regression example on Koza's quartic over seeds 1..30.
+# Success rate of the symbolic-regression example over seeds 1..30 (Koza's quartic, or the
+# example's named target in SYMREG_TARGET: quintic, sextic).
 #
 # Usage: scripts/symreg_rate.sh [extra symreg arguments, e.g. --selection koza]
 # Prints one line per seed (seed, solved, generations, seconds) and then the success rate and
 # the mean wall time per run (as measured by the example itself, excluding process start-up).
 #
-# Measured 2026-12-13 on the shared 2-core dev machine (defaults: Koza over-selection, no ERC):
-# solved 30/30, mean 0.009-0.014 s per run (mean 5.9 generations to solve; load-dependent).
-# `--selection tournament`: 30/30, 0.006 s. `--no-early-stop` (all 50 generations): 0.12 s.
+# Measured 2026-12-15 on the shared 2-core dev machine, quartic, the example's defaults since
+# issue 18 (linspace cases, tournament 10, elitism 5): solved 30/30, mean 0.005 s per run; the
+# former defaults (`--cases tenths --selection koza --elitism 0`): 30/30, 0.008 s (2026-12-13,
+# per-case tape evaluation: 0.009-0.014 s). Quintic and sextic: scripts/deap_compare.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release -q -p gp-core --example symreg
 bin=target/release/examples/symreg
-quartic='(+ (* (* x x) (* x x)) (+ (* (* x x) x) (+ (* x x) x)))'
+quartic=${SYMREG_TARGET:-quartic}
 solved=0
 total_seconds=0
 runs=30

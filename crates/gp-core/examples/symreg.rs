@@ -1,26 +1,28 @@
-//! Symbolic regression with gp-core's public API: Koza's benchmark set-up.
+//! Symbolic regression with gp-core's public API: Koza's benchmark set-up, compared with DEAP
+//! (issue 18; `scripts/deap_compare.sh`, walk-through in the crate README).
 //!
 //! ```text
-//! cargo run --release -p gp-core --example symreg -- \
-//!     --target '(+ (* (* x x) (* x x)) (+ (* (* x x) x) (+ (* x x) x)))' \
-//!     --seed 1 --population 500 --generations 50
+//! cargo run --release -p gp-core --example symreg -- --target quintic --seed 1
 //! ```
 //!
-//! Fitness cases are DEAP's 20 points x = -1.0, -0.9, ..., 0.9. The error of a tree is the sum of
-//! absolute errors (Koza's standardized fitness); the engine maximises `-error` and selection
-//! weights use Koza's adjusted fitness `1 / (1 + error)`. A hit is a point with |error| < 0.01;
-//! the run is solved (and stops, unless `--no-early-stop`) when all 20 points are hits. Trees are
-//! evaluated through `gp_core::tape::Tape` (bit-identical to `Tree::eval`, about 20 % faster
-//! here including compilation). Function set: `+ - * %`
-//! (protected division); the only terminal is `x` unless `--erc` adds constants in [-1, 1).
+//! Fitness cases: by default DEAP's `np.linspace(-1, 1, 20)` (bit for bit), or with
+//! `--cases tenths` the older example's x = -1.0, -0.9, ..., 0.9. The error of a tree is the sum
+//! of absolute errors (Koza's standardized fitness); the engine maximises `-error`. A hit is a
+//! point with |error| < 0.01; the run is solved (and stops, unless `--no-early-stop`) when all
+//! 20 points are hits. Trees are evaluated over all 20 cases at once with
+//! `gp_core::cases::eval_cases` (`--eval tape` and `--eval tree` give the same runs, slower).
+//! Function set: `+ - * %` (protected division); the only terminal is `x` unless `--erc` adds
+//! constants in [-1, 1).
 //!
-//! Defaults: the engine's (the paper's) greedy over-selection in Koza's form (at population
-//! 500 its cutoff 320 / 500 puts the top 64 % in group I), no ERCs (the quartic needs none, and
-//! `(% x x)` = 1 supplies constants anyway), max depth 17 (DEAP's), init depth 2..6,
-//! crossover 0.8, reproduction 0.1, mutation 0.1. `--selection tournament` (size 7),
-//! `lilgp` and `proportionate` are there to compare. Prints one JSON line at the end, where
-//! `best_fitness` is the best group's standardized fitness (sum of absolute errors, lower is
-//! better).
+//! Defaults (the example's own; `GpConfig::default()` stays the paper's Table 2): population
+//! 500 x 50 generations, tournament selection of size 10, elitism 5, no ERCs
+//! (`(% x x)` = 1 supplies constants; ERCs, or a constant-1 terminal, lowered the success
+//! rates), max depth 17 (DEAP's), init depth 2..6, crossover 0.8, reproduction 0.1, mutation
+//! 0.1. Chosen over seeds 1..90 of the quintic and sextic among tournament sizes 5-15, elitism
+//! 0-20 and other operator settings. `--selection koza` (the engine's default over-selection),
+//! `lilgp` and `proportionate` are there to compare; any `GpConfig` field can be overridden with
+//! `--set key=value`. Prints one JSON line at the end, where `best_fitness` is the best group's
+//! standardized fitness (sum of absolute errors, lower is better).
 
 use clap::{Parser, ValueEnum};
 use gp_core::sexpr::{parse_with, to_sexpr, ParseOptions};
@@ -105,8 +107,11 @@ struct Args {
     #[arg(long, value_enum, default_value_t = SelectionArg::Tournament)]
     selection: SelectionArg,
     /// Tournament size (with `--selection tournament`).
-    #[arg(long, default_value_t = 7)]
+    #[arg(long, default_value_t = 10)]
     tournament_size: usize,
+    /// Best groups copied unchanged into the next generation.
+    #[arg(long, default_value_t = 5)]
+    elitism: usize,
     /// Add ephemeral random constants in [-1, 1) to the terminal set.
     #[arg(long)]
     erc: bool,
@@ -251,6 +256,7 @@ fn run(args: &Args) -> Result<String, String> {
             max_depth: args.max_depth,
             selection,
             adjust: Adjust::InverseError,
+            elitism: args.elitism,
             stop_on_success: !args.no_early_stop,
             ..GpConfig::default()
         },
