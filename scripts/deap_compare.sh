@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # gp-core's symbolic-regression example against DEAP 1.4.4 (issue 18), in one command.
 #
-# Usage: scripts/deap_compare.sh [--rates] [--reps N]
+# Usage: scripts/deap_compare.sh [--rates] [--full] [--reps N]
 #   Makes a Python virtual environment (DEAP_VENV, default target/deap-venv) with
 #   `pip install deap==1.4.4 numpy` if it is missing, builds the example, then:
 #   - speed: the same 5 quintic runs (seeds 1..5, population 500 x 50 generations, DEAP's
@@ -11,16 +11,20 @@
 #     3); prints each repetition's times and ratio, then the median ratio.
 #   - with --rates, first the success counts of both over seeds 1..30 on the quintic and the
 #     sextic (DEAP takes several minutes for these).
+#   - with --full, both run all 50 generations of the 5 runs instead (`--no-early-stop`): the
+#     same work on both sides, without the help of gp-core solving sooner.
 # Extra symreg arguments can be given in SYMREG_ARGS (e.g. SYMREG_ARGS='--eval tape').
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rates=false
+full=()
 reps=3
 while [[ $# -gt 0 ]]; do
     case $1 in
         --rates) rates=true ;;
+        --full) full=(--no-early-stop) ;;
         --reps) reps=$2; shift ;;
-        *) echo "usage: $0 [--rates] [--reps N]" >&2; exit 2 ;;
+        *) echo "usage: $0 [--rates] [--full] [--reps N]" >&2; exit 2 ;;
     esac
     shift
 done
@@ -53,11 +57,11 @@ now() { date +%s.%N; }
 ratios=()
 for rep in $(seq 1 "$reps"); do
     t0=$(now)
-    deap_out=$("$py" scripts/deap_symreg.py --target quintic --seeds 1-5)
+    deap_out=$("$py" scripts/deap_symreg.py --target quintic --seeds 1-5 "${full[@]}")
     t1=$(now)
     gp_solved=0
     for seed in 1 2 3 4 5; do
-        [[ $("$bin" --target quintic --seed "$seed" "${extra[@]}") == *'"solved":true'* ]] &&
+        [[ $("$bin" --target quintic --seed "$seed" "${full[@]}" "${extra[@]}") == *'"solved":true'* ]] &&
             gp_solved=$((gp_solved + 1))
     done
     t2=$(now)

@@ -15,7 +15,7 @@ would turn protectedDiv's ZeroDivisionError into a warning and slow every operat
 overflows or meets a math domain error (e.g. sin(inf)) gets an infinite fitness instead of
 crashing the run.
 
-Usage: deap_symreg.py --target quintic|sextic --seeds 1-30 [--tournament 7]
+Usage: deap_symreg.py --target quintic|sextic --seeds 1-30 [--tournament 7] [--no-early-stop]
 Prints one JSON line per run (seed, solved, generations, seconds), then a summary line.
 """
 
@@ -86,8 +86,9 @@ toolbox.decorate("mate", gp.staticLimit(key=operator.attrgetter("height"), max_v
 toolbox.decorate("mutate", gp.staticLimit(key=operator.attrgetter("height"), max_value=17))
 
 
-def run(seed, target, population, generations, cxpb=0.5, mutpb=0.1):
-    """eaSimple, stopping once an individual hits every case. Returns (solved, generation)."""
+def run(seed, target, population, generations, early_stop=True, cxpb=0.5, mutpb=0.1):
+    """eaSimple, stopping once an individual hits every case (unless not `early_stop`).
+    Returns (solved, generation solved or the last)."""
     random.seed(seed)
     points = np.linspace(-1, 1, 20).tolist()
     targets = [TARGETS[target](x) for x in points]
@@ -96,8 +97,11 @@ def run(seed, target, population, generations, cxpb=0.5, mutpb=0.1):
     pop = toolbox.population(n=population)
     for ind in pop:
         ind.fitness.values = toolbox.evaluate(ind)
+    solved = None
     if any(ind.hits == n for ind in pop):
-        return True, 0
+        solved = 0
+        if early_stop:
+            return True, 0
     for gen in range(1, generations + 1):
         offspring = toolbox.select(pop, len(pop))
         offspring = varAnd(offspring, toolbox, cxpb, mutpb)
@@ -105,9 +109,11 @@ def run(seed, target, population, generations, cxpb=0.5, mutpb=0.1):
             if not ind.fitness.valid:
                 ind.fitness.values = toolbox.evaluate(ind)
         pop[:] = offspring
-        if any(ind.hits == n for ind in pop):
-            return True, gen
-    return False, generations
+        if solved is None and any(ind.hits == n for ind in pop):
+            solved = gen
+            if early_stop:
+                break
+    return solved is not None, generations if solved is None else solved
 
 
 def seed_range(text):
@@ -122,13 +128,16 @@ def main():
     ap.add_argument("--tournament", type=int, default=7)
     ap.add_argument("--population", type=int, default=500)
     ap.add_argument("--generations", type=int, default=50)
+    ap.add_argument("--no-early-stop", action="store_true", help="run every generation")
     args = ap.parse_args()
     toolbox.register("select", tools.selTournament, tournsize=args.tournament)
     solved = 0
     start = time.perf_counter()
     for seed in args.seeds:
         t0 = time.perf_counter()
-        ok, gen = run(seed, args.target, args.population, args.generations)
+        ok, gen = run(
+            seed, args.target, args.population, args.generations, not args.no_early_stop
+        )
         solved += ok
         line = {"seed": seed, "solved": ok, "generations": gen}
         line["seconds"] = round(time.perf_counter() - t0, 4)

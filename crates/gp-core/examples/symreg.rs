@@ -25,8 +25,8 @@
 //! standardized fitness (sum of absolute errors, lower is better).
 
 use clap::{Parser, ValueEnum};
-use gp_core::sexpr::{parse_with, to_sexpr, ParseOptions};
 use gp_core::cases::{eval_cases, CasesScratch};
+use gp_core::sexpr::{parse_with, to_sexpr, ParseOptions};
 use gp_core::tape::{Tape, TapeScratch};
 use gp_core::{
     Adjust, Engine, Evaluation, Func, GpConfig, Group, PrimitiveSet, Selection, SerialEvaluator,
@@ -38,8 +38,14 @@ const QUARTIC: &str = "(+ (* (* x x) (* x x)) (+ (* (* x x) x) (+ (* x x) x)))";
 /// Koza's quintic `x^5 - 2x^3 + x` and sextic `x^6 - 2x^4 + x^2`, by name for `--target`.
 const NAMED: [(&str, &str); 3] = [
     ("quartic", QUARTIC),
-    ("quintic", "(+ (- (* (* (* x x) (* x x)) x) (* 2.0 (* (* x x) x))) x)"),
-    ("sextic", "(+ (- (* (* (* x x) (* x x)) (* x x)) (* 2.0 (* (* x x) (* x x)))) (* x x))"),
+    (
+        "quintic",
+        "(+ (- (* (* (* x x) (* x x)) x) (* 2.0 (* (* x x) x))) x)",
+    ),
+    (
+        "sextic",
+        "(+ (- (* (* (* x x) (* x x)) (* x x)) (* 2.0 (* (* x x) (* x x)))) (* x x))",
+    ),
 ];
 const HIT: f64 = 0.01;
 

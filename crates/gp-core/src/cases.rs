@@ -174,17 +174,20 @@ mod tests {
     use crate::sexpr::{parse_with, ParseOptions};
 
     fn tree(src: &str) -> Tree {
-        let p = PrimitiveSet::new(
-            vec!["x".into(), "y".into()],
-            Func::ALL.to_vec(),
-            None,
-        );
+        let p = PrimitiveSet::new(vec!["x".into(), "y".into()], Func::ALL.to_vec(), None);
         parse_with(src, &p, &ParseOptions::default()).unwrap()
     }
 
     #[test]
     fn matches_tree_eval_bit_for_bit_across_chunks() {
-        let specials = [0.0, -0.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e-300];
+        let specials = [
+            0.0,
+            -0.0,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            1e-300,
+        ];
         let xs: Vec<f64> = (0..150)
             .map(|i| specials.get(i % 9).copied().unwrap_or(i as f64 / 7.0 - 9.0))
             .collect();

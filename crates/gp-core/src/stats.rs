@@ -97,12 +97,7 @@ impl GenerationStats {
             let mut group = GROUP_HASH_SEED;
             for ((t, seen), sum) in g.trees.iter().zip(&mut seen).zip(&mut sums) {
                 let d = t.depth();
-                *sum = (
-                    sum.0 + t.len(),
-                    sum.1 + d,
-                    sum.2.max(t.len()),
-                    sum.3.max(d),
-                );
+                *sum = (sum.0 + t.len(), sum.1 + d, sum.2.max(t.len()), sum.3.max(d));
                 let h = tree_hash(t);
                 seen.insert(h);
                 group = fold_group_hash(group, h);

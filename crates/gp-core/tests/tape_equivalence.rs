@@ -1,9 +1,10 @@
-//! The group tape agrees with `Tree::eval` on random groups and random inputs, including NaN,
-//! infinities and signed zeros.
+//! The group tape and `cases::eval_cases` agree with `Tree::eval` on random groups and random
+//! inputs, including NaN, infinities and signed zeros.
 
 mod common;
 
 use common::{random_inputs, random_tree, random_tree_of_size, Consts, Gen};
+use gp_core::cases::{eval_cases, CasesScratch, CHUNK};
 use gp_core::tape::{GroupTape, Kernel, Tape, TapeScratch};
 use gp_core::{Func, PrimitiveSet, Tree};
 use rand::SeedableRng;
@@ -89,6 +90,48 @@ fn tape_matches_tree_eval_on_large_unbalanced_trees() {
             let inputs = random_inputs(&mut rng, 121, true);
             let got = tape.eval(&inputs, &mut TapeScratch::new()).unwrap();
             assert!(same(got, t.eval(&inputs)));
+        }
+    }
+}
+
+/// `eval_cases` over `cases` random input vectors (as columns) against `Tree::eval` of each.
+fn check_cases(rng: &mut ChaCha8Rng, tree: &Tree, num_vars: usize, cases: usize) {
+    let rows: Vec<Vec<f64>> = (0..cases)
+        .map(|i| random_inputs(rng, num_vars, i % 2 == 1))
+        .collect();
+    let columns: Vec<Vec<f64>> = (0..num_vars)
+        .map(|v| rows.iter().map(|r| r[v]).collect())
+        .collect();
+    let cols: Vec<&[f64]> = columns.iter().map(Vec::as_slice).collect();
+    let mut out = vec![0.0; cases];
+    eval_cases(tree, &cols, &mut out, &mut CasesScratch::new()).unwrap();
+    for (i, row) in rows.iter().enumerate() {
+        let want = tree.eval(row);
+        assert!(same(out[i], want), "case {i}: {:?} vs {want:?}", out[i]);
+    }
+}
+
+#[test]
+fn eval_cases_matches_tree_eval_on_random_and_large_trees() {
+    let mut rng = ChaCha8Rng::seed_from_u64(3);
+    for (max_depth, leaf_prob) in [(10, 0.25), (usize::MAX, 0.0)] {
+        let g = Gen {
+            num_vars: 5,
+            functions: Func::ALL.to_vec(),
+            max_depth,
+            leaf_prob,
+            const_prob: 0.3,
+            consts: Consts::Any,
+        };
+        for size in [1, 2, 3, 50, 400, 2500] {
+            let t = if max_depth == usize::MAX {
+                random_tree_of_size(&mut rng, &g, size)
+            } else {
+                random_tree(&mut rng, &g)
+            };
+            for cases in [1, 20, CHUNK, 2 * CHUNK + 3] {
+                check_cases(&mut rng, &t, 5, cases);
+            }
         }
     }
 }
