@@ -43,6 +43,7 @@ pub mod bench;
 pub mod contact;
 pub mod dynamics;
 pub mod exact;
+pub mod external;
 pub mod integrate;
 pub mod kinematics;
 pub mod mjcf;
