@@ -1,6 +1,7 @@
 //! The walk's settings ([`WalkConfig`]) and their parts: fitness weights, fall and step rules,
 //! and the tuning-only balance aid ([`Assist`], a stage of its own in [`super::walk_step`]).
 
+use super::push::Push;
 use crate::model::{BodyModel, RootKind};
 use crate::objective::Objective;
 use crate::state::SimState;
@@ -109,6 +110,10 @@ pub struct WalkConfig {
     /// A balance aid for tuning curricula; off (all zero) by default. A walk with it on is not
     /// an unaided walk.
     pub assist: Assist,
+    /// Pushes, force pulses on segments (`[[walk.pushes]]`, [`super::push`]); none by default.
+    /// Written to files only when there are some.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub pushes: Vec<Push>,
 }
 
 /// A balance aid for tuning curricula ("a hand on the pelvis"): a torque on the root segment
@@ -168,6 +173,7 @@ impl Default for WalkConfig {
             dt: 0.0005,
             integrator: crate::state::Integrator::default(),
             assist: Assist::default(),
+            pushes: Vec::new(),
         }
     }
 }
@@ -183,7 +189,7 @@ pub struct ConfigError {
     pub problem: String,
 }
 
-fn err(field: impl Into<String>, problem: impl Into<String>) -> Result<(), ConfigError> {
+pub(crate) fn err(field: impl Into<String>, problem: impl Into<String>) -> Result<(), ConfigError> {
     Err(ConfigError {
         field: field.into(),
         problem: problem.into(),
@@ -257,7 +263,19 @@ impl WalkConfig {
                 );
             }
         }
+        for (i, p) in self.pushes.iter().enumerate() {
+            p.validate(i)?;
+        }
         self.steps.validate()
+    }
+
+    /// [`WalkConfig::validate`], then what needs the body: the pushes' segment names.
+    pub fn validate_for(&self, body: &BodyModel) -> Result<(), ConfigError> {
+        self.validate()?;
+        for (i, p) in self.pushes.iter().enumerate() {
+            p.check_body(i, body)?;
+        }
+        Ok(())
     }
 }
 

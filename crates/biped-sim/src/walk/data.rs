@@ -3,6 +3,7 @@
 //! its unit and which stage of [`super::walk_step`] writes it.
 
 use super::gait::{HeelStrike, StepCounter};
+use super::push::PushRun;
 use super::{EndReason, WalkConfig, WalkDivergence, Walker};
 use crate::muscle::MuscleState;
 use crate::neural::NeuralState;
@@ -48,6 +49,8 @@ pub struct WalkData {
     pub(crate) end: Option<EndReason>,
     /// False if the walk never started (an invalid configuration): nothing is recorded.
     pub(crate) started: bool,
+    /// The pushes, resolved against the body (their phase starts written by the push stage).
+    pub(crate) pushes: Vec<PushRun>,
     /// Recorder bookkeeping: time of the next frame due and of the last frame recorded, s.
     pub(crate) next_frame: f64,
     pub(crate) last_frame: f64,
@@ -70,7 +73,7 @@ impl WalkData {
         let neurons = NeuralState::new(walker.neural());
         let muscles = MuscleState::new(walker.muscles(), body);
         let invalid = cfg
-            .validate()
+            .validate_for(body)
             .err()
             .map(|e| EndReason::Diverged(WalkDivergence::InvalidConfig(e)));
         let started = invalid.is_none();
@@ -99,6 +102,11 @@ impl WalkData {
             fall_time: None,
             end: invalid,
             started,
+            pushes: if started {
+                PushRun::resolve(&cfg.pushes, body, cfg.dt)
+            } else {
+                Vec::new()
+            },
             next_frame: 0.0,
             last_frame: f64::NEG_INFINITY,
             state,
@@ -134,5 +142,15 @@ impl WalkData {
     /// Control steps taken so far.
     pub fn steps_taken(&self) -> u64 {
         self.steps_taken
+    }
+
+    /// Time the last push ends, s: 0 without pushes, `None` while a push's start is not known
+    /// yet (a phase start before its heel strike).
+    pub fn pushes_end(&self, cfg: &WalkConfig) -> Option<f64> {
+        let mut end = 0u64;
+        for p in &self.pushes {
+            end = end.max(p.end_step()?);
+        }
+        Some(end as f64 * cfg.dt)
     }
 }

@@ -2,6 +2,7 @@
 //! ([`WalkResult`]), built from the walk's data by [`WalkData::result`].
 
 use super::gait::HeelStrike;
+use super::push::PushReport;
 use super::{ConfigError, FeedbackError, WalkConfig, WalkData, Walker};
 use crate::objective::{self, Objective};
 use crate::sim::Divergence;
@@ -162,6 +163,10 @@ pub struct WalkResult {
     pub cost_of_transport: f64,
     /// Every heel strike, counted or not.
     pub heel_strikes: Vec<HeelStrike>,
+    /// The pushes ([`WalkConfig::pushes`], in order): when each started and its impulse.
+    /// Left out of the JSON when there are none.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub pushes: Vec<PushReport>,
 }
 impl WalkData {
     /// The outcome and gait measures of the walk so far (module doc of [`super`]). While the
@@ -221,6 +226,12 @@ impl WalkData {
                 0.0
             },
             heel_strikes: self.strikes.clone(),
+            pushes: self
+                .pushes
+                .iter()
+                .zip(&cfg.pushes)
+                .map(|(run, spec)| run.report(spec, cfg.dt))
+                .collect(),
         }
     }
 }

@@ -3,6 +3,7 @@
 //! the [`crate::walk`] module doc.
 
 use super::gait::fallen;
+use super::push;
 use super::{EndReason, Feedback, Frame, Recorder, WalkConfig, WalkData, WalkDivergence, Walker};
 use crate::sim::StepOutcome;
 use crate::terminals::{NUM_READABLE_SENSORS, NUM_SENSORS};
@@ -92,8 +93,22 @@ fn step_observed(
     // 4. Muscles: neuron outputs -> activations -> forces -> joint torques.
     muscles(walker, cfg, data);
     lap(data, Stage::Muscles);
-    // 5. Aid: the tuning-only balance torque on the pelvis (off by default).
+    // 5. Aid and pushes: the tuning-only balance torque on the pelvis (off by default), then
+    //    the pushes active in this step as J^T F (none by default).
     cfg.assist.apply(walker.body(), &data.state, &mut data.tau);
+    if !data.pushes.is_empty() {
+        let step = data.steps_taken - 1;
+        let (st, strikes) = (&data.state, &data.strikes);
+        push::apply(
+            walker.body(),
+            st,
+            strikes,
+            step,
+            cfg.dt,
+            &mut data.pushes,
+            &mut data.tau,
+        );
+    }
     lap(data, Stage::Aid);
     // 6. Body: one physics step.
     let outcome = crate::sim::step(walker.body(), &mut data.state, &data.tau);
