@@ -38,6 +38,9 @@ enum Command {
     Stability(crate::stability::StabilityArgs),
     /// Edit a controller file: set a tail key, rotate the velocity terms, switch terms on.
     Ctl(crate::ctl::CtlArgs),
+    /// Push a controller's walk at the pelvis at every phase of the stride and tabulate which
+    /// pushes it survives.
+    Robustness(crate::robustness::RobustnessArgs),
 }
 
 /// Where the body model comes from.
@@ -135,6 +138,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Tune(a) => crate::tune::run(*a),
         Command::Stability(a) => crate::stability::run(a),
         Command::Ctl(a) => crate::ctl::run(a),
+        Command::Robustness(a) => crate::robustness::run(a),
     }
 }
 

@@ -18,6 +18,7 @@ mod cli;
 mod ctl;
 // The library's module, so `crate::fsutil` names the same code in the binary and the library.
 use evobiped::fsutil;
+mod robustness;
 mod simulate;
 mod stability;
 mod tune;

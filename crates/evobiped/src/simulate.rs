@@ -85,6 +85,28 @@ pub struct SimulateArgs {
     /// use every second, third, ... pose).
     #[arg(long, value_name = "S", default_value_t = 0.25)]
     svg_interval: f64,
+    /// A push, added to the file's [walk] pushes (repeatable): the keys of a `[[walk.pushes]]`
+    /// entry as a TOML inline table, e.g. `segment = "pelvis", direction = [1, 0, 0],
+    /// magnitude_n = 50, duration_s = 0.1, start_s = 2.0` (or `start = { heel_strike = 3,
+    /// phase = 0.25 }` instead of `start_s`).
+    #[arg(long, value_name = "SPEC")]
+    push: Vec<String>,
+}
+
+/// A `--push` value: the keys of one `[[walk.pushes]]` entry, with or without the braces.
+pub fn parse_push(spec: &str) -> Result<biped_sim::walk::Push> {
+    let inner = spec.trim();
+    let inner = inner
+        .strip_prefix('{')
+        .and_then(|s| s.strip_suffix('}'))
+        .unwrap_or(inner);
+    #[derive(serde::Deserialize)]
+    struct One {
+        push: biped_sim::walk::Push,
+    }
+    toml::from_str::<One>(&format!("push = {{ {inner} }}"))
+        .map(|one| one.push)
+        .map_err(|e| anyhow::anyhow!("--push {spec:?}: {}", e.message()))
 }
 
 /// `--integrator` values.
@@ -162,9 +184,12 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
         ..walker::Overrides::default()
     };
     let (walker, params) = walker::resolve(&base, ctl.tail.as_ref(), &over)?;
-    let cfg = params.walk;
-    cfg.validate().map_err(|e| {
-        anyhow::anyhow!("walk settings (--seconds, --dt or the file's [walk]): {e}")
+    let mut cfg = params.walk;
+    for spec in &args.push {
+        cfg.pushes.push(parse_push(spec)?);
+    }
+    cfg.validate_for(walker.body()).map_err(|e| {
+        anyhow::anyhow!("walk settings (--seconds, --dt, --push or the file's [walk]): {e}")
     })?;
 
     let mut rec = Both {
@@ -287,6 +312,18 @@ fn report(origin: &str, body: &str, cfg: &WalkConfig, r: &WalkResult, wall: f64)
     ];
     for (k, v) in lines {
         s.push_str(&format!("{k:<15} {v}\n"));
+    }
+    for p in &r.pushes {
+        let start = p
+            .start_s
+            .map_or("never (the walk ended first)".to_string(), |t| {
+                format!("at {t:.4} s")
+            });
+        let [x, y, z] = p.direction;
+        s.push_str(&format!(
+            "{:<15} {} N on the {} along ({x:.3}, {y:.3}, {z:.3}) for {:.4} s ({:.3} N s), {start}\n",
+            "push", p.magnitude_n, p.segment, p.duration_s, p.impulse_ns
+        ));
     }
     if cfg.assist.is_on() {
         let a = cfg.assist;
