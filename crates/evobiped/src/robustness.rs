@@ -31,6 +31,12 @@ pub struct RobustnessArgs {
     /// The right foot's heel strike the push phases count from (1 = the first; at least 2).
     #[arg(long, value_name = "N", default_value_t = 3)]
     heel_strike: u32,
+    /// Push magnitudes, N (default 0, 25, ..., 150).
+    #[arg(long, value_name = "N,...", value_delimiter = ',', default_values_t = MAGNITUDES)]
+    magnitudes: Vec<f64>,
+    /// Phases of the right stride, in [0, 1) (default 0, 0.125, ..., 0.875).
+    #[arg(long, value_name = "X,...", value_delimiter = ',', default_values_t = PHASES)]
+    phases: Vec<f64>,
     /// Worker threads (default: all cores).
     #[arg(long, value_name = "N")]
     threads: Option<usize>,
@@ -114,22 +120,25 @@ fn walk_push(
 }
 
 /// The pushes of the table for `body`, in report order.
-fn cases(body: WalkerBody, heel_strike: u32) -> Vec<(&'static str, Push, f64)> {
-    let dirs = match body {
+fn cases(args: &RobustnessArgs) -> Vec<(&'static str, Push, f64)> {
+    let dirs = match args.body {
         WalkerBody::Planar => &DIRECTIONS[..2],
         _ => &DIRECTIONS[..],
     };
     let mut out = Vec::new();
     for (name, direction) in dirs {
-        for magnitude_n in MAGNITUDES {
-            for phase in PHASES {
+        for &magnitude_n in &args.magnitudes {
+            for &phase in &args.phases {
                 let push = Push {
                     segment: "pelvis".into(),
                     direction: *direction,
                     magnitude_n,
                     duration_s: DURATION_S,
                     start_s: None,
-                    start: Some(PhaseStart { heel_strike, phase }),
+                    start: Some(PhaseStart {
+                        heel_strike: args.heel_strike,
+                        phase,
+                    }),
                 };
                 out.push((*name, push, phase));
             }
@@ -146,18 +155,22 @@ pub fn run(args: RobustnessArgs) -> Result<()> {
             args.heel_strike
         );
     }
+    if args.magnitudes.is_empty() || args.phases.is_empty() {
+        anyhow::bail!("--magnitudes and --phases: give at least one value each");
+    }
     let (base, _, ctl) = load_walker_and_controller(&args.controller, None, args.body)?;
     let (walker, params) =
         walker::resolve(&base, ctl.tail.as_ref(), &walker::Overrides::default())?;
-    let cases = cases(args.body, args.heel_strike);
-    // Checked once: every case differs only in numbers the check accepts.
-    let probe = WalkConfig {
-        pushes: vec![cases[0].1.clone()],
-        ..params.walk.clone()
-    };
-    probe
-        .validate_for(walker.body())
-        .map_err(|e| anyhow::anyhow!("walk settings (the file's [walk]): {e}"))?;
+    let cases = cases(&args);
+    for (_, push, _) in &cases {
+        let probe = WalkConfig {
+            pushes: vec![push.clone()],
+            ..params.walk.clone()
+        };
+        probe
+            .validate_for(walker.body())
+            .map_err(|e| anyhow::anyhow!("--magnitudes, --phases or the file's [walk]: {e}"))?;
+    }
     let mut pool = rayon::ThreadPoolBuilder::new();
     if let Some(n) = args.threads {
         pool = pool.num_threads(n);
@@ -185,23 +198,24 @@ pub fn run(args: RobustnessArgs) -> Result<()> {
     if args.json {
         emit(&format!("{}\n", serde_json::to_string(&report)?))
     } else {
-        emit(&table(&ctl.origin, args.body.name(), &report))
+        emit(&table(&ctl.origin, args.body.name(), &args.phases, &report))
     }
 }
 
 /// The text table: a row per direction and magnitude, a column per phase (`ok` survived,
-/// `FELL` did not), then the largest push survived at every phase per direction.
-fn table(origin: &str, body: &str, r: &Report) -> String {
+/// `FELL` did not), then per direction the last magnitude (in the order given) up to which
+/// every push was survived at every phase.
+fn table(origin: &str, body: &str, phases: &[f64], r: &Report) -> String {
     let mut s = format!(
         "pushes at the pelvis for {DURATION_S} s, {origin} ({body} walker); survived = no fall \
          within {SURVIVE_S} s after the push\n{:<9} {:>5}  phase:",
         "direction", "N"
     );
-    for p in PHASES {
+    for p in phases {
         s.push_str(&format!(" {p:>5}"));
     }
     s.push('\n');
-    for row in r.pushes.chunks(PHASES.len()) {
+    for row in r.pushes.chunks(phases.len()) {
         s.push_str(&format!(
             "{:<9} {:>5}        ",
             row[0].direction, row[0].magnitude_n
@@ -214,7 +228,7 @@ fn table(origin: &str, body: &str, r: &Report) -> String {
     for (name, _) in DIRECTIONS {
         let rows: Vec<&[PushCase]> = r
             .pushes
-            .chunks(PHASES.len())
+            .chunks(phases.len())
             .filter(|row| row[0].direction == name)
             .collect();
         if rows.is_empty() {

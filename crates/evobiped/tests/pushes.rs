@@ -1,0 +1,148 @@
+//! Pushes end to end: `simulate --push` (a phase-given push starts at the right heel strike,
+//! the walk is the unpushed one until then, bad specifications are errors naming the key) and
+//! `robustness` (the JSON shape, thread independence).
+
+mod common;
+use common::{evobiped, ok, stderr};
+
+const CTL: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../configs/reference.ctl");
+
+fn json(args: &[&str]) -> serde_json::Value {
+    let o = evobiped(args);
+    ok(&o);
+    serde_json::from_slice(&o.stdout).unwrap()
+}
+
+fn walk(push: Option<&str>) -> serde_json::Value {
+    let mut args = vec![
+        "simulate",
+        "--body",
+        "planar",
+        "--json",
+        "--controller",
+        CTL,
+    ];
+    args.extend(["--seconds", "6", "--stop-after-steps", "0"]);
+    if let Some(p) = push {
+        args.extend(["--push", p]);
+    }
+    json(&args)
+}
+
+#[test]
+fn a_phase_push_starts_at_the_right_heel_strike() {
+    let plain = walk(None);
+    assert!(plain.get("pushes").is_none(), "no pushes, no key");
+    let pushed = walk(Some(
+        "segment = \"pelvis\", direction = [-1, 0, 0], magnitude_n = 150, duration_s = 0.1, \
+         start = { heel_strike = 2, phase = 0 }",
+    ));
+    let start = pushed["pushes"][0]["start_s"]
+        .as_f64()
+        .expect("the push started");
+    let strikes = |v: &serde_json::Value| v["heel_strikes"].as_array().unwrap().clone();
+    let right: Vec<f64> = strikes(&pushed)
+        .iter()
+        .filter(|h| h["side"] == 0)
+        .map(|h| h["time"].as_f64().unwrap())
+        .collect();
+    assert!((start - right[1]).abs() < 1e-9, "{start} vs {right:?}");
+    // Until the push, the walk is the unpushed one, bit for bit; after it, it is not.
+    let before = |v: &serde_json::Value| -> Vec<serde_json::Value> {
+        strikes(v)
+            .into_iter()
+            .filter(|h| h["time"].as_f64().unwrap() <= start)
+            .collect()
+    };
+    assert_eq!(before(&plain), before(&pushed));
+    assert_ne!(strikes(&plain), strikes(&pushed));
+    let impulse = pushed["pushes"][0]["impulse_ns"].as_f64().unwrap();
+    assert!((impulse - 15.0).abs() < 1e-9, "{impulse}");
+    // A later phase starts later by that fraction of the previous right stride.
+    let later = walk(Some(
+        "{ segment = \"pelvis\", direction = [1, 0, 0], magnitude_n = 10, duration_s = 0.05, \
+         start = { heel_strike = 2, phase = 0.5 } }",
+    ));
+    let t = later["pushes"][0]["start_s"].as_f64().unwrap();
+    let want = right[1] + 0.5 * (right[1] - right[0]);
+    assert!((t - want).abs() <= 0.00025 + 1e-9, "{t} vs {want}");
+}
+
+#[test]
+fn bad_push_specifications_are_errors_naming_the_key() {
+    let base = "segment = \"pelvis\", direction = [1, 0, 0], duration_s = 0.1, start_s = 1";
+    for (spec, key) in [
+        (format!("{base}, magnitude_n = -5"), "pushes[0].magnitude_n"),
+        (
+            format!("{base}, magnitude_n = 5, start = {{ heel_strike = 2, phase = 0 }}"),
+            "pushes[0].start_s",
+        ),
+        (format!("{base}, magnitude = 5"), "magnitude"),
+        (
+            base.replace("pelvis", "pelvic") + ", magnitude_n = 5",
+            "pushes[0].segment",
+        ),
+        (
+            base.replace("[1, 0, 0]", "[0, 0, 0]") + ", magnitude_n = 5",
+            "pushes[0].direction",
+        ),
+        ("segment = ".to_string(), "--push"),
+    ] {
+        let o = evobiped(&[
+            "simulate",
+            "--body",
+            "planar",
+            "--controller",
+            CTL,
+            "--push",
+            &spec,
+        ]);
+        assert!(!o.status.success(), "{spec}");
+        let e = stderr(&o);
+        assert!(e.contains(key), "{spec}: {e}");
+    }
+}
+
+#[test]
+fn robustness_json_has_the_issue_shape_and_ignores_threads() {
+    let run = |threads: &str| {
+        json(&[
+            "robustness",
+            "--controller",
+            CTL,
+            "--body",
+            "planar",
+            "--json",
+            "--magnitudes",
+            "0,150",
+            "--phases",
+            "0,0.5",
+            "--threads",
+            threads,
+        ])
+    };
+    let one = run("1");
+    assert_eq!(one, run("2"));
+    let pushes = one["pushes"].as_array().unwrap();
+    assert_eq!(
+        pushes.len(),
+        2 * 2 * 2,
+        "forward and backward (planar), 2 magnitudes, 2 phases"
+    );
+    for p in pushes {
+        for key in [
+            "direction",
+            "magnitude_n",
+            "duration_s",
+            "phase",
+            "survived",
+        ] {
+            assert!(p.get(key).is_some(), "{key} in {p}");
+        }
+    }
+    // The unpushed walk survives (the reference walker walks 20 s).
+    assert!(pushes
+        .iter()
+        .filter(|p| p["magnitude_n"] == 0.0)
+        .all(|p| p["survived"] == true));
+}
