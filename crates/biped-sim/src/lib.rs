@@ -37,7 +37,7 @@
 //! ## Pipeline (one file per stage, see [`step`])
 //! kinematics -> contact -> passive -> dynamics (ABA) -> integrate -> kinematics + sensors.
 //! A walking step wraps it: sensors (the sensor vector) -> feedback -> neural -> muscles -> aid
-//! -> body step -> gait checks (see [`walk`]); both are timed with one [`Stage`] enum.
+//! and pushes ([`external`]: a force on a segment as `J^T F`) -> body step -> gait checks (see [`walk`]); both are timed with one [`Stage`] enum.
 
 pub mod bench;
 pub mod contact;
