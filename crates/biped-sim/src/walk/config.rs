@@ -1,6 +1,7 @@
 //! The walk's settings ([`WalkConfig`]) and their parts: fitness weights, fall and step rules,
 //! and the tuning-only balance aid ([`Assist`], a stage of its own in [`super::walk_step`]).
 
+use super::ground::Ground;
 use super::push::Push;
 use crate::model::{BodyModel, RootKind};
 use crate::objective::Objective;
@@ -114,6 +115,10 @@ pub struct WalkConfig {
     /// Written to files only when there are some.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub pushes: Vec<Push>,
+    /// The ground (`[walk.ground]`, [`super::ground`]); flat by default, written to files only
+    /// when not flat.
+    #[serde(skip_serializing_if = "Ground::is_flat")]
+    pub ground: Ground,
 }
 
 /// A balance aid for tuning curricula ("a hand on the pelvis"): a torque on the root segment
@@ -174,6 +179,7 @@ impl Default for WalkConfig {
             integrator: crate::state::Integrator::default(),
             assist: Assist::default(),
             pushes: Vec::new(),
+            ground: Ground::default(),
         }
     }
 }
@@ -266,6 +272,7 @@ impl WalkConfig {
         for (i, p) in self.pushes.iter().enumerate() {
             p.validate(i)?;
         }
+        self.ground.validate()?;
         self.steps.validate()
     }
 

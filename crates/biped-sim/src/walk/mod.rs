@@ -31,8 +31,9 @@
 //!    `-f_{2k}`);
 //! 4. muscles: [`muscle::muscles`](crate::muscle::muscles) turns the new neuron outputs into
 //!    joint torques;
-//! 5. aid and pushes: the tuning-only balance aid ([`Assist`], off by default) adds its pelvis
-//!    torque, then each push active in this step ([`Push`], none by default) its `J^T F`;
+//! 5. aid, ground and pushes: the tuning-only balance aid ([`Assist`], off by default) adds its
+//!    pelvis torque, a slope ([`Ground`], flat by default) its tilt of gravity, then each push
+//!    active in this step ([`Push`], none by default) its `J^T F`;
 //! 6. body: [`crate::step`]; a diverged step ends the walk as diverged;
 //! 7. gait: heel strikes ([`StepCounter`]), fall rules ([`FallRules`]), the stop rule.
 //!
@@ -82,6 +83,7 @@
 mod config;
 mod data;
 mod gait;
+pub mod ground;
 pub mod push;
 mod record;
 mod result;
@@ -99,6 +101,7 @@ pub use config::{
 };
 pub use data::WalkData;
 pub use gait::{HeelStrike, StepCounter};
+pub use ground::Ground;
 pub use push::{PhaseStart, Push, PushReport};
 pub use record::{Frame, Recorder};
 pub use result::{EndReason, Fall, WalkDivergence, WalkResult};
