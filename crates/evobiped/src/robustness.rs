@@ -5,6 +5,10 @@
 //! walk survives if it does not fall (nor diverge) within 10 s after its push ends; a walk that
 //! falls before its push starts has not survived it either (`start_s` is then null).
 //!
+//! Then the file's walk (no step stop rule) on slopes of -10 % to +10 % (`biped_sim::walk::
+//! ground`), its distance along the slope and whether it fell. Steps up and down are not
+//! simulated yet.
+//!
 //! The walks are the controller file's own (its tail's `[walk]`, with no step stop rule and a
 //! time limit long enough for the push and the 10 s after it); they run in parallel on a rayon
 //! pool, each deterministic, so the table does not depend on the thread count.
@@ -37,6 +41,9 @@ pub struct RobustnessArgs {
     /// Phases of the right stride, in [0, 1) (default 0, 0.125, ..., 0.875).
     #[arg(long, value_name = "X,...", value_delimiter = ',', default_values_t = PHASES)]
     phases: Vec<f64>,
+    /// Slopes, percent (default -10, -7.5, ..., 10).
+    #[arg(long, value_name = "S,...", value_delimiter = ',', allow_hyphen_values = true, default_values_t = SLOPES)]
+    slopes: Vec<f64>,
     /// Worker threads (default: all cores).
     #[arg(long, value_name = "N")]
     threads: Option<usize>,
@@ -57,6 +64,8 @@ const MAGNITUDES: [f64; 7] = [0.0, 25.0, 50.0, 75.0, 100.0, 125.0, 150.0];
 const DURATION_S: f64 = 0.1;
 /// Push phases (fractions of the right stride).
 const PHASES: [f64; 8] = [0.0, 0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875];
+/// Slopes walked, percent.
+const SLOPES: [f64; 9] = [-10.0, -7.5, -5.0, -2.5, 0.0, 2.5, 5.0, 7.5, 10.0];
 /// Time after a push's end the walker must not fall in, s.
 const SURVIVE_S: f64 = 10.0;
 /// A push not started by this time is given up (the walker never reached its heel strike), s.
@@ -81,11 +90,45 @@ pub struct PushCase {
     pub end: String,
 }
 
+/// One slope and the walk on it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SlopeCase {
+    /// Slope, percent (positive uphill).
+    pub slope_percent: f64,
+    /// Distance walked along the slope, m.
+    pub distance_m: f64,
+    /// Whether the walk ended in a fall (or diverged).
+    pub fell: bool,
+}
+
 /// The report (`--json`).
 #[derive(Clone, Debug, Serialize)]
 pub struct Report {
     /// Every push, directions, then magnitudes, then phases.
     pub pushes: Vec<PushCase>,
+    /// Every slope, in order.
+    pub slopes: Vec<SlopeCase>,
+}
+
+/// Walks the file's walk (no step stop rule) on a slope.
+fn walk_slope(
+    walker: &Walker,
+    base: &WalkConfig,
+    ctl: &Controller,
+    slope_percent: f64,
+) -> SlopeCase {
+    let cfg = WalkConfig {
+        stop_after_steps: 0,
+        ground: biped_sim::walk::Ground { slope_percent },
+        ..base.clone()
+    };
+    let mut fb = TapeFeedback::new(&ctl.networks);
+    let r = biped_sim::simulate(walker, &cfg, &mut fb, None);
+    SlopeCase {
+        slope_percent,
+        distance_m: r.distance,
+        fell: r.fell || r.diverged,
+    }
 }
 
 /// Walks one push: the file's walk with `push` added, until 10 s after the push ends.
@@ -171,6 +214,15 @@ pub fn run(args: RobustnessArgs) -> Result<()> {
             .validate_for(walker.body())
             .map_err(|e| anyhow::anyhow!("--magnitudes, --phases or the file's [walk]: {e}"))?;
     }
+    for &slope_percent in &args.slopes {
+        let probe = WalkConfig {
+            ground: biped_sim::walk::Ground { slope_percent },
+            ..params.walk.clone()
+        };
+        probe
+            .validate()
+            .map_err(|e| anyhow::anyhow!("--slopes: {e}"))?;
+    }
     let mut pool = rayon::ThreadPoolBuilder::new();
     if let Some(n) = args.threads {
         pool = pool.num_threads(n);
@@ -194,7 +246,14 @@ pub fn run(args: RobustnessArgs) -> Result<()> {
             })
             .collect()
     });
-    let report = Report { pushes };
+    let slopes: Vec<SlopeCase> = pool.install(|| {
+        args.slopes
+            .par_iter()
+            .map(|&s| s)
+            .map(|s| walk_slope(&walker, &params.walk, &ctl, s))
+            .collect()
+    });
+    let report = Report { pushes, slopes };
     if args.json {
         emit(&format!("{}\n", serde_json::to_string(&report)?))
     } else {
@@ -242,6 +301,13 @@ fn table(origin: &str, body: &str, phases: &[f64], r: &Report) -> String {
                 format!("{} N", row[0].magnitude_n)
             });
         s.push_str(&format!("{name:<9} survives at every phase up to {best}\n"));
+    }
+    s.push_str("\nslope %   distance m  fell\n");
+    for c in &r.slopes {
+        s.push_str(&format!(
+            "{:>7} {:>12.3}  {}\n",
+            c.slope_percent, c.distance_m, c.fell
+        ));
     }
     s
 }

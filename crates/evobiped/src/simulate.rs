@@ -91,6 +91,10 @@ pub struct SimulateArgs {
     /// phase = 0.25 }` instead of `start_s`).
     #[arg(long, value_name = "SPEC")]
     push: Vec<String>,
+    /// Walk on a slope of this many percent (positive uphill; overrides the file's [walk.ground]
+    /// slope_percent; default 0).
+    #[arg(long, value_name = "PERCENT", allow_hyphen_values = true)]
+    slope: Option<f64>,
 }
 
 /// A `--push` value: the keys of one `[[walk.pushes]]` entry, with or without the braces.
@@ -188,8 +192,13 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
     for spec in &args.push {
         cfg.pushes.push(parse_push(spec)?);
     }
+    if let Some(s) = args.slope {
+        cfg.ground.slope_percent = s;
+    }
     cfg.validate_for(walker.body()).map_err(|e| {
-        anyhow::anyhow!("walk settings (--seconds, --dt, --push or the file's [walk]): {e}")
+        anyhow::anyhow!(
+            "walk settings (--seconds, --dt, --push, --slope or the file's [walk]): {e}"
+        )
     })?;
 
     let mut rec = Both {
@@ -248,6 +257,12 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
             obj.insert("body".into(), body_name.into());
             obj.insert("seconds_limit".into(), cfg.seconds.into());
             obj.insert("wall_time_s".into(), wall.into());
+            if !cfg.ground.is_flat() {
+                obj.insert(
+                    "ground".into(),
+                    serde_json::to_value(cfg.ground).expect("the ground serialises"),
+                );
+            }
             if cfg.assist.is_on() {
                 obj.insert(
                     "assist".into(),
@@ -312,6 +327,12 @@ fn report(origin: &str, body: &str, cfg: &WalkConfig, r: &WalkResult, wall: f64)
     ];
     for (k, v) in lines {
         s.push_str(&format!("{k:<15} {v}\n"));
+    }
+    if !cfg.ground.is_flat() {
+        s.push_str(&format!(
+            "{:<15} slope {} % (the distance is along it)\n",
+            "ground", cfg.ground.slope_percent
+        ));
     }
     for p in &r.pushes {
         let start = p

@@ -69,6 +69,38 @@ fn a_phase_push_starts_at_the_right_heel_strike() {
 }
 
 #[test]
+fn a_slope_is_in_the_report_and_bad_ones_name_the_key() {
+    let mut args = vec![
+        "simulate",
+        "--body",
+        "planar",
+        "--json",
+        "--controller",
+        CTL,
+    ];
+    args.extend(["--seconds", "3", "--slope", "-5"]);
+    let v = json(&args);
+    assert_eq!(v["ground"]["slope_percent"], -5.0);
+    let flat = walk(None);
+    assert!(flat.get("ground").is_none());
+    let o = evobiped(&[
+        "simulate",
+        "--body",
+        "planar",
+        "--controller",
+        CTL,
+        "--slope",
+        "300",
+    ]);
+    assert!(!o.status.success());
+    assert!(
+        stderr(&o).contains("ground.slope_percent"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
 fn bad_push_specifications_are_errors_naming_the_key() {
     let base = "segment = \"pelvis\", direction = [1, 0, 0], duration_s = 0.1, start_s = 1";
     for (spec, key) in [
@@ -117,6 +149,8 @@ fn robustness_json_has_the_issue_shape_and_ignores_threads() {
             "0,150",
             "--phases",
             "0,0.5",
+            "--slopes",
+            "-5,0,5",
             "--threads",
             threads,
         ])
@@ -140,6 +174,16 @@ fn robustness_json_has_the_issue_shape_and_ignores_threads() {
             assert!(p.get(key).is_some(), "{key} in {p}");
         }
     }
+    let slopes = one["slopes"].as_array().unwrap();
+    assert_eq!(slopes.len(), 3);
+    for s in slopes {
+        for key in ["slope_percent", "distance_m", "fell"] {
+            assert!(s.get(key).is_some(), "{key} in {s}");
+        }
+    }
+    // The flat walk is the reference walk (stop_after_steps is 0 in the file).
+    let flat = &slopes[1];
+    assert_eq!(flat["distance_m"].as_f64().unwrap(), 27.0886932325791);
     // The unpushed walk survives (the reference walker walks 20 s).
     assert!(pushes
         .iter()
