@@ -13,8 +13,9 @@ fn json(args: &[&str]) -> serde_json::Value {
     serde_json::from_slice(&o.stdout).unwrap()
 }
 
-fn walk(push: Option<&str>) -> serde_json::Value {
-    let mut args = vec![
+/// `simulate --json` of the planar reference walker with `more` arguments.
+fn simulate(more: &[&str]) -> serde_json::Value {
+    let args = [
         "simulate",
         "--body",
         "planar",
@@ -22,11 +23,16 @@ fn walk(push: Option<&str>) -> serde_json::Value {
         "--controller",
         CTL,
     ];
-    args.extend(["--seconds", "6", "--stop-after-steps", "0"]);
+    json(&[&args[..], more].concat())
+}
+
+/// The reference walk for 6 s without the step stop rule, with `push` if given.
+fn walk(push: Option<&str>) -> serde_json::Value {
+    let mut args = vec!["--seconds", "6", "--stop-after-steps", "0"];
     if let Some(p) = push {
         args.extend(["--push", p]);
     }
-    json(&args)
+    simulate(&args)
 }
 
 #[test]
@@ -70,16 +76,7 @@ fn a_phase_push_starts_at_the_right_heel_strike() {
 
 #[test]
 fn a_slope_is_in_the_report_and_bad_ones_name_the_key() {
-    let mut args = vec![
-        "simulate",
-        "--body",
-        "planar",
-        "--json",
-        "--controller",
-        CTL,
-    ];
-    args.extend(["--seconds", "3", "--slope", "-5"]);
-    let v = json(&args);
+    let v = simulate(&["--seconds", "3", "--slope", "-5"]);
     assert_eq!(v["ground"]["slope_percent"], -5.0);
     let flat = walk(None);
     assert!(flat.get("ground").is_none());

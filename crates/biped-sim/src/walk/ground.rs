@@ -92,27 +92,42 @@ mod tests {
         BodyModel::from_toml_str(src, "block.toml").unwrap()
     }
 
-    /// The block on the slope for `seconds`: its x velocity half-way and at the end, m/s
-    /// (slope frame).
-    fn slide(slope_percent: f64, seconds: f64) -> (f64, f64) {
+    /// The block on the slope, starting at rest at height `z` (m), after each of `steps`
+    /// steps shown to `each(step, state)`; the final state.
+    fn on_slope(
+        ground: Ground,
+        z: f64,
+        steps: usize,
+        mut each: impl FnMut(usize, &SimState),
+    ) -> SimState {
         let m = block();
-        let ground = Ground { slope_percent };
         let mut st = SimState::with_config(&m, SimConfig::default());
-        // At rest at the static penetration, so the stiff normal contact does not ring:
-        // 4 k d^3 = m g cos a.
-        st.qpos[2] = -(9.81 * ground.angle().cos() / (4.0 * 5e7)).cbrt();
+        st.qpos[2] = z;
         st.refresh(&m);
         let mut tau = vec![0.0; m.nv()];
-        let steps = (seconds / st.config.dt).round() as usize;
-        let mut v_half = 0.0;
         for i in 0..steps {
             tau.iter_mut().for_each(|t| *t = 0.0);
             ground.apply(&m, &st, &mut tau);
             assert!(crate::sim::step(&m, &mut st, &tau).is_ok());
+            each(i, &st);
+        }
+        st
+    }
+
+    /// The block on the slope for `seconds`: its x velocity half-way and at the end, m/s
+    /// (slope frame).
+    fn slide(slope_percent: f64, seconds: f64) -> (f64, f64) {
+        let ground = Ground { slope_percent };
+        // At rest at the static penetration, so the stiff normal contact does not ring:
+        // 4 k d^3 = m g cos a.
+        let z = -(9.81 * ground.angle().cos() / (4.0 * 5e7)).cbrt();
+        let steps = (seconds / SimConfig::default().dt).round() as usize;
+        let mut v_half = 0.0;
+        let st = on_slope(ground, z, steps, |i, st| {
             if i + 1 == steps / 2 {
                 v_half = st.qvel[0];
             }
-        }
+        });
         (v_half, st.qvel[0])
     }
 
@@ -130,7 +145,7 @@ mod tests {
             let want = -a.signum() * 9.81 * (a.abs().sin() - 0.8 * a.cos());
             let got = (v2 - v1) / 0.5;
             assert!(
-                (got - want).abs() < 1e-3 * want.abs(),
+                (got - want).abs() < 1e-6 * want.abs(),
                 "slope {s} %: {got} vs {want}"
             );
         }
@@ -140,18 +155,9 @@ mod tests {
     /// ground reaction equal to its weight, `m g (sin a, 0, cos a)` in the slope frame.
     #[test]
     fn body_standing_on_a_slope_feels_its_weight() {
-        let m = block();
         for slope_percent in [10.0, -40.0] {
             let ground = Ground { slope_percent };
-            let mut st = SimState::with_config(&m, SimConfig::default());
-            st.qpos[2] = -0.0005;
-            st.refresh(&m);
-            let mut tau = vec![0.0; m.nv()];
-            for _ in 0..6000 {
-                tau.iter_mut().for_each(|t| *t = 0.0);
-                ground.apply(&m, &st, &mut tau);
-                assert!(crate::sim::step(&m, &mut st, &tau).is_ok());
-            }
+            let st = on_slope(ground, -0.0005, 6000, |_, _| {});
             let a = ground.angle();
             let want = Vector3::new(a.sin(), 0.0, a.cos()) * 9.81;
             let grf = st.sensors.grf;
