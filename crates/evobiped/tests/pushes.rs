@@ -80,21 +80,17 @@ fn a_slope_is_in_the_report_and_bad_ones_name_the_key() {
     assert_eq!(v["ground"]["slope_percent"], -5.0);
     let flat = walk(None);
     assert!(flat.get("ground").is_none());
-    let o = evobiped(&[
-        "simulate",
-        "--body",
-        "planar",
-        "--controller",
-        CTL,
-        "--slope",
-        "300",
-    ]);
-    assert!(!o.status.success());
-    assert!(
-        stderr(&o).contains("ground.slope_percent"),
-        "{}",
-        stderr(&o)
-    );
+    fails_naming(&["--slope", "300"], "ground.slope_percent");
+}
+
+/// `simulate` of the planar reference walker with `more` arguments fails with an error
+/// naming `key`.
+fn fails_naming(more: &[&str], key: &str) {
+    let args = ["simulate", "--body", "planar", "--controller", CTL];
+    let o = evobiped(&[&args[..], more].concat());
+    assert!(!o.status.success(), "{more:?}");
+    let e = stderr(&o);
+    assert!(e.contains(key), "{more:?}: {e}");
 }
 
 #[test]
@@ -117,18 +113,7 @@ fn bad_push_specifications_are_errors_naming_the_key() {
         ),
         ("segment = ".to_string(), "--push"),
     ] {
-        let o = evobiped(&[
-            "simulate",
-            "--body",
-            "planar",
-            "--controller",
-            CTL,
-            "--push",
-            &spec,
-        ]);
-        assert!(!o.status.success(), "{spec}");
-        let e = stderr(&o);
-        assert!(e.contains(key), "{spec}: {e}");
+        fails_naming(&["--push", &spec], key);
     }
 }
 
