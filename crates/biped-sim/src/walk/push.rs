@@ -11,7 +11,7 @@
 //! the first step that begins at its start, and its impulse is `magnitude_n` times that many
 //! `dt`.
 
-use super::config::{err, ConfigError};
+use super::config::{err, ConfigError, MAX_SECONDS};
 use super::gait::HeelStrike;
 use crate::external::add_point_force;
 use crate::model::BodyModel;
@@ -72,18 +72,23 @@ impl Push {
                 format!("must be a force >= 0 N, got {v}"),
             );
         }
-        if !(self.duration_s.is_finite() && self.duration_s > 0.0) {
+        if !(self.duration_s.is_finite() && self.duration_s > 0.0 && self.duration_s <= MAX_SECONDS)
+        {
             let v = self.duration_s;
-            return err(key("duration_s"), format!("must be > 0 s, got {v}"));
+            return err(
+                key("duration_s"),
+                format!("must be in (0, {MAX_SECONDS}] s, got {v}"),
+            );
         }
         match (self.start_s, self.start) {
             (Some(_), Some(_)) | (None, None) => err(
                 key("start_s"),
                 "give exactly one of start_s (a time, s) and start (= { heel_strike, phase })",
             ),
-            (Some(t), None) if !(t.is_finite() && t >= 0.0) => {
-                err(key("start_s"), format!("must be a time >= 0 s, got {t}"))
-            }
+            (Some(t), None) if !(t.is_finite() && (0.0..=MAX_SECONDS).contains(&t)) => err(
+                key("start_s"),
+                format!("must be a time in [0, {MAX_SECONDS}] s, got {t}"),
+            ),
             (None, Some(s)) if s.heel_strike == 0 => {
                 err(key("start.heel_strike"), "counts from 1 (the first strike)")
             }
@@ -368,6 +373,27 @@ mod tests {
             },
             "duration_s",
         );
+        for huge in [
+            Push {
+                duration_s: 1e300,
+                ..p.clone()
+            },
+            Push {
+                start_s: Some(1e300),
+                ..p.clone()
+            },
+        ] {
+            let e = WalkConfig {
+                pushes: vec![huge],
+                ..WalkConfig::default()
+            }
+            .validate()
+            .unwrap_err();
+            assert!(
+                e.field == "pushes[0].duration_s" || e.field == "pushes[0].start_s",
+                "{e}"
+            );
+        }
         check(
             Push {
                 start_s: Some(-1.0),
