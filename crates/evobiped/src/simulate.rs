@@ -85,6 +85,32 @@ pub struct SimulateArgs {
     /// use every second, third, ... pose).
     #[arg(long, value_name = "S", default_value_t = 0.25)]
     svg_interval: f64,
+    /// A push, added to the file's [walk] pushes (repeatable): the keys of a `[[walk.pushes]]`
+    /// entry as a TOML inline table, e.g. `segment = "pelvis", direction = [1, 0, 0],
+    /// magnitude_n = 50, duration_s = 0.1, start_s = 2.0` (or `start = { heel_strike = 3,
+    /// phase = 0.25 }` instead of `start_s`).
+    #[arg(long, value_name = "SPEC")]
+    push: Vec<String>,
+    /// Walk on a slope of this many percent (positive uphill; overrides the file's [walk.ground]
+    /// slope_percent; default 0).
+    #[arg(long, value_name = "PERCENT", allow_hyphen_values = true)]
+    slope: Option<f64>,
+}
+
+/// A `--push` value: the keys of one `[[walk.pushes]]` entry, with or without the braces.
+pub fn parse_push(spec: &str) -> Result<biped_sim::walk::Push> {
+    let inner = spec.trim();
+    let inner = inner
+        .strip_prefix('{')
+        .and_then(|s| s.strip_suffix('}'))
+        .unwrap_or(inner);
+    #[derive(serde::Deserialize)]
+    struct One {
+        push: biped_sim::walk::Push,
+    }
+    toml::from_str::<One>(&format!("push = {{ {inner} }}"))
+        .map(|one| one.push)
+        .map_err(|e| anyhow::anyhow!("--push {spec:?}: {}", e.message()))
 }
 
 /// `--integrator` values.
@@ -162,9 +188,17 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
         ..walker::Overrides::default()
     };
     let (walker, params) = walker::resolve(&base, ctl.tail.as_ref(), &over)?;
-    let cfg = params.walk;
-    cfg.validate().map_err(|e| {
-        anyhow::anyhow!("walk settings (--seconds, --dt or the file's [walk]): {e}")
+    let mut cfg = params.walk;
+    for spec in &args.push {
+        cfg.pushes.push(parse_push(spec)?);
+    }
+    if let Some(s) = args.slope {
+        cfg.ground.slope_percent = s;
+    }
+    cfg.validate_for(walker.body()).map_err(|e| {
+        anyhow::anyhow!(
+            "walk settings (--seconds, --dt, --push, --slope or the file's [walk]): {e}"
+        )
     })?;
 
     let mut rec = Both {
@@ -223,6 +257,12 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
             obj.insert("body".into(), body_name.into());
             obj.insert("seconds_limit".into(), cfg.seconds.into());
             obj.insert("wall_time_s".into(), wall.into());
+            if !cfg.ground.is_flat() {
+                obj.insert(
+                    "ground".into(),
+                    serde_json::to_value(cfg.ground).expect("the ground serialises"),
+                );
+            }
             if cfg.assist.is_on() {
                 obj.insert(
                     "assist".into(),
@@ -287,6 +327,24 @@ fn report(origin: &str, body: &str, cfg: &WalkConfig, r: &WalkResult, wall: f64)
     ];
     for (k, v) in lines {
         s.push_str(&format!("{k:<15} {v}\n"));
+    }
+    if !cfg.ground.is_flat() {
+        s.push_str(&format!(
+            "{:<15} slope {} % (the distance is along it)\n",
+            "ground", cfg.ground.slope_percent
+        ));
+    }
+    for p in &r.pushes {
+        let start = p
+            .start_s
+            .map_or("never (the walk ended first)".to_string(), |t| {
+                format!("at {t:.4} s")
+            });
+        let [x, y, z] = p.direction;
+        s.push_str(&format!(
+            "{:<15} {} N on the {} along ({x:.3}, {y:.3}, {z:.3}) for {:.4} s ({:.3} N s), {start}\n",
+            "push", p.magnitude_n, p.segment, p.duration_s, p.impulse_ns
+        ));
     }
     if cfg.assist.is_on() {
         let a = cfg.assist;
