@@ -193,4 +193,32 @@ fn readme_commands_run() {
     run(&["model", "--mjcf", &mjcf]);
     assert!(std::fs::read_to_string(&mjcf).unwrap().contains("<mujoco"));
     run(&["bench", "--json", "--steps", "200"]);
+    // Robustness (a few cases), a pushed walk, the stability count (few groups, short walks).
+    let o = run(&[
+        "robustness",
+        "--controller",
+        "configs/reference.ctl",
+        "--body",
+        "planar",
+        "--magnitudes",
+        "0,50",
+        "--phases",
+        "0",
+        "--slopes",
+        "0",
+        "--json",
+    ]);
+    assert!(common::stdout(&o).contains("\"pushes\""));
+    run(&[
+        "simulate",
+        "--controller",
+        "configs/reference.ctl",
+        "--body",
+        "planar",
+        "--seconds",
+        "1",
+        "--push",
+        "{ segment = \"pelvis\", direction = [1.0, 0.0, 0.0], magnitude_n = 50.0, duration_s = 0.1, start_s = 0.5 }",
+    ]);
+    run(&["stability", "--body", "3d", "--groups", "4", "--seconds", "1"]);
 }
