@@ -220,5 +220,13 @@ fn readme_commands_run() {
         "--push",
         "{ segment = \"pelvis\", direction = [1.0, 0.0, 0.0], magnitude_n = 50.0, duration_s = 0.1, start_s = 0.5 }",
     ]);
-    run(&["stability", "--body", "3d", "--groups", "4", "--seconds", "1"]);
+    run(&[
+        "stability",
+        "--body",
+        "3d",
+        "--groups",
+        "4",
+        "--seconds",
+        "1",
+    ]);
 }
