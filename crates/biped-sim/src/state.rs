@@ -9,14 +9,17 @@ use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 
 /// Time integration scheme (in files: `"euler"`, `"rk4"`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 pub enum Integrator {
     /// Semi-implicit (symplectic) Euler: `v += dt a(q, v); q += dt v`. First order, one force
     /// evaluation per step. The default.
     #[default]
     #[serde(rename = "euler")]
+    #[cfg_attr(feature = "clap", value(name = "euler"))]
     SemiImplicitEuler,
     /// Classical fourth-order Runge-Kutta, four force evaluations per step.
     #[serde(rename = "rk4")]
+    #[cfg_attr(feature = "clap", value(name = "rk4"))]
     Rk4,
 }
 

@@ -68,7 +68,7 @@ pub struct SimulateArgs {
     dt: Option<f64>,
     /// The body's integrator (overrides the file's [walk] integrator; default euler).
     #[arg(long, value_enum)]
-    integrator: Option<IntegratorArg>,
+    integrator: Option<biped_sim::Integrator>,
     /// Print the measures as one JSON object.
     #[arg(long)]
     json: bool,
@@ -111,15 +111,6 @@ pub fn parse_push(spec: &str) -> Result<biped_sim::walk::Push> {
     toml::from_str::<One>(&format!("push = {{ {inner} }}"))
         .map(|one| one.push)
         .map_err(|e| anyhow::anyhow!("--push {spec:?}: {}", e.message()))
-}
-
-/// `--integrator` values.
-#[derive(Clone, Copy, Debug, clap::ValueEnum)]
-enum IntegratorArg {
-    /// Semi-implicit Euler (the default).
-    Euler,
-    /// Classical fourth-order Runge-Kutta.
-    Rk4,
 }
 
 /// Both recorders behind the simulator's single recorder slot.
@@ -181,10 +172,7 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
         seconds: args.seconds,
         stop_after_steps: args.stop_after_steps,
         dt: args.dt,
-        integrator: args.integrator.map(|i| match i {
-            IntegratorArg::Euler => biped_sim::Integrator::SemiImplicitEuler,
-            IntegratorArg::Rk4 => biped_sim::Integrator::Rk4,
-        }),
+        integrator: args.integrator,
         ..walker::Overrides::default()
     };
     let (walker, params) = walker::resolve(&base, ctl.tail.as_ref(), &over)?;

@@ -10,10 +10,9 @@ use biped_sim::{BodyKind, EndReason, WalkResult};
 use clap::Args;
 use evobiped::evolve::build_problem;
 use evobiped::runconfig::RunConfig;
-use gp_core::{Batch, EvalError, Evaluation, Evaluator};
+use gp_core::Evaluation;
 use std::path::Path;
 use std::sync::{Arc, Mutex};
-use walker::problem::WalkProblem;
 
 /// Arguments of `evobiped stability`.
 #[derive(Args, Debug)]
@@ -70,33 +69,6 @@ fn config(args: &StabilityArgs) -> Result<RunConfig> {
     RunConfig::parse(&text, "evobiped stability", &args.sets, Path::new("."))
 }
 
-/// Records every walk's result by population index while scoring it as `evolve` would.
-struct Recording {
-    problem: Arc<WalkProblem>,
-    pool: rayon::ThreadPool,
-    results: Arc<Mutex<Vec<Option<WalkResult>>>>,
-}
-
-impl Evaluator for Recording {
-    fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Vec<Evaluation>, EvalError> {
-        use rayon::prelude::*;
-        let (problem, results) = (&self.problem, &self.results);
-        Ok(self.pool.install(|| {
-            batch
-                .groups
-                .par_iter()
-                .zip(batch.indices.par_iter())
-                .map(|(g, &i)| {
-                    let r = problem.simulate_group(g, None);
-                    let e = Evaluation::new(r.fitness);
-                    results.lock().expect("no panics while locked")[i] = Some(r);
-                    e
-                })
-                .collect()
-        }))
-    }
-}
-
 /// One diverged walk: its group's population index, when and why.
 #[derive(serde::Serialize)]
 struct Diverged {
@@ -118,12 +90,19 @@ pub fn run(args: StabilityArgs) -> Result<()> {
         .num_threads(threads)
         .build()
         .context("cannot start the thread pool")?;
+    // Scored as `evolve` would (gp-core's parallel loop), each walk's result kept by its
+    // population index.
     let results = Arc::new(Mutex::new(vec![None; cfg.gp.population_size]));
-    let mut eval = Recording {
-        problem: problem.clone(),
-        pool,
-        results: results.clone(),
-    };
+    let (p, rs) = (problem.clone(), results.clone());
+    let mut eval = gp_core::RayonEvaluator::per_job(
+        move |batch: &gp_core::Batch<'_>, i| {
+            let r = p.simulate_group(batch.groups[i], None);
+            let e = Evaluation::new(r.fitness);
+            rs.lock().expect("no panics while locked")[batch.indices[i]] = Some(r);
+            e
+        },
+        Some(Arc::new(pool)),
+    );
     let mut engine = gp_core::Engine::new(
         cfg.gp.clone(),
         problem.primitive_sets().to_vec(),
@@ -211,6 +190,7 @@ fn report(args: &StabilityArgs, cfg: &RunConfig, results: &[WalkResult], wall: f
         "seed": cfg.run.seed,
         "seconds": cfg.walk.seconds,
         "dt": cfg.walk.dt,
+        "integrator": cfg.walk.integrator,
         "diverged": diverged.len(),
         "fell": fell,
         "walked_full_time": full,
@@ -222,13 +202,14 @@ fn report(args: &StabilityArgs, cfg: &RunConfig, results: &[WalkResult], wall: f
         crate::cli::emit(&format!("{json}\n"))?;
     } else {
         let mut text = format!(
-            "{} body, {} random generation-0 groups (seed {}), {} s walks at dt {} s: \
+            "{} body, {} random generation-0 groups (seed {}), {} s walks at dt {} s ({:?}): \
              {} diverged, {} fell, {} walked the whole time ({:.0} s simulated in {:.1} s)\n",
             args.body,
             results.len(),
             cfg.run.seed,
             cfg.walk.seconds,
             cfg.walk.dt,
+            cfg.walk.integrator,
             diverged.len(),
             fell,
             full,

@@ -262,69 +262,24 @@ fn sizes_and_times_are_bounded_with_errors_naming_the_bound() {
     let tiny_dt = reference_with_walk(&dir, "tiny-dt.ctl", "dt = 1e-300");
     let tune_out = dir.join("t.ctl");
     let t = tune_out.to_str().unwrap();
+    // `evolve --config smoke.toml --out O` with more arguments.
+    let evolve =
+        |more: &[&'static str]| [&["evolve", "--config", &cfg, "--out", o][..], more].concat();
     let cases: Vec<(Vec<&str>, &[&str])> = vec![
         (
-            vec![
-                "evolve",
-                "--config",
-                &cfg,
-                "--out",
-                o,
-                "--set",
-                "walk.dt=1e-300",
-            ],
+            evolve(&["--set", "walk.dt=1e-300"]),
             &["walk.dt", "0.000001"],
         ),
+        (evolve(&["--set", "walk.dt=0.5"]), &["walk.dt", "0.01"]),
         (
-            vec![
-                "evolve",
-                "--config",
-                &cfg,
-                "--out",
-                o,
-                "--set",
-                "walk.dt=0.5",
-            ],
-            &["walk.dt", "0.01"],
-        ),
-        (
-            vec![
-                "evolve",
-                "--config",
-                &cfg,
-                "--out",
-                o,
-                "--set",
-                "walk.seconds=1e308",
-            ],
+            evolve(&["--set", "walk.seconds=1e308"]),
             &["walk.seconds", "3600"],
         ),
         (
-            vec![
-                "evolve",
-                "--config",
-                &cfg,
-                "--out",
-                o,
-                "--set",
-                "walk.seconds=3000",
-                "--set",
-                "walk.dt=1e-5",
-            ],
+            evolve(&["--set", "walk.seconds=3000", "--set", "walk.dt=1e-5"]),
             &["seconds / dt", "1e8"],
         ),
-        (
-            vec![
-                "evolve",
-                "--config",
-                &cfg,
-                "--out",
-                o,
-                "--threads",
-                "100000",
-            ],
-            &["--threads", "1024"],
-        ),
+        (evolve(&["--threads", "100000"]), &["--threads", "1024"]),
         (
             vec!["simulate", "--body", "planar", "--controller", &tiny_dt],
             &["dt", "0.000001"],

@@ -127,6 +127,9 @@ fn readme_commands_run() {
         "1",
         "--svg",
         &svg,
+        // The README's pushed walk, in the same quick walk.
+        "--push",
+        "{ segment = \"pelvis\", direction = [1.0, 0.0, 0.0], magnitude_n = 50.0, duration_s = 0.1, start_s = 0.5 }",
     ]);
     assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));
     let o = run(&[
@@ -193,7 +196,7 @@ fn readme_commands_run() {
     run(&["model", "--mjcf", &mjcf]);
     assert!(std::fs::read_to_string(&mjcf).unwrap().contains("<mujoco"));
     run(&["bench", "--json", "--steps", "200"]);
-    // Robustness (a few cases), a pushed walk, the stability count (few groups, short walks).
+    // Robustness (a few cases), the stability count (few groups, short walks).
     let o = run(&[
         "robustness",
         "--controller",
@@ -209,17 +212,6 @@ fn readme_commands_run() {
         "--json",
     ]);
     assert!(common::stdout(&o).contains("\"pushes\""));
-    run(&[
-        "simulate",
-        "--controller",
-        "configs/reference.ctl",
-        "--body",
-        "planar",
-        "--seconds",
-        "1",
-        "--push",
-        "{ segment = \"pelvis\", direction = [1.0, 0.0, 0.0], magnitude_n = 50.0, duration_s = 0.1, start_s = 0.5 }",
-    ]);
     run(&[
         "stability",
         "--body",
