@@ -86,7 +86,7 @@ pub fn bench_standing(model: &BodyModel, steps: usize) -> BenchReport {
     for _ in 0..steps {
         crate::kinematics::kinematics(model, &mut st3);
         st3.qfrc_total.copy_from_slice(&tau);
-        crate::dynamics::aba(model, &mut st3);
+        crate::dynamics::aba(model, &mut st3, 0.0);
     }
     let us_per_aba = t0.elapsed().as_secs_f64() * 1e6 / steps as f64;
 

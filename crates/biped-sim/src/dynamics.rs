@@ -14,7 +14,16 @@ use nalgebra::{Matrix6, Vector3, Vector6};
 
 /// Computes `qacc` from the generalized forces in `st.qfrc_total` and the external forces in
 /// `st.xfrc`. On a singular or non-finite system `qacc` becomes NaN (detected by the caller).
-pub fn aba(model: &BodyModel, st: &mut SimState) {
+///
+/// With `implicit_dt = h > 0` it solves `(M + h D) qacc = f` instead of `M qacc = f`, `D` the
+/// diagonal of the joint dampings (`st.dof_damping + st.passive_damping`): the linearly
+/// implicit Euler step of the velocity-dependent forces (their value at the step's start
+/// minus `D` times the velocity change over the step), MuJoCo's implicit joint damping. It is
+/// exact for the recursion at no cost, since a diagonal term on a joint is the joint's
+/// armature: it adds to `s^T I^A s` of that DOF. It keeps a stiff damper (an activated muscle
+/// on a light segment) stable and accurate at any step, where an explicit step is unstable
+/// beyond `h D / I = 2`. `h = 0` (forward dynamics, the MuJoCo check) is the plain ABA.
+pub fn aba(model: &BodyModel, st: &mut SimState, implicit_dt: f64) {
     let vo = model.qvel_offset();
     let n = model.dofs.len();
     // World acceleration that reproduces gravity on every body.
@@ -46,7 +55,7 @@ pub fn aba(model: &BodyModel, st: &mut SimState) {
     for j in (0..n).rev() {
         let s = st.dof_s[j];
         let u = st.ia[j] * s;
-        let d = s.dot(&u);
+        let d = s.dot(&u) + implicit_dt * (st.dof_damping[j] + st.passive_damping[j]);
         let dinv = 1.0 / d;
         let ub = st.qfrc_total[vo + j] - s.dot(&st.pa[j]);
         st.uvec[j] = u;

@@ -52,16 +52,20 @@ pub fn passive(model: &BodyModel, st: &mut SimState) {
     for (j, d) in model.dofs.iter().enumerate() {
         let (q, qd) = (st.qpos[qo + j], st.qvel[vo + j]);
         let mut t = passive_moment(&d.passive, q, qd);
+        let mut damping = d.passive.damping;
         if let Some(g) = d.guard {
             if q.abs() > g {
                 t += guard_moment(g, q, qd);
+                damping += GUARD_DAMPING * (q.abs() - g);
             }
         }
         st.qfrc_passive[vo + j] = t;
+        st.passive_damping[j] = damping;
     }
 }
 
 /// Zeroes the passive forces (passive elements off).
 pub fn no_passive(st: &mut SimState) {
     st.qfrc_passive.iter_mut().for_each(|x| *x = 0.0);
+    st.passive_damping.iter_mut().for_each(|x| *x = 0.0);
 }

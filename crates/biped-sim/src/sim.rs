@@ -58,6 +58,12 @@ impl StepOutcome {
 /// in `st.qfrc_applied` (kinematics, contact, passive, dynamics). `commit` lets the contact
 /// stage update the friction anchors.
 pub fn forward(model: &BodyModel, st: &mut SimState, commit: bool) {
+    forward_implicit(model, st, commit, 0.0);
+}
+
+/// [`forward`] with the joint dampings treated implicitly over a step of `implicit_dt` (see
+/// [`dynamics::aba`]): what a step uses.
+fn forward_implicit(model: &BodyModel, st: &mut SimState, commit: bool, implicit_dt: f64) {
     let timing = st.config.timers;
     // 1. Kinematics: poses, velocities, inertias, motion subspaces (skipped if current).
     let t = StageTimers::start(timing);
@@ -84,7 +90,7 @@ pub fn forward(model: &BodyModel, st: &mut SimState, commit: bool) {
     for i in 0..st.qfrc_total.len() {
         st.qfrc_total[i] = st.qfrc_applied[i] + st.qfrc_passive[i];
     }
-    dynamics::aba(model, st);
+    dynamics::aba(model, st, implicit_dt);
     st.timers.stop(Stage::Dynamics, t);
 }
 
@@ -110,8 +116,8 @@ pub fn step(model: &BodyModel, st: &mut SimState, tau: &[f64]) -> StepOutcome {
     let timing = st.config.timers;
     match st.config.integrator {
         Integrator::SemiImplicitEuler => {
-            // 1-4. Forces and accelerations at the start of the step.
-            forward(model, st, true);
+            // 1-4. Forces and accelerations at the start of the step (dampings implicit).
+            forward_implicit(model, st, true, st.config.dt);
             // 5. Semi-implicit Euler.
             let t = StageTimers::start(timing);
             integrate::semi_implicit_euler(model, st);
@@ -142,7 +148,9 @@ fn rk4(model: &BodyModel, st: &mut SimState) {
     let weights = [1.0, 2.0, 2.0, 1.0];
     let fracs = [0.5, 0.5, 1.0];
     for stage in 0..4 {
-        forward(model, st, stage == 0);
+        // Each stage with the dampings implicit over the whole step: RK4 for the rest of the
+        // dynamics, the stiff dampers stable (the torques are held over the step anyway).
+        forward_implicit(model, st, stage == 0, h);
         let timing = st.config.timers;
         let t = StageTimers::start(timing);
         integrate::qpos_derivative(model, &st.qpos, &st.qvel, &mut st.rk_dq);

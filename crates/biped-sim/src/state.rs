@@ -130,6 +130,14 @@ pub struct SimState {
     pub qfrc_applied: Vec<f64>,
     /// Passive generalized forces (ligaments, damping), length `nv` (written by passive).
     pub qfrc_passive: Vec<f64>,
+    /// Damping of the applied forces per joint DOF, N m s/rad (or N s/m), length = joint DOFs:
+    /// `-d tau_j / d qdot_j` of the torques the caller passes to [`crate::step`] (the muscles'
+    /// force-velocity damping). Set by the caller with the torques (zero unless set); the step
+    /// treats it, with the passive damping, linearly implicitly (see [`crate::dynamics::aba`]).
+    pub dof_damping: Vec<f64>,
+    /// Passive damping per joint DOF, `-d qfrc_passive / d qdot`, N m s/rad (written by
+    /// passive).
+    pub passive_damping: Vec<f64>,
 
     /// Segment frame origins, m, world (written by kinematics).
     pub xpos: Vec<Vector3<f64>>,
@@ -202,6 +210,8 @@ impl SimState {
             qacc: vec![0.0; nv],
             qfrc_applied: vec![0.0; nv],
             qfrc_passive: vec![0.0; nv],
+            dof_damping: vec![0.0; nd],
+            passive_damping: vec![0.0; nd],
             xpos: vec![z3; nb],
             xrot: vec![Matrix3::identity(); nb],
             xvel: vec![Vector6::zeros(); nb],

@@ -29,13 +29,14 @@
 //! foot's articulated inertia is about 0.007 kg m^2, so the explicit limit is about 29 N m
 //! s/rad; explicitly integrated, fully co-activated ankle muscles make the airborne foot chatter
 //! at about 1.8 rad/s instead of resting, the force-velocity saturation bounding the
-//! instability; test `muscle_damping_on_the_light_foot_needs_the_implicit_factor`). The velocity-dependent part of the torque on each DOF, `tau_v,j = sum r_j (F - F_0)`
-//! with `F_0` the force at zero fibre velocity, is therefore applied as
-//! `tau_v,j / (1 + dt D_j / I_j)`, with `D_j = sum r_j^2 dF/dl'` the DOF's muscle damping and
-//! `I_j` its articulated inertia from the previous step's ABA: the implicit-Euler response of a
-//! damper on that inertia. Where `dt D_j / I_j` is small (the heavy joints, low activation) the
-//! torque is the plain Hill torque; the static force (force-length, passive element) is never
-//! changed.
+//! instability; test `muscle_damping_on_the_light_foot_needs_the_implicit_factor`). The stage
+//! therefore also reports each DOF's muscle damping `D_j = sum r_j^2 dF/dl'`
+//! ([`MuscleState::damping`]), and the body step treats it linearly implicitly: it solves
+//! `(M + dt D) qacc = f` ([`crate::dynamics::aba`]), the implicit Euler step of the dampers
+//! on the whole articulated body, which is stable at any step and converges with the step
+//! (issue 14: the earlier per-DOF factor `1 / (1 + dt D_j / I_j)` on the velocity torque
+//! was stable but its result depended on `dt` itself, so gaits tuned at 0.5 ms fell at 0.25
+//! ms). The off-diagonal damping of the two-joint muscles (`r_i r_j dF/dl'`) stays explicit.
 //!
 //! Curve constants (Geyer & Herr 2010; notes): force-length width `w = 0.56` with `f_L = 0.05` at
 //! `l_opt (1 +- w)`, eccentric force factor `N = 1.5`, shape factor `K = 5`; the parallel elastic
@@ -211,7 +212,7 @@ pub struct Musculature {
     pub activation: ActivationMapping,
     /// The muscles.
     pub muscles: Vec<Muscle>,
-    /// Apply the velocity-dependent torque through the implicit-damping factor (module doc).
+    /// Report the muscles' damping for the body step's implicit treatment (module doc).
     /// Default true; false gives the plain explicit Hill torque (unstable on the light feet).
     pub stabilize_damping: bool,
 }

@@ -25,10 +25,10 @@ pub struct MuscleState {
     /// Per muscle: `rho / l_opt` (1/m), `rho / (v_max l_opt)` (s/m), `F_max rho / (v_max
     /// l_opt)` (N s/m), so the stage does not divide.
     coef: Vec<[f64; 3]>,
-    /// Scratch per joint DOF: static torque, velocity torque, damping.
-    tau_static: Vec<f64>,
-    tau_vel: Vec<f64>,
-    damping: Vec<f64>,
+    /// Per joint DOF: the muscles' damping `D_j = sum r_j^2 dF/dl'`, N m s/rad (written by
+    /// [`muscles`]; zero when the musculature's `stabilize_damping` is off). The walk passes it
+    /// to the body step ([`crate::SimState::dof_damping`]), which treats it implicitly.
+    pub damping: Vec<f64>,
 }
 
 impl MuscleState {
@@ -51,8 +51,6 @@ impl MuscleState {
                     [m.rho / m.l_opt, kv, m.f_max * kv]
                 })
                 .collect(),
-            tau_static: vec![0.0; nd],
-            tau_vel: vec![0.0; nd],
             damping: vec![0.0; nd],
         };
         s.reset(mus);
@@ -83,8 +81,7 @@ pub fn muscles(
 ) {
     let (qo, vo) = (body.qpos_offset(), body.qvel_offset());
     let c = &mus.curves;
-    ms.tau_static.iter_mut().for_each(|x| *x = 0.0);
-    ms.tau_vel.iter_mut().for_each(|x| *x = 0.0);
+    tau.iter_mut().for_each(|x| *x = 0.0);
     ms.damping.iter_mut().for_each(|x| *x = 0.0);
     let k_act = dt / c.tau_activation;
     let ln_c = c.c.ln();
@@ -114,7 +111,6 @@ pub fn muscles(
         let v = kv * ldot;
         let fl = c.force_length_ln_c(l, ln_c, inv_width);
         let fpe = c.passive(l);
-        let f0 = m.f_max * (a * fl + fpe);
         let (fv, slope) = c.force_velocity_and_slope(v);
         let f = m.f_max * (a * fl * fv + fpe);
         // dF/dl' (N s/m): the muscle's damping along its own length.
@@ -125,28 +121,13 @@ pub fn muscles(
         power += (f * -ldot).max(0.0);
         // 5. Joint torques.
         for (s, &r) in spans.iter().zip(&ms.arm[start..end]) {
-            let j = s.dof;
-            ms.tau_static[j] += r * f0;
-            ms.tau_vel[j] += r * (f - f0);
-            ms.damping[j] += r * r * dfdl;
+            tau[vo + s.dof] += r * f;
+            ms.damping[s.dof] += r * r * dfdl;
         }
         start = end;
     }
     ms.positive_work += power * dt;
-    tau[..vo].iter_mut().for_each(|x| *x = 0.0);
-    let nd = body.dofs.len();
-    let out = &mut tau[vo..vo + nd];
-    if mus.stabilize_damping {
-        // Implicit-Euler response of the muscle damping on the DOF's articulated inertia
-        // (module doc); dinv is 0 before the first ABA, which leaves the plain torque.
-        for (j, o) in out.iter_mut().enumerate() {
-            let g = 1.0 + dt * ms.damping[j] * st.dinv[j];
-            *o = ms.tau_static[j] + ms.tau_vel[j] / g;
-        }
-    } else {
-        // `x / 1.0` is `x` exactly: the plain torque.
-        for ((o, ts), tv) in out.iter_mut().zip(&ms.tau_static).zip(&ms.tau_vel) {
-            *o = ts + tv;
-        }
+    if !mus.stabilize_damping {
+        ms.damping.iter_mut().for_each(|x| *x = 0.0);
     }
 }

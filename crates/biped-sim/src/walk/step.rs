@@ -205,6 +205,10 @@ fn muscles(walker: &Walker, cfg: &WalkConfig, data: &mut WalkData) {
         &mut data.tau,
         cfg.dt,
     );
+    // The muscles' damping goes with their torques: the body step treats it implicitly.
+    data.state
+        .dof_damping
+        .copy_from_slice(&data.muscles.damping);
 }
 
 /// The body step's outcome: a diverged step or rejected torques end the walk as diverged;
