@@ -1,0 +1,220 @@
+# evobiped controller v1
+# tuned by `evobiped tune` from d7.ctl (structure kept; 22 numbers tuned: Const leaves and tail initial.lateral_speed, neural.oscillators.8.u0, neural.oscillators.9.u0+neural.oscillators.10.u0, neural.oscillators.8.beta, neural.oscillators.9.beta+neural.oscillators.10.beta, neural.oscillators.8.w, neural.oscillators.9.w+neural.oscillators.10.w; ties 1:4,2:5,3:6,7:11,9:10)
+# body 3d, seed 6, 100 generations x 32 candidates, sigma 0.1, 12 s walks, 3201 evaluations, 120.2 s wall
+# tuning fitness: start 1432.149, best 1620.415 (objective: walk fitness + 100 per s survived - 200 per s and m/s outside [0.8, 1.4] m/s - 1500 per s and s of stride period off 1 s)
+# energy penalty 0 per J of positive muscle work
+# best walk (12 s): 7.25 m, 12 steps in 6.70 s (fell: pelvis at 0.650 m, below 0.65 m), 1.081 m/s, stride period 1.032 s
+# constants kept (not tuned): [1.0]
+# changed numbers (structure file -> tuned):
+#   f0[2] -4.9012879728086745 -> -5.5017050282401225
+#   f0[7] 0.13924502990192955 -> 0.1113695346809557
+#   f14[1]=f22[1] 2.7539588420225387 -> 2.596106746810764
+#   f16[2] -1.353083381920031 -> -1.3844405134136837
+#   f16[7] 0.34687024834132735 -> 0.43961333008983244
+#   f18[8]=-f20[8] -0.19884313031120116 -> -0.23372908648352736
+#   f18[11]=-f20[11] 0.09475069772929544 -> 0.023509070780011604
+#   f18[14]=-f20[14] 5.318143190937709 -> 3.8680415752623736
+#   f18[17]=-f20[17] 0.5822609774917525 -> 0.47031994682017964
+#   f18[19]=f20[19] -0.3056630043391424 -> -0.4146982840999398
+#   f18[25]=f20[25] 1.3045347633870792 -> 1.0348532364186833
+#   f18[31]=-f20[31] 0.34644653598163655 -> 0.25542095095341666
+#   f18[42]=-f20[42] 0.5847765763272201 -> 0.5225115280816208
+#   f18[44]=f20[44] 0.03680411836979394 -> 0.030024745789161127
+#   f18[49]=-f20[49] 0.21208135130784253 -> 0.2518704454009671
+#   initial.lateral_speed 0.02752469644450646 -> -0.012824271366313013
+#   neural.oscillators.8.u0 5.440946505393703 -> 5.324764055202091
+#   neural.oscillators.9.u0+neural.oscillators.10.u0 0.5571379665085149 -> 0.6292756911759763
+#   neural.oscillators.8.beta -0.14595175715726644 -> -0.36503912926570736
+#   neural.oscillators.9.beta+neural.oscillators.10.beta 0.6005148118804078 -> 0.426705013371662
+#   neural.oscillators.8.w 0.4762083976841568 -> 0.35881071615232496
+#   neural.oscillators.9.w+neural.oscillators.10.w 0.5490180618989877 -> 0.8254894200207792
+#
+# Networks: fN = lil-gp s-expression (exact); the comment above each is its simplified
+# infix formula, for reading only.
+
+# f0 = -5.50171*(r1y + r2y) - 0.11137*(dr1y + dr2y)
+f0 = (- (* -5.5017050282401225 (+ r1y r2y)) (* 0.1113695346809557 (+ dr1y dr2y)))
+
+# f2 = (0.907461 - s_r)*(1.17249*(ay_r + 0.848381 + (-0.197018)*(dgx*cos(r1z) + dgy*sin(r1z)))) + s_r*(0.540968*(r1y - 2.05835) + (-0.221572)*dr1y) + (0.241865*(ay_r - ay_l) + s_r*s_l*(2.13884*H(ay_r - ay_l)))
+f2 = (+ (+ (* (- 0.9074614885174894 s_r) (* 1.1724917596737234 (+ (+ ay_r 0.8483806167737176) (* -0.19701825231504905 (+ (* dgx (cos r1z)) (* dgy (sin r1z))))))) (* s_r (+ (* 0.5409678776021104 (- r1y 2.0583455290183394)) (* -0.2215716270588617 dr1y)))) (+ (* 0.2418651093756447 (- ay_r ay_l)) (* (* s_r s_l) (* 2.1388355633103027 (H (- ay_r ay_l))))))
+
+# f4 = s_r*(-0.856251) + s_r*s_l*(3.97523*H(ay_r - ay_l)) + (0.770123 - s_r)*(4.17803*(ay_r + 0.497717))
+f4 = (+ (+ (* s_r -0.8562514540218541) (* (* s_r s_l) (* 3.9752319806446197 (H (- ay_r ay_l))))) (* (- 0.7701228964218457 s_r) (* 4.1780336040697925 (+ ay_r 0.4977169988340524))))
+
+# f6 = (1.19008 - s_r)*(-0.183751) + s_r*(-2.83614*(ay_r + r8y) + (-0.421963)*(day_r + dr8y) + 1.25544)
+f6 = (+ (* (- 1.1900816321888181 s_r) -0.18375135848841667) (* s_r (+ (+ (* -2.8361411151151676 (+ ay_r r8y)) (* -0.421962703205321 (+ day_r dr8y))) 1.255444033692175)))
+
+# f8 = (0.907461 - s_l)*(1.17249*(ay_l + 0.848381 + (-0.197018)*(dgx*cos(r1z) + dgy*sin(r1z)))) + s_l*(0.540968*(r1y - 2.05835) + (-0.221572)*dr1y) + (0.241865*(ay_l - ay_r) + s_l*s_r*(2.13884*H(ay_l - ay_r)))
+f8 = (+ (+ (* (- 0.9074614885174894 s_l) (* 1.1724917596737234 (+ (+ ay_l 0.8483806167737176) (* -0.19701825231504905 (+ (* dgx (cos r1z)) (* dgy (sin r1z))))))) (* s_l (+ (* 0.5409678776021104 (- r1y 2.0583455290183394)) (* -0.2215716270588617 dr1y)))) (+ (* 0.2418651093756447 (- ay_l ay_r)) (* (* s_l s_r) (* 2.1388355633103027 (H (- ay_l ay_r))))))
+
+# f10 = s_l*(-0.856251) + s_l*s_r*(3.97523*H(ay_l - ay_r)) + (0.770123 - s_l)*(4.17803*(ay_l + 0.497717))
+f10 = (+ (+ (* s_l -0.8562514540218541) (* (* s_l s_r) (* 3.9752319806446197 (H (- ay_l ay_r))))) (* (- 0.7701228964218457 s_l) (* 4.1780336040697925 (+ ay_l 0.4977169988340524))))
+
+# f12 = (1.19008 - s_l)*(-0.183751) + s_l*(-2.83614*(ay_l + r12y) + (-0.421963)*(day_l + dr12y) + 1.25544)
+f12 = (+ (* (- 1.1900816321888181 s_l) -0.18375135848841667) (* s_l (+ (+ (* -2.8361411151151676 (+ ay_l r12y)) (* -0.421962703205321 (+ day_l dr12y))) 1.255444033692175)))
+
+# f14 = 2.59611*(ay_r - ay_l)
+f14 = (* 2.596106746810764 (- ay_r ay_l))
+
+# f16 = -1.38444*(r1x + r2x) - 0.439613*(dr1x + dr2x)
+f16 = (- (* -1.3844405134136837 (+ r1x r2x)) (* 0.43961333008983244 (+ dr1x dr2x)))
+
+# f18 = s_r*(-0.233729*r1z + 0.0235091*dr1z + 3.86804*r1x + 0.47032*dr1x + (-0.414698)) + (1 - s_r)*(1.03485*(0.255421*(dgy*cos(r1z) - dgx*sin(r1z)) - 0.522512*ax_l - 0.0300247 - ax_r - 0.25187*dax_r))
+f18 = (+ (* s_r (+ (+ (+ (+ (* -0.23372908648352736 r1z) (* 0.023509070780011604 dr1z)) (* 3.8680415752623736 r1x)) (* 0.47031994682017964 dr1x)) -0.4146982840999398)) (* (- 1.0 s_r) (* 1.0348532364186833 (- (- (- (- (* 0.25542095095341666 (- (* dgy (cos r1z)) (* dgx (sin r1z)))) (* 0.5225115280816208 ax_l)) 0.030024745789161127) (* 1.0 ax_r)) (* 0.2518704454009671 dax_r)))))
+
+# f20 = s_l*(0.233729*r1z + (-0.0235091)*dr1z + (-3.86804)*r1x + (-0.47032)*dr1x + (-0.414698)) + (1 - s_l)*(1.03485*(-0.255421*(dgy*cos(r1z) - dgx*sin(r1z)) - (-0.522512)*ax_r - 0.0300247 - (-1)*ax_l - (-0.25187)*dax_l))
+f20 = (+ (* s_l (+ (+ (+ (+ (* 0.23372908648352736 r1z) (* -0.023509070780011604 dr1z)) (* -3.8680415752623736 r1x)) (* -0.47031994682017964 dr1x)) -0.4146982840999398)) (* (- 1.0 s_l) (* 1.0348532364186833 (- (- (- (- (* -0.25542095095341666 (- (* dgy (cos r1z)) (* dgx (sin r1z)))) (* -0.5225115280816208 ax_r)) 0.030024745789161127) (* -1.0 ax_l)) (* -0.2518704454009671 dax_l)))))
+
+# f22 = 2.59611*(ay_l - ay_r)
+f22 = (* 2.596106746810764 (- ay_l ay_r))
+
+[initial]
+forward_speed = 1.2
+lateral_speed = -0.012824271366313013
+
+[[neural.connections]]
+from = 8
+to = 2
+weight = -1.0
+
+[[neural.connections]]
+from = 2
+to = 8
+weight = -1.0
+
+[[neural.connections]]
+from = 9
+to = 3
+weight = -1.0
+
+[[neural.connections]]
+from = 3
+to = 9
+weight = -1.0
+
+[[neural.connections]]
+from = 3
+to = 4
+weight = -1.0
+
+[[neural.connections]]
+from = 2
+to = 5
+weight = -1.0
+
+[[neural.connections]]
+from = 3
+to = 6
+weight = -1.0
+
+[[neural.connections]]
+from = 2
+to = 7
+weight = -1.0
+
+[[neural.connections]]
+from = 9
+to = 10
+weight = -1.0
+
+[[neural.connections]]
+from = 8
+to = 11
+weight = -1.0
+
+[[neural.connections]]
+from = 9
+to = 12
+weight = -1.0
+
+[[neural.connections]]
+from = 8
+to = 13
+weight = -1.0
+
+[[neural.oscillators]]
+beta = 2.5
+tau = 0.0444
+tau_prime = 0.533
+u0 = 5.5
+w = 2.0
+
+[[neural.oscillators]]
+beta = 2.5
+tau = 0.05
+tau_prime = 0.6
+u0 = 5.5
+w = 2.0
+
+[[neural.oscillators]]
+beta = 2.5
+tau = 0.025
+tau_prime = 0.3
+u0 = 5.5
+w = 2.0
+
+[[neural.oscillators]]
+beta = 2.5
+tau = 0.025
+tau_prime = 0.3
+u0 = 5.5
+w = 2.0
+
+[[neural.oscillators]]
+beta = 2.5
+tau = 0.05
+tau_prime = 0.6
+u0 = 5.5
+w = 2.0
+
+[[neural.oscillators]]
+beta = 2.5
+tau = 0.025
+tau_prime = 0.3
+u0 = 5.5
+w = 2.0
+
+[[neural.oscillators]]
+beta = 2.5
+tau = 0.025
+tau_prime = 0.3
+u0 = 5.5
+w = 2.0
+
+[[neural.oscillators]]
+beta = 2.5
+tau = 0.0444
+tau_prime = 0.533
+u0 = 5.5
+w = 2.0
+
+[[neural.oscillators]]
+beta = -0.36503912926570736
+tau = 0.0444
+tau_prime = 0.533
+u0 = 5.324764055202091
+w = 0.35881071615232496
+
+[[neural.oscillators]]
+beta = 0.426705013371662
+tau = 0.0444
+tau_prime = 0.533
+u0 = 0.6292756911759763
+w = 0.8254894200207792
+
+[[neural.oscillators]]
+beta = 0.426705013371662
+tau = 0.0444
+tau_prime = 0.533
+u0 = 0.6292756911759763
+w = 0.8254894200207792
+
+[[neural.oscillators]]
+beta = 2.5
+tau = 0.0444
+tau_prime = 0.533
+u0 = 5.5
+w = 2.0
+
+[walk]
+stop_after_steps = 0
