@@ -550,9 +550,9 @@ fn walker_is_send_and_sync() {
     check::<WalkResult>();
 }
 
-/// Co-contraction of the ankle muscles on the airborne foot (gravity off): returns the largest
-/// ankle rate over the last 0.2 s of 0.5 s, or None if the body step diverged.
-fn ankle_cocontraction(stabilize: bool) -> Option<f64> {
+/// Co-contraction of the ankle muscles on the airborne foot (gravity off) at step `dt`: returns
+/// the largest ankle rate over the last 0.2 s of 0.5 s, or None if the body step diverged.
+fn ankle_cocontraction(stabilize: bool, dt: f64) -> Option<f64> {
     let mut model = BodyModel::default_3d();
     model.gravity = 0.0;
     let all = Musculature::default_walker();
@@ -573,6 +573,7 @@ fn ankle_cocontraction(stabilize: bool) -> Option<f64> {
         &model,
         SimConfig {
             contact: false,
+            dt,
             ..SimConfig::default()
         },
     );
@@ -581,13 +582,16 @@ fn ankle_cocontraction(stabilize: bool) -> Option<f64> {
     let mut tau = vec![0.0; model.nv()];
     let j = model.qvel_offset() + model.dof_index("ankle_r_dorsi").unwrap();
     let mut peak: f64 = 0.0;
-    for k in 0..1000 {
-        muscles(&mus, &model, &st, &y, &mut ms, &mut tau, 0.0005);
+    let n = (0.5 / dt).round() as usize;
+    for k in 0..n {
+        muscles(&mus, &model, &st, &y, &mut ms, &mut tau, dt);
+        // The muscles' damping goes with their torques (what walk_step does).
+        st.dof_damping.copy_from_slice(&ms.damping);
         if !step(&model, &mut st, &tau).is_ok() {
             return None;
         }
         // After the initial swing to the muscles' equilibrium (0.3 s).
-        if k >= 600 {
+        if k >= 6 * n / 10 {
             peak = peak.max(st.qvel[j].abs());
         }
     }
@@ -595,22 +599,25 @@ fn ankle_cocontraction(stabilize: bool) -> Option<f64> {
 }
 
 #[test]
-fn muscle_damping_on_the_light_foot_needs_the_implicit_factor() {
-    // The regression this guards: explicit force-velocity damping of fully activated ankle
-    // muscles (over 100 N m s/rad) on the foot's 0.007 kg m^2 is unstable at 0.5 ms; the
-    // saturation of the force-velocity curve bounds it to a chatter (measured: 1.8 rad/s
-    // explicit, 0.012 rad/s stabilised, where the foot should be at rest).
-    let stable = ankle_cocontraction(true).expect("stabilised run diverged");
+fn muscle_damping_on_the_light_foot_needs_the_implicit_step() {
+    // Fully activated ankle muscles are a stiff damper (over 100 N m s/rad) on the foot's
+    // 0.007 kg m^2: an explicit step of 0.5 ms is unstable there and the force-velocity
+    // saturation bounds the instability to a chatter. The reference is the explicit step at
+    // 1/32 of that (h D / I about 0.3, stable and converged): the foot still drifts towards the
+    // muscles' equilibrium at 0.43 rad/s. The implicit step at 0.5 ms must match it; the plain
+    // explicit one must not (measured: implicit 0.4292, explicit 1.19, converged 0.4305; the
+    // per-DOF factor this replaced gave 0.012, a foot wrongly held still).
+    let converged = ankle_cocontraction(false, 0.0005 / 32.0).expect("fine explicit diverged");
+    let implicit = ankle_cocontraction(true, 0.0005).expect("implicit step diverged");
     assert!(
-        stable < 0.1,
-        "stabilised ankle still moves at {stable} rad/s"
+        (implicit - converged).abs() < 0.01 * converged,
+        "implicit {implicit} rad/s, converged {converged} rad/s"
     );
-    match ankle_cocontraction(false) {
-        None => {}
-        Some(peak) => assert!(
-            peak > 10.0 * stable,
-            "explicit run stayed calm: {peak} vs {stable}"
-        ),
+    if let Some(explicit) = ankle_cocontraction(false, 0.0005) {
+        assert!(
+            (explicit - converged).abs() > 0.5 * converged,
+            "the explicit step at 0.5 ms should chatter: {explicit} rad/s"
+        );
     }
 }
 

@@ -29,14 +29,18 @@
 //! foot's articulated inertia is about 0.007 kg m^2, so the explicit limit is about 29 N m
 //! s/rad; explicitly integrated, fully co-activated ankle muscles make the airborne foot chatter
 //! at about 1.8 rad/s instead of resting, the force-velocity saturation bounding the
-//! instability; test `muscle_damping_on_the_light_foot_needs_the_implicit_factor`). The stage
+//! instability; test `muscle_damping_on_the_light_foot_needs_the_implicit_step`). The stage
 //! therefore also reports each DOF's muscle damping `D_j = sum r_j^2 dF/dl'`
 //! ([`MuscleState::damping`]), and the body step treats it linearly implicitly: it solves
 //! `(M + dt D) qacc = f` ([`crate::dynamics::aba`]), the implicit Euler step of the dampers
 //! on the whole articulated body, which is stable at any step and converges with the step
 //! (issue 14: the earlier per-DOF factor `1 / (1 + dt D_j / I_j)` on the velocity torque
 //! was stable but its result depended on `dt` itself, so gaits tuned at 0.5 ms fell at 0.25
-//! ms). The off-diagonal damping of the two-joint muscles (`r_i r_j dF/dl'`) stays explicit.
+//! ms). A two-joint muscle's damping is the rank-one matrix `dF/dl' r r^T`, which the
+//! diagonal cannot hold exactly: each of its DOFs gets the Gershgorin bound `|r_j| sum_k |r_k|
+//! dF/dl'` instead, so that the implicit diagonal dominates the explicit full matrix and the
+//! step is stable (an implicit diagonal of only `r_j^2 dF/dl'` left the co-activated ankle
+//! chattering at 0.43 rad/s through the gastrocnemius and peroneus).
 //!
 //! Curve constants (Geyer & Herr 2010; notes): force-length width `w = 0.56` with `f_L = 0.05` at
 //! `l_opt (1 +- w)`, eccentric force factor `N = 1.5`, shape factor `K = 5`; the parallel elastic

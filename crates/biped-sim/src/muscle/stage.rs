@@ -119,10 +119,15 @@ pub fn muscles(
         ms.fibre_length[i] = l;
         ms.shortening_velocity[i] = -ldot;
         power += (f * -ldot).max(0.0);
-        // 5. Joint torques.
-        for (s, &r) in spans.iter().zip(&ms.arm[start..end]) {
+        // 5. Joint torques, and the damping each DOF gets for the implicit step: the muscle's
+        // damping matrix is dF/dl' r r^T (rank one); its Gershgorin bound |r_j| sum_k |r_k|
+        // dF/dl' on the diagonal dominates it, which keeps the step stable for two-joint
+        // muscles too (module doc). For a one-joint muscle it is r^2 dF/dl' exactly.
+        let arms = &ms.arm[start..end];
+        let sum_abs: f64 = arms.iter().map(|r| r.abs()).sum();
+        for (s, &r) in spans.iter().zip(arms) {
             tau[vo + s.dof] += r * f;
-            ms.damping[s.dof] += r * r * dfdl;
+            ms.damping[s.dof] += r.abs() * sum_abs * dfdl;
         }
         start = end;
     }
