@@ -399,13 +399,16 @@ impl Params {
 
     /// The typed number a dotted path names, for tuning and start variants:
     /// `initial.forward_speed`, `initial.lateral_speed`, `neural.oscillators.K.{tau,
-    /// tau_prime,beta,u0,w}`, `neural.sigmoid.{gain,range}`, `neural.connections.K.weight`.
+    /// tau_prime,beta,u0,w}`, `neural.sigmoid.{gain,range}`, `neural.connections.K.weight`,
+    /// and the time step `walk.dt` (for `tune --vary walk.dt=-0.00025`: a gait that must not
+    /// depend on the integrator's step).
     pub fn number_mut(&mut self, path: &str) -> Option<&mut f64> {
         let parts: Vec<&str> = path.split('.').collect();
         let index = |s: &str| s.parse::<usize>().ok();
         match parts.as_slice() {
             ["initial", "forward_speed"] => Some(&mut self.initial.forward_speed),
             ["initial", "lateral_speed"] => Some(&mut self.initial.lateral_speed),
+            ["walk", "dt"] => Some(&mut self.walk.dt),
             ["neural", "oscillators", k, field] => {
                 let o = self.neural.oscillators.get_mut(index(k)?)?;
                 match *field {

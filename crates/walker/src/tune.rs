@@ -324,7 +324,7 @@ fn tail_number(tail: Option<&Tail>, params: &Params, path: &str) -> Result<f64, 
         format!(
             "{path}: not a tunable number (initial.forward_speed, initial.lateral_speed, \
              neural.oscillators.K.{{tau,tau_prime,beta,u0,w}}, neural.sigmoid.{{gain,range}}, \
-             neural.connections.K.weight)"
+             neural.connections.K.weight, walk.dt)"
         )
     })
 }

@@ -7,7 +7,7 @@
 //! are the hand-designed structure (`configs/reference-structure.ctl`) with only their constants
 //! changed.
 
-use biped_sim::{simulate, WalkResult, Walker};
+use biped_sim::{simulate, Integrator, WalkResult, Walker};
 use gp_core::NodeKind;
 use std::path::PathBuf;
 use walker::{read_ctl, resolve, Controller, Overrides, TapeFeedback};
@@ -15,7 +15,7 @@ use walker::{read_ctl, resolve, Controller, Overrides, TapeFeedback};
 /// Measured with the committed controller (see the module doc); the tolerances below allow for
 /// small model changes, not for a different gait.
 const MEASURED_PLANAR_STEPS: u32 = 40;
-const MEASURED_PLANAR_DISTANCE_M: f64 = 27.089;
+const MEASURED_PLANAR_DISTANCE_M: f64 = 25.843;
 const MEASURED_3D_STEPS: u32 = 39;
 const MEASURED_3D_DISTANCE_M: f64 = 24.177;
 const MEASURED_3D_60_S_DISTANCE_M: f64 = 73.477;
@@ -33,10 +33,24 @@ fn load(name: &str, base: &Walker) -> Controller {
 
 /// Walks the controller file `name` for `seconds` with no step stop rule.
 fn walk(name: &str, base: Walker, seconds: f64) -> WalkResult {
+    walk_with(name, base, seconds, None, None)
+}
+
+/// [`walk`] with another time step or integrator than the default's (semi-implicit Euler at
+/// 0.5 ms).
+fn walk_with(
+    name: &str,
+    base: Walker,
+    seconds: f64,
+    dt: Option<f64>,
+    integrator: Option<Integrator>,
+) -> WalkResult {
     let ctl = load(name, &base);
     let over = Overrides {
         seconds: Some(seconds),
         stop_after_steps: Some(0),
+        dt,
+        integrator,
         ..Overrides::default()
     };
     let (walker, params) =
@@ -64,6 +78,31 @@ fn reference_walker_walks_20_s_in_3d() {
     let r = walk("reference-3d.ctl", Walker::default_3d(), 20.0);
     let summary = assert_walked(&r, 20.0, MEASURED_3D_DISTANCE_M);
     assert_gait(&r, MEASURED_3D_STEPS, &summary);
+}
+
+/// The planar gait is the body's, not one discretisation's (issue 14): the reference walks the
+/// same 20 s at a quarter of the time step and with RK4, within 2 % of the default's distance
+/// (`scripts/integrators.sh configs/reference.ctl planar`).
+#[test]
+fn planar_reference_walks_under_every_integrator() {
+    for (dt, integrator) in [
+        (0.000125, Integrator::SemiImplicitEuler),
+        (0.0005, Integrator::Rk4),
+    ] {
+        let r = walk_with(
+            "reference.ctl",
+            Walker::planar(),
+            20.0,
+            Some(dt),
+            Some(integrator),
+        );
+        let summary = assert_walked(&r, 20.0, MEASURED_PLANAR_DISTANCE_M);
+        assert!(
+            (r.distance / MEASURED_PLANAR_DISTANCE_M - 1.0).abs() < 0.02,
+            "{integrator:?} at {dt} s: {summary}"
+        );
+        assert_gait(&r, MEASURED_PLANAR_STEPS, &summary);
+    }
 }
 
 /// Not fitted to the 20 s: the 3D reference walks 60 s (its last tuning stage walked 25 s), on

@@ -1,31 +1,31 @@
 # evobiped controller v1
 # body: planar
-# best of evobiped evolve: seed 7, generation 0, fitness 101.36715186414469, steps 1, distance 0.13671518641446823 m
+# best of evobiped evolve: seed 7, generation 2, fitness 3.804304664007199, steps 0, distance 0.3804304664007199 m
 # run hash 50c62022594dc329
 #
 # Networks: fN = lil-gp s-expression (exact); the comment above each is its simplified
 # infix formula, for reading only.
 
-# f0 = r13x
-f0 = r13x
+# f0 = H(r13x)
+f0 = (H r13x)
 
-# f2 = dr12x - n20
-f2 = (- dr12x n20)
+# f2 = K(H(dr1y) - (dr12x - n20)) - (H(dr1y) - H(dr16z))
+f2 = (- (K (- (H dr1y) (- dr12x n20))) (- (H dr1y) (H dr16z)))
 
-# f4 = dr17y
-f4 = dr17y
+# f4 = K(dr17y)
+f4 = (K dr17y)
 
-# f6 = 1
-f6 = (H (K r1y))
+# f6 = K(n22 - r2x) - (H(r14y) - K(r1y))
+f6 = (- (K (- n22 r2x)) (- (H r14y) (K (K r1y))))
 
-# f8 = n10 + r7y
-f8 = (+ n10 r7y)
+# f8 = dr13z*(n10 + r7y)*(r2y + n15) - H(dr13z*r8y*(r2y + n15))
+f8 = (- (* (* dr13z (+ n10 r7y)) (+ r2y n15)) (H (* (* dr13z r8y) (+ r2y n15))))
 
-# f10 = dgz
-f10 = dgz
+# f10 = dgz + 1
+f10 = (+ dgz (H (K r17y)))
 
-# f12 = H(gx)
-f12 = (K (H gx))
+# f12 = (dax_l + n17)*(day_r + gz)*(dgz*dr16z - H(gx))
+f12 = (* (* (+ dax_l n17) (+ day_r gz)) (- (* dgz dr16z) (K (H gx))))
 
 # f14 = dr11x
 f14 = dr11x
@@ -33,14 +33,14 @@ f14 = dr11x
 # f16 = K(r7z)
 f16 = (K r7z)
 
-# f18 = H(r11x - r12y)
-f18 = (H (- r11x r12y))
+# f18 = r1z - H(r11z) + (r11x - r12y)
+f18 = (+ (- r1z (H r11z)) (- r11x r12y))
 
 # f20 = r16y - ay_r
 f20 = (- r16y ay_r)
 
-# f22 = n18 - n10*r1x
-f22 = (- n18 (* n10 r1x))
+# f22 = H(n10*r1x*r12y - (n7 + r2x))
+f22 = (H (- (* (* n10 r1x) r12y) (+ n7 r2x)))
 
 [walk]
 seconds = 0.5
