@@ -39,8 +39,8 @@
 //! ms). A two-joint muscle's damping is the rank-one matrix `dF/dl' r r^T`, which the
 //! diagonal cannot hold exactly: each of its DOFs gets the Gershgorin bound `|r_j| sum_k |r_k|
 //! dF/dl'` instead, so that the implicit diagonal dominates the explicit full matrix and the
-//! step is stable (an implicit diagonal of only `r_j^2 dF/dl'` left the co-activated ankle
-//! chattering at 0.43 rad/s through the gastrocnemius and peroneus).
+//! step is stable. Tested against the converged explicit step (1/32 of the step) on the
+//! co-activated ankle, `muscle_damping_on_the_light_foot_needs_the_implicit_step`.
 //!
 //! Curve constants (Geyer & Herr 2010; notes): force-length width `w = 0.56` with `f_L = 0.05` at
 //! `l_opt (1 +- w)`, eccentric force factor `N = 1.5`, shape factor `K = 5`; the parallel elastic
