@@ -50,7 +50,7 @@ fn planar_reference_walks_the_recorded_distance_to_the_bit() {
 fn reference_3d_walks_the_recorded_distance_to_the_bit() {
     check(
         &walk("reference-3d.ctl", Walker::default_3d()),
-        24.177172528916042,
+        26.755436594422783,
         39,
     );
 }

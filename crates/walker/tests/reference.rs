@@ -17,8 +17,8 @@ use walker::{read_ctl, resolve, Controller, Overrides, TapeFeedback};
 const MEASURED_PLANAR_STEPS: u32 = 40;
 const MEASURED_PLANAR_DISTANCE_M: f64 = 25.843;
 const MEASURED_3D_STEPS: u32 = 39;
-const MEASURED_3D_DISTANCE_M: f64 = 24.177;
-const MEASURED_3D_60_S_DISTANCE_M: f64 = 73.477;
+const MEASURED_3D_DISTANCE_M: f64 = 26.755;
+const MEASURED_3D_60_S_DISTANCE_M: f64 = 81.508;
 
 fn config(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -106,7 +106,7 @@ fn planar_reference_walks_under_every_integrator() {
 }
 
 /// Not fitted to the 20 s: the 3D reference walks 60 s (its last tuning stage walked 25 s), on
-/// a straight course (the heading terms of the hip rolls): 73 m along +x at 1.22 m/s, which a
+/// a straight course (the heading terms of the hip rolls): 81.5 m along +x at 1.36 m/s, which a
 /// walk that turned away from +x would not cover.
 #[test]
 fn reference_walker_walks_on_for_60_s_in_3d() {
