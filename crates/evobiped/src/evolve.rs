@@ -156,9 +156,15 @@ pub fn build_problem(cfg: &RunConfig, fixed: Option<&walker::Controller>) -> Res
             p.terminal_weights[i] = cfg.problem.erc_weight;
         }
     }
-    WalkProblem::new(walker, cfg.walk.clone(), prims)
+    let problem = WalkProblem::new(walker, cfg.walk.clone(), prims)
         .map(|p| p.with_diverged_last(cfg.problem.diverged_last))
-        .map_err(|e| anyhow!("cannot build the walking problem: {e}"))
+        .map_err(|e| anyhow!("cannot build the walking problem: {e}"))?;
+    if cfg.problem.symmetric {
+        return problem
+            .with_symmetry()
+            .map_err(|e| anyhow!("`problem.symmetric`: {e}"));
+    }
+    Ok(problem)
 }
 
 /// The evaluation of a group that could not be scored (its simulation panicked): NaN fitness,
@@ -300,11 +306,12 @@ pub fn prepare(args: &EvolveArgs) -> Result<Session> {
                         config.run.seed
                     );
                 }
-                if ck.prims.len() != problem.primitive_sets().len()
+                let gp_prims = problem.gp_primitive_sets();
+                if ck.prims.len() != gp_prims.len()
                     || ck
                         .prims
                         .iter()
-                        .zip(problem.primitive_sets())
+                        .zip(&gp_prims)
                         .any(|(a, b)| a.var_names != b.var_names || a.functions != b.functions)
                 {
                     bail!(
@@ -434,8 +441,8 @@ fn fresh_engine(
     fixed_ctl: Option<&walker::Controller>,
     problem: &WalkProblem,
 ) -> Result<Engine> {
-    check_memory(config, problem.primitive_sets().len())?;
-    let prims = problem.primitive_sets().to_vec();
+    let prims = problem.gp_primitive_sets();
+    check_memory(config, prims.len())?;
     let fixed = read_fixed(config, fixed_ctl, problem)?;
     let mut engine = Engine::new(config.gp.clone(), prims, config.run.seed)
         .map_err(|e| anyhow!("cannot start the GP engine: {e}"))?;
@@ -578,8 +585,14 @@ pub fn best_ctl(session: &Session) -> String {
             session.config.walk.seconds
         ));
     }
+    if session.config.problem.symmetric {
+        header.push(
+            "symmetric run: the partner networks are the evolved ones mirrored (walker::mirror)"
+                .to_string(),
+        );
+    }
     walker::ctl::write_ctl(
-        &best.group.trees,
+        &session.problem.networks(&best.group),
         prims,
         &header,
         Some(&best_tail(session, horizon)),

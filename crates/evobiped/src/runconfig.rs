@@ -91,6 +91,13 @@ pub struct ProblemSection {
     /// A walk that diverged gets NaN fitness and ranks below every walk that did not, whatever
     /// the objective. Default true.
     pub diverged_last: bool,
+    /// Symmetric oscillators: each left/right pair of oscillators shares one evolved tree,
+    /// the partner's network being it mirrored (`walker::mirror`: left and right sensors
+    /// swapped, lateral terms sign-flipped, the output negated where the oscillator table says
+    /// so), so a group holds 7 trees instead of 12. `best.ctl` writes all twelve networks out.
+    /// Not with `evolve` (fixed networks). Default false.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub symmetric: bool,
     /// A growing horizon: the walk's time limit starts at `start` and grows by `step` (up to
     /// `walk.seconds`) after every generation whose best walk did not fall. Off by default.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -128,6 +135,7 @@ impl Default for ProblemSection {
             erc_weight: 1.0,
             trunk_terminals: false,
             diverged_last: true,
+            symmetric: false,
             horizon: None,
         }
     }
@@ -406,6 +414,9 @@ impl RunConfig {
                     h.step
                 );
             }
+        }
+        if self.problem.symmetric && self.problem.evolve.is_some() {
+            bail!("invalid configuration: `problem.symmetric` evolves every network (one tree per mirror pair); it cannot be combined with `problem.evolve` / `problem.fixed_from`");
         }
         if self.run.jobs_per_worker < 1 {
             bail!("invalid configuration: `run.jobs_per_worker` must be >= 1");

@@ -396,6 +396,10 @@ fn temporary_pid(name: &str) -> Option<u32> {
 pub fn stats_line(s: &GenerationStats) -> String {
     let mut v = serde_json::to_value(s).expect("statistics serialize");
     let obj = v.as_object_mut().expect("statistics are an object");
+    // Written only when adaptive terminal selection is on, so other runs' lines are unchanged.
+    if s.terminal_weights_top.is_none() {
+        obj.remove("terminal_weights_top");
+    }
     let best = |k: &str| s.best_scores.get(k).copied();
     obj.insert("best_steps".into(), serde_json::json!(best(score::STEPS)));
     obj.insert(

@@ -4,7 +4,9 @@
 
 mod common;
 
-use common::{configs, fails, ok, read, scratch, simulate_planar_json, smoke, smoke_search};
+use common::{
+    configs, fails, ok, read, scratch, simulate_planar_json, smoke, smoke_scratch, smoke_search,
+};
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
@@ -21,14 +23,14 @@ fn evolve(args: &[&str]) -> Output {
 
 #[test]
 fn smoke_run_writes_the_run_folder_and_is_independent_of_threads() {
-    check_run_folder_and_thread_independence("evolve-smoke", &smoke());
+    check_run_folder_and_thread_independence("evolve-smoke", &smoke(), 12);
 }
 
 /// The same with every search mechanism on: the memetic tuning's batches, the horizon and the
 /// forward objective give the same bits on 1 and 2 threads, and the new statistics are there.
 #[test]
 fn search_mechanisms_are_independent_of_threads() {
-    let dir = check_run_folder_and_thread_independence("evolve-smoke-search", &smoke_search());
+    let dir = check_run_folder_and_thread_independence("evolve-smoke-search", &smoke_search(), 12);
     let lines: Vec<serde_json::Value> = read(&dir.join("t1/stats.jsonl"))
         .lines()
         .map(|l| serde_json::from_str(l).unwrap())
@@ -53,14 +55,20 @@ fn search_mechanisms_are_independent_of_threads() {
         );
         assert!(l["best_forward_steps"].is_number() && l["diverged"].is_number());
     }
+    // Runs without adaptive terminal selection write no weights.
+    assert!(!read(&dir.join("t1/stats.jsonl")).contains("terminal_weights_top"));
     let run: serde_json::Value = serde_json::from_str(&read(&dir.join("t1/run.json"))).unwrap();
     assert_eq!(run["result"]["walks_total"].as_u64().unwrap(), walks);
     assert!(run["result"].get("walks_to_8_steps").is_some());
 }
 
-/// Two runs of `cfg` on 1 and 2 threads into `name/t1`, `name/t2`: the run folder and the same
-/// bits; returns the folder.
-fn check_run_folder_and_thread_independence(name: &str, cfg: &str) -> std::path::PathBuf {
+/// Two runs of `cfg` on 1 and 2 threads into `name/t1`, `name/t2`: the run folder (groups of
+/// `positions` trees) and the same bits; returns the folder.
+fn check_run_folder_and_thread_independence(
+    name: &str,
+    cfg: &str,
+    positions: usize,
+) -> std::path::PathBuf {
     let dir = scratch(name);
     let (a, b) = (dir.join("t1"), dir.join("t2"));
     let cfg = cfg.to_string();
@@ -108,7 +116,7 @@ fn check_run_folder_and_thread_independence(name: &str, cfg: &str) -> std::path:
         ] {
             assert!(l[key].is_number(), "{key} in {l}");
         }
-        assert_eq!(l["positions"].as_array().unwrap().len(), 12);
+        assert_eq!(l["positions"].as_array().unwrap().len(), positions);
     }
     // Same bits whatever the thread count; only the timings differ.
     assert_eq!(stats, read(&b.join("stats.jsonl")));
@@ -135,6 +143,38 @@ fn check_run_folder_and_thread_independence(name: &str, cfg: &str) -> std::path:
     let walked = simulate_planar_json(&a.join("best.ctl"));
     assert_eq!(walked["fitness"].as_f64().unwrap(), best);
     dir
+}
+
+/// The from-scratch mechanisms (symmetric groups of 7 trees, adaptive terminal weights, lexicase
+/// over start-speed cases) give the same bits on 1 and 2 threads; `best.ctl` holds all twelve
+/// networks, the partners mirrored, and walks as the run scored it (checked by the helper);
+/// every generation logs the ten largest terminal weights.
+#[test]
+fn scratch_mechanisms_are_independent_of_threads() {
+    let dir = check_run_folder_and_thread_independence("evolve-smoke-scratch", &smoke_scratch(), 7);
+    let best = read(&dir.join("t1/best.ctl"));
+    assert!(best.contains("symmetric run"), "{best}");
+    for l in read(&dir.join("t1/stats.jsonl")).lines() {
+        let l: serde_json::Value = serde_json::from_str(l).unwrap();
+        let top = l["terminal_weights_top"].as_array().expect("logged");
+        assert_eq!(top.len(), 10, "{l}");
+        let w: Vec<f64> = top.iter().map(|p| p[1].as_f64().unwrap()).collect();
+        assert!(top.iter().all(|p| p[0].is_string()));
+        assert!(w.windows(2).all(|x| x[0] >= x[1]) && w[0] > 1.0, "{w:?}");
+    }
+}
+
+/// A resumed from-scratch run restores the adaptive terminal weights exactly (they are in the
+/// checkpoint's primitive sets).
+#[test]
+fn resume_with_scratch_mechanisms_equals_an_uninterrupted_run() {
+    let sets = [
+        "--set",
+        "gp.population_size=12",
+        "--set",
+        "gp.generations=6",
+    ];
+    check_resume_after_sigkill("evolve-resume-scratch", &smoke_scratch(), &sets);
 }
 
 #[test]

@@ -25,7 +25,7 @@ use std::path::{Path, PathBuf};
 /// First 16 bytes of every checkpoint file.
 pub const MAGIC: &[u8; 16] = b"EVOBIPED-GPCKPT\n";
 /// Version of the layout and payload encoding written by this build.
-pub const FORMAT_VERSION: u32 = 3;
+pub const FORMAT_VERSION: u32 = 4;
 const HEADER_LEN: usize = 36;
 /// Most bytes of text (strings: names, the config, score keys) a payload may decode to. bincode
 /// allocates a string at the length its prefix states before reading it, so without a bound a

@@ -4,6 +4,7 @@
 //! defaults below) and stored in every checkpoint, so a resumed run uses exactly the settings
 //! it started with. [`GpConfig::validate`] reports the first problem with the field's name.
 
+use crate::adaptive::AdaptiveTerminals;
 use crate::init::RampSpec;
 use crate::memetic::MemeticConfig;
 use crate::ops::{Limits, MutationSpec};
@@ -62,6 +63,10 @@ pub struct GpConfig {
     /// (`None`) by default, as in the paper.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub memetic: Option<MemeticConfig>,
+    /// Adaptive terminal selection after each generation ([`crate::adaptive`]); off (`None`)
+    /// by default, as in the paper (every terminal weighted as configured, for good).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub adaptive_terminals: Option<AdaptiveTerminals>,
 }
 
 impl Default for GpConfig {
@@ -88,6 +93,7 @@ impl Default for GpConfig {
             stop_on_success: true,
             reuse_copied_evaluations: true,
             memetic: None,
+            adaptive_terminals: None,
         }
     }
 }
@@ -121,6 +127,11 @@ impl GpConfig {
     pub fn validate(&self) -> Result<(), ConfigError> {
         if let Some(m) = &self.memetic {
             if let Err((field, problem)) = m.validate() {
+                return err(field, problem);
+            }
+        }
+        if let Some(a) = &self.adaptive_terminals {
+            if let Err((field, problem)) = a.validate() {
                 return err(field, problem);
             }
         }

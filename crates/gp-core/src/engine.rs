@@ -742,6 +742,18 @@ impl Engine {
         self.state.population = population;
         self.state.evaluations = evaluations;
         self.state.evaluations_done += (evaluated + tuning.evaluated) as u64;
+        if let Some(cfg) = &self.config.adaptive_terminals {
+            // The weights the next generation breeds with, from this one's best groups.
+            let frozen: Vec<bool> = self.state.frozen.iter().map(Option::is_some).collect();
+            crate::adaptive::update(
+                cfg,
+                &mut self.prims,
+                &frozen,
+                &self.state.population,
+                &self.state.evaluations,
+            );
+            stats.terminal_weights_top = Some(crate::adaptive::top_weights(&self.prims, &frozen));
+        }
         self.state.history.push(stats);
     }
 }

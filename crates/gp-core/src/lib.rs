@@ -16,6 +16,7 @@ pub mod tape;
 pub mod tree;
 
 // Evolution: initialisation, operators, selection, groups, the engine and its persistence.
+pub mod adaptive;
 pub mod atomic;
 pub mod checkpoint;
 pub mod cmaes;

@@ -62,6 +62,10 @@ pub struct GenerationStats {
     pub evaluations_total: u64,
     /// The evaluation horizon this generation ran with ([`crate::engine::Batch::horizon`]).
     pub horizon: Option<f64>,
+    /// With adaptive terminal selection ([`crate::adaptive`]): the ten largest terminal
+    /// weights after this generation's update, for the whole group
+    /// ([`crate::adaptive::top_weights`]), as `[name, weight]`; `None` when it is off.
+    pub terminal_weights_top: Option<Vec<(String, f64)>>,
 }
 
 impl GenerationStats {
@@ -134,6 +138,7 @@ impl GenerationStats {
             nonfinite: 0,
             evaluations_total: 0,
             horizon: None,
+            terminal_weights_top: None,
         }
     }
 

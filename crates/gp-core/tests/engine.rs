@@ -159,6 +159,67 @@ fn thread_count_does_not_change_the_run() {
     assert_same(&one, &run_to_end(config(), 13));
 }
 
+/// Adaptive terminal selection: the weights move toward the terminals the best groups express
+/// (the toy's targets all read both variables, position 2 only `a`), a weight of 0 stays 0,
+/// every generation logs the largest weights, and the run is the same resumed from a
+/// checkpoint and on 2 threads.
+#[test]
+fn adaptive_terminal_weights_are_logged_checkpointed_and_thread_independent() {
+    let cfg = GpConfig {
+        adaptive_terminals: Some(gp_core::adaptive::AdaptiveTerminals {
+            top: 10,
+            rate: 0.5,
+            floor: 0.1,
+        }),
+        ..config()
+    };
+    let full = run_to_end(cfg.clone(), 21);
+    let weights = |e: &Engine| -> Vec<Vec<u64>> {
+        e.primitive_sets()
+            .iter()
+            .map(|p| p.terminal_weights.iter().map(|w| w.to_bits()).collect())
+            .collect()
+    };
+    assert_ne!(
+        weights(&full),
+        weights(&Engine::new(cfg.clone(), prims(), 21).unwrap())
+    );
+    assert_eq!(full.primitive_sets()[2].terminal_weights[1], 0.0);
+    for s in &full.state().history {
+        let top = s.terminal_weights_top.as_ref().expect("logged");
+        assert_eq!(top.len(), 2, "two variables");
+        assert!(top[0].1 >= top[1].1);
+        assert!(s.to_json_line().contains("\"terminal_weights_top\":[["));
+    }
+    let mut first = Engine::new(cfg.clone(), prims(), 21).unwrap();
+    let mut ev = SerialEvaluator(toy);
+    first.init(&mut ev).unwrap();
+    first.step(&mut ev).unwrap();
+    let bytes = first.checkpoint().to_bytes().unwrap();
+    drop(first);
+    let mut resumed = Engine::from_checkpoint(Checkpoint::from_bytes(&bytes).unwrap()).unwrap();
+    resumed.run(&mut ev).unwrap();
+    assert_same(&full, &resumed);
+    assert_eq!(weights(&full), weights(&resumed));
+    let pool = Arc::new(
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(2)
+            .build()
+            .unwrap(),
+    );
+    let mut two = Engine::new(cfg, prims(), 21).unwrap();
+    two.run(&mut RayonEvaluator::with_pool(toy, pool)).unwrap();
+    assert_same(&full, &two);
+    assert_eq!(weights(&full), weights(&two));
+    // Without the option nothing is logged and the weights stay as given.
+    let plain = run_to_end(config(), 21);
+    assert!(plain.state().history[0].terminal_weights_top.is_none());
+    assert_eq!(
+        weights(&plain),
+        weights(&Engine::new(config(), prims(), 21).unwrap())
+    );
+}
+
 #[test]
 fn every_selection_method_runs_deterministically() {
     let methods = [

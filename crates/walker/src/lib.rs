@@ -21,6 +21,7 @@
 pub mod ctl;
 pub mod ctl_edit;
 pub mod feedback;
+pub mod mirror;
 pub mod params;
 pub mod problem;
 pub mod record;

@@ -8,6 +8,7 @@
 //! running the same build (tested).
 
 use crate::feedback::TapeFeedback;
+use crate::mirror::{Symmetry, UnknownSensor};
 use biped_sim::{simulate, Recorder, WalkConfig, WalkResult, Walker};
 use gp_core::{Evaluation, Group, PrimitiveSet};
 
@@ -47,6 +48,7 @@ pub struct WalkProblem {
     cfg: WalkConfig,
     prims: Vec<PrimitiveSet>,
     diverged_last: bool,
+    symmetry: Option<Symmetry>,
 }
 
 impl WalkProblem {
@@ -90,6 +92,7 @@ impl WalkProblem {
             cfg,
             prims,
             diverged_last: true,
+            symmetry: None,
         })
     }
 
@@ -121,9 +124,41 @@ impl WalkProblem {
         vec![set; walker.num_oscillators()]
     }
 
-    /// The primitive set of each position.
+    /// The primitive set of each oscillator.
     pub fn primitive_sets(&self) -> &[PrimitiveSet] {
         &self.prims
+    }
+
+    /// Evolve symmetric groups (`problem.symmetric`): a group holds one tree per mirror pair
+    /// and per central oscillator ([`Symmetry`]), and every walk uses its expansion to all
+    /// oscillators' networks.
+    pub fn with_symmetry(mut self) -> Result<WalkProblem, UnknownSensor> {
+        self.symmetry = Some(Symmetry::new(&self.prims[0].var_names)?);
+        Ok(self)
+    }
+
+    /// The symmetry, when groups are symmetric.
+    pub fn symmetry(&self) -> Option<&Symmetry> {
+        self.symmetry.as_ref()
+    }
+
+    /// The primitive set of each group position the GP evolves: one per oscillator, or one per
+    /// evolved position of a symmetric group.
+    pub fn gp_primitive_sets(&self) -> Vec<PrimitiveSet> {
+        match &self.symmetry {
+            Some(s) => s.positions_of(&self.prims),
+            None => self.prims.clone(),
+        }
+    }
+
+    /// Every oscillator's network of `group`: the group's trees, or a symmetric group's
+    /// expansion ([`Symmetry::expand`]). What the walk runs and what a controller file of the
+    /// group holds.
+    pub fn networks(&self, group: &Group) -> Vec<gp_core::Tree> {
+        match &self.symmetry {
+            Some(s) if group.len() == s.positions() => s.expand(&group.trees),
+            _ => group.trees.clone(),
+        }
     }
 
     /// The walker.
@@ -150,7 +185,7 @@ impl WalkProblem {
     /// walker lacks) makes the feedback fail on the first step; the simulator ends the walk and
     /// says so in [`WalkResult::end`].
     pub fn simulate_group(&self, group: &Group, recorder: Option<&mut dyn Recorder>) -> WalkResult {
-        let mut fb = TapeFeedback::new(&group.trees);
+        let mut fb = TapeFeedback::new(&self.networks(group));
         simulate(&self.walker, &self.cfg, &mut fb, recorder)
     }
 
@@ -179,7 +214,7 @@ impl WalkProblem {
         let r = simulate(
             &self.walker,
             cfg,
-            &mut TapeFeedback::new(&group.trees),
+            &mut TapeFeedback::new(&self.networks(group)),
             None,
         );
         let success = self.cfg.stop_after_steps > 0 && r.steps >= self.cfg.stop_after_steps;

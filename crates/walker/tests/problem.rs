@@ -265,3 +265,40 @@ fn controller_files_read_r5_which_is_no_gp_terminal() {
     let zero = biped_sim::simulate(&w, &cfg, &mut biped_sim::ZeroFeedback, None);
     assert_ne!(r.distance.to_bits(), zero.distance.to_bits());
 }
+
+/// A symmetric group (7 trees) walks bit for bit as the ordinary 12-network controller file
+/// written from its expansion: evaluate the group with symmetry, write `write_ctl` of the
+/// networks, read the file back and evaluate it without symmetry.
+#[test]
+fn symmetric_group_walks_as_its_written_controller() {
+    let w = Walker::default_3d();
+    let prims = WalkProblem::with_trunk_terminals(&w, (-1.0, 1.0));
+    let plain = WalkProblem::new(w.clone(), short(0.4), prims.clone()).unwrap();
+    let sym = plain.clone().with_symmetry().unwrap();
+    let gp = sym.gp_primitive_sets();
+    assert_eq!(gp.len(), 7);
+    for seed in 0..6 {
+        let g = random_group(&gp, seed);
+        let networks = sym.networks(&g);
+        assert_eq!(networks.len(), 12);
+        let text = walker::write_ctl(&networks, &prims[0], &[], None);
+        let ctl = walker::parse_ctl(&text, "sym.ctl", w.sensor_names(), 12).unwrap();
+        let written = Group::new(ctl.networks);
+        let (a, b) = (sym.evaluate(&g), plain.evaluate(&written));
+        assert_eq!(a.fitness.to_bits(), b.fitness.to_bits(), "seed {seed}");
+        for (k, v) in &a.scores {
+            assert_eq!(v.to_bits(), b.scores[k].to_bits(), "seed {seed} {k}");
+        }
+        // The partners' networks are the mirrors of the evolved ones, the others the same.
+        let s = sym.symmetry().unwrap();
+        for (k, src) in s.sources.iter().enumerate() {
+            let t = &g.trees[src.position];
+            if src.mirrored {
+                let m = walker::mirror::mirror_tree(t, s.sensor_mirror(), src.negate);
+                assert!(written.trees[k].bit_eq(&m));
+            } else {
+                assert!(written.trees[k].bit_eq(t));
+            }
+        }
+    }
+}

@@ -108,3 +108,10 @@ pub fn smoke() -> String {
 pub fn smoke_search() -> String {
     configs().join("smoke-search.toml").display().to_string()
 }
+
+/// Path of configs/smoke-scratch.toml: CI-sized, the from-scratch mechanisms on (symmetric
+/// oscillators, adaptive terminal selection, lexicase over start-speed cases, and those of
+/// smoke-search.toml).
+pub fn smoke_scratch() -> String {
+    configs().join("smoke-scratch.toml").display().to_string()
+}
