@@ -156,7 +156,24 @@ pub fn build_problem(cfg: &RunConfig, fixed: Option<&walker::Controller>) -> Res
             p.terminal_weights[i] = cfg.problem.erc_weight;
         }
     }
+    let mut cases = Vec::with_capacity(cfg.problem.cases.len());
+    for (i, c) in cfg.problem.cases.iter().enumerate() {
+        let mut initial = walker.initial().clone();
+        if let Some(v) = c.forward_speed {
+            initial.forward_speed = v;
+        }
+        let w = walker
+            .clone()
+            .with_initial(initial)
+            .map_err(|e| anyhow!("`problem.cases[{i}]`: {e}"))?;
+        let mut walk = cfg.walk.clone();
+        if let Some(p) = &c.pushes {
+            walk.pushes = p.clone();
+        }
+        cases.push((w, walk));
+    }
     let problem = WalkProblem::new(walker, cfg.walk.clone(), prims)
+        .and_then(|p| p.with_cases(cases))
         .map(|p| p.with_diverged_last(cfg.problem.diverged_last))
         .map_err(|e| anyhow!("cannot build the walking problem: {e}"))?;
     if cfg.problem.symmetric {
@@ -179,8 +196,9 @@ pub fn guarded_evaluate(
     problem: &WalkProblem,
     group: &Group,
     horizon: Option<f64>,
+    case: u32,
 ) -> (Evaluation, Option<String>) {
-    guarded(|| problem.evaluate_at(group, horizon))
+    guarded(|| problem.evaluate_case(group, horizon, case))
 }
 
 /// Run an evaluation, turning a panic into [`failed_evaluation`] and the panic's message.
@@ -319,6 +337,14 @@ pub fn prepare(args: &EvolveArgs) -> Result<Session> {
                         p.display()
                     );
                 }
+                if ck.state.cases != problem.num_cases() {
+                    bail!(
+                        "{}: the checkpoint has {} fitness cases, {origin} {}; refusing to resume",
+                        p.display(),
+                        ck.state.cases,
+                        problem.num_cases()
+                    );
+                }
                 Engine::from_checkpoint(ck)
                     .with_context(|| format!("{}: cannot restore the run", p.display()))?
             }
@@ -451,6 +477,9 @@ fn fresh_engine(
             .freeze(pos, tree)
             .map_err(|e| anyhow!("`problem.fixed_from`: {e}"))?;
     }
+    engine
+        .set_cases(problem.num_cases())
+        .map_err(|e| anyhow!("`problem.cases`: {e}"))?;
     engine.set_horizon(
         config
             .problem
@@ -513,7 +542,8 @@ impl LocalEvaluator {
             .build()
             .context("cannot start the evaluation thread pool")?;
         let job: GuardedJob = Box::new(move |batch: &Batch<'_>, i: usize| {
-            let (e, failure) = guarded_evaluate(&problem, batch.groups[i], batch.horizon);
+            let (e, failure) =
+                guarded_evaluate(&problem, batch.groups[i], batch.horizon, batch.case(i));
             if let Some(msg) = failure {
                 tracing::warn!(
                     "generation {} group {}: simulation panicked ({msg}); scored as failed",
@@ -838,6 +868,7 @@ pub fn summary(session: &Session, t: Termination) -> String {
             Termination::Success => "a group walked the target steps",
             Termination::FitnessTarget => "fitness target reached",
             Termination::GenerationLimit => "generation limit",
+            Termination::EvaluationLimit => "walk budget (gp.max_evaluations) spent",
         },
         s.evaluations_done,
         best.map(|b| b.evaluation.fitness).unwrap_or(f64::NAN),

@@ -98,10 +98,31 @@ pub struct ProblemSection {
     /// Not with `evolve` (fixed networks). Default false.
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub symmetric: bool,
+    /// Extra fitness cases (`[[problem.cases]]`), each a variant of the configured walk (case
+    /// 0): every group is walked on case 0 and on each of these, every walk an evaluation job
+    /// counted in `walks_total`; `gp.selection = { method = "lexicase" }` selects parents over
+    /// the per-case fitness, the other methods (and the best group, `best.ctl`, the statistics
+    /// and the stop rule) use case 0's. Default none.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub cases: Vec<CaseSection>,
     /// A growing horizon: the walk's time limit starts at `start` and grows by `step` (up to
     /// `walk.seconds`) after every generation whose best walk did not fall. Off by default.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub horizon: Option<HorizonSection>,
+}
+
+/// One `[[problem.cases]]` entry: how this fitness case differs from the configured walk.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct CaseSection {
+    /// Initial forward speed of the body, m/s (the walker's `[initial] forward_speed`); default
+    /// the configured one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub forward_speed: Option<f64>,
+    /// The pushes of this case's walk, in place of `walk.pushes` (the same keys as
+    /// `[[walk.pushes]]`); default the configured ones.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub pushes: Option<Vec<biped_sim::walk::Push>>,
 }
 
 /// `[problem.horizon]`: the growing walk horizon (a curriculum, as the tuner's 5-8-12-16-20 s
@@ -136,6 +157,7 @@ impl Default for ProblemSection {
             trunk_terminals: false,
             diverged_last: true,
             symmetric: false,
+            cases: Vec::new(),
             horizon: None,
         }
     }
@@ -418,6 +440,24 @@ impl RunConfig {
         if self.problem.symmetric && self.problem.evolve.is_some() {
             bail!("invalid configuration: `problem.symmetric` evolves every network (one tree per mirror pair); it cannot be combined with `problem.evolve` / `problem.fixed_from`");
         }
+        for (i, c) in self.problem.cases.iter().enumerate() {
+            if let Some(v) = c.forward_speed {
+                if !v.is_finite() {
+                    bail!("invalid configuration: `problem.cases[{i}].forward_speed` must be a finite number, got {v}");
+                }
+            }
+            let mut walk = self.walk.clone();
+            if let Some(p) = &c.pushes {
+                walk.pushes = p.clone();
+            }
+            walk.validate()
+                .map_err(|e| anyhow!("invalid configuration: `problem.cases[{i}]`: `walk.{e}`"))?;
+        }
+        if matches!(self.gp.selection, gp_core::Selection::Lexicase { .. })
+            && self.problem.cases.is_empty()
+        {
+            bail!("invalid configuration: `gp.selection` lexicase needs fitness cases: give `[[problem.cases]]` (e.g. other start speeds)");
+        }
         if self.run.jobs_per_worker < 1 {
             bail!("invalid configuration: `run.jobs_per_worker` must be >= 1");
         }
@@ -566,6 +606,59 @@ mod tests {
         );
         let again = RunConfig::parse(&c.to_toml(), "again", &[], Path::new("elsewhere")).unwrap();
         assert_eq!(again.hash(), c.hash());
+    }
+
+    /// The issue-16 configs parse and round trip with their mechanisms on; with the options
+    /// off (paper.toml), none of the new keys appears in the resolved configuration, so the
+    /// run hashes of existing configurations are unchanged.
+    #[test]
+    fn scratch_configs_parse_and_new_keys_are_written_only_when_on() {
+        for text in [
+            include_str!("../../../configs/scratch-planar.toml"),
+            include_str!("../../../configs/scratch-3d.toml"),
+            include_str!("../../../configs/smoke-scratch.toml"),
+        ] {
+            let c = parse(text, &[]).unwrap();
+            assert_eq!(parse(&c.to_toml(), &[]).unwrap(), c);
+            assert!(c.problem.symmetric && c.problem.fixed_from.is_none());
+            assert_eq!(c.problem.cases.len(), 2);
+            assert!(c.gp.adaptive_terminals.is_some());
+            assert!(matches!(
+                c.gp.selection,
+                gp_core::Selection::Lexicase { .. }
+            ));
+        }
+        let planar = parse(include_str!("../../../configs/scratch-planar.toml"), &[]).unwrap();
+        assert_eq!(planar.gp.max_evaluations, Some(100_000));
+        let paper = parse(include_str!("../../../configs/paper.toml"), &[])
+            .unwrap()
+            .to_toml();
+        for key in [
+            "symmetric",
+            "cases",
+            "adaptive_terminals",
+            "max_evaluations",
+            "lexicase",
+        ] {
+            assert!(!paper.contains(key), "{key} in {paper}");
+        }
+    }
+
+    #[test]
+    fn scratch_options_that_cannot_work_are_named() {
+        let e = err("[gp]\nselection = { method = \"lexicase\" }\n", &[]);
+        assert!(e.contains("lexicase needs fitness cases"), "{e}");
+        let e = err(
+            "[problem]\nsymmetric = true\nfixed_from = \"r.ctl\"\nevolve = [\"f0\"]\n",
+            &[],
+        );
+        assert!(e.contains("`problem.symmetric`"), "{e}");
+        let e = err("[problem]\ncases = [{ forward_speed = inf }]\n", &[]);
+        assert!(e.contains("problem.cases[0].forward_speed"), "{e}");
+        let e = err("[problem]\ncases = [{ speed = 1.0 }]\n", &[]);
+        assert!(e.contains("speed"), "{e}");
+        let e = err("[gp]\nadaptive_terminals = { rate = 0.0 }\n", &[]);
+        assert!(e.contains("adaptive_terminals.rate"), "{e}");
     }
 
     #[test]

@@ -154,8 +154,17 @@ fn scratch_mechanisms_are_independent_of_threads() {
     let dir = check_run_folder_and_thread_independence("evolve-smoke-scratch", &smoke_scratch(), 7);
     let best = read(&dir.join("t1/best.ctl"));
     assert!(best.contains("symmetric run"), "{best}");
+    let mut walks = 0;
     for l in read(&dir.join("t1/stats.jsonl")).lines() {
         let l: serde_json::Value = serde_json::from_str(l).unwrap();
+        // Three fitness cases (the configured start and two more): every case is a walk.
+        let (e, t) = (
+            l["evaluated"].as_u64().unwrap(),
+            l["tuning_evaluated"].as_u64().unwrap(),
+        );
+        assert!(e % 3 == 0 && t % 3 == 0 && e > 0, "{l}");
+        walks += e + t;
+        assert_eq!(l["walks_total"].as_u64().unwrap(), walks);
         let top = l["terminal_weights_top"].as_array().expect("logged");
         assert_eq!(top.len(), 10, "{l}");
         let w: Vec<f64> = top.iter().map(|p| p[1].as_f64().unwrap()).collect();

@@ -6,7 +6,9 @@
 
 mod common;
 
-use common::{evobiped, evolve_local, ok, read, scratch, smoke, smoke_search, EVOBIPED};
+use common::{
+    evobiped, evolve_local, ok, read, scratch, smoke, smoke_scratch, smoke_search, EVOBIPED,
+};
 use std::path::Path;
 use std::process::{Command, Output};
 
@@ -52,6 +54,13 @@ fn mpi_runs_equal_local_mode_for_any_rank_count() {
 #[test]
 fn search_mechanisms_under_mpi_equal_local_mode() {
     check_mpi_equals_local("mpi-equal-search", &smoke_search(), &[]);
+}
+
+/// The from-scratch mechanisms: every case walk of lexicase selection is a job a worker
+/// evaluates (`Job::case`), symmetric groups travel as 7 trees, and the result is local mode's.
+#[test]
+fn scratch_mechanisms_under_mpi_equal_local_mode() {
+    check_mpi_equals_local("mpi-equal-scratch", &smoke_scratch(), &[]);
 }
 
 /// `cfg` with `sets` under `mpirun -np 2`, `-np 3` and MPMD gives local mode's files.

@@ -53,6 +53,11 @@ pub struct GpConfig {
     pub elitism: usize,
     /// Stop when the best fitness so far reaches this value. Default none.
     pub fitness_target: Option<f64>,
+    /// Stop when the evaluations so far (every fitness case and every memetic candidate
+    /// counted, the `walks_total` of evobiped) reach this budget. Checked between generations,
+    /// so the last generation may take the total past it. Default none.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_evaluations: Option<u64>,
     /// Stop when any group of a generation reports success (the paper: 8 walking steps).
     /// Default true.
     pub stop_on_success: bool,
@@ -90,6 +95,7 @@ impl Default for GpConfig {
             adjust: Adjust::default(),
             elitism: 0,
             fitness_target: None,
+            max_evaluations: None,
             stop_on_success: true,
             reuse_copied_evaluations: true,
             memetic: None,
@@ -189,6 +195,9 @@ impl GpConfig {
         if self.elitism >= self.population_size {
             return err("elitism", "must be smaller than population_size");
         }
+        if self.max_evaluations == Some(0) {
+            return err("max_evaluations", "must be >= 1 when set");
+        }
         if self.fitness_target.is_some_and(|t| !t.is_finite()) {
             return err("fitness_target", "must be a finite number when set");
         }
@@ -208,6 +217,11 @@ impl GpConfig {
                 check_prob("selection.proportion", proportion)?;
             }
             Selection::Proportionate => {}
+            Selection::Lexicase { epsilon } => {
+                if epsilon.is_some_and(|e| !(e.is_finite() && e >= 0.0)) {
+                    return err("selection.epsilon", "must be a finite number >= 0 when set");
+                }
+            }
         }
         Ok(())
     }

@@ -50,6 +50,10 @@ pub struct Evaluation {
     pub success: bool,
     /// Named extra scores (e.g. `steps`, `distance`) reported in the statistics.
     pub scores: BTreeMap<String, f64>,
+    /// With several fitness cases ([`Engine::set_cases`]): the fitness on each case, case 0
+    /// first (`fitness`, `success` and `scores` are case 0's); lexicase selection picks parents
+    /// over them. Empty with one case.
+    pub cases: Vec<f64>,
 }
 
 impl Evaluation {
@@ -59,6 +63,7 @@ impl Evaluation {
             fitness,
             success: false,
             scores: BTreeMap::new(),
+            cases: Vec::new(),
         }
     }
 
@@ -90,6 +95,63 @@ pub struct Batch<'a> {
     /// time limit, s), set by the driver between generations ([`Engine::set_horizon`]); `None`
     /// = the problem's own.
     pub horizon: Option<f64>,
+    /// The fitness case of each job (`groups[i]` is walked on case `cases[i]`), when the run
+    /// has several ([`Engine::set_cases`]); empty = case 0 for every job.
+    pub cases: &'a [u32],
+}
+
+impl Batch<'_> {
+    /// The fitness case of job `i` (0 when the batch has no cases).
+    pub fn case(&self, i: usize) -> u32 {
+        self.cases.get(i).copied().unwrap_or(0)
+    }
+}
+
+/// The evaluator of a run with `cases` fitness cases: each group of a batch becomes `cases`
+/// jobs of one batch (group-major, [`Batch::cases`] saying which case), so every case walk is
+/// an ordinary job of the inner evaluator (a thread pool's, an MPI worker's); the group's
+/// evaluation is case 0's with [`Evaluation::cases`] filled.
+struct CaseEvaluator<'e> {
+    inner: &'e mut dyn Evaluator,
+    cases: usize,
+}
+
+impl Evaluator for CaseEvaluator<'_> {
+    fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Vec<Evaluation>, EvalError> {
+        let c = self.cases;
+        let jobs = batch.groups.len() * c;
+        let mut groups = Vec::with_capacity(jobs);
+        let mut indices = Vec::with_capacity(jobs);
+        let mut cases = Vec::with_capacity(jobs);
+        for (g, &i) in batch.groups.iter().zip(batch.indices) {
+            for case in 0..c {
+                groups.push(*g);
+                indices.push(i);
+                cases.push(case as u32);
+            }
+        }
+        let expanded = Batch {
+            groups: &groups,
+            indices: &indices,
+            cases: &cases,
+            ..*batch
+        };
+        let out = self.inner.evaluate(&expanded)?;
+        if out.len() != jobs {
+            return Err(EvalError(format!(
+                "evaluator returned {} evaluations for {jobs} case jobs",
+                out.len()
+            )));
+        }
+        Ok(out
+            .chunks(c)
+            .map(|chunk| {
+                let mut e = chunk[0].clone();
+                e.cases = chunk.iter().map(|x| x.fitness).collect();
+                e
+            })
+            .collect())
+    }
 }
 
 /// Why a batch could not be evaluated at all (a single group's failure should instead be
@@ -198,6 +260,8 @@ pub struct EngineState {
     pub init_duplicates: usize,
     /// The evaluation horizon of the next batches ([`Batch::horizon`]), if the driver set one.
     pub horizon: Option<f64>,
+    /// Fitness cases each group is evaluated on ([`Engine::set_cases`]); 1 by default.
+    pub cases: usize,
 }
 
 /// Why a run stopped.
@@ -210,6 +274,8 @@ pub enum Termination {
     FitnessTarget,
     /// The generation counter reached `generations`.
     GenerationLimit,
+    /// The evaluations so far reached `max_evaluations` (the walk budget).
+    EvaluationLimit,
 }
 
 /// Errors of engine construction and stepping.
@@ -283,6 +349,31 @@ pub fn breed(
     seed: u64,
     generation: u64,
 ) -> Vec<Offspring> {
+    breed_with_cases(
+        config,
+        prims,
+        frozen,
+        parents,
+        fitness,
+        &[],
+        seed,
+        generation,
+    )
+}
+
+/// [`breed`] with each parent's per-case fitness (`cases[i]`, [`Evaluation::cases`]) for
+/// lexicase selection; empty `cases` = one case, the fitness.
+#[allow(clippy::too_many_arguments)]
+pub fn breed_with_cases(
+    config: &GpConfig,
+    prims: &[PrimitiveSet],
+    frozen: &[bool],
+    parents: &[Group],
+    fitness: &[f64],
+    cases: &[&[f64]],
+    seed: u64,
+    generation: u64,
+) -> Vec<Offspring> {
     let n = config.population_size;
     let limits = config.limits();
     let mspec = config.mutation();
@@ -290,7 +381,7 @@ pub fn breed(
         .iter()
         .map(|p| TreeBuilder::new(p, config.grow_function_prob))
         .collect();
-    let selector = Selector::new(&config.selection, config.adjust, fitness);
+    let selector = Selector::with_cases(&config.selection, config.adjust, fitness, cases);
     let mut out = Vec::with_capacity(n);
     for &i in rank_order(fitness).iter().take(config.elitism.min(n)) {
         out.push(Offspring {
@@ -399,6 +490,7 @@ impl Engine {
                 evaluations_done: 0,
                 init_duplicates: 0,
                 horizon: None,
+                cases: 1,
             },
         })
     }
@@ -416,6 +508,23 @@ impl Engine {
         tree.validate(prims.num_vars())
             .map_err(|e| bad(e.to_string()))?;
         self.state.frozen[position] = Some(tree);
+        Ok(())
+    }
+
+    /// Evaluate every group on `cases` fitness cases (for lexicase selection,
+    /// [`crate::Selection::Lexicase`]): each case is a job of its own ([`Batch::cases`]), every
+    /// case's walk counts in `evaluations_done`, and [`Evaluation::cases`] holds the per-case
+    /// fitness. Only before `init`; part of the state.
+    pub fn set_cases(&mut self, cases: usize) -> Result<(), EngineError> {
+        if self.is_initialised() {
+            return Err(EngineError::AlreadyInitialised);
+        }
+        if cases == 0 {
+            return Err(EngineError::Inconsistent(
+                "at least one fitness case is needed".into(),
+            ));
+        }
+        self.state.cases = cases;
         Ok(())
     }
 
@@ -514,12 +623,19 @@ impl Engine {
         let generation = self.state.generation + 1;
         let frozen: Vec<bool> = self.state.frozen.iter().map(Option::is_some).collect();
         let fitness: Vec<f64> = self.state.evaluations.iter().map(|e| e.fitness).collect();
-        let offspring = breed(
+        let cases: Vec<&[f64]> = self
+            .state
+            .evaluations
+            .iter()
+            .map(|e| e.cases.as_slice())
+            .collect();
+        let offspring = breed_with_cases(
             &self.config,
             &self.prims,
             &frozen,
             &self.state.population,
             &fitness,
+            &cases,
             self.state.seed,
             generation,
         );
@@ -572,6 +688,13 @@ impl Engine {
         }
         if self.state.generation >= self.config.generations {
             return Some(Termination::GenerationLimit);
+        }
+        if self
+            .config
+            .max_evaluations
+            .is_some_and(|m| self.state.evaluations_done >= m)
+        {
+            return Some(Termination::EvaluationLimit);
         }
         None
     }
@@ -664,8 +787,9 @@ impl Engine {
             indices,
             groups: &groups,
             horizon: self.state.horizon,
+            cases: &[],
         };
-        let out = evaluator.evaluate(&batch)?;
+        let out = self.with_cases(evaluator).evaluate(&batch)?;
         if out.len() != indices.len() {
             return Err(EngineError::WrongCount {
                 expected: indices.len(),
@@ -694,13 +818,28 @@ impl Engine {
             generation,
             horizon: self.state.horizon,
         };
-        Ok(memetic::tune(
+        let mut report = memetic::tune(
             cfg,
             &ctx,
             population,
             evaluations,
-            evaluator,
-        )?)
+            &mut *self.with_cases(evaluator),
+        )?;
+        // Every case of a candidate is a walk.
+        report.evaluated *= self.state.cases;
+        Ok(report)
+    }
+
+    /// `evaluator`, or with several fitness cases the [`CaseEvaluator`] over it.
+    fn with_cases<'e>(&self, evaluator: &'e mut dyn Evaluator) -> Box<dyn Evaluator + 'e> {
+        if self.state.cases > 1 {
+            Box::new(CaseEvaluator {
+                inner: evaluator,
+                cases: self.state.cases,
+            })
+        } else {
+            Box::new(Passthrough(evaluator))
+        }
     }
 
     /// Set the evaluation horizon of the following generations ([`Batch::horizon`]); it is part
@@ -718,6 +857,8 @@ impl Engine {
         nonfinite: usize,
         tuning: TuningReport,
     ) {
+        // Every case of a group is a walk.
+        let evaluated = evaluated * self.state.cases;
         let mut stats = GenerationStats::compute(generation, &population, &evaluations, evaluated);
         stats.tuning_evaluated = tuning.evaluated;
         stats.tuning_improved = tuning.improved;
@@ -755,6 +896,15 @@ impl Engine {
             stats.terminal_weights_top = Some(crate::adaptive::top_weights(&self.prims, &frozen));
         }
         self.state.history.push(stats);
+    }
+}
+
+/// An evaluator used as it is (one fitness case).
+struct Passthrough<'e>(&'e mut dyn Evaluator);
+
+impl Evaluator for Passthrough<'_> {
+    fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Vec<Evaluation>, EvalError> {
+        self.0.evaluate(batch)
     }
 }
 

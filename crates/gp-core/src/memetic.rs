@@ -458,6 +458,7 @@ fn evaluate_candidates(
         indices: &indices,
         groups: &refs,
         horizon: ctx.horizon,
+        cases: &[],
     };
     let out = evaluator.evaluate(&batch)?;
     if out.len() != groups.len() {

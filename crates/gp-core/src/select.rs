@@ -24,6 +24,15 @@
 //!   that crosses the boundary is included).
 //!
 //! In both, `cutoff` defaults to lil-gp's `320 / N` (0.32 at N = 1000), capped at 1.
+//!
+//! **Epsilon-lexicase** ([`Selection::Lexicase`]; Spector 2012, La Cava et al. 2016), over the
+//! per-case fitness of each individual ([`crate::Evaluation::cases`], [`Selector::with_cases`];
+//! without cases, the fitness is the one case): the cases in a random order; for each, keep
+//! the candidates within `epsilon` of the best candidate on that case (NaN ranks last); stop
+//! when one is left or the cases run out, then pick uniformly among those left. `epsilon`
+//! absent = per case the median absolute deviation of the population's finite values on it
+//! (the usual automatic epsilon for continuous fitness). It keeps specialists, such as a group
+//! that walks well only from a fast start, that every fitness-ranked method discards.
 
 use crate::rng::GpRng;
 use rand::Rng;
@@ -60,6 +69,12 @@ pub enum Selection {
     },
     /// Fitness-proportionate (roulette wheel) over adjusted fitness.
     Proportionate,
+    /// Epsilon-lexicase over the fitness cases (module doc).
+    Lexicase {
+        /// Tolerance on every case, >= 0; `None` = per case the median absolute deviation.
+        #[serde(default)]
+        epsilon: Option<f64>,
+    },
 }
 
 fn default_proportion() -> f64 {
@@ -138,6 +153,34 @@ enum Prepared {
     Wheel { order: Vec<u32>, cum: Vec<f64> },
     /// Tournament of `size` using each individual's rank (0 = best).
     Tournament { size: usize, rank: Vec<u32> },
+    /// Lexicase: `cases[c][i]` is individual i's rank key on case c, `epsilon[c]` its
+    /// tolerance.
+    Lexicase {
+        cases: Vec<Vec<f64>>,
+        epsilon: Vec<f64>,
+    },
+}
+
+/// Median of a non-empty slice (sorted in place).
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    }
+}
+
+/// Median absolute deviation of the finite values (0 if there are none).
+fn mad(values: &[f64]) -> f64 {
+    let mut finite: Vec<f64> = values.iter().copied().filter(|x| x.is_finite()).collect();
+    if finite.is_empty() {
+        return 0.0;
+    }
+    let m = median(&mut finite);
+    let mut dev: Vec<f64> = finite.iter().map(|x| (x - m).abs()).collect();
+    median(&mut dev)
 }
 
 impl Selector {
@@ -146,9 +189,43 @@ impl Selector {
     /// # Panics
     /// If `fitness` is empty (there is nothing to select; the engine never asks).
     pub fn new(selection: &Selection, adjust: Adjust, fitness: &[f64]) -> Selector {
+        Selector::with_cases(selection, adjust, fitness, &[])
+    }
+
+    /// [`Selector::new`] with each individual's per-case fitness (`cases[i]`), which lexicase
+    /// selects over; the other methods use `fitness` only. Empty `cases`, or vectors of unequal
+    /// length, mean one case: the fitness.
+    ///
+    /// # Panics
+    /// If `fitness` is empty.
+    pub fn with_cases(
+        selection: &Selection,
+        adjust: Adjust,
+        fitness: &[f64],
+        cases: &[&[f64]],
+    ) -> Selector {
         let n = fitness.len();
         assert!(n > 0, "selection from an empty population");
         let method = match *selection {
+            Selection::Lexicase { epsilon } => {
+                let c = cases.first().map_or(0, |v| v.len());
+                let columns: Vec<Vec<f64>> =
+                    if c > 0 && cases.len() == n && cases.iter().all(|v| v.len() == c) {
+                        (0..c)
+                            .map(|k| cases.iter().map(|v| rank_key(v[k])).collect())
+                            .collect()
+                    } else {
+                        vec![fitness.iter().map(|&f| rank_key(f)).collect()]
+                    };
+                let epsilon = columns
+                    .iter()
+                    .map(|col| epsilon.unwrap_or_else(|| mad(col)))
+                    .collect();
+                Prepared::Lexicase {
+                    cases: columns,
+                    epsilon,
+                }
+            }
             Selection::Tournament { size } => {
                 let order = rank_order(fitness);
                 let mut rank = vec![0u32; n];
@@ -212,6 +289,27 @@ impl Selector {
                     }
                 }
                 best
+            }
+            Prepared::Lexicase { cases, epsilon } => {
+                let n = cases[0].len();
+                let mut order: Vec<usize> = (0..cases.len()).collect();
+                for i in (1..order.len()).rev() {
+                    order.swap(i, rng.random_range(0..=i));
+                }
+                let mut pool: Vec<usize> = (0..n).collect();
+                for &c in &order {
+                    let col = &cases[c];
+                    let best = pool
+                        .iter()
+                        .map(|&i| col[i])
+                        .fold(f64::NEG_INFINITY, f64::max);
+                    let threshold = best - epsilon[c];
+                    pool.retain(|&i| col[i] >= threshold);
+                    if pool.len() == 1 {
+                        break;
+                    }
+                }
+                pool[rng.random_range(0..pool.len())]
             }
         }
     }
@@ -305,6 +403,61 @@ mod tests {
     /// Fitness of a shuffled population so index order is not rank order.
     fn shuffled_fitness(n: usize) -> Vec<f64> {
         (0..n).map(|i| ((i * 37) % n) as f64 * 0.5 - 3.0).collect()
+    }
+
+    /// A case specialist: individual 4 is worst on case 0 (its fitness) but alone best on
+    /// case 1. Greedy tournament selection (size = population) never picks it; lexicase picks
+    /// it whenever case 1 comes first, about half the time, and picks only individuals that
+    /// are best on some case (0 or 4; 1-3 are dominated).
+    #[test]
+    fn lexicase_keeps_a_case_specialist_that_greedy_selection_drops() {
+        let cases: Vec<Vec<f64>> = vec![
+            vec![10.0, 0.0],
+            vec![9.0, 0.0],
+            vec![8.0, 1.0],
+            vec![7.0, 0.5],
+            vec![0.0, 10.0],
+        ];
+        let fitness: Vec<f64> = cases.iter().map(|c| c[0]).collect();
+        let refs: Vec<&[f64]> = cases.iter().map(|c| c.as_slice()).collect();
+        let greedy = Selector::new(
+            &Selection::Tournament { size: 64 },
+            Adjust::ShiftMin,
+            &fitness,
+        );
+        assert_eq!(frequencies(&greedy, 5, 2000, 3)[4], 0);
+        let lex = Selector::with_cases(
+            &Selection::Lexicase { epsilon: Some(0.0) },
+            Adjust::ShiftMin,
+            &fitness,
+            &refs,
+        );
+        let counts = frequencies(&lex, 5, 2000, 3);
+        assert!((800..1200).contains(&counts[4]), "{counts:?}");
+        assert_eq!(counts[0] + counts[4], 2000, "{counts:?}");
+        // With epsilon 1.5 on every case, 1 ties 0 on case 0 and then wins nothing on case 1
+        // (0 and 1 tie there too), so 0 and 1 share the case-0-first picks.
+        let wide = Selector::with_cases(
+            &Selection::Lexicase { epsilon: Some(1.5) },
+            Adjust::ShiftMin,
+            &fitness,
+            &refs,
+        );
+        let counts = frequencies(&wide, 5, 2000, 3);
+        assert!(counts[1] > 300 && counts[4] > 800, "{counts:?}");
+        // The automatic epsilon (median absolute deviation: 1 on case 0, 0.5 on case 1) and the
+        // same draws give the same picks (pure function of the random stream).
+        let auto = Selection::Lexicase { epsilon: None };
+        let a = Selector::with_cases(&auto, Adjust::ShiftMin, &fitness, &refs);
+        assert_eq!(frequencies(&a, 5, 500, 9), frequencies(&a, 5, 500, 9));
+        // Without cases, lexicase over the fitness alone is the best (a uniform pick among
+        // ties).
+        let alone = Selector::new(
+            &Selection::Lexicase { epsilon: Some(0.0) },
+            Adjust::ShiftMin,
+            &fitness,
+        );
+        assert_eq!(frequencies(&alone, 5, 100, 1)[0], 100);
     }
 
     #[test]

@@ -172,6 +172,7 @@ mod tests {
             fitness: f,
             success: s,
             scores: BTreeMap::from([("steps".to_string(), f * 2.0)]),
+            cases: Vec::new(),
         };
         let evals = vec![
             ev(1.0, false),

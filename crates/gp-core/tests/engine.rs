@@ -220,6 +220,87 @@ fn adaptive_terminal_weights_are_logged_checkpointed_and_thread_independent() {
     );
 }
 
+/// Lexicase over 3 fitness cases: every case is a job of its own (the evaluator sees
+/// `Batch::cases`), every case counts in the evaluations, `Evaluation::cases` holds each case's
+/// fitness with `fitness` case 0's, and the run is the same on 2 threads and resumed.
+#[test]
+fn lexicase_over_cases_counts_every_case_and_is_reproducible() {
+    let cfg = GpConfig {
+        selection: Selection::Lexicase { epsilon: None },
+        memetic: Some(gp_core::memetic::MemeticConfig {
+            groups: 1,
+            generations: 1,
+            population: 2,
+            ..Default::default()
+        }),
+        ..config()
+    };
+    // Case c scales the toy's inputs by (1 + c / 2).
+    let job = |b: &gp_core::Batch<'_>, i: usize| {
+        let scale = 1.0 + f64::from(b.case(i)) / 2.0;
+        let mut err = 0.0;
+        for j in 0..6 {
+            let a = (j as f64 * 0.4 - 1.0) * scale;
+            let x = (0.5 - j as f64 * 0.3) * scale;
+            for (k, t) in b.groups[i].trees.iter().enumerate() {
+                err += (t.eval(&[a, x]) - ((k as f64 + 1.0) * a * x - a)).abs();
+            }
+        }
+        Evaluation::new(-err).with_score("case", f64::from(b.case(i)))
+    };
+    let run = |threads: usize, cut: Option<u64>| {
+        let pool = Arc::new(
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap(),
+        );
+        let mut ev = RayonEvaluator::per_job(job, Some(pool));
+        let mut e = Engine::new(cfg.clone(), prims(), 17).unwrap();
+        e.set_cases(3).unwrap();
+        e.init(&mut ev).unwrap();
+        if let Some(g) = cut {
+            while e.state().generation < g {
+                e.step(&mut ev).unwrap();
+            }
+            let bytes = e.checkpoint().to_bytes().unwrap();
+            e = Engine::from_checkpoint(Checkpoint::from_bytes(&bytes).unwrap()).unwrap();
+        }
+        e.run(&mut ev).unwrap();
+        e
+    };
+    let one = run(1, None);
+    let s = one.state();
+    assert_eq!(s.cases, 3);
+    for e in &s.evaluations {
+        assert_eq!(e.cases.len(), 3);
+        assert_eq!(e.cases[0].to_bits(), e.fitness.to_bits());
+        assert_eq!(e.scores["case"], 0.0, "fitness and scores are case 0's");
+    }
+    assert!(s.evaluations.iter().any(|e| e.cases[1] != e.cases[0]));
+    let h = &s.history;
+    assert_eq!(
+        h[0].evaluated,
+        3 * 60,
+        "every case of generation 0 is a walk"
+    );
+    let total: u64 = h
+        .iter()
+        .map(|g| (g.evaluated + g.tuning_evaluated) as u64)
+        .sum();
+    assert_eq!(s.evaluations_done, total);
+    assert!(h.iter().all(|g| g.tuning_evaluated % 3 == 0));
+    assert_same(&one, &run(2, None));
+    assert_same(&one, &run(1, Some(3)));
+    let mut e = Engine::new(cfg, prims(), 17).unwrap();
+    assert!(e.set_cases(0).is_err());
+    e.init(&mut SerialEvaluator(toy)).unwrap();
+    assert!(matches!(
+        e.set_cases(2),
+        Err(EngineError::AlreadyInitialised)
+    ));
+}
+
 #[test]
 fn every_selection_method_runs_deterministically() {
     let methods = [
@@ -229,6 +310,7 @@ fn every_selection_method_runs_deterministically() {
         },
         Selection::Tournament { size: 4 },
         Selection::Proportionate,
+        Selection::Lexicase { epsilon: None },
     ];
     for selection in methods {
         let c = GpConfig {
@@ -298,6 +380,37 @@ fn frozen_positions_never_change() {
         e.freeze(1, fixed),
         Err(EngineError::AlreadyInitialised)
     ));
+}
+
+/// `max_evaluations` stops the run at the first generation boundary where the evaluations so
+/// far reach it (60 in generation 0, then up to 60 per generation).
+#[test]
+fn the_evaluation_budget_stops_the_run() {
+    let cfg = GpConfig {
+        max_evaluations: Some(100),
+        ..config()
+    };
+    let mut e = Engine::new(cfg, prims(), 4).unwrap();
+    assert_eq!(
+        e.run(&mut SerialEvaluator(toy)).unwrap(),
+        Termination::EvaluationLimit
+    );
+    let s = e.state();
+    assert!(
+        s.evaluations_done >= 100 && s.generation < 8,
+        "{}",
+        s.evaluations_done
+    );
+    let before = s.history[s.history.len() - 2].evaluations_total;
+    assert!(
+        before < 100,
+        "it stopped at the first boundary past the budget"
+    );
+    let bad = GpConfig {
+        max_evaluations: Some(0),
+        ..config()
+    };
+    assert_eq!(bad.validate().unwrap_err().field, "max_evaluations");
 }
 
 #[test]

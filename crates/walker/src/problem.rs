@@ -49,6 +49,9 @@ pub struct WalkProblem {
     prims: Vec<PrimitiveSet>,
     diverged_last: bool,
     symmetry: Option<Symmetry>,
+    /// Fitness cases after case 0 (the walker and configuration above): each its own walker
+    /// (e.g. another start speed) and walk configuration (e.g. other pushes).
+    cases: Vec<(Walker, WalkConfig)>,
 }
 
 impl WalkProblem {
@@ -93,6 +96,7 @@ impl WalkProblem {
             prims,
             diverged_last: true,
             symmetry: None,
+            cases: Vec::new(),
         })
     }
 
@@ -140,6 +144,24 @@ impl WalkProblem {
     /// The symmetry, when groups are symmetric.
     pub fn symmetry(&self) -> Option<&Symmetry> {
         self.symmetry.as_ref()
+    }
+
+    /// Add fitness cases after case 0 (lexicase selection over cases): case `c >= 1` walks
+    /// `cases[c - 1]`'s walker with its configuration. Each configuration is validated.
+    pub fn with_cases(
+        mut self,
+        cases: Vec<(Walker, WalkConfig)>,
+    ) -> Result<WalkProblem, WalkProblemError> {
+        for (_, cfg) in &cases {
+            cfg.validate().map_err(WalkProblemError::Config)?;
+        }
+        self.cases = cases;
+        Ok(self)
+    }
+
+    /// Number of fitness cases (1 + the extra ones).
+    pub fn num_cases(&self) -> usize {
+        1 + self.cases.len()
     }
 
     /// The primitive set of each group position the GP evolves: one per oscillator, or one per
@@ -200,24 +222,38 @@ impl WalkProblem {
     /// is shorter than the configured one (the engine's growing horizon, [`gp_core::Batch`]).
     /// A diverged walk gets NaN fitness (see [`WalkProblem::with_diverged_last`]).
     pub fn evaluate_at(&self, group: &Group, horizon: Option<f64>) -> Evaluation {
+        self.evaluate_case(group, horizon, 0)
+    }
+
+    /// [`WalkProblem::evaluate_at`] on fitness case `case` (0 = the walker and configuration
+    /// the problem was built with, `c` = the `c`-th of [`WalkProblem::with_cases`]; a case
+    /// beyond them is case 0).
+    pub fn evaluate_case(&self, group: &Group, horizon: Option<f64>, case: u32) -> Evaluation {
+        let (walker, base) = match (case as usize)
+            .checked_sub(1)
+            .and_then(|c| self.cases.get(c))
+        {
+            Some((w, c)) => (w, c),
+            None => (&self.walker, &self.cfg),
+        };
         let cut;
         let cfg = match horizon {
-            Some(h) if h < self.cfg.seconds => {
+            Some(h) if h < base.seconds => {
                 cut = WalkConfig {
                     seconds: h,
-                    ..self.cfg.clone()
+                    ..base.clone()
                 };
                 &cut
             }
-            _ => &self.cfg,
+            _ => base,
         };
         let r = simulate(
-            &self.walker,
+            walker,
             cfg,
             &mut TapeFeedback::new(&self.networks(group)),
             None,
         );
-        let success = self.cfg.stop_after_steps > 0 && r.steps >= self.cfg.stop_after_steps;
+        let success = base.stop_after_steps > 0 && r.steps >= base.stop_after_steps;
         let fitness = ranked_fitness(&r, self.diverged_last);
         let mut e = Evaluation::new(fitness).with_success(success);
         for (name, value) in scores(&r) {

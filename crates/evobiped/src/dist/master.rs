@@ -108,6 +108,7 @@ impl Evaluator for MpiEvaluator<'_> {
                     index: batch.indices[slot] as u64,
                     group: batch.groups[slot].clone(),
                     horizon: batch.horizon,
+                    case: batch.case(slot),
                 };
                 encode(Kind::Job, slot as u64, &job)
             })

@@ -26,7 +26,7 @@ use serde::{de::DeserializeOwned, Deserialize, Serialize};
 /// First four bytes of every message.
 pub const MAGIC: [u8; 4] = *b"EVBW";
 /// Version of the header layout and payload structs.
-pub const WIRE_VERSION: u16 = 2;
+pub const WIRE_VERSION: u16 = 3;
 /// Length of the fixed header.
 pub const HEADER_LEN: usize = 24;
 
@@ -96,6 +96,9 @@ pub struct Job {
     /// The walk's time limit for this job, s, when the run's growing horizon is on
     /// ([`gp_core::Batch::horizon`]).
     pub horizon: Option<f64>,
+    /// The fitness case to walk ([`gp_core::Batch::case`]; 0 = the configured walk).
+    /// (Version 3.)
+    pub case: u32,
 }
 
 /// The evaluation of one job.
@@ -262,6 +265,7 @@ mod tests {
             index: 993,
             group: group(),
             horizon: Some(4.5),
+            case: 2,
         };
         let bytes = encode(Kind::Job, 42, &job);
         let m = Message::parse(&bytes).unwrap().expect(Kind::Job).unwrap();
@@ -269,8 +273,8 @@ mod tests {
         let back: Job = m.payload().unwrap();
         assert!(back.group.bit_eq(&job.group));
         assert_eq!(
-            (back.generation, back.index, back.horizon),
-            (7, 993, Some(4.5))
+            (back.generation, back.index, back.horizon, back.case),
+            (7, 993, Some(4.5), 2)
         );
 
         let outcome = Outcome {
@@ -328,6 +332,7 @@ mod tests {
                 index: 0,
                 group: group(),
                 horizon: None,
+                case: 0,
             },
         );
         assert!(matches!(

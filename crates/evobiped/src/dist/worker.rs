@@ -64,7 +64,8 @@ pub fn run(world: &SimpleCommunicator) -> Result<()> {
             .spawn(move || {
                 for (id, job) in job_rx {
                     let t = Instant::now();
-                    let (evaluation, failure) = guarded_evaluate(&problem, &job.group, job.horizon);
+                    let (evaluation, failure) =
+                        guarded_evaluate(&problem, &job.group, job.horizon, job.case);
                     if let Some(f) = &failure {
                         tracing::warn!(
                             "rank {rank}: generation {} group {}: simulation panicked ({f})",
