@@ -147,13 +147,17 @@ pub fn build_problem(cfg: &RunConfig, fixed: Option<&walker::Controller>) -> Res
     } else {
         WalkProblem::paper_primitives(&walker, (lo, hi))
     };
+    let constant = walker::problem::constant_sensors(&walker);
     for p in &mut prims {
-        if let Some(i) = p
-            .terminals
-            .iter()
-            .position(|t| *t == gp_core::Terminal::Erc)
-        {
-            p.terminal_weights[i] = cfg.problem.erc_weight;
+        for (t, w) in p.terminals.iter().zip(p.terminal_weights.iter_mut()) {
+            match *t {
+                gp_core::Terminal::Erc => *w = cfg.problem.erc_weight,
+                gp_core::Terminal::Var(v) => {
+                    if cfg.problem.exclude_constant_sensors && constant[v as usize] {
+                        *w = 0.0;
+                    }
+                }
+            }
         }
     }
     let mut cases = Vec::with_capacity(cfg.problem.cases.len());

@@ -98,6 +98,13 @@ pub struct ProblemSection {
     /// Not with `evolve` (fixed networks). Default false.
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub symmetric: bool,
+    /// Give weight 0 to the sensors that read 0 on this body whatever the motion
+    /// (`walker::problem::constant_sensors`: axes without a DOF, and on the planar body every
+    /// lateral measure), so the GP never draws them; adaptive terminal selection would
+    /// otherwise reward trees that multiply by them (an output of 0 is a safe one). Default
+    /// false (the paper's terminal set, every sensor drawn).
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub exclude_constant_sensors: bool,
     /// Extra fitness cases (`[[problem.cases]]`), each a variant of the configured walk (case
     /// 0): every group is walked on case 0 and on each of these, every walk an evaluation job
     /// counted in `walks_total`; `gp.selection = { method = "lexicase" }` selects parents over
@@ -157,6 +164,7 @@ impl Default for ProblemSection {
             trunk_terminals: false,
             diverged_last: true,
             symmetric: false,
+            exclude_constant_sensors: false,
             cases: Vec::new(),
             horizon: None,
         }

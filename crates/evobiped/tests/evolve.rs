@@ -154,6 +154,23 @@ fn scratch_mechanisms_are_independent_of_threads() {
     let dir = check_run_folder_and_thread_independence("evolve-smoke-scratch", &smoke_scratch(), 7);
     let best = read(&dir.join("t1/best.ctl"));
     assert!(best.contains("symmetric run"), "{best}");
+    // `exclude_constant_sensors`: no network reads a sensor that is always 0 on the planar
+    // body (the partners' mirrored networks included).
+    let planar = biped_sim::walk::Walker::planar();
+    let constant = walker::problem::constant_sensors(&planar);
+    let ctl = walker::ctl::parse_ctl(&best, "best.ctl", planar.sensor_names(), 12).unwrap();
+    for (k, t) in ctl.networks.iter().enumerate() {
+        for n in t.nodes() {
+            if let gp_core::NodeKind::Var(v) = n.kind {
+                assert!(
+                    !constant[v as usize],
+                    "f{} reads {}",
+                    2 * k,
+                    planar.sensor_names()[v as usize]
+                );
+            }
+        }
+    }
     let mut walks = 0;
     for l in read(&dir.join("t1/stats.jsonl")).lines() {
         let l: serde_json::Value = serde_json::from_str(l).unwrap();

@@ -263,6 +263,56 @@ impl WalkProblem {
     }
 }
 
+/// Which of `walker`'s sensors read 0 whatever the motion (in `sensor_names` order): a
+/// relative-angle axis without a DOF on this body (e.g. `r8x`, the knee's roll, on both bodies;
+/// `r7x`, hip adduction, on the planar body) and its rate, and on the planar body (no motion
+/// out of the sagittal plane) every lateral measure: the roll and yaw of the pelvis (`r1x`,
+/// `r1z`), the trunk (`r5x`, `r5z`) and the thighs (`ax_*`, `az_*`), their rates, and the
+/// sideways centre of mass `gy`, `dgy`. Terminals that can never carry information; with
+/// `problem.exclude_constant_sensors` the GP does not draw them.
+pub fn constant_sensors(walker: &Walker) -> Vec<bool> {
+    use biped_sim::terminals::JOINTS;
+    let body = walker.body();
+    let planar = body.root == biped_sim::model::RootKind::Planar;
+    let lateral = |a: char| a == 'x' || a == 'z';
+    walker
+        .sensor_names()
+        .iter()
+        .map(|name| {
+            if let Some(stem) = name.strip_suffix("_r").or_else(|| name.strip_suffix("_l")) {
+                // Thigh angles `a?_` and rates `da?_`; contacts `s_` vary on both bodies.
+                let axis = stem.strip_prefix('d').unwrap_or(stem).strip_prefix('a');
+                return planar && axis.and_then(|a| a.chars().next()).is_some_and(lateral);
+            }
+            if matches!(name.as_str(), "gy" | "dgy") {
+                return planar;
+            }
+            let rest = name.strip_prefix("dr").or_else(|| name.strip_prefix('r'));
+            let Some(rest) = rest else {
+                return false;
+            };
+            let Some(axis) = rest.chars().last().filter(|a| matches!(a, 'x' | 'y' | 'z')) else {
+                return false;
+            };
+            let Ok(index) = rest[..rest.len() - 1].parse::<usize>() else {
+                return false;
+            };
+            if index == 1 || index == 5 {
+                return planar && lateral(axis);
+            }
+            let k = match axis {
+                'x' => 0,
+                'y' => 1,
+                _ => 2,
+            };
+            JOINTS
+                .iter()
+                .find(|(i, _, _)| *i == index)
+                .is_some_and(|(_, _, dofs)| dofs[k].is_empty() || body.dof_index(dofs[k]).is_none())
+        })
+        .collect()
+}
+
 /// The fitness the GP ranks a walk by: the walk's own, or NaN (below every number) for a walk
 /// that diverged when `diverged_last` is on, whatever the objective would have paid for it.
 pub fn ranked_fitness(r: &WalkResult, diverged_last: bool) -> f64 {

@@ -186,3 +186,59 @@ fn robust_score_is_the_mean_over_the_varied_starts() {
     let none = evaluate_robust(&base, &obj, &cand, &[]);
     assert_eq!(none.0.to_bits(), own.to_bits());
 }
+
+/// Records the largest |value| of every sensor the networks see.
+struct Watch {
+    inner: TapeFeedback,
+    largest: Vec<f64>,
+}
+
+impl biped_sim::Feedback for Watch {
+    fn feedback(
+        &mut self,
+        sensors: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), biped_sim::walk::FeedbackError> {
+        for (m, s) in self.largest.iter_mut().zip(sensors) {
+            *m = m.max(s.abs());
+        }
+        self.inner.feedback(sensors, out)
+    }
+}
+
+/// `walker::problem::constant_sensors` names sensors that read 0 throughout the reference walks
+/// (5 s, each body, with every sensor computed; the planar body's sideways centre of mass is
+/// rounding noise, below 1e-15 m), and no sensor the walks move.
+#[test]
+fn constant_sensors_read_zero_in_the_reference_walks() {
+    for (name, base) in [
+        ("reference.ctl", Walker::planar()),
+        ("reference-3d.ctl", Walker::default_3d()),
+    ] {
+        let ctl = load(name, &base);
+        let over = Overrides {
+            seconds: Some(5.0),
+            stop_after_steps: Some(0),
+            ..Overrides::default()
+        };
+        let (walker, params) = resolve(&base, ctl.tail.as_ref(), &over).unwrap();
+        let n = walker.sensor_names().len();
+        let mut watch = Watch {
+            inner: TapeFeedback::new(&ctl.networks),
+            largest: vec![0.0; n],
+        };
+        let r = simulate(&walker, &params.walk, &mut watch, None);
+        assert!(!r.fell, "{name}");
+        let constant = walker::problem::constant_sensors(&walker);
+        let names = walker.sensor_names();
+        for i in 0..n {
+            if constant[i] {
+                assert!(watch.largest[i] < 1e-15, "{name}: {} moves", names[i]);
+            } else {
+                assert!(watch.largest[i] > 1e-6, "{name}: {} never moves", names[i]);
+            }
+        }
+        let count = constant.iter().filter(|&&c| c).count();
+        assert!(count >= 10, "{name}: {count}");
+    }
+}
