@@ -621,21 +621,36 @@ mod tests {
     /// run hashes of existing configurations are unchanged.
     #[test]
     fn scratch_configs_parse_and_new_keys_are_written_only_when_on() {
-        for text in [
-            include_str!("../../../configs/scratch-planar.toml"),
-            include_str!("../../../configs/scratch-3d.toml"),
-            include_str!("../../../configs/smoke-scratch.toml"),
+        for (text, lexicase) in [
+            (include_str!("../../../configs/scratch-planar.toml"), false),
+            (include_str!("../../../configs/scratch-3d.toml"), false),
+            (include_str!("../../../configs/smoke-scratch.toml"), true),
         ] {
             let c = parse(text, &[]).unwrap();
             assert_eq!(parse(&c.to_toml(), &[]).unwrap(), c);
             assert!(c.problem.symmetric && c.problem.fixed_from.is_none());
-            assert_eq!(c.problem.cases.len(), 2);
-            assert!(c.gp.adaptive_terminals.is_some());
-            assert!(matches!(
-                c.gp.selection,
-                gp_core::Selection::Lexicase { .. }
-            ));
+            assert!(c.problem.exclude_constant_sensors && c.problem.trunk_terminals);
+            assert!(c.gp.adaptive_terminals.is_some() && c.gp.memetic.is_some());
+            assert_eq!(c.problem.cases.len(), if lexicase { 2 } else { 0 });
+            assert_eq!(
+                matches!(c.gp.selection, gp_core::Selection::Lexicase { .. }),
+                lexicase
+            );
         }
+        // The scratch configs' commented lexicase lines work when uncommented.
+        let on = include_str!("../../../configs/scratch-planar.toml")
+            .replace("# cases = ", "cases = ")
+            .replace("selection = { method = \"tournament\", size = 7 }", "")
+            .replace(
+                "# selection = { method = \"lexicase\" }",
+                "selection = { method = \"lexicase\" }",
+            );
+        let c = parse(&on, &[]).unwrap();
+        assert_eq!(c.problem.cases.len(), 2);
+        assert!(matches!(
+            c.gp.selection,
+            gp_core::Selection::Lexicase { .. }
+        ));
         let planar = parse(include_str!("../../../configs/scratch-planar.toml"), &[]).unwrap();
         assert_eq!(planar.gp.max_evaluations, Some(100_000));
         let paper = parse(include_str!("../../../configs/paper.toml"), &[])
