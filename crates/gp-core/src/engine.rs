@@ -225,6 +225,9 @@ impl<F: Fn(&Batch<'_>, usize) -> Evaluation + Sync + Send> Evaluator for RayonEv
     }
 }
 
+/// Most fitness cases per group ([`Engine::set_cases`]).
+pub const MAX_CASES: usize = 1 << 16;
+
 /// The best group seen in any generation so far.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct BestSoFar {
@@ -519,10 +522,10 @@ impl Engine {
         if self.is_initialised() {
             return Err(EngineError::AlreadyInitialised);
         }
-        if cases == 0 {
-            return Err(EngineError::Inconsistent(
-                "at least one fitness case is needed".into(),
-            ));
+        if !(1..=MAX_CASES).contains(&cases) {
+            return Err(EngineError::Inconsistent(format!(
+                "{cases} fitness cases: 1 to {MAX_CASES} are allowed"
+            )));
         }
         self.state.cases = cases;
         Ok(())
@@ -733,6 +736,13 @@ impl Engine {
             return bad(format!(
                 "{} frozen entries for {k} positions",
                 s.frozen.len()
+            ));
+        }
+        // A damaged count would multiply every batch (0 would count no walks).
+        if !(1..=MAX_CASES).contains(&s.cases) {
+            return bad(format!(
+                "{} fitness cases (1 to {MAX_CASES} allowed)",
+                s.cases
             ));
         }
         // Every tree the state holds (population, frozen trees, best so far) must fit its

@@ -292,8 +292,16 @@ fn lexicase_over_cases_counts_every_case_and_is_reproducible() {
     assert!(h.iter().all(|g| g.tuning_evaluated % 3 == 0));
     assert_same(&one, &run(2, None));
     assert_same(&one, &run(1, Some(3)));
+    // A damaged case count in a checkpoint is refused.
+    let mut ck = one.checkpoint();
+    ck.state.cases = 0;
+    assert!(matches!(
+        Engine::from_checkpoint(ck),
+        Err(EngineError::Inconsistent(_))
+    ));
     let mut e = Engine::new(cfg, prims(), 17).unwrap();
     assert!(e.set_cases(0).is_err());
+    assert!(e.set_cases(gp_core::engine::MAX_CASES + 1).is_err());
     e.init(&mut SerialEvaluator(toy)).unwrap();
     assert!(matches!(
         e.set_cases(2),
