@@ -147,18 +147,45 @@ pub fn build_problem(cfg: &RunConfig, fixed: Option<&walker::Controller>) -> Res
     } else {
         WalkProblem::paper_primitives(&walker, (lo, hi))
     };
+    let constant = walker::problem::constant_sensors(&walker);
     for p in &mut prims {
-        if let Some(i) = p
-            .terminals
-            .iter()
-            .position(|t| *t == gp_core::Terminal::Erc)
-        {
-            p.terminal_weights[i] = cfg.problem.erc_weight;
+        for (t, w) in p.terminals.iter().zip(p.terminal_weights.iter_mut()) {
+            match *t {
+                gp_core::Terminal::Erc => *w = cfg.problem.erc_weight,
+                gp_core::Terminal::Var(v) => {
+                    if cfg.problem.exclude_constant_sensors && constant[v as usize] {
+                        *w = 0.0;
+                    }
+                }
+            }
         }
     }
-    WalkProblem::new(walker, cfg.walk.clone(), prims)
+    let mut cases = Vec::with_capacity(cfg.problem.cases.len());
+    for (i, c) in cfg.problem.cases.iter().enumerate() {
+        let mut initial = walker.initial().clone();
+        if let Some(v) = c.forward_speed {
+            initial.forward_speed = v;
+        }
+        let w = walker
+            .clone()
+            .with_initial(initial)
+            .map_err(|e| anyhow!("`problem.cases[{i}]`: {e}"))?;
+        let mut walk = cfg.walk.clone();
+        if let Some(p) = &c.pushes {
+            walk.pushes = p.clone();
+        }
+        cases.push((w, walk));
+    }
+    let problem = WalkProblem::new(walker, cfg.walk.clone(), prims)
+        .and_then(|p| p.with_cases(cases))
         .map(|p| p.with_diverged_last(cfg.problem.diverged_last))
-        .map_err(|e| anyhow!("cannot build the walking problem: {e}"))
+        .map_err(|e| anyhow!("cannot build the walking problem: {e}"))?;
+    if cfg.problem.symmetric {
+        return problem
+            .with_symmetry()
+            .map_err(|e| anyhow!("`problem.symmetric`: {e}"));
+    }
+    Ok(problem)
 }
 
 /// The evaluation of a group that could not be scored (its simulation panicked): NaN fitness,
@@ -173,8 +200,9 @@ pub fn guarded_evaluate(
     problem: &WalkProblem,
     group: &Group,
     horizon: Option<f64>,
+    case: u32,
 ) -> (Evaluation, Option<String>) {
-    guarded(|| problem.evaluate_at(group, horizon))
+    guarded(|| problem.evaluate_case(group, horizon, case))
 }
 
 /// Run an evaluation, turning a panic into [`failed_evaluation`] and the panic's message.
@@ -300,16 +328,25 @@ pub fn prepare(args: &EvolveArgs) -> Result<Session> {
                         config.run.seed
                     );
                 }
-                if ck.prims.len() != problem.primitive_sets().len()
+                let gp_prims = problem.gp_primitive_sets();
+                if ck.prims.len() != gp_prims.len()
                     || ck
                         .prims
                         .iter()
-                        .zip(problem.primitive_sets())
+                        .zip(&gp_prims)
                         .any(|(a, b)| a.var_names != b.var_names || a.functions != b.functions)
                 {
                     bail!(
                         "{}: the checkpoint's primitive sets (sensors, functions) differ from this build's walker; refusing to resume",
                         p.display()
+                    );
+                }
+                if ck.state.cases != problem.num_cases() {
+                    bail!(
+                        "{}: the checkpoint has {} fitness cases, {origin} {}; refusing to resume",
+                        p.display(),
+                        ck.state.cases,
+                        problem.num_cases()
                     );
                 }
                 Engine::from_checkpoint(ck)
@@ -434,8 +471,8 @@ fn fresh_engine(
     fixed_ctl: Option<&walker::Controller>,
     problem: &WalkProblem,
 ) -> Result<Engine> {
-    check_memory(config, problem.primitive_sets().len())?;
-    let prims = problem.primitive_sets().to_vec();
+    let prims = problem.gp_primitive_sets();
+    check_memory(config, prims.len())?;
     let fixed = read_fixed(config, fixed_ctl, problem)?;
     let mut engine = Engine::new(config.gp.clone(), prims, config.run.seed)
         .map_err(|e| anyhow!("cannot start the GP engine: {e}"))?;
@@ -444,6 +481,9 @@ fn fresh_engine(
             .freeze(pos, tree)
             .map_err(|e| anyhow!("`problem.fixed_from`: {e}"))?;
     }
+    engine
+        .set_cases(problem.num_cases())
+        .map_err(|e| anyhow!("`problem.cases`: {e}"))?;
     engine.set_horizon(
         config
             .problem
@@ -506,7 +546,8 @@ impl LocalEvaluator {
             .build()
             .context("cannot start the evaluation thread pool")?;
         let job: GuardedJob = Box::new(move |batch: &Batch<'_>, i: usize| {
-            let (e, failure) = guarded_evaluate(&problem, batch.groups[i], batch.horizon);
+            let (e, failure) =
+                guarded_evaluate(&problem, batch.groups[i], batch.horizon, batch.case(i));
             if let Some(msg) = failure {
                 tracing::warn!(
                     "generation {} group {}: simulation panicked ({msg}); scored as failed",
@@ -578,8 +619,14 @@ pub fn best_ctl(session: &Session) -> String {
             session.config.walk.seconds
         ));
     }
+    if session.config.problem.symmetric {
+        header.push(
+            "symmetric run: the partner networks are the evolved ones mirrored (walker::mirror)"
+                .to_string(),
+        );
+    }
     walker::ctl::write_ctl(
-        &best.group.trees,
+        &session.problem.networks(&best.group),
         prims,
         &header,
         Some(&best_tail(session, horizon)),
@@ -825,6 +872,7 @@ pub fn summary(session: &Session, t: Termination) -> String {
             Termination::Success => "a group walked the target steps",
             Termination::FitnessTarget => "fitness target reached",
             Termination::GenerationLimit => "generation limit",
+            Termination::EvaluationLimit => "walk budget (gp.max_evaluations) spent",
         },
         s.evaluations_done,
         best.map(|b| b.evaluation.fitness).unwrap_or(f64::NAN),

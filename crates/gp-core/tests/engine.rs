@@ -159,6 +159,156 @@ fn thread_count_does_not_change_the_run() {
     assert_same(&one, &run_to_end(config(), 13));
 }
 
+/// Adaptive terminal selection: the weights move toward the terminals the best groups express
+/// (the toy's targets all read both variables, position 2 only `a`), a weight of 0 stays 0,
+/// every generation logs the largest weights, and the run is the same resumed from a
+/// checkpoint and on 2 threads.
+#[test]
+fn adaptive_terminal_weights_are_logged_checkpointed_and_thread_independent() {
+    let cfg = GpConfig {
+        adaptive_terminals: Some(gp_core::adaptive::AdaptiveTerminals {
+            top: 10,
+            rate: 0.5,
+            floor: 0.1,
+        }),
+        ..config()
+    };
+    let full = run_to_end(cfg.clone(), 21);
+    let weights = |e: &Engine| -> Vec<Vec<u64>> {
+        e.primitive_sets()
+            .iter()
+            .map(|p| p.terminal_weights.iter().map(|w| w.to_bits()).collect())
+            .collect()
+    };
+    assert_ne!(
+        weights(&full),
+        weights(&Engine::new(cfg.clone(), prims(), 21).unwrap())
+    );
+    assert_eq!(full.primitive_sets()[2].terminal_weights[1], 0.0);
+    for s in &full.state().history {
+        let top = s.terminal_weights_top.as_ref().expect("logged");
+        assert_eq!(top.len(), 2, "two variables");
+        assert!(top[0].1 >= top[1].1);
+        assert!(s.to_json_line().contains("\"terminal_weights_top\":[["));
+    }
+    let mut first = Engine::new(cfg.clone(), prims(), 21).unwrap();
+    let mut ev = SerialEvaluator(toy);
+    first.init(&mut ev).unwrap();
+    first.step(&mut ev).unwrap();
+    let bytes = first.checkpoint().to_bytes().unwrap();
+    drop(first);
+    let mut resumed = Engine::from_checkpoint(Checkpoint::from_bytes(&bytes).unwrap()).unwrap();
+    resumed.run(&mut ev).unwrap();
+    assert_same(&full, &resumed);
+    assert_eq!(weights(&full), weights(&resumed));
+    let pool = Arc::new(
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(2)
+            .build()
+            .unwrap(),
+    );
+    let mut two = Engine::new(cfg, prims(), 21).unwrap();
+    two.run(&mut RayonEvaluator::with_pool(toy, pool)).unwrap();
+    assert_same(&full, &two);
+    assert_eq!(weights(&full), weights(&two));
+    // Without the option nothing is logged and the weights stay as given.
+    let plain = run_to_end(config(), 21);
+    assert!(plain.state().history[0].terminal_weights_top.is_none());
+    assert_eq!(
+        weights(&plain),
+        weights(&Engine::new(config(), prims(), 21).unwrap())
+    );
+}
+
+/// Lexicase over 3 fitness cases: every case is a job of its own (the evaluator sees
+/// `Batch::cases`), every case counts in the evaluations, `Evaluation::cases` holds each case's
+/// fitness with `fitness` case 0's, and the run is the same on 2 threads and resumed.
+#[test]
+fn lexicase_over_cases_counts_every_case_and_is_reproducible() {
+    let cfg = GpConfig {
+        selection: Selection::Lexicase { epsilon: None },
+        memetic: Some(gp_core::memetic::MemeticConfig {
+            groups: 1,
+            generations: 1,
+            population: 2,
+            ..Default::default()
+        }),
+        ..config()
+    };
+    // Case c scales the toy's inputs by (1 + c / 2).
+    let job = |b: &gp_core::Batch<'_>, i: usize| {
+        let scale = 1.0 + f64::from(b.case(i)) / 2.0;
+        let mut err = 0.0;
+        for j in 0..6 {
+            let a = (j as f64 * 0.4 - 1.0) * scale;
+            let x = (0.5 - j as f64 * 0.3) * scale;
+            for (k, t) in b.groups[i].trees.iter().enumerate() {
+                err += (t.eval(&[a, x]) - ((k as f64 + 1.0) * a * x - a)).abs();
+            }
+        }
+        Evaluation::new(-err).with_score("case", f64::from(b.case(i)))
+    };
+    let run = |threads: usize, cut: Option<u64>| {
+        let pool = Arc::new(
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap(),
+        );
+        let mut ev = RayonEvaluator::per_job(job, Some(pool));
+        let mut e = Engine::new(cfg.clone(), prims(), 17).unwrap();
+        e.set_cases(3).unwrap();
+        e.init(&mut ev).unwrap();
+        if let Some(g) = cut {
+            while e.state().generation < g {
+                e.step(&mut ev).unwrap();
+            }
+            let bytes = e.checkpoint().to_bytes().unwrap();
+            e = Engine::from_checkpoint(Checkpoint::from_bytes(&bytes).unwrap()).unwrap();
+        }
+        e.run(&mut ev).unwrap();
+        e
+    };
+    let one = run(1, None);
+    let s = one.state();
+    assert_eq!(s.cases, 3);
+    for e in &s.evaluations {
+        assert_eq!(e.cases.len(), 3);
+        assert_eq!(e.cases[0].to_bits(), e.fitness.to_bits());
+        assert_eq!(e.scores["case"], 0.0, "fitness and scores are case 0's");
+    }
+    assert!(s.evaluations.iter().any(|e| e.cases[1] != e.cases[0]));
+    let h = &s.history;
+    assert_eq!(
+        h[0].evaluated,
+        3 * 60,
+        "every case of generation 0 is a walk"
+    );
+    let total: u64 = h
+        .iter()
+        .map(|g| (g.evaluated + g.tuning_evaluated) as u64)
+        .sum();
+    assert_eq!(s.evaluations_done, total);
+    assert!(h.iter().all(|g| g.tuning_evaluated % 3 == 0));
+    assert_same(&one, &run(2, None));
+    assert_same(&one, &run(1, Some(3)));
+    // A damaged case count in a checkpoint is refused.
+    let mut ck = one.checkpoint();
+    ck.state.cases = 0;
+    assert!(matches!(
+        Engine::from_checkpoint(ck),
+        Err(EngineError::Inconsistent(_))
+    ));
+    let mut e = Engine::new(cfg, prims(), 17).unwrap();
+    assert!(e.set_cases(0).is_err());
+    assert!(e.set_cases(gp_core::engine::MAX_CASES + 1).is_err());
+    e.init(&mut SerialEvaluator(toy)).unwrap();
+    assert!(matches!(
+        e.set_cases(2),
+        Err(EngineError::AlreadyInitialised)
+    ));
+}
+
 #[test]
 fn every_selection_method_runs_deterministically() {
     let methods = [
@@ -168,6 +318,7 @@ fn every_selection_method_runs_deterministically() {
         },
         Selection::Tournament { size: 4 },
         Selection::Proportionate,
+        Selection::Lexicase { epsilon: None },
     ];
     for selection in methods {
         let c = GpConfig {
@@ -237,6 +388,37 @@ fn frozen_positions_never_change() {
         e.freeze(1, fixed),
         Err(EngineError::AlreadyInitialised)
     ));
+}
+
+/// `max_evaluations` stops the run at the first generation boundary where the evaluations so
+/// far reach it (60 in generation 0, then up to 60 per generation).
+#[test]
+fn the_evaluation_budget_stops_the_run() {
+    let cfg = GpConfig {
+        max_evaluations: Some(100),
+        ..config()
+    };
+    let mut e = Engine::new(cfg, prims(), 4).unwrap();
+    assert_eq!(
+        e.run(&mut SerialEvaluator(toy)).unwrap(),
+        Termination::EvaluationLimit
+    );
+    let s = e.state();
+    assert!(
+        s.evaluations_done >= 100 && s.generation < 8,
+        "{}",
+        s.evaluations_done
+    );
+    let before = s.history[s.history.len() - 2].evaluations_total;
+    assert!(
+        before < 100,
+        "it stopped at the first boundary past the budget"
+    );
+    let bad = GpConfig {
+        max_evaluations: Some(0),
+        ..config()
+    };
+    assert_eq!(bad.validate().unwrap_err().field, "max_evaluations");
 }
 
 #[test]

@@ -8,6 +8,7 @@
 //! running the same build (tested).
 
 use crate::feedback::TapeFeedback;
+use crate::mirror::{Symmetry, UnknownSensor};
 use biped_sim::{simulate, Recorder, WalkConfig, WalkResult, Walker};
 use gp_core::{Evaluation, Group, PrimitiveSet};
 
@@ -47,6 +48,10 @@ pub struct WalkProblem {
     cfg: WalkConfig,
     prims: Vec<PrimitiveSet>,
     diverged_last: bool,
+    symmetry: Option<Symmetry>,
+    /// Fitness cases after case 0 (the walker and configuration above): each its own walker
+    /// (e.g. another start speed) and walk configuration (e.g. other pushes).
+    cases: Vec<(Walker, WalkConfig)>,
 }
 
 impl WalkProblem {
@@ -90,6 +95,8 @@ impl WalkProblem {
             cfg,
             prims,
             diverged_last: true,
+            symmetry: None,
+            cases: Vec::new(),
         })
     }
 
@@ -121,9 +128,59 @@ impl WalkProblem {
         vec![set; walker.num_oscillators()]
     }
 
-    /// The primitive set of each position.
+    /// The primitive set of each oscillator.
     pub fn primitive_sets(&self) -> &[PrimitiveSet] {
         &self.prims
+    }
+
+    /// Evolve symmetric groups (`problem.symmetric`): a group holds one tree per mirror pair
+    /// and per central oscillator ([`Symmetry`]), and every walk uses its expansion to all
+    /// oscillators' networks.
+    pub fn with_symmetry(mut self) -> Result<WalkProblem, UnknownSensor> {
+        self.symmetry = Some(Symmetry::new(&self.prims[0].var_names)?);
+        Ok(self)
+    }
+
+    /// The symmetry, when groups are symmetric.
+    pub fn symmetry(&self) -> Option<&Symmetry> {
+        self.symmetry.as_ref()
+    }
+
+    /// Add fitness cases after case 0 (lexicase selection over cases): case `c >= 1` walks
+    /// `cases[c - 1]`'s walker with its configuration. Each configuration is validated.
+    pub fn with_cases(
+        mut self,
+        cases: Vec<(Walker, WalkConfig)>,
+    ) -> Result<WalkProblem, WalkProblemError> {
+        for (_, cfg) in &cases {
+            cfg.validate().map_err(WalkProblemError::Config)?;
+        }
+        self.cases = cases;
+        Ok(self)
+    }
+
+    /// Number of fitness cases (1 + the extra ones).
+    pub fn num_cases(&self) -> usize {
+        1 + self.cases.len()
+    }
+
+    /// The primitive set of each group position the GP evolves: one per oscillator, or one per
+    /// evolved position of a symmetric group.
+    pub fn gp_primitive_sets(&self) -> Vec<PrimitiveSet> {
+        match &self.symmetry {
+            Some(s) => s.positions_of(&self.prims),
+            None => self.prims.clone(),
+        }
+    }
+
+    /// Every oscillator's network of `group`: the group's trees, or a symmetric group's
+    /// expansion ([`Symmetry::expand`]). What the walk runs and what a controller file of the
+    /// group holds.
+    pub fn networks(&self, group: &Group) -> Vec<gp_core::Tree> {
+        match &self.symmetry {
+            Some(s) if group.len() == s.positions() => s.expand(&group.trees),
+            _ => group.trees.clone(),
+        }
     }
 
     /// The walker.
@@ -150,7 +207,7 @@ impl WalkProblem {
     /// walker lacks) makes the feedback fail on the first step; the simulator ends the walk and
     /// says so in [`WalkResult::end`].
     pub fn simulate_group(&self, group: &Group, recorder: Option<&mut dyn Recorder>) -> WalkResult {
-        let mut fb = TapeFeedback::new(&group.trees);
+        let mut fb = TapeFeedback::new(&self.networks(group));
         simulate(&self.walker, &self.cfg, &mut fb, recorder)
     }
 
@@ -165,24 +222,38 @@ impl WalkProblem {
     /// is shorter than the configured one (the engine's growing horizon, [`gp_core::Batch`]).
     /// A diverged walk gets NaN fitness (see [`WalkProblem::with_diverged_last`]).
     pub fn evaluate_at(&self, group: &Group, horizon: Option<f64>) -> Evaluation {
+        self.evaluate_case(group, horizon, 0)
+    }
+
+    /// [`WalkProblem::evaluate_at`] on fitness case `case` (0 = the walker and configuration
+    /// the problem was built with, `c` = the `c`-th of [`WalkProblem::with_cases`]; a case
+    /// beyond them is case 0).
+    pub fn evaluate_case(&self, group: &Group, horizon: Option<f64>, case: u32) -> Evaluation {
+        let (walker, base) = match (case as usize)
+            .checked_sub(1)
+            .and_then(|c| self.cases.get(c))
+        {
+            Some((w, c)) => (w, c),
+            None => (&self.walker, &self.cfg),
+        };
         let cut;
         let cfg = match horizon {
-            Some(h) if h < self.cfg.seconds => {
+            Some(h) if h < base.seconds => {
                 cut = WalkConfig {
                     seconds: h,
-                    ..self.cfg.clone()
+                    ..base.clone()
                 };
                 &cut
             }
-            _ => &self.cfg,
+            _ => base,
         };
         let r = simulate(
-            &self.walker,
+            walker,
             cfg,
-            &mut TapeFeedback::new(&group.trees),
+            &mut TapeFeedback::new(&self.networks(group)),
             None,
         );
-        let success = self.cfg.stop_after_steps > 0 && r.steps >= self.cfg.stop_after_steps;
+        let success = base.stop_after_steps > 0 && r.steps >= base.stop_after_steps;
         let fitness = ranked_fitness(&r, self.diverged_last);
         let mut e = Evaluation::new(fitness).with_success(success);
         for (name, value) in scores(&r) {
@@ -190,6 +261,56 @@ impl WalkProblem {
         }
         e
     }
+}
+
+/// Which of `walker`'s sensors read 0 whatever the motion (in `sensor_names` order): a
+/// relative-angle axis without a DOF on this body (e.g. `r8x`, the knee's roll, on both bodies;
+/// `r7x`, hip adduction, on the planar body) and its rate, and on the planar body (no motion
+/// out of the sagittal plane) every lateral measure: the roll and yaw of the pelvis (`r1x`,
+/// `r1z`), the trunk (`r5x`, `r5z`) and the thighs (`ax_*`, `az_*`), their rates, and the
+/// sideways centre of mass `gy`, `dgy`. Terminals that can never carry information; with
+/// `problem.exclude_constant_sensors` the GP does not draw them.
+pub fn constant_sensors(walker: &Walker) -> Vec<bool> {
+    use biped_sim::terminals::JOINTS;
+    let body = walker.body();
+    let planar = body.root == biped_sim::model::RootKind::Planar;
+    let lateral = |a: char| a == 'x' || a == 'z';
+    walker
+        .sensor_names()
+        .iter()
+        .map(|name| {
+            if let Some(stem) = name.strip_suffix("_r").or_else(|| name.strip_suffix("_l")) {
+                // Thigh angles `a?_` and rates `da?_`; contacts `s_` vary on both bodies.
+                let axis = stem.strip_prefix('d').unwrap_or(stem).strip_prefix('a');
+                return planar && axis.and_then(|a| a.chars().next()).is_some_and(lateral);
+            }
+            if matches!(name.as_str(), "gy" | "dgy") {
+                return planar;
+            }
+            let rest = name.strip_prefix("dr").or_else(|| name.strip_prefix('r'));
+            let Some(rest) = rest else {
+                return false;
+            };
+            let Some(axis) = rest.chars().last().filter(|a| matches!(a, 'x' | 'y' | 'z')) else {
+                return false;
+            };
+            let Ok(index) = rest[..rest.len() - 1].parse::<usize>() else {
+                return false;
+            };
+            if index == 1 || index == 5 {
+                return planar && lateral(axis);
+            }
+            let k = match axis {
+                'x' => 0,
+                'y' => 1,
+                _ => 2,
+            };
+            JOINTS
+                .iter()
+                .find(|(i, _, _)| *i == index)
+                .is_some_and(|(_, _, dofs)| dofs[k].is_empty() || body.dof_index(dofs[k]).is_none())
+        })
+        .collect()
 }
 
 /// The fitness the GP ranks a walk by: the walk's own, or NaN (below every number) for a walk
