@@ -30,6 +30,16 @@ RUNS=(
   "off-horizon|configs/waist-only.toml|1 2 3|problem.horizon.start=20"
   "off3d-trunk-terminals|configs/waist-only-3d.toml|1 2 3|problem.trunk_terminals=false"
   "off3d-memetic|configs/waist-only-3d.toml|1 2 3|gp.generations=40 gp.memetic.groups=0 gp.memetic.explore=0 gp.memetic.explore_first=0"
+  # Issue 16: all twelve networks from scratch (100 000 walks each), then each mechanism off
+  # in turn on scratch-planar, 3 seeds at half the budget (scripts/scratch_table.py).
+  "scratch-planar|configs/scratch-planar.toml|1 2 3 4 5|"
+  "scratch-3d|configs/scratch-3d.toml|1 2 3 4 5|"
+  "scratchoff-all-on|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000"
+  "scratchoff-symmetric|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 problem.symmetric=false"
+  "scratchoff-adaptive|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 gp.adaptive_terminals.rate=1e-9"
+  "scratchoff-exclude-constant|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 problem.exclude_constant_sensors=false"
+  "scratchoff-memetic|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 gp.memetic.groups=0 gp.memetic.explore=0 gp.memetic.explore_first=0"
+  "scratchoff-lexicase-on|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 gp.selection={method=\"lexicase\"} problem.cases=[{forward_speed=0.8},{forward_speed=1.2}]"
 )
 
 one() {
@@ -65,3 +75,4 @@ for r in "${RUNS[@]}"; do
 done
 wait
 python3 scripts/experiments_table.py
+python3 scripts/scratch_table.py

@@ -58,6 +58,8 @@ def run_row(d):
 def main():
     groups = {}
     for d in sorted(EXP.glob("*/seed*")):
+        if d.parent.name.startswith("scratch"):
+            continue  # scripts/scratch_table.py
         if not d.is_dir():
             continue
         r = run_row(d)

@@ -1,0 +1,93 @@
+#!/usr/bin/env python3
+"""The scratch tables of experiments/README.md (issue 16) from the run folders
+experiments/scratch-*/seed<N>/ of `evobiped evolve --config configs/scratch-*.toml`.
+
+Per run: walks to 8 steps and to 20 s (run.json's result: every walk simulated until the first
+generation whose best reached it, tuning walks included), the walks spent in all, and the final
+best controller walked again as the issue checks it (`evobiped simulate --seconds 20
+--stop-after-steps 0`): distance, counted steps, speed, stride period, time survived, why it
+ended; wall time from timings.jsonl (this 2-core machine, one thread per run, two runs at a
+time). Prints Markdown to stdout and writes experiments/scratch-tables.md.
+
+    python3 scripts/scratch_table.py [NAME_PREFIX]
+"""
+import json
+import pathlib
+import subprocess
+import sys
+import tomllib
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+EXP = ROOT / "experiments"
+BIN = ROOT / "target" / "release" / "evobiped"
+
+
+def row(d):
+    run = json.loads((d / "run.json").read_text())
+    res = run.get("result") or {}
+    cfg = tomllib.loads((d / "config.toml").read_text())
+    body = cfg["problem"]["body"]
+    out = subprocess.run(
+        [str(BIN), "simulate", "--controller", str(d / "best.ctl"), "--body", body,
+         "--seconds", "20", "--stop-after-steps", "0", "--json"],
+        capture_output=True, text=True, check=True)
+    w = json.loads(out.stdout)
+    wall = 0.0
+    walks = None
+    t = d / "timings.jsonl"
+    if t.exists():
+        for line in t.read_text().splitlines():
+            j = json.loads(line)
+            wall += j.get("seconds", 0.0) + j.get("save_seconds", 0.0)
+    for line in (d / "stats.jsonl").read_text().splitlines():
+        walks = json.loads(line).get("walks_total", walks)
+    end = w["end"]
+    return {
+        "seed": int(d.name.removeprefix("seed")),
+        "finished": "result" in run,
+        "to8": res.get("walks_to_8_steps"),
+        "to20": res.get("walks_to_20_s"),
+        "walks": res.get("walks_total", walks),
+        "distance": w["distance"],
+        "steps": w["steps"],
+        "speed": w["speed"],
+        "stride": w["stride_period"],
+        "time": w["time"],
+        "end": end.get("detail", end.get("reason")) if isinstance(end, dict) else end,
+        "wall": wall,
+    }
+
+
+def fmt(v, spec="{:.2f}"):
+    return "-" if v is None else spec.format(v)
+
+
+def main():
+    prefix = sys.argv[1] if len(sys.argv) > 1 else "scratch"
+    lines = []
+    for cfg_dir in sorted(EXP.glob(prefix + "*")):
+        runs = sorted(cfg_dir.glob("seed*"), key=lambda p: int(p.name.removeprefix("seed")))
+        rows = [row(d) for d in runs if (d / "run.json").exists() and (d / "best.ctl").exists()]
+        if not rows:
+            continue
+        lines.append(f"### {cfg_dir.name}\n")
+        lines.append("| seed | walks to 8 steps | walks to 20 s | walks spent | distance (m) | steps "
+                     "| speed (m/s) | stride period (s) | time survived (s) | end | wall (min) |")
+        lines.append("|---|---|---|---|---|---|---|---|---|---|---|")
+        for r in rows:
+            spent = fmt(r["walks"], "{}") + ("" if r["finished"] else " (running)")
+            lines.append(
+                f"| {r['seed']} | {fmt(r['to8'], '{}')} | {fmt(r['to20'], '{}')} | {spent} "
+                f"| {r['distance']:.2f} | {r['steps']} | {r['speed']:.2f} | {r['stride']:.2f} "
+                f"| {r['time']:.2f} | {r['end']} | {r['wall'] / 60:.1f} |")
+        n20 = sum(1 for r in rows if r["time"] >= 20.0 - 1e-9 and 0.8 <= r["speed"] <= 1.4)
+        n8 = sum(1 for r in rows if r["steps"] >= 8)
+        lines.append(f"\nFinal best walks 20 s at 0.8-1.4 m/s: {n20} of {len(rows)}; "
+                     f"at least 8 counted steps: {n8} of {len(rows)}.\n")
+    text = "\n".join(lines)
+    print(text)
+    (EXP / "scratch-tables.md").write_text(text + "\n")
+
+
+if __name__ == "__main__":
+    main()
