@@ -6,7 +6,7 @@ Per run: walks to 8 steps and to 20 s (run.json's result: every walk simulated u
 generation whose best reached it, tuning walks included), the walks spent in all, and the final
 best controller walked again as the issue checks it (`evobiped simulate --seconds 20
 --stop-after-steps 0`): distance, counted steps, speed, stride period, time survived, why it
-ended; wall time from timings.jsonl (this 2-core machine, one thread per run, two runs at a
+ended, and the time it survives at dt 0.25 ms and with RK4; wall time from timings.jsonl (this 2-core machine, one thread per run, two runs at a
 time). Prints Markdown to stdout and writes experiments/scratch-tables.md.
 
     python3 scripts/scratch_table.py [NAME_PREFIX]
@@ -32,6 +32,15 @@ def row(d):
          "--seconds", "20", "--stop-after-steps", "0", "--json"],
         capture_output=True, text=True, check=True)
     w = json.loads(out.stdout)
+    # The same walk at half the time step and with RK4 (issue 14: a gait must not depend on
+    # the integrator): the time survived.
+    other = []
+    for extra in (["--dt", "0.00025"], ["--integrator", "rk4"]):
+        o = subprocess.run(
+            [str(BIN), "simulate", "--controller", str(d / "best.ctl"), "--body", body,
+             "--seconds", "20", "--stop-after-steps", "0", "--json", *extra],
+            capture_output=True, text=True, check=True)
+        other.append(json.loads(o.stdout)["time"])
     wall = 0.0
     walks = None
     t = d / "timings.jsonl"
@@ -55,6 +64,7 @@ def row(d):
         "time": w["time"],
         "end": end.get("detail", end.get("reason")) if isinstance(end, dict) else end,
         "wall": wall,
+        "other": other,
     }
 
 
@@ -72,14 +82,16 @@ def main():
             continue
         lines.append(f"### {cfg_dir.name}\n")
         lines.append("| seed | walks to 8 steps | walks to 20 s | walks spent | distance (m) | steps "
-                     "| speed (m/s) | stride period (s) | time survived (s) | end | wall (min) |")
-        lines.append("|---|---|---|---|---|---|---|---|---|---|---|")
+                     "| speed (m/s) | stride period (s) | time survived (s) | end | survived at 0.25 ms / RK4 (s) "
+                     "| wall (min) |")
+        lines.append("|---|---|---|---|---|---|---|---|---|---|---|---|")
         for r in rows:
             spent = fmt(r["walks"], "{}") + ("" if r["finished"] else " (running)")
             lines.append(
                 f"| {r['seed']} | {fmt(r['to8'], '{}')} | {fmt(r['to20'], '{}')} | {spent} "
                 f"| {r['distance']:.2f} | {r['steps']} | {r['speed']:.2f} | {r['stride']:.2f} "
-                f"| {r['time']:.2f} | {r['end']} | {r['wall'] / 60:.1f} |")
+                f"| {r['time']:.2f} | {r['end']} | {r['other'][0]:.2f} / {r['other'][1]:.2f} "
+                f"| {r['wall'] / 60:.1f} |")
         n20 = sum(1 for r in rows if r["time"] >= 20.0 - 1e-9 and 0.8 <= r["speed"] <= 1.4)
         n8 = sum(1 for r in rows if r["steps"] >= 8)
         lines.append(f"\nFinal best walks 20 s at 0.8-1.4 m/s: {n20} of {len(rows)}; "
