@@ -48,14 +48,24 @@ def row(d):
         for line in t.read_text().splitlines():
             j = json.loads(line)
             wall += j.get("seconds", 0.0) + j.get("save_seconds", 0.0)
+    # run.json's walks_to_20_s counts any best walk that lasted 20 s, standing still included
+    # (seed 3 of scratch-planar stood for 20 s after 3 977 walks); the issue's target is a walk
+    # of 20 s at 0.8-1.4 m/s, read here from the generations' best walks.
+    to20walk = None
     for line in (d / "stats.jsonl").read_text().splitlines():
-        walks = json.loads(line).get("walks_total", walks)
+        g = json.loads(line)
+        walks = g.get("walks_total", walks)
+        b = g.get("best_scores", {})
+        if (to20walk is None and b.get("time", 0.0) >= 20.0 - 1e-9 and b.get("fell") == 0.0
+                and 0.8 <= b.get("speed", 0.0) <= 1.4):
+            to20walk = g["walks_total"]
     end = w["end"]
     return {
         "seed": int(d.name.removeprefix("seed")),
         "finished": "result" in run,
         "to8": res.get("walks_to_8_steps"),
         "to20": res.get("walks_to_20_s"),
+        "to20walk": to20walk,
         "walks": res.get("walks_total", walks),
         "distance": w["distance"],
         "steps": w["steps"],
@@ -81,14 +91,15 @@ def main():
         if not rows:
             continue
         lines.append(f"### {cfg_dir.name}\n")
-        lines.append("| seed | walks to 8 steps | walks to 20 s | walks spent | distance (m) | steps "
+        lines.append("| seed | walks to 8 steps and 4 m | walks to 20 s (any speed) | walks to 20 s at 0.8-1.4 m/s | walks spent | distance (m) | steps "
                      "| speed (m/s) | stride period (s) | time survived (s) | end | survived at 0.25 ms / RK4 (s) "
                      "| wall (min) |")
-        lines.append("|---|---|---|---|---|---|---|---|---|---|---|---|")
+        lines.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
         for r in rows:
             spent = fmt(r["walks"], "{}") + ("" if r["finished"] else " (running)")
             lines.append(
-                f"| {r['seed']} | {fmt(r['to8'], '{}')} | {fmt(r['to20'], '{}')} | {spent} "
+                f"| {r['seed']} | {fmt(r['to8'], '{}')} | {fmt(r['to20'], '{}')} "
+                f"| {fmt(r['to20walk'], '{}')} | {spent} "
                 f"| {r['distance']:.2f} | {r['steps']} | {r['speed']:.2f} | {r['stride']:.2f} "
                 f"| {r['time']:.2f} | {r['end']} | {r['other'][0]:.2f} / {r['other'][1]:.2f} "
                 f"| {r['wall'] / 60:.1f} |")
