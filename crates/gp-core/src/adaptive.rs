@@ -95,14 +95,8 @@ pub fn updated_weights(
             *c += u64::from(n);
         }
     }
-    let vars: Vec<(usize, usize)> = prims
-        .terminals
-        .iter()
-        .enumerate()
-        .filter_map(|(i, t)| match *t {
-            Terminal::Var(v) if prims.terminal_weights[i] > 0.0 => Some((i, v as usize)),
-            _ => None,
-        })
+    let vars: Vec<(usize, usize)> = var_terminals(prims)
+        .filter(|&(i, _)| prims.terminal_weights[i] > 0.0)
         .collect();
     let mut w = prims.terminal_weights.clone();
     let total: u64 = vars.iter().map(|&(_, v)| counts[v]).sum();
@@ -117,6 +111,18 @@ pub fn updated_weights(
         w[i] = (1.0 - cfg.floor) * smoothed + cfg.floor * uniform;
     }
     w
+}
+
+/// The variable terminals of `prims`: (terminal index, variable).
+fn var_terminals(prims: &PrimitiveSet) -> impl Iterator<Item = (usize, usize)> + '_ {
+    prims
+        .terminals
+        .iter()
+        .enumerate()
+        .filter_map(|(i, t)| match *t {
+            Terminal::Var(v) => Some((i, v as usize)),
+            Terminal::Erc => None,
+        })
 }
 
 /// Update the weights of every evolved position (`frozen[k]` false) from the population's
@@ -154,15 +160,7 @@ pub fn top_weights(prims: &[PrimitiveSet], frozen: &[bool]) -> Vec<(String, f64)
     let mut sum = vec![0.0; first.num_vars()];
     let mut positions = 0usize;
     for (p, _) in prims.iter().zip(frozen).filter(|(_, &f)| !f) {
-        let vars: Vec<(usize, usize)> = p
-            .terminals
-            .iter()
-            .enumerate()
-            .filter_map(|(i, t)| match *t {
-                Terminal::Var(v) => Some((i, v as usize)),
-                Terminal::Erc => None,
-            })
-            .collect();
+        let vars: Vec<(usize, usize)> = var_terminals(p).collect();
         if vars.is_empty() || p.num_vars() != sum.len() {
             continue;
         }

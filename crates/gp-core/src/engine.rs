@@ -119,6 +119,10 @@ struct CaseEvaluator<'e> {
 impl Evaluator for CaseEvaluator<'_> {
     fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Vec<Evaluation>, EvalError> {
         let c = self.cases;
+        if c == 1 {
+            // One case: the inner evaluator as it is (no `Evaluation::cases`).
+            return self.inner.evaluate(batch);
+        }
         let jobs = batch.groups.len() * c;
         let mut groups = Vec::with_capacity(jobs);
         let mut indices = Vec::with_capacity(jobs);
@@ -833,22 +837,19 @@ impl Engine {
             &ctx,
             population,
             evaluations,
-            &mut *self.with_cases(evaluator),
+            &mut self.with_cases(evaluator),
         )?;
         // Every case of a candidate is a walk.
         report.evaluated *= self.state.cases;
         Ok(report)
     }
 
-    /// `evaluator`, or with several fitness cases the [`CaseEvaluator`] over it.
-    fn with_cases<'e>(&self, evaluator: &'e mut dyn Evaluator) -> Box<dyn Evaluator + 'e> {
-        if self.state.cases > 1 {
-            Box::new(CaseEvaluator {
-                inner: evaluator,
-                cases: self.state.cases,
-            })
-        } else {
-            Box::new(Passthrough(evaluator))
+    /// `evaluator` over the run's fitness cases ([`CaseEvaluator`]; with one case, `evaluator`
+    /// itself).
+    fn with_cases<'e>(&self, evaluator: &'e mut dyn Evaluator) -> CaseEvaluator<'e> {
+        CaseEvaluator {
+            inner: evaluator,
+            cases: self.state.cases,
         }
     }
 
@@ -906,15 +907,6 @@ impl Engine {
             stats.terminal_weights_top = Some(crate::adaptive::top_weights(&self.prims, &frozen));
         }
         self.state.history.push(stats);
-    }
-}
-
-/// An evaluator used as it is (one fitness case).
-struct Passthrough<'e>(&'e mut dyn Evaluator);
-
-impl Evaluator for Passthrough<'_> {
-    fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Vec<Evaluation>, EvalError> {
-        self.0.evaluate(batch)
     }
 }
 

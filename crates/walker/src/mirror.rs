@@ -348,6 +348,24 @@ mod tests {
         }
     }
 
+    /// The 3D sensor names, their mirror, the paper's primitive set over them and the parse
+    /// options of the tests below.
+    fn mirror_setup() -> (
+        Vec<String>,
+        SensorMirror,
+        PrimitiveSet,
+        gp_core::sexpr::ParseOptions,
+    ) {
+        let n = names();
+        let m = SensorMirror::new(&n).unwrap();
+        let prims = PrimitiveSet::new(
+            n.clone(),
+            PrimitiveSet::paper_functions(),
+            Some((-1.0, 1.0)),
+        );
+        (n, m, prims, gp_core::sexpr::ParseOptions::default())
+    }
+
     fn random_tree(i: u64, prims: &PrimitiveSet) -> Tree {
         let b = gp_core::init::TreeBuilder::new(prims, 0.5);
         let rng = &mut stream(7, 0, i, Purpose::INIT);
@@ -358,14 +376,7 @@ mod tests {
     /// negation, on random trees and on the negation chains the mirror writes and removes.
     #[test]
     fn mirror_of_mirror_is_the_original() {
-        let n = names();
-        let m = SensorMirror::new(&n).unwrap();
-        let prims = PrimitiveSet::new(
-            n.clone(),
-            PrimitiveSet::paper_functions(),
-            Some((-1.0, 1.0)),
-        );
-        let opts = gp_core::sexpr::ParseOptions::default();
+        let (_, m, prims, opts) = mirror_setup();
         let mut trees: Vec<Tree> = (0..300).map(|i| random_tree(i, &prims)).collect();
         for s in [
             "(- 0.0 (- 0.0 ax_r))",
@@ -387,14 +398,7 @@ mod tests {
     /// The mirrored tree computes the original on mirrored sensors (negated where asked).
     #[test]
     fn mirrored_tree_reads_mirrored_sensors() {
-        let n = names();
-        let m = SensorMirror::new(&n).unwrap();
-        let prims = PrimitiveSet::new(
-            n.clone(),
-            PrimitiveSet::paper_functions(),
-            Some((-1.0, 1.0)),
-        );
-        let opts = gp_core::sexpr::ParseOptions::default();
+        let (n, m, prims, opts) = mirror_setup();
         let t = gp_core::sexpr::parse_with("(+ (* 2.0 ax_r) (- r7x (* gy n16)))", &prims, &opts)
             .unwrap();
         let s: Vec<f64> = (0..n.len()).map(|i| 0.1 + i as f64 * 0.01).collect();
