@@ -170,11 +170,7 @@ pub fn build_problem(cfg: &RunConfig, fixed: Option<&walker::Controller>) -> Res
             .clone()
             .with_initial(initial)
             .map_err(|e| anyhow!("`problem.cases[{i}]`: {e}"))?;
-        let mut walk = cfg.walk.clone();
-        if let Some(p) = &c.pushes {
-            walk.pushes = p.clone();
-        }
-        cases.push((w, walk));
+        cases.push((w, c.walk(&cfg.walk)));
     }
     let problem = WalkProblem::new(walker, cfg.walk.clone(), prims)
         .and_then(|p| p.with_cases(cases))
@@ -495,16 +491,18 @@ fn fresh_engine(
 }
 
 /// The growing horizon's rule (`[problem.horizon]`): after a generation whose best walk did not
-/// fall (it reached the horizon or the step target), the next generations walk `step` seconds
-/// longer, up to `walk.seconds`. A function of the engine state only, so a resumed run grows
+/// fall (it reached the horizon or the step target) and moved at `min_speed` or faster, the
+/// next generations walk `step` seconds longer, up to `walk.seconds`. A function of the engine state only, so a resumed run grows
 /// it exactly as an uninterrupted one.
 pub fn next_horizon(config: &RunConfig, engine: &Engine) -> Option<f64> {
     let h = config.problem.horizon.as_ref()?;
     let current = engine.state().horizon?;
     let stats = engine.last_stats()?;
     let score = |k: &str| stats.best_scores.get(k).copied().unwrap_or(1.0);
-    let reached =
-        stats.best_fitness.is_finite() && score("fell") == 0.0 && score("diverged") == 0.0;
+    let reached = stats.best_fitness.is_finite()
+        && score("fell") == 0.0
+        && score("diverged") == 0.0
+        && stats.best_scores.get("speed").copied().unwrap_or(0.0) >= h.min_speed;
     Some(if reached {
         (current + h.step).min(config.walk.seconds)
     } else {

@@ -130,6 +130,32 @@ pub struct CaseSection {
     /// `[[walk.pushes]]`); default the configured ones.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub pushes: Option<Vec<biped_sim::walk::Push>>,
+    /// The body's time step of this case's walk, s (`walk.dt`); default the configured one.
+    /// With `gp.case_fitness = "min"` a gait must walk at both steps: it cannot be a transient
+    /// fitted to one discretisation (issue 14).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub dt: Option<f64>,
+    /// The body's integrator of this case's walk (`walk.integrator`, `"euler"` or `"rk4"`);
+    /// default the configured one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub integrator: Option<biped_sim::state::Integrator>,
+}
+
+impl CaseSection {
+    /// The configured walk `walk` as this case changes it.
+    pub fn walk(&self, walk: &WalkConfig) -> WalkConfig {
+        let mut w = walk.clone();
+        if let Some(p) = &self.pushes {
+            w.pushes = p.clone();
+        }
+        if let Some(dt) = self.dt {
+            w.dt = dt;
+        }
+        if let Some(i) = self.integrator {
+            w.integrator = i;
+        }
+        w
+    }
 }
 
 /// `[problem.horizon]`: the growing walk horizon (a curriculum, as the tuner's 5-8-12-16-20 s
@@ -142,6 +168,14 @@ pub struct HorizonSection {
     /// Growth after a generation whose best walk reached the horizon (did not fall), s.
     /// Default 4.
     pub step: f64,
+    /// The horizon grows only when that best walk also moved at this mean speed or faster,
+    /// m/s: a walker that stands still to the horizon does not lengthen it. Default 0 (any).
+    #[serde(skip_serializing_if = "is_zero")]
+    pub min_speed: f64,
+}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
 }
 
 impl Default for HorizonSection {
@@ -149,6 +183,7 @@ impl Default for HorizonSection {
         HorizonSection {
             start: 4.0,
             step: 4.0,
+            min_speed: 0.0,
         }
     }
 }
@@ -444,6 +479,12 @@ impl RunConfig {
                     h.step
                 );
             }
+            if !(h.min_speed.is_finite() && h.min_speed >= 0.0) {
+                bail!(
+                    "invalid configuration: `problem.horizon.min_speed` must be a speed >= 0 (m/s), got {}",
+                    h.min_speed
+                );
+            }
         }
         if self.problem.symmetric && self.problem.evolve.is_some() {
             bail!("invalid configuration: `problem.symmetric` evolves every network (one tree per mirror pair); it cannot be combined with `problem.evolve` / `problem.fixed_from`");
@@ -454,11 +495,8 @@ impl RunConfig {
                     bail!("invalid configuration: `problem.cases[{i}].forward_speed` must be a finite number, got {v}");
                 }
             }
-            let mut walk = self.walk.clone();
-            if let Some(p) = &c.pushes {
-                walk.pushes = p.clone();
-            }
-            walk.validate()
+            c.walk(&self.walk)
+                .validate()
                 .map_err(|e| anyhow!("invalid configuration: `problem.cases[{i}]`: `walk.{e}`"))?;
         }
         if matches!(self.gp.selection, gp_core::Selection::Lexicase { .. })
@@ -678,6 +716,12 @@ mod tests {
         assert!(e.contains("`problem.symmetric`"), "{e}");
         let e = err("[problem]\ncases = [{ forward_speed = inf }]\n", &[]);
         assert!(e.contains("problem.cases[0].forward_speed"), "{e}");
+        let e = err("[problem]\ncases = [{ dt = -0.001 }]\n", &[]);
+        assert!(e.contains("problem.cases[0]") && e.contains("dt"), "{e}");
+        let e = err("[problem]\ncases = [{ integrator = \"rk5\" }]\n", &[]);
+        assert!(e.contains("integrator"), "{e}");
+        let e = err("[problem]\nhorizon = { min_speed = -1.0 }\n", &[]);
+        assert!(e.contains("problem.horizon.min_speed"), "{e}");
         let e = err("[problem]\ncases = [{ speed = 1.0 }]\n", &[]);
         assert!(e.contains("speed"), "{e}");
         let e = err("[gp]\nadaptive_terminals = { rate = 0.0 }\n", &[]);

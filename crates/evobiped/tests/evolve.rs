@@ -5,7 +5,8 @@
 mod common;
 
 use common::{
-    configs, fails, ok, read, scratch, simulate_planar_json, smoke, smoke_scratch, smoke_search,
+    configs, evolve_local, fails, ok, read, scratch, simulate_planar_json, smoke, smoke_scratch,
+    smoke_search,
 };
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
@@ -188,6 +189,67 @@ fn scratch_mechanisms_are_independent_of_threads() {
         assert!(top.iter().all(|p| p[0].is_string()));
         assert!(w.windows(2).all(|x| x[0] >= x[1]) && w[0] > 1.0, "{w:?}");
     }
+}
+
+/// `gp.case_fitness = "min"` over a second time step (`problem.cases = [{ dt }]`): the best
+/// group's fitness is the lower of its walks at 0.25 ms (case 0) and 0.5 ms (case 1), as
+/// `simulate` replays them from `best.ctl`; and a horizon with `min_speed` out of reach never
+/// grows.
+#[test]
+fn min_over_time_steps_scores_the_worse_walk_and_min_speed_holds_the_horizon() {
+    let dir = scratch("evolve-min-dt");
+    let out = dir.join("run");
+    evolve_local(
+        &smoke_scratch(),
+        &out,
+        &[
+            "--set",
+            "walk.dt=0.00025",
+            "--set",
+            "problem.cases=[{ dt = 0.0005 }]",
+            "--set",
+            "problem.horizon={ start = 0.3, step = 0.3, min_speed = 100.0 }",
+            "--set",
+            "gp.case_fitness=\"min\"",
+            "--set",
+            "gp.selection={ method = \"tournament\", size = 3 }",
+            "--threads",
+            "1",
+        ],
+    );
+    let mut best = f64::NEG_INFINITY;
+    let mut walks = 0;
+    for l in read(&out.join("stats.jsonl")).lines() {
+        let l: serde_json::Value = serde_json::from_str(l).unwrap();
+        assert_eq!(l["horizon_s"].as_f64().unwrap(), 0.3, "{l}");
+        let e = l["evaluated"].as_u64().unwrap();
+        assert!(e % 2 == 0 && e > 0, "two cases, two walks per group: {l}");
+        walks += e + l["tuning_evaluated"].as_u64().unwrap();
+        best = best.max(l["best_fitness"].as_f64().unwrap());
+    }
+    assert_eq!(walks % 2, 0);
+    let ctl = out.join("best.ctl");
+    let fitness = |dt: &str| {
+        let o = common::evobiped(&[
+            "simulate",
+            "--body",
+            "planar",
+            "--json",
+            "--seconds",
+            "0.3",
+            "--dt",
+            dt,
+            "--controller",
+            ctl.to_str().unwrap(),
+        ]);
+        ok(&o);
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        v["fitness"].as_f64().unwrap()
+    };
+    let (coarse, fine) = (fitness("0.0005"), fitness("0.00025"));
+    // Here the worse walk is case 1's, so the best is not what case 0 alone would give.
+    assert!(coarse < fine, "coarse {coarse}, fine {fine}");
+    assert_eq!(best, coarse, "the best group's fitness is its worse case's");
 }
 
 /// A resumed from-scratch run restores the adaptive terminal weights exactly (they are in the

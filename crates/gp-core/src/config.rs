@@ -72,6 +72,30 @@ pub struct GpConfig {
     /// by default, as in the paper (every terminal weighted as configured, for good).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub adaptive_terminals: Option<AdaptiveTerminals>,
+    /// With several fitness cases ([`crate::Engine::set_cases`]): which case's evaluation is
+    /// the group's (its fitness for every selection method but lexicase, the best group, the
+    /// statistics and the stop rule). Default `first` (case 0's).
+    #[serde(skip_serializing_if = "CaseFitness::is_first")]
+    pub case_fitness: CaseFitness,
+}
+
+/// How a group's evaluation is made from its fitness cases' ([`GpConfig::case_fitness`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CaseFitness {
+    /// Case 0's evaluation (the other cases only feed lexicase selection).
+    #[default]
+    First,
+    /// The evaluation of the case with the lowest fitness (NaN lowest; the first of equals):
+    /// a group is as good as its worst case, and its scores (fell, steps...) are that case's,
+    /// so a walker must walk on every case to rank.
+    Min,
+}
+
+impl CaseFitness {
+    fn is_first(&self) -> bool {
+        *self == CaseFitness::First
+    }
 }
 
 impl Default for GpConfig {
@@ -96,6 +120,7 @@ impl Default for GpConfig {
             elitism: 0,
             fitness_target: None,
             max_evaluations: None,
+            case_fitness: CaseFitness::First,
             stop_on_success: true,
             reuse_copied_evaluations: true,
             memetic: None,

@@ -25,7 +25,7 @@
 //! trees, seed) whatever the thread count.
 
 use crate::checkpoint::Checkpoint;
-use crate::config::{ConfigError, GpConfig};
+use crate::config::{CaseFitness, ConfigError, GpConfig};
 use crate::group::Group;
 use crate::init::{check_primitive_set, PrimitiveSetError, TreeBuilder, UniqueTrees};
 use crate::memetic::{self, TuningReport};
@@ -110,10 +110,29 @@ impl Batch<'_> {
 /// The evaluator of a run with `cases` fitness cases: each group of a batch becomes `cases`
 /// jobs of one batch (group-major, [`Batch::cases`] saying which case), so every case walk is
 /// an ordinary job of the inner evaluator (a thread pool's, an MPI worker's); the group's
-/// evaluation is case 0's with [`Evaluation::cases`] filled.
+/// evaluation is the one `fitness` picks ([`CaseFitness`]) with [`Evaluation::cases`] filled.
 struct CaseEvaluator<'e> {
     inner: &'e mut dyn Evaluator,
     cases: usize,
+    fitness: CaseFitness,
+}
+
+/// The case of `chunk` whose evaluation is the group's ([`CaseFitness`]).
+fn pick_case(chunk: &[Evaluation], how: CaseFitness) -> usize {
+    match how {
+        CaseFitness::First => 0,
+        CaseFitness::Min => {
+            let mut worst = 0;
+            for (i, e) in chunk.iter().enumerate().skip(1) {
+                let w = chunk[worst].fitness;
+                // NaN ranks below every number; the first of equals stays.
+                if !w.is_nan() && (e.fitness.is_nan() || e.fitness < w) {
+                    worst = i;
+                }
+            }
+            worst
+        }
+    }
 }
 
 impl Evaluator for CaseEvaluator<'_> {
@@ -150,7 +169,7 @@ impl Evaluator for CaseEvaluator<'_> {
         Ok(out
             .chunks(c)
             .map(|chunk| {
-                let mut e = chunk[0].clone();
+                let mut e = chunk[pick_case(chunk, self.fitness)].clone();
                 e.cases = chunk.iter().map(|x| x.fitness).collect();
                 e
             })
@@ -850,6 +869,7 @@ impl Engine {
         CaseEvaluator {
             inner: evaluator,
             cases: self.state.cases,
+            fitness: self.config.case_fitness,
         }
     }
 

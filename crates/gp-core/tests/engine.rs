@@ -309,6 +309,60 @@ fn lexicase_over_cases_counts_every_case_and_is_reproducible() {
     ));
 }
 
+/// `case_fitness = min`: a group's evaluation is its worst case's (fitness and scores), with
+/// NaN below every number, and the run is the same resumed from a checkpoint (the choice
+/// travels in the checkpoint's config).
+#[test]
+fn min_case_fitness_takes_the_worst_case() {
+    let cfg = GpConfig {
+        selection: Selection::Tournament { size: 3 },
+        case_fitness: gp_core::CaseFitness::Min,
+        ..config()
+    };
+    // Case 1 costs 2 more than case 0; case 2 is NaN for groups whose first tree is a leaf.
+    let job = |b: &gp_core::Batch<'_>, i: usize| {
+        let t = &b.groups[i].trees[0];
+        let base = -(t.len() as f64);
+        let f = match b.case(i) {
+            0 => base,
+            1 => base - 2.0,
+            _ if t.len() == 1 => f64::NAN,
+            _ => base + 1.0,
+        };
+        Evaluation::new(f).with_score("case", f64::from(b.case(i)))
+    };
+    let run = |cut: Option<u64>| {
+        let mut ev = RayonEvaluator::per_job(job, None);
+        let mut e = Engine::new(cfg.clone(), prims(), 5).unwrap();
+        e.set_cases(3).unwrap();
+        e.init(&mut ev).unwrap();
+        if let Some(g) = cut {
+            while e.state().generation < g {
+                e.step(&mut ev).unwrap();
+            }
+            let bytes = e.checkpoint().to_bytes().unwrap();
+            e = Engine::from_checkpoint(Checkpoint::from_bytes(&bytes).unwrap()).unwrap();
+        }
+        e.run(&mut ev).unwrap();
+        e
+    };
+    let one = run(None);
+    let mut leaves = 0;
+    for e in &one.state().evaluations {
+        assert_eq!(e.cases.len(), 3);
+        if e.cases[2].is_nan() {
+            leaves += 1;
+            assert!(e.fitness.is_nan());
+            assert_eq!(e.scores["case"], 2.0, "the NaN case is the worst");
+        } else {
+            assert_eq!(e.fitness.to_bits(), e.cases[1].to_bits());
+            assert_eq!(e.scores["case"], 1.0, "scores are the worst case's");
+        }
+    }
+    assert!(leaves < one.state().evaluations.len());
+    assert_same(&one, &run(Some(2)));
+}
+
 #[test]
 fn every_selection_method_runs_deterministically() {
     let methods = [
