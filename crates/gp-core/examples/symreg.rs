@@ -15,21 +15,27 @@
 //! constants in [-1, 1).
 //!
 //! Defaults (the example's own; `GpConfig::default()` stays the paper's Table 2): population
-//! 500 x 50 generations, tournament selection of size 10, elitism 5, no ERCs
-//! (`(% x x)` = 1 supplies constants; ERCs, or a constant-1 terminal, lowered the success
-//! rates), max depth 17 (DEAP's), init depth 2..6, crossover 0.8, reproduction 0.1, mutation
-//! 0.1. Chosen over seeds 1..90 of the quintic and sextic among tournament sizes 5-15, elitism
-//! 0-20 and other operator settings. `--selection koza` (the engine's default over-selection),
-//! `lilgp` and `proportionate` are there to compare; any `GpConfig` field can be overridden with
-//! `--set key=value`. Prints one JSON line at the end, where `best_fitness` is the best group's
-//! standardized fitness (sum of absolute errors, lower is better).
+//! 500 x 50 generations, epsilon-lexicase selection over the 20 points (each point's absolute
+//! error a case, plus the total error as one more; epsilon per case the population's median
+//! absolute deviation), elitism 5, no ERCs (`(% x x)` = 1 supplies constants; ERCs, or a
+//! constant-1 terminal, lowered the success rates), max depth 17 (DEAP's), init depth 2..6,
+//! crossover 0.8, reproduction 0.1, mutation 0.1. Lexicase was chosen over seeds 31..120 of the
+//! quintic and sextic (tournament sizes 5-20, elitism 0-20, other operator settings and
+//! epsilons were tried; issue 18). `--selection tournament` (with `--tournament-size`, 10),
+//! `koza` (the engine's default over-selection), `lilgp` and `proportionate` are there to
+//! compare; any `GpConfig` field can be overridden with `--set key=value`. Prints one JSON line
+//! at the end: `solved` is whether some group hit all 20 points (as DEAP counts it; the run
+//! stops then), `solution` that group (the one of least error, if several), `best` and
+//! `best_fitness` the best group so far by standardized fitness (sum of absolute errors, lower
+//! is better), which need not be the solving one.
 
 use clap::{Parser, ValueEnum};
 use gp_core::cases::{eval_cases, CasesScratch};
 use gp_core::sexpr::{parse_with, to_sexpr, ParseOptions};
 use gp_core::tape::{Tape, TapeScratch};
 use gp_core::{
-    Adjust, Engine, Evaluation, Func, GpConfig, Group, PrimitiveSet, Selection, SerialEvaluator,
+    Adjust, Batch, Engine, EvalError, Evaluation, Evaluator, Func, GpConfig, Group, PrimitiveSet,
+    Selection,
 };
 use std::process::ExitCode;
 use std::time::Instant;
@@ -88,6 +94,8 @@ enum SelectionArg {
     Koza,
     Lilgp,
     Proportionate,
+    /// Epsilon-lexicase over the points (and the total error as one more case).
+    Lexicase,
 }
 
 /// Koza-style symbolic regression on 20 points in [-1, 1).
@@ -110,11 +118,15 @@ struct Args {
     #[arg(long, default_value_t = 50)]
     generations: u64,
     /// Parent selection.
-    #[arg(long, value_enum, default_value_t = SelectionArg::Tournament)]
+    #[arg(long, value_enum, default_value_t = SelectionArg::Lexicase)]
     selection: SelectionArg,
     /// Tournament size (with `--selection tournament`).
     #[arg(long, default_value_t = 10)]
     tournament_size: usize,
+    /// Lexicase tolerance on every case; absent = per case the population's median absolute
+    /// deviation (with `--selection lexicase`).
+    #[arg(long)]
+    epsilon: Option<f64>,
     /// Best groups copied unchanged into the next generation.
     #[arg(long, default_value_t = 5)]
     elitism: usize,
@@ -154,7 +166,8 @@ fn main() -> ExitCode {
 }
 
 /// Sum of absolute errors and number of hits of `group`'s tree over the fitness cases, the tree
-/// being evaluated over all cases at once ([`eval_cases`]).
+/// being evaluated over all cases at once ([`eval_cases`]); leaves each point's absolute error
+/// in `scratch.out` (all infinite if any is not finite).
 fn score(group: &Group, xs: &[f64], ys: &[f64], scratch: &mut Scratch) -> (f64, usize) {
     let tree = &group.trees[0];
     let out = &mut scratch.out[..xs.len()];
@@ -178,12 +191,14 @@ fn score(group: &Group, xs: &[f64], ys: &[f64], scratch: &mut Scratch) -> (f64, 
     }
     let mut err = 0.0;
     let mut hits = 0;
-    for (&out, &y) in out.iter().zip(ys) {
-        let e = (out - y).abs();
+    for (o, &y) in out.iter_mut().zip(ys) {
+        let e = (*o - y).abs();
         // NaN or infinite output: the worst possible error (and no hit).
         if !e.is_finite() {
+            out.fill(f64::INFINITY);
             return (f64::INFINITY, 0);
         }
+        *o = e;
         err += e;
         hits += usize::from(e < HIT);
     }
@@ -206,6 +221,44 @@ impl Scratch {
             tape: TapeScratch::new(),
             out: vec![0.0; cases],
         }
+    }
+}
+
+/// The run's evaluator. With one engine case (tournament and the other fitness-ranked methods)
+/// a group's fitness is minus its total error. With lexicase the engine asks for
+/// `1 + points` cases of every group, group-major ([`Batch::cases`]): case 0 is the total (so
+/// the engine's fitness, the elitism and the best group stay those of the total error) and case
+/// `k` minus the error at point `k - 1`; the tree is evaluated once, at its case 0.
+struct SymregEvaluator<'a> {
+    xs: &'a [f64],
+    ys: &'a [f64],
+    scratch: Scratch,
+    /// The group whose errors `scratch.out` holds, with its total error and hits.
+    last: Option<(*const Group, f64, usize)>,
+}
+
+impl Evaluator for SymregEvaluator<'_> {
+    fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Vec<Evaluation>, EvalError> {
+        let mut out = Vec::with_capacity(batch.groups.len());
+        for (i, &g) in batch.groups.iter().enumerate() {
+            let case = batch.case(i) as usize;
+            let (err, hits) = match self.last {
+                Some((p, err, hits)) if case > 0 && std::ptr::eq(p, g) => (err, hits),
+                _ => {
+                    let (err, hits) = score(g, self.xs, self.ys, &mut self.scratch);
+                    self.last = Some((g, err, hits));
+                    (err, hits)
+                }
+            };
+            out.push(if case == 0 {
+                Evaluation::new(-err)
+                    .with_success(hits == self.xs.len())
+                    .with_score("hits", hits as f64)
+            } else {
+                Evaluation::new(-self.scratch.out[case - 1])
+            });
+        }
+        Ok(out)
     }
 }
 
@@ -254,6 +307,9 @@ fn run(args: &Args) -> Result<String, String> {
             proportion: 0.8,
         },
         SelectionArg::Proportionate => Selection::Proportionate,
+        SelectionArg::Lexicase => Selection::Lexicase {
+            epsilon: args.epsilon,
+        },
     };
     let config = with_overrides(
         GpConfig {
@@ -270,13 +326,15 @@ fn run(args: &Args) -> Result<String, String> {
     )?;
     let mut engine =
         Engine::new(config, vec![prims.clone()], args.seed).map_err(|e| e.to_string())?;
-    let mut scratch = Scratch::new(args.eval, xs.len());
-    let mut evaluator = SerialEvaluator(|g: &Group| {
-        let (err, hits) = score(g, &xs, &ys, &mut scratch);
-        Evaluation::new(-err)
-            .with_success(hits == xs.len())
-            .with_score("hits", hits as f64)
-    });
+    if matches!(args.selection, SelectionArg::Lexicase) {
+        engine.set_cases(1 + xs.len()).map_err(|e| e.to_string())?;
+    }
+    let mut evaluator = SymregEvaluator {
+        xs: &xs,
+        ys: &ys,
+        scratch: Scratch::new(args.eval, xs.len()),
+        last: None,
+    };
     engine.init(&mut evaluator).map_err(|e| e.to_string())?;
     loop {
         if args.verbose {
@@ -297,6 +355,21 @@ fn run(args: &Args) -> Result<String, String> {
         .expect("an initialised engine has a best group");
     let mut scratch = Scratch::new(args.eval, xs.len());
     let (err, hits) = score(&best.group, &xs, &ys, &mut scratch);
+    // Solved as DEAP and issue 18 count it: some group hit every point (the run stops then),
+    // which need not be the group of least total error.
+    let solved_generation = state
+        .history
+        .iter()
+        .find(|s| s.successes > 0)
+        .map(|s| s.generation);
+    // The solving group of least total error, if the final generation has one.
+    let solution = state
+        .population
+        .iter()
+        .zip(&state.evaluations)
+        .filter(|(_, e)| e.success)
+        .max_by(|(_, a), (_, b)| a.fitness.total_cmp(&b.fitness))
+        .map(|(g, _)| to_sexpr(&g.trees[0], &prims));
     let line = serde_json::json!({
         "target": args.target,
         "seed": args.seed,
@@ -306,7 +379,9 @@ fn run(args: &Args) -> Result<String, String> {
         "erc": args.erc,
         "best_fitness": err,
         "hits": hits,
-        "solved": hits == xs.len(),
+        "solved": solved_generation.is_some(),
+        "solved_generation": solved_generation,
+        "solution": solution,
         "generations": state.generation,
         "best_generation": best.generation,
         "evaluations": state.evaluations_done,
