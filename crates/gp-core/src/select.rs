@@ -33,10 +33,14 @@
 //! absent = per case the median absolute deviation of the population's finite values on it
 //! (the usual automatic epsilon for continuous fitness). It keeps specialists, such as a group
 //! that walks well only from a fast start, that every fitness-ranked method discards.
+//! Prepared once per generation: individuals with bit-identical case values form one class
+//! (filtered as one, the pick uniform over the members left), and each case's survivors when
+//! it comes first; the picks are those of the plain algorithm, draw for draw.
 
 use crate::rng::GpRng;
 use rand::Rng;
 use serde::{Deserialize, Serialize};
+use std::collections::HashMap;
 
 /// A parent selection method.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -153,11 +157,16 @@ enum Prepared {
     Wheel { order: Vec<u32>, cum: Vec<f64> },
     /// Tournament of `size` using each individual's rank (0 = best).
     Tournament { size: usize, rank: Vec<u32> },
-    /// Lexicase: `cases[c][i]` is individual i's rank key on case c, `epsilon[c]` its
-    /// tolerance.
+    /// Lexicase over classes of individuals with bit-identical case values (filtering never
+    /// separates them): `cases[c][k]` is class k's rank key on case c, `epsilon[c]` case c's
+    /// tolerance, `members[k]` the individuals of class k (ascending), `first[c]` the classes
+    /// that survive case c when it comes first, i.e. filters the whole population (the same
+    /// for every pick, so computed once).
     Lexicase {
         cases: Vec<Vec<f64>>,
         epsilon: Vec<f64>,
+        members: Vec<Vec<u32>>,
+        first: Vec<Vec<u32>>,
     },
 }
 
@@ -217,13 +226,42 @@ impl Selector {
                     } else {
                         vec![fitness.iter().map(|&f| rank_key(f)).collect()]
                     };
-                let epsilon = columns
+                let epsilon: Vec<f64> = columns
                     .iter()
                     .map(|col| epsilon.unwrap_or_else(|| mad(col)))
                     .collect();
+                // Classes of equal rows, numbered in order of their first member.
+                let mut class_of: HashMap<Vec<u64>, u32> = HashMap::new();
+                let mut members: Vec<Vec<u32>> = Vec::new();
+                for i in 0..n {
+                    let row: Vec<u64> = columns.iter().map(|col| col[i].to_bits()).collect();
+                    let next = members.len() as u32;
+                    let k = *class_of.entry(row).or_insert(next);
+                    if k == next {
+                        members.push(Vec::new());
+                    }
+                    members[k as usize].push(i as u32);
+                }
+                let cases: Vec<Vec<f64>> = columns
+                    .iter()
+                    .map(|col| members.iter().map(|m| col[m[0] as usize]).collect())
+                    .collect();
+                let first = cases
+                    .iter()
+                    .zip(&epsilon)
+                    .map(|(col, &eps)| {
+                        let best = col.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+                        let threshold = best - eps;
+                        (0..col.len() as u32)
+                            .filter(|&k| col[k as usize] >= threshold)
+                            .collect()
+                    })
+                    .collect();
                 Prepared::Lexicase {
-                    cases: columns,
+                    cases,
                     epsilon,
+                    members,
+                    first,
                 }
             }
             Selection::Tournament { size } => {
@@ -290,26 +328,59 @@ impl Selector {
                 }
                 best
             }
-            Prepared::Lexicase { cases, epsilon } => {
-                let n = cases[0].len();
+            Prepared::Lexicase {
+                cases,
+                epsilon,
+                members,
+                first,
+            } => {
                 let mut order: Vec<usize> = (0..cases.len()).collect();
                 for i in (1..order.len()).rev() {
                     order.swap(i, rng.random_range(0..=i));
                 }
-                let mut pool: Vec<usize> = (0..n).collect();
-                for &c in &order {
-                    let col = &cases[c];
-                    let best = pool
+                // The first case filters the whole population: its survivors are prepared.
+                // Each later pass filters by one case and takes the survivors' best on the
+                // next. One class left stays alone (its members are equal on every case).
+                let mut pool = first[order[0]].clone();
+                let mut best = f64::NEG_INFINITY;
+                if let Some(&c) = order.get(1) {
+                    best = pool
                         .iter()
-                        .map(|&i| col[i])
+                        .map(|&k| cases[c][k as usize])
                         .fold(f64::NEG_INFINITY, f64::max);
-                    let threshold = best - epsilon[c];
-                    pool.retain(|&i| col[i] >= threshold);
+                }
+                for (j, &c) in order.iter().enumerate().skip(1) {
                     if pool.len() == 1 {
                         break;
                     }
+                    let (col, threshold) = (&cases[c], best - epsilon[c]);
+                    best = f64::NEG_INFINITY;
+                    match order.get(j + 1) {
+                        Some(&next) => {
+                            let next = &cases[next];
+                            pool.retain(|&k| {
+                                let keep = col[k as usize] >= threshold;
+                                if keep {
+                                    best = best.max(next[k as usize]);
+                                }
+                                keep
+                            });
+                        }
+                        None => pool.retain(|&k| col[k as usize] >= threshold),
+                    }
                 }
-                pool[rng.random_range(0..pool.len())]
+                // A uniform pick among the individuals left, in population order.
+                let mut pick = |all: &[u32]| all[rng.random_range(0..all.len())] as usize;
+                if let [k] = pool[..] {
+                    pick(&members[k as usize])
+                } else {
+                    let mut all: Vec<u32> = pool
+                        .iter()
+                        .flat_map(|&k| members[k as usize].iter().copied())
+                        .collect();
+                    all.sort_unstable();
+                    pick(&all)
+                }
             }
         }
     }
@@ -458,6 +529,82 @@ mod tests {
             &fitness,
         );
         assert_eq!(frequencies(&alone, 5, 100, 1)[0], 100);
+    }
+
+    /// Lexicase as first written (every pick filters the whole population from the first
+    /// case on), the reference the prepared first-case survivors must reproduce draw for draw.
+    fn lexicase_reference(cases: &[Vec<f64>], epsilon: &[f64], rng: &mut GpRng) -> usize {
+        let n = cases[0].len();
+        let mut order: Vec<usize> = (0..cases.len()).collect();
+        for i in (1..order.len()).rev() {
+            order.swap(i, rng.random_range(0..=i));
+        }
+        let mut pool: Vec<usize> = (0..n).collect();
+        for &c in &order {
+            let col = &cases[c];
+            let best = pool
+                .iter()
+                .map(|&i| col[i])
+                .fold(f64::NEG_INFINITY, f64::max);
+            let threshold = best - epsilon[c];
+            pool.retain(|&i| col[i] >= threshold);
+            if pool.len() == 1 {
+                break;
+            }
+        }
+        pool[rng.random_range(0..pool.len())]
+    }
+
+    /// The prepared lexicase picks exactly what the reference picks, from the same stream, with
+    /// ties, duplicates, NaN and infinite values, fixed and automatic epsilons, one case or many.
+    #[test]
+    fn lexicase_picks_match_the_reference_draw_for_draw() {
+        let mut data = stream(5, 0, 0, Purpose::BREED);
+        for (n, c) in [(1, 1), (7, 1), (60, 3), (200, 21)] {
+            let rows: Vec<Vec<f64>> = (0..n)
+                .map(|_| {
+                    (0..c)
+                        .map(|_| match data.random_range(0..10) {
+                            0 => f64::NAN,
+                            1 => f64::NEG_INFINITY,
+                            2 => 0.0,
+                            // Few distinct values, so ties and equal rows are common.
+                            _ => -f64::from(data.random_range(0..6u8)) * 0.25,
+                        })
+                        .collect()
+                })
+                .collect();
+            // Every third row a copy of an earlier one (classes of several members).
+            let rows: Vec<Vec<f64>> = (0..n)
+                .map(|i| rows[if i % 3 == 2 { i / 2 } else { i }].clone())
+                .collect();
+            let refs: Vec<&[f64]> = rows.iter().map(|r| r.as_slice()).collect();
+            let fitness: Vec<f64> = rows.iter().map(|r| r[0]).collect();
+            for eps in [None, Some(0.0), Some(0.3)] {
+                let sel = Selector::with_cases(
+                    &Selection::Lexicase { epsilon: eps },
+                    Adjust::ShiftMin,
+                    &fitness,
+                    &refs,
+                );
+                let Prepared::Lexicase { epsilon, .. } = &sel.method else {
+                    panic!("not lexicase");
+                };
+                let cases: Vec<Vec<f64>> = (0..c)
+                    .map(|k| rows.iter().map(|r| rank_key(r[k])).collect())
+                    .collect();
+                let (mut a, mut b) = (
+                    stream(9, 1, 2, Purpose::BREED),
+                    stream(9, 1, 2, Purpose::BREED),
+                );
+                for _ in 0..300 {
+                    assert_eq!(
+                        sel.pick(&mut a),
+                        lexicase_reference(&cases, epsilon, &mut b)
+                    );
+                }
+            }
+        }
     }
 
     #[test]
