@@ -6,8 +6,10 @@
 # Prints one line per seed (seed, solved, generations, seconds) and then the success rate and
 # the mean wall time per run (as measured by the example itself, excluding process start-up).
 #
-# Measured 2026-12-15 on the shared 2-core dev machine, quartic, the example's defaults since
-# issue 18 (linspace cases, tournament 10, elitism 5): solved 30/30, mean 0.005 s per run; the
+# Measured 2026-12-18 on the shared 2-core dev machine (loaded), the example's defaults
+# (linspace cases, epsilon-lexicase, elitism 5): quartic 30/30, mean 0.008 s per run; quintic
+# 29/30, 0.023 s; sextic 30/30, 0.030 s. 2026-12-15, tournament 10 and elitism 5 (then the
+# defaults; `--selection tournament`): quartic 30/30, mean 0.005 s per run; the
 # former defaults (`--cases tenths --selection koza --elitism 0`): 30/30, 0.008 s (2026-12-13,
 # per-case tape evaluation: 0.009-0.014 s). Quintic and sextic: scripts/deap_compare.sh.
 set -euo pipefail
