@@ -77,7 +77,7 @@ pub use posture::PostureController;
 pub use sensors::{energy, momentum, Energy};
 pub use sim::{forward, step, Divergence, StepOutcome};
 pub use state::{ContactState, Integrator, Sensors, SimConfig, SimState};
-pub use terminals::{sensor_table, SensorInfo};
+pub use terminals::{sensor_table, Sensor, SensorInfo};
 pub use timers::{Stage, StageTimers};
 pub use walk::{
     simulate, walk_step, EndReason, FallRules, Feedback, FeedbackError, FitnessWeights, Frame,

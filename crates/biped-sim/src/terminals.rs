@@ -142,6 +142,162 @@ pub mod offset {
     pub const TRUNK_RATE: usize = 119;
 }
 
+/// A world or joint axis of a sensor name: `x` (roll, forward), `y` (pitch, left), `z` (yaw,
+/// up).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Axis {
+    /// `x`.
+    X,
+    /// `y`.
+    Y,
+    /// `z`.
+    Z,
+}
+
+impl Axis {
+    /// 0, 1, 2 for x, y, z.
+    pub fn index(self) -> usize {
+        self as usize
+    }
+
+    /// True for x and z: an angle about them (roll, yaw) changes sign under the left/right
+    /// mirror (`walker::mirror`) and reads 0 on the planar body. (For a position or velocity
+    /// the lateral axis is y instead.)
+    pub fn is_lateral(self) -> bool {
+        self != Axis::Y
+    }
+
+    fn parse(c: &str) -> Option<Axis> {
+        match c {
+            "x" => Some(Axis::X),
+            "y" => Some(Axis::Y),
+            "z" => Some(Axis::Z),
+            _ => None,
+        }
+    }
+
+    fn letter(self) -> char {
+        ['x', 'y', 'z'][self.index()]
+    }
+}
+
+/// What a sensor name denotes, parsed in one place ([`Sensor::parse`]; [`Sensor::name`] gives
+/// it back) for the code that reasons about sensors by meaning: the left/right mirror and the
+/// sensors that read 0 on a body. `side` is 0 for the right, 1 for the left.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Sensor {
+    /// `n{i}`: neuron output `i`.
+    Neuron(usize),
+    /// `a{axis}_{r|l}`, with `rate` `da{axis}_{r|l}`: the thigh's absolute angle.
+    Thigh {
+        /// Its time derivative.
+        rate: bool,
+        /// The axis.
+        axis: Axis,
+        /// 0 right, 1 left.
+        side: usize,
+    },
+    /// `s_r`, `s_l`: foot contact.
+    Contact {
+        /// 0 right, 1 left.
+        side: usize,
+    },
+    /// `g{axis}`, with `rate` `dg{axis}`: the centre of mass.
+    Com {
+        /// Its velocity.
+        rate: bool,
+        /// The axis.
+        axis: Axis,
+    },
+    /// `r{index}{axis}`, with `rate` `dr{index}{axis}`: relative angle of joint `index` (the
+    /// paper's numbering, [`JOINTS`]; 5 is the trunk's world orientation).
+    Joint {
+        /// Its time derivative.
+        rate: bool,
+        /// The paper's joint number.
+        index: usize,
+        /// The axis.
+        axis: Axis,
+    },
+}
+
+impl Sensor {
+    /// The sensor a name denotes, `None` if it follows none of the patterns of the module doc.
+    pub fn parse(name: &str) -> Option<Sensor> {
+        let sided = |stem: &str| match name.strip_prefix(stem)? {
+            "_r" => Some(0),
+            "_l" => Some(1),
+            _ => None,
+        };
+        if let Some(side) = sided("s") {
+            return Some(Sensor::Contact { side });
+        }
+        if let Some(i) = name.strip_prefix('n') {
+            return digits(i).map(Sensor::Neuron);
+        }
+        let (rate, rest) = match name.strip_prefix('d') {
+            Some(r) => (true, r),
+            None => (false, name),
+        };
+        if let Some(t) = rest.strip_prefix('a') {
+            let (axis, side) = t.split_at_checked(1)?;
+            let side = match side {
+                "_r" => 0,
+                "_l" => 1,
+                _ => return None,
+            };
+            return Some(Sensor::Thigh {
+                rate,
+                axis: Axis::parse(axis)?,
+                side,
+            });
+        }
+        if let Some(a) = rest.strip_prefix('g') {
+            return Some(Sensor::Com {
+                rate,
+                axis: Axis::parse(a)?,
+            });
+        }
+        let r = rest.strip_prefix('r')?;
+        let (index, axis) = r.split_at_checked(r.len().checked_sub(1)?)?;
+        Some(Sensor::Joint {
+            rate,
+            index: digits(index)?,
+            axis: Axis::parse(axis)?,
+        })
+    }
+
+    /// The sensor's name (the inverse of [`Sensor::parse`] on the names of [`sensor_table`]
+    /// and [`extra_sensor_table`]).
+    pub fn name(&self) -> String {
+        let d = |rate: bool| if rate { "d" } else { "" };
+        let side = |s: usize| if s == 0 { "r" } else { "l" };
+        match *self {
+            Sensor::Neuron(i) => format!("n{i}"),
+            Sensor::Thigh {
+                rate,
+                axis,
+                side: s,
+            } => {
+                format!("{}a{}_{}", d(rate), axis.letter(), side(s))
+            }
+            Sensor::Contact { side: s } => format!("s_{}", side(s)),
+            Sensor::Com { rate, axis } => format!("{}g{}", d(rate), axis.letter()),
+            Sensor::Joint { rate, index, axis } => {
+                format!("{}r{index}{}", d(rate), axis.letter())
+            }
+        }
+    }
+}
+
+/// A decimal number of digits only (no sign, not empty).
+fn digits(s: &str) -> Option<usize> {
+    if s.is_empty() || !s.bytes().all(|b| b.is_ascii_digit()) {
+        return None;
+    }
+    s.parse().ok()
+}
+
 /// One sensor: name, unit and what it measures.
 #[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
 pub struct SensorInfo {
@@ -347,6 +503,41 @@ impl SensorLayout {
         for k in 0..3 {
             out[offset::TRUNK_ANGLE + k] = a[k];
             out[offset::TRUNK_RATE + k] = da[k];
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every sensor name parses, and its parse names it back; other names do not parse.
+    #[test]
+    fn sensor_names_parse_and_round_trip() {
+        for info in sensor_table().iter().chain(&extra_sensor_table()) {
+            let s = Sensor::parse(&info.name).unwrap_or_else(|| panic!("{}", info.name));
+            assert_eq!(s.name(), info.name);
+        }
+        assert_eq!(
+            Sensor::parse("dr11z"),
+            Some(Sensor::Joint {
+                rate: true,
+                index: 11,
+                axis: Axis::Z
+            })
+        );
+        assert_eq!(
+            Sensor::parse("day_l"),
+            Some(Sensor::Thigh {
+                rate: true,
+                axis: Axis::Y,
+                side: 1
+            })
+        );
+        for bad in [
+            "", "n", "n+1", "r", "rx", "r7", "r7w", "a_r", "ax_m", "s_x", "gw", "dd", "q1",
+        ] {
+            assert_eq!(Sensor::parse(bad), None, "{bad}");
         }
     }
 }

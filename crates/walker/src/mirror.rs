@@ -26,7 +26,7 @@
 //! from it walk identically.
 
 use biped_sim::oscillators::{Mirror, LAYOUT};
-use biped_sim::terminals::JOINTS;
+use biped_sim::terminals::{Axis, Sensor, JOINTS};
 use gp_core::{Func, Group, NodeKind, PrimitiveSet, Tree};
 
 /// The sensor mirror over a list of sensor names: for each variable its mirror and whether the
@@ -44,59 +44,50 @@ pub struct UnknownSensor(pub String);
 
 /// The mirror of one sensor name: (name, sign changes).
 fn mirror_name(name: &str) -> Option<(String, bool)> {
-    let lateral = |axis: char| axis == 'x' || axis == 'z';
-    if let Some(i) = name.strip_prefix('n').and_then(|s| s.parse::<usize>().ok()) {
-        let (k, side) = (i / 2, i % 2);
-        let o = LAYOUT.get(k)?;
-        let side = match o.mirror_sign {
-            Mirror::Same => side,
-            Mirror::Negated => 1 - side,
-        };
-        return Some((format!("n{}", 2 * o.mirror + side), false));
-    }
-    if let Some(stem) = name.strip_suffix("_r").or_else(|| name.strip_suffix("_l")) {
-        let other = if name.ends_with("_r") { "_l" } else { "_r" };
-        let flip = match stem {
-            "s" => false,
-            _ => {
-                let axis = stem.strip_prefix('d').unwrap_or(stem).strip_prefix('a')?;
-                let mut chars = axis.chars();
-                let (Some(a), None) = (chars.next(), chars.next()) else {
-                    return None;
-                };
-                lateral(a)
-            }
-        };
-        return Some((format!("{stem}{other}"), flip));
-    }
-    if let Some(rest) = name.strip_prefix('g').or_else(|| name.strip_prefix("dg")) {
-        if matches!(rest, "x" | "y" | "z") {
-            return Some((name.to_string(), rest == "y"));
+    let (mirrored, flip) = match Sensor::parse(name)? {
+        Sensor::Neuron(i) => {
+            let (k, side) = (i / 2, i % 2);
+            let o = LAYOUT.get(k)?;
+            let side = match o.mirror_sign {
+                Mirror::Same => side,
+                Mirror::Negated => 1 - side,
+            };
+            (Sensor::Neuron(2 * o.mirror + side), false)
         }
-    }
-    let (rate, rest) = match name.strip_prefix("dr") {
-        Some(r) => ("d", r),
-        None => ("", name.strip_prefix('r')?),
-    };
-    let axis = rest.chars().last()?;
-    if !matches!(axis, 'x' | 'y' | 'z') {
-        return None;
-    }
-    let index: usize = rest[..rest.len() - 1].parse().ok()?;
-    if index == 5 {
+        Sensor::Thigh { rate, axis, side } => (
+            Sensor::Thigh {
+                rate,
+                axis,
+                side: 1 - side,
+            },
+            axis.is_lateral(),
+        ),
+        Sensor::Contact { side } => (Sensor::Contact { side: 1 - side }, false),
+        // The sideways position and velocity change sign.
+        s @ Sensor::Com { axis, .. } => (s, axis == Axis::Y),
         // The trunk's world orientation, a central measure like the pelvis's r1.
-        return Some((name.to_string(), lateral(axis)));
-    }
-    let (_, joint, _) = JOINTS.iter().find(|(i, _, _)| *i == index)?;
-    let partner = if let Some(s) = joint.strip_suffix("_r") {
-        format!("{s}_l")
-    } else if let Some(s) = joint.strip_suffix("_l") {
-        format!("{s}_r")
-    } else {
-        return Some((name.to_string(), lateral(axis)));
+        s @ Sensor::Joint { index: 5, axis, .. } => (s, axis.is_lateral()),
+        s @ Sensor::Joint { rate, index, axis } => {
+            let (_, joint, _) = JOINTS.iter().find(|(i, _, _)| *i == index)?;
+            let partner = if let Some(j) = joint.strip_suffix("_r") {
+                format!("{j}_l")
+            } else if let Some(j) = joint.strip_suffix("_l") {
+                format!("{j}_r")
+            } else {
+                return Some((s.name(), axis.is_lateral()));
+            };
+            let (j, _, _) = JOINTS.iter().find(|(_, n, _)| *n == partner)?;
+            (
+                Sensor::Joint {
+                    rate,
+                    index: *j,
+                    axis,
+                },
+                false,
+            )
+        }
     };
-    let (j, _, _) = JOINTS.iter().find(|(_, n, _)| *n == partner)?;
-    Some((format!("{rate}r{j}{axis}"), false))
+    Some((mirrored.name(), flip))
 }
 
 impl SensorMirror {

@@ -271,44 +271,26 @@ impl WalkProblem {
 /// sideways centre of mass `gy`, `dgy`. Terminals that can never carry information; with
 /// `problem.exclude_constant_sensors` the GP does not draw them.
 pub fn constant_sensors(walker: &Walker) -> Vec<bool> {
-    use biped_sim::terminals::JOINTS;
+    use biped_sim::terminals::{Axis, Sensor, JOINTS};
     let body = walker.body();
     let planar = body.root == biped_sim::model::RootKind::Planar;
-    let lateral = |a: char| a == 'x' || a == 'z';
     walker
         .sensor_names()
         .iter()
-        .map(|name| {
-            if let Some(stem) = name.strip_suffix("_r").or_else(|| name.strip_suffix("_l")) {
-                // Thigh angles `a?_` and rates `da?_`; contacts `s_` vary on both bodies.
-                let axis = stem.strip_prefix('d').unwrap_or(stem).strip_prefix('a');
-                return planar && axis.and_then(|a| a.chars().next()).is_some_and(lateral);
-            }
-            if matches!(name.as_str(), "gy" | "dgy") {
-                return planar;
-            }
-            let rest = name.strip_prefix("dr").or_else(|| name.strip_prefix('r'));
-            let Some(rest) = rest else {
-                return false;
-            };
-            let Some(axis) = rest.chars().last().filter(|a| matches!(a, 'x' | 'y' | 'z')) else {
-                return false;
-            };
-            let Ok(index) = rest[..rest.len() - 1].parse::<usize>() else {
-                return false;
-            };
-            if index == 1 || index == 5 {
-                return planar && lateral(axis);
-            }
-            let k = match axis {
-                'x' => 0,
-                'y' => 1,
-                _ => 2,
-            };
-            JOINTS
+        .map(|name| match Sensor::parse(name) {
+            Some(Sensor::Thigh { axis, .. }) => planar && axis.is_lateral(),
+            Some(Sensor::Com { axis, .. }) => planar && axis == Axis::Y,
+            Some(Sensor::Joint {
+                index: 1 | 5, axis, ..
+            }) => planar && axis.is_lateral(),
+            Some(Sensor::Joint { index, axis, .. }) => JOINTS
                 .iter()
                 .find(|(i, _, _)| *i == index)
-                .is_some_and(|(_, _, dofs)| dofs[k].is_empty() || body.dof_index(dofs[k]).is_none())
+                .is_some_and(|(_, _, dofs)| {
+                    let dof = dofs[axis.index()];
+                    dof.is_empty() || body.dof_index(dof).is_none()
+                }),
+            Some(Sensor::Neuron(_) | Sensor::Contact { .. }) | None => false,
         })
         .collect()
 }
