@@ -62,7 +62,8 @@ pub struct GpConfig {
     /// Default true.
     pub stop_on_success: bool,
     /// Reuse the evaluation of a group copied unchanged (reproduction, elitism) instead of
-    /// evaluating it again. Only valid for deterministic evaluations. Default true.
+    /// evaluating it again. Only valid for deterministic evaluations; never across a change of
+    /// the evaluation horizon ([`crate::Engine::set_horizon`]). Default true.
     pub reuse_copied_evaluations: bool,
     /// Memetic constant tuning after each generation's evaluation ([`crate::memetic`]); off
     /// (`None`) by default, as in the paper.

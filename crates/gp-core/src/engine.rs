@@ -665,7 +665,15 @@ impl Engine {
             self.state.seed,
             generation,
         );
-        let reuse = self.config.reuse_copied_evaluations;
+        // A copy's evaluation is reused only if it was made at the horizon this generation
+        // walks: after the horizon grows, elites and copies walk again (a walk that reached a 4 s
+        // horizon says nothing of 8 s).
+        let same_horizon = self
+            .state
+            .history
+            .last()
+            .is_none_or(|s| s.horizon == self.state.horizon);
+        let reuse = self.config.reuse_copied_evaluations && same_horizon;
         let todo: Vec<usize> = (0..offspring.len())
             .filter(|&i| !reuse || offspring[i].copy_of.is_none())
             .collect();

@@ -363,6 +363,31 @@ fn min_case_fitness_takes_the_worst_case() {
     assert_same(&one, &run(Some(2)));
 }
 
+/// After the horizon changes, copied groups (elites, reproduction) are evaluated again at the
+/// new horizon instead of keeping an evaluation made at the old one; at an unchanged horizon
+/// they are reused.
+#[test]
+fn a_new_horizon_evaluates_copies_again() {
+    let cfg = GpConfig {
+        elitism: 2,
+        crossover_prob: 0.7,
+        reproduction_prob: 0.2,
+        ..config()
+    };
+    let mut ev = SerialEvaluator(toy);
+    let mut e = Engine::new(cfg.clone(), prims(), 9).unwrap();
+    e.set_horizon(Some(1.0));
+    e.init(&mut ev).unwrap();
+    let reused = |e: &Engine| cfg.population_size - e.state().history.last().unwrap().evaluated;
+    e.step(&mut ev).unwrap();
+    assert!(reused(&e) >= 2, "elites reused at the same horizon");
+    e.set_horizon(Some(2.0));
+    e.step(&mut ev).unwrap();
+    assert_eq!(reused(&e), 0, "every group walks at the new horizon");
+    e.step(&mut ev).unwrap();
+    assert!(reused(&e) >= 2);
+}
+
 #[test]
 fn every_selection_method_runs_deterministically() {
     let methods = [
