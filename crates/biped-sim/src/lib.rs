@@ -19,7 +19,10 @@
 //!   `state.contacts`; [`energy`] and [`momentum`] for tests.
 //! - MuJoCo cross-check: [`to_mjcf`]`(&model) -> String`,
 //!   [`forward_mujoco_convention`]`(&model, qpos, qvel, qfrc, ForwardOptions) -> Result<Vec<f64>,
-//!   ForwardError>`, and [`forward_batch_json`] (JSON lines in, qacc JSON lines out).
+//!   ForwardError>`, and [`forward_batch_json`] (JSON lines in, qacc JSON lines out);
+//!   [`qpos_names`], the export's qpos columns.
+//! - Motion export for animation tools: [`BvhSkeleton`] (BVH hierarchy from the body, one
+//!   MOTION line per qpos; Y-up, cm, conventions in [`bvh`]).
 //! - Speed: [`bench_standing`]`(&model, steps) -> BenchReport`.
 //! - Test/baseline controller: [`PostureController`] (joint PD to the reference posture, optional
 //!   ankle COM feedback).
@@ -40,6 +43,7 @@
 //! and pushes ([`external`]: a force on a segment as `J^T F`) -> body step -> gait checks (see [`walk`]); both are timed with one [`Stage`] enum.
 
 pub mod bench;
+pub mod bvh;
 pub mod contact;
 pub mod dynamics;
 pub mod exact;
@@ -63,8 +67,10 @@ pub mod timers;
 pub mod walk;
 
 pub use bench::{bench_standing, bench_walk, BenchReport, WalkBenchReport};
+pub use bvh::{BvhError, BvhSkeleton};
 pub use mjcf::{
-    forward_batch_json, forward_mujoco_convention, to_mjcf, ForwardError, ForwardOptions,
+    forward_batch_json, forward_mujoco_convention, qpos_names, to_mjcf, ForwardError,
+    ForwardOptions,
 };
 pub use model::{
     BodyKind, BodyModel, ContactParams, Dof, DofKind, ModelError, PassiveParams, RootKind, Segment,

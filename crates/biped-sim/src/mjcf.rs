@@ -111,6 +111,24 @@ pub fn to_mjcf_with(model: &BodyModel, opts: MjcfOptions) -> String {
     s
 }
 
+/// Names of the qpos entries of the [`to_mjcf`] export, in MuJoCo's qpos order: for a free
+/// root `root_x root_y root_z` (m, world) and `root_qw root_qx root_qy root_qz` (the unit
+/// quaternion world-from-pelvis, scalar first, as MuJoCo's free joint), then every joint DOF
+/// by its MJCF joint name (= the DOF's name; rad for hinges, m for slides). This crate's qpos
+/// is in exactly this order.
+pub fn qpos_names(model: &BodyModel) -> Vec<String> {
+    let mut names = Vec::with_capacity(model.nq());
+    if model.root == RootKind::Free {
+        names.extend(
+            ["x", "y", "z", "qw", "qx", "qy", "qz"]
+                .iter()
+                .map(|c| format!("root_{c}")),
+        );
+    }
+    names.extend(model.dofs.iter().map(|d| d.name.clone()));
+    names
+}
+
 /// Text as an XML attribute value (between double quotes): markup characters as entities,
 /// characters XML cannot hold (control characters) as U+FFFD.
 pub fn xml_attr(text: &str) -> String {

@@ -1,5 +1,7 @@
 //! `evobiped simulate`: walk one controller file and report the gait measures, optionally with
-//! a CSV trajectory and an SVG filmstrip.
+//! a CSV trajectory, an SVG filmstrip and the motion for other tools at `--fps` frames per
+//! second (`--bvh` for Blender, `--qpos` for MuJoCo with `evobiped model --mjcf`,
+//! `--positions`, the segment positions both are checked against; [`walker::MotionRecorder`]).
 //!
 //! Order of precedence for the walk settings: `WalkConfig`'s defaults, then the controller
 //! file's `[walk]` table, then `--seconds` / `--stop-after-steps`. Output files are built in
@@ -12,7 +14,10 @@ use biped_sim::{Recorder, WalkConfig, WalkResult, Walker};
 use clap::Args;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-use walker::{Controller, CsvRecorder, SvgRecorder, TapeFeedback};
+use walker::{Controller, CsvRecorder, MotionRecorder, SvgRecorder, TapeFeedback};
+
+/// Default of `--fps`: 100 frames per second, a whole number of 0.5 ms steps per frame.
+pub const DEFAULT_FPS: f64 = 100.0;
 
 /// Which built-in walker to simulate (biped-sim's one body enum).
 pub use biped_sim::BodyKind as WalkerBody;
@@ -85,6 +90,27 @@ pub struct SimulateArgs {
     /// use every second, third, ... pose).
     #[arg(long, value_name = "S", default_value_t = 0.25)]
     svg_interval: f64,
+    /// Write the motion as BVH to FILE (for Blender's importer: Y-up, centimetres, one joint
+    /// per segment, the root's position and yaw-pitch-roll, every other joint's hinges in its
+    /// own order, degrees; sampled at --fps).
+    #[arg(long, value_name = "FILE")]
+    bvh: Option<PathBuf>,
+    /// Write the trajectory in MuJoCo's qpos order for `evobiped model --mjcf` (same --body or
+    /// --model) as CSV to FILE: `time` then one column per qpos entry (a free root's
+    /// `root_x root_y root_z root_qw root_qx root_qy root_qz`, then the joints by name);
+    /// replay it with scripts/replay_mujoco.py. Sampled at --fps.
+    #[arg(long, value_name = "FILE")]
+    qpos: Option<PathBuf>,
+    /// Write every segment's world position (m; the joint centre, MuJoCo's body xpos) as CSV
+    /// to FILE: `time` then `<segment>_x,_y,_z`; sampled at --fps, the frames of --bvh and
+    /// --qpos.
+    #[arg(long, value_name = "FILE")]
+    positions: Option<PathBuf>,
+    /// Frames per second of --bvh, --qpos and --positions (default 100; at most 1 / dt). Frame
+    /// k is the state at k / fps s (the first step at or after it when 1 / fps is not a
+    /// multiple of the time step); the walk's final state ends the motion.
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
+    fps: Option<f64>,
     /// A push, added to the file's [walk] pushes (repeatable): the keys of a `[[walk.pushes]]`
     /// entry as a TOML inline table, e.g. `segment = "pelvis", direction = [1, 0, 0],
     /// magnitude_n = 50, duration_s = 0.1, start_s = 2.0` (or `start = { heel_strike = 3,
@@ -113,10 +139,12 @@ pub fn parse_push(spec: &str) -> Result<biped_sim::walk::Push> {
         .map_err(|e| anyhow::anyhow!("--push {spec:?}: {}", e.message()))
 }
 
-/// Both recorders behind the simulator's single recorder slot.
+/// All recorders behind the simulator's single recorder slot.
 struct Both {
     csv: Option<CsvRecorder>,
     svg: Option<SvgRecorder>,
+    /// Sees every step (its own grid picks the frames).
+    motion: Option<MotionRecorder>,
     /// The smaller interval; each recorder is only fed at its own pace.
     interval: f64,
     next_csv: f64,
@@ -143,6 +171,9 @@ impl Recorder for Both {
                 self.next_svg += s.interval().max(0.0);
             }
         }
+        if let Some(m) = self.motion.as_mut() {
+            m.offer(frame);
+        }
     }
 }
 
@@ -166,6 +197,25 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
     if let Some(p) = &args.svg {
         crate::fsutil::check_writable(p, "--svg")?;
     }
+    let motion_wanted = args.bvh.is_some() || args.qpos.is_some() || args.positions.is_some();
+    if let Some(fps) = args.fps {
+        if !(fps.is_finite() && fps > 0.0) {
+            anyhow::bail!("--fps: must be a positive number of frames per second, got {fps}");
+        }
+        if !motion_wanted {
+            anyhow::bail!("--fps: only with --bvh, --qpos or --positions");
+        }
+    }
+    let fps = args.fps.unwrap_or(DEFAULT_FPS);
+    for (flag, p) in [
+        ("--bvh", &args.bvh),
+        ("--qpos", &args.qpos),
+        ("--positions", &args.positions),
+    ] {
+        if let Some(p) = p {
+            crate::fsutil::check_writable(p, flag)?;
+        }
+    }
     let (base, body_name, ctl) =
         load_walker_and_controller(&args.controller, args.model.as_deref(), args.body)?;
     let over = walker::Overrides {
@@ -188,6 +238,17 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
             "walk settings (--seconds, --dt, --push, --slope or the file's [walk]): {e}"
         )
     })?;
+    if motion_wanted && fps * cfg.dt > 1.0 + 1e-9 {
+        anyhow::bail!(
+            "--fps: at most one frame per time step, 1 / dt = {} frames per second, got {fps}",
+            1.0 / cfg.dt
+        );
+    }
+    if args.bvh.is_some() {
+        // Checked before the walk: a body BVH cannot describe is an error, not a lost walk.
+        biped_sim::BvhSkeleton::new(walker.body())
+            .map_err(|e| anyhow::anyhow!("--bvh: the body {body_name}: {e}"))?;
+    }
 
     let mut rec = Both {
         csv: args
@@ -198,7 +259,9 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
             .svg
             .as_ref()
             .map(|_| SvgRecorder::new(args.svg_interval)),
+        motion: motion_wanted.then(|| MotionRecorder::new(fps)),
         interval: match (&args.csv, &args.svg) {
+            _ if motion_wanted => 0.0,
             (Some(_), Some(_)) => args.csv_interval.min(args.svg_interval),
             (Some(_), None) => args.csv_interval,
             _ => args.svg_interval,
@@ -206,7 +269,7 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
         next_csv: 0.0,
         next_svg: 0.0,
     };
-    let recording = rec.csv.is_some() || rec.svg.is_some();
+    let recording = rec.csv.is_some() || rec.svg.is_some() || rec.motion.is_some();
     let mut fb = TapeFeedback::new(&ctl.networks);
     let t0 = Instant::now();
     let result = biped_sim::simulate(
@@ -224,6 +287,21 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
 
     if let (Some(path), Some(c)) = (&args.csv, rec.csv.take()) {
         write_atomic(path, c.into_string().as_bytes())?;
+    }
+    if let Some(m) = &rec.motion {
+        let body = walker.body();
+        if let Some(path) = &args.bvh {
+            let text = m
+                .bvh(body)
+                .map_err(|e| anyhow::anyhow!("--bvh: the body {body_name}: {e}"))?;
+            write_atomic(path, text.as_bytes())?;
+        }
+        if let Some(path) = &args.qpos {
+            write_atomic(path, m.qpos_csv(body).as_bytes())?;
+        }
+        if let Some(path) = &args.positions {
+            write_atomic(path, m.positions_csv(body).as_bytes())?;
+        }
     }
     if let (Some(path), Some(s)) = (&args.svg, rec.svg.as_mut()) {
         s.style.max_figures = 40;

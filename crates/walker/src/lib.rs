@@ -11,8 +11,8 @@
 //! - [`feedback`]: [`TapeFeedback`], a compiled group of networks as the simulator's
 //!   `Feedback`.
 //! - [`problem`]: [`WalkProblem`], the GP problem (`evaluate(&Group) -> Evaluation`).
-//! - [`record`]: trajectory outputs as `Recorder`s, [`CsvRecorder`] and [`SvgRecorder`] (a
-//!   filmstrip drawn by [`svg`]).
+//! - [`record`]: trajectory outputs as `Recorder`s, [`CsvRecorder`], [`SvgRecorder`] (a
+//!   filmstrip drawn by [`svg`]) and [`MotionRecorder`] (BVH, MuJoCo qpos, positions).
 //! - [`tune`]: CMA-ES over the constants of a fixed-structure controller (`evobiped tune`).
 //!
 //! Invariant: this is the only crate that knows both trees and bodies; the sensor names of
@@ -32,4 +32,4 @@ pub use ctl::{parse_ctl, read_ctl, write_ctl, Controller, CtlError, CtlErrorKind
 pub use feedback::TapeFeedback;
 pub use params::{resolve, tail_toml, Overrides, Params, Tail};
 pub use problem::{WalkProblem, WalkProblemError};
-pub use record::{CsvRecorder, SvgRecorder};
+pub use record::{CsvRecorder, MotionRecorder, SvgRecorder};

@@ -1,12 +1,13 @@
-//! Trajectory outputs as [`Recorder`]s: [`CsvRecorder`] (a table of the walk) and
-//! [`SvgRecorder`] (a filmstrip of stick figures, [`crate::svg`]).
+//! Trajectory outputs as [`Recorder`]s: [`CsvRecorder`] (a table of the walk),
+//! [`SvgRecorder`] (a filmstrip of stick figures, [`crate::svg`]) and [`MotionRecorder`] (the
+//! motion at a frame rate: BVH, MuJoCo qpos, segment positions).
 //!
 //! Both build their output in memory, so the caller writes the file in one go (atomically)
 //! after the walk, and a failure leaves no partial file.
 
 use crate::svg::{render_filmstrip, FilmstripStyle, Pose};
-use biped_sim::model::{DofKind, RootKind};
-use biped_sim::{Frame, Recorder};
+use biped_sim::model::{BodyModel, DofKind, RootKind};
+use biped_sim::{qpos_names, BvhError, BvhSkeleton, Frame, Recorder};
 use std::fmt::Write as _;
 
 /// A CSV table of the walk, one row per frame.
@@ -164,5 +165,131 @@ impl Recorder for SvgRecorder {
         self.planar = frame.walker.body().root == RootKind::Planar;
         self.poses
             .push(Pose::capture(frame.walker.body(), frame.state, frame.time));
+    }
+}
+
+/// The motion sampled at a fixed frame rate, for other tools: a BVH file for animation
+/// programs ([`MotionRecorder::bvh`], [`biped_sim::bvh`]), the qpos trajectory in MuJoCo's
+/// order for the exported MJCF ([`MotionRecorder::qpos_csv`]) and every segment's world
+/// position ([`MotionRecorder::positions_csv`]).
+///
+/// Frame k is the first state the walk shows at or after `k / fps` s (within 1e-9 s), from
+/// k = 0 at the start to the walk's end (the final state counts when it falls on the grid), so
+/// a walk of T s has `floor(T fps) + 1` frames. A frame is exactly `k / fps` when `1 / fps` is
+/// a multiple of the time step (100 fps at 0.5 ms); otherwise it is up to one step late, and
+/// the CSV files give each frame's true time. The frame rate must not exceed `1 / dt` (one frame
+/// per step at most; the caller checks it). A frame with a non-finite qpos (a diverged walk)
+/// ends the recording.
+#[derive(Clone, Debug)]
+pub struct MotionRecorder {
+    fps: f64,
+    times: Vec<f64>,
+    /// `nq` values per frame, MuJoCo's order.
+    qpos: Vec<f64>,
+    /// 3 values per segment per frame, m, world.
+    xpos: Vec<f64>,
+    /// No frames after a non-finite one.
+    stopped: bool,
+}
+
+impl MotionRecorder {
+    /// A recorder of `fps` frames per second (positive and finite).
+    pub fn new(fps: f64) -> MotionRecorder {
+        MotionRecorder {
+            fps,
+            times: Vec::new(),
+            qpos: Vec::new(),
+            xpos: Vec::new(),
+            stopped: false,
+        }
+    }
+
+    /// Frames recorded.
+    pub fn frames(&self) -> usize {
+        self.times.len()
+    }
+
+    /// Offer a frame; it is kept when the next grid time `k / fps` is due.
+    pub fn offer(&mut self, frame: &Frame<'_>) {
+        const EPS: f64 = 1e-9;
+        let due = self.times.len() as f64 / self.fps;
+        if self.stopped || frame.time < due - EPS {
+            return;
+        }
+        let st = frame.state;
+        if st.qpos.iter().any(|q| !q.is_finite()) {
+            self.stopped = true;
+            return;
+        }
+        self.times.push(frame.time);
+        self.qpos.extend_from_slice(&st.qpos);
+        for p in &st.xpos {
+            self.xpos.extend_from_slice(&[p.x, p.y, p.z]);
+        }
+    }
+
+    /// The BVH file (hierarchy of `body`, `Frame Time` = 1 / fps, one line per frame), or why
+    /// the body has no BVH skeleton.
+    pub fn bvh(&self, body: &BodyModel) -> Result<String, BvhError> {
+        let sk = BvhSkeleton::new(body)?;
+        let mut s = sk.hierarchy(body);
+        let _ = writeln!(s, "MOTION");
+        let _ = writeln!(s, "Frames: {}", self.frames());
+        let _ = writeln!(s, "Frame Time: {}", 1.0 / self.fps);
+        for q in self.qpos.chunks_exact(body.nq()) {
+            sk.write_frame(body, q, &mut s);
+        }
+        Ok(s)
+    }
+
+    /// CSV: `time` (s) then the qpos in MuJoCo's order for `evobiped model --mjcf` of `body`,
+    /// each column named by [`biped_sim::qpos_names`]; one row per frame, numbers exact.
+    pub fn qpos_csv(&self, body: &BodyModel) -> String {
+        let mut s = String::from("time");
+        for n in qpos_names(body) {
+            let _ = write!(s, ",{n}");
+        }
+        s.push('\n');
+        for (t, q) in self.times.iter().zip(self.qpos.chunks_exact(body.nq())) {
+            row(&mut s, *t, q);
+        }
+        s
+    }
+
+    /// CSV: `time` (s) then `<segment>_x,<segment>_y,<segment>_z` (m, world) of every
+    /// segment frame's origin (its joint centre; MuJoCo's `xpos` of that body), in body order;
+    /// one row per frame, numbers exact.
+    pub fn positions_csv(&self, body: &BodyModel) -> String {
+        let mut s = String::from("time");
+        for seg in &body.segments {
+            for a in ["x", "y", "z"] {
+                let _ = write!(s, ",{}_{a}", seg.name);
+            }
+        }
+        s.push('\n');
+        let n = 3 * body.segments.len();
+        for (t, p) in self.times.iter().zip(self.xpos.chunks_exact(n)) {
+            row(&mut s, *t, p);
+        }
+        s
+    }
+}
+
+fn row(s: &mut String, t: f64, values: &[f64]) {
+    let _ = write!(s, "{t}");
+    for v in values {
+        let _ = write!(s, ",{v}");
+    }
+    s.push('\n');
+}
+
+impl Recorder for MotionRecorder {
+    fn interval(&self) -> f64 {
+        // Every step is offered; `offer` keeps the ones on the frame grid.
+        0.0
+    }
+
+    fn record(&mut self, frame: &Frame<'_>) {
+        self.offer(frame);
     }
 }
