@@ -19,17 +19,20 @@
 //!   Rz(roll)` in the BVH frame, i.e. the world's `Rz Ry Rx`, [`crate::spatial::euler_zyx`]'s
 //!   order), whatever the root kind: the free joint's quaternion, the planar root's slides and
 //!   hinge, or a fixed root.
-//! - **Every other joint** has one rotation channel per hinge DOF, in the DOF order of the
-//!   joint (the local rotation is `R(a1, q1) R(a2, q2) ...`, BVH's `R_ch1 R_ch2 ...`), each
-//!   named for the BVH axis its DOF's axis maps to; a DOF about a negative axis (`hip_r_flex`
-//!   is about -y) is written negated. Angles in degrees.
+//! - **Every other joint** has 3 rotation channels: first one per hinge DOF, in the DOF order
+//!   of the joint (the local rotation is `R(a1, q1) R(a2, q2) ...`, BVH's `R_ch1 R_ch2 ...`),
+//!   each named for the BVH axis its DOF's axis maps to, a DOF about a negative axis
+//!   (`hip_r_flex` is about -y) written negated; then the axes the joint does not turn about,
+//!   always 0 (the knee is `Xrotation Yrotation Zrotation` = flexion, 0, 0). Blender's importer
+//!   needs each joint's rotation as three distinct axes: it fails on a joint with one or two
+//!   rotation channels. Angles in degrees.
 //! - Numbers are written in the shortest form that reads back to the same `f64`, without
 //!   exponents, so the file holds the motion to the last bit of the degree and centimetre
 //!   values.
 //!
 //! Not representable (a [`BvhError`]): a hinge of a non-root segment whose axis is not a
-//! coordinate axis, a slide outside the root, a segment name BVH cannot hold (empty, with
-//! white space or braces).
+//! coordinate axis, two hinges of one joint about the same axis, a slide outside the root, a
+//! segment name BVH cannot hold (empty, with white space or braces).
 
 use crate::model::{BodyModel, DofKind, RootKind};
 use crate::spatial::axis_rotation;
@@ -52,6 +55,14 @@ pub enum BvhError {
         /// Its axis in the segment frame.
         axis: [f64; 3],
     },
+    /// Two hinges of one joint about the same axis (a BVH joint turns once about each axis).
+    #[error(
+        "DOF {dof}: a second hinge of its joint about the same axis (BVH has one channel per axis)"
+    )]
+    RepeatedAxis {
+        /// The DOF's name.
+        dof: String,
+    },
     /// A slide DOF outside the root segment.
     #[error("DOF {dof}: a slide outside the root segment (BVH joints only rotate)")]
     Slide {
@@ -69,8 +80,9 @@ pub enum BvhError {
 /// One rotation channel of a non-root joint.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Channel {
-    /// Index of the DOF in [`BodyModel::dofs`].
-    dof: usize,
+    /// Index of the DOF in [`BodyModel::dofs`]; `None` for an axis the joint does not turn
+    /// about (always 0).
+    dof: Option<usize>,
     /// BVH axis: 0 = X, 1 = Y, 2 = Z.
     axis: usize,
     /// +1 or -1: the DOF's angle times this is the channel's angle.
@@ -83,7 +95,8 @@ struct Channel {
 pub struct BvhSkeleton {
     /// Segment indices in the file's (depth-first) order.
     order: Vec<usize>,
-    /// Rotation channels of every segment (empty for the root, whose 6 channels are its pose).
+    /// The 3 rotation channels of every segment (empty for the root, whose 6 channels are its
+    /// pose).
     channels: Vec<Vec<Channel>>,
 }
 
@@ -129,11 +142,26 @@ impl BvhSkeleton {
                         dof: d.name.clone(),
                         axis: [d.axis.x, d.axis.y, d.axis.z],
                     })?;
+                let axis = BVH_AXIS_OF_WORLD[k];
+                if channels[b].iter().any(|c: &Channel| c.axis == axis) {
+                    return Err(BvhError::RepeatedAxis {
+                        dof: d.name.clone(),
+                    });
+                }
                 channels[b].push(Channel {
-                    dof: j,
-                    axis: BVH_AXIS_OF_WORLD[k],
+                    dof: Some(j),
+                    axis,
                     sign: d.axis[k].signum(),
                 });
+            }
+            for axis in 0..3 {
+                if !channels[b].iter().any(|c| c.axis == axis) {
+                    channels[b].push(Channel {
+                        dof: None,
+                        axis,
+                        sign: 1.0,
+                    });
+                }
             }
         }
         let mut order = Vec::with_capacity(model.segments.len());
@@ -148,7 +176,7 @@ impl BvhSkeleton {
         Ok(BvhSkeleton { order, channels })
     }
 
-    /// Number of values on a MOTION line: 6 for the root plus one per hinge elsewhere.
+    /// Number of values on a MOTION line: 6 for the root, 3 for every other joint.
     pub fn num_channels(&self) -> usize {
         6 + self.channels.iter().map(Vec::len).sum::<usize>()
     }
@@ -181,13 +209,7 @@ impl BvhSkeleton {
                 .iter()
                 .map(|c| format!("{}rotation", AXIS_NAME[c.axis]))
                 .collect();
-            let _ = writeln!(
-                s,
-                "{ind}  CHANNELS {}{}{}",
-                names.len(),
-                if names.is_empty() { "" } else { " " },
-                names.join(" ")
-            );
+            let _ = writeln!(s, "{ind}  CHANNELS {} {}", names.len(), names.join(" "));
         }
         let children: Vec<usize> = self
             .order
@@ -243,7 +265,8 @@ impl BvhSkeleton {
         let qo = model.qpos_offset();
         for &b in &self.order[1..] {
             for c in &self.channels[b] {
-                put((c.sign * qpos[qo + c.dof]).to_degrees(), out);
+                let q = c.dof.map_or(0.0, |j| c.sign * qpos[qo + j]);
+                put(q.to_degrees(), out);
             }
         }
         out.push('\n');
@@ -332,8 +355,12 @@ mod tests {
                 .filter(|l| l.trim_start().starts_with("JOINT ") || l.starts_with("ROOT "))
                 .count();
             assert_eq!(joints, m.segments.len());
-            let root_dofs = m.segments[0].dofs.len();
-            assert_eq!(sk.num_channels(), 6 + m.dofs.len() - root_dofs);
+            assert_eq!(sk.num_channels(), 6 + 3 * (m.segments.len() - 1));
+            for l in h.lines().filter(|l| l.contains("CHANNELS 3")) {
+                let mut axes: Vec<&str> = l.split_whitespace().skip(2).collect();
+                axes.sort();
+                assert_eq!(axes, ["Xrotation", "Yrotation", "Zrotation"], "{l}");
+            }
             let mut qpos = vec![0.0; m.nq()];
             if m.root == RootKind::Free {
                 qpos[3] = 1.0;
@@ -342,6 +369,15 @@ mod tests {
             sk.write_frame(&m, &qpos, &mut line);
             assert_eq!(line.split_whitespace().count(), sk.num_channels());
         }
+    }
+
+    #[test]
+    fn a_repeated_axis_is_an_error() {
+        let mut m = BodyModel::default_3d();
+        let hip = m.dof_index("hip_r_flex").unwrap();
+        m.dofs[hip + 1].axis = m.dofs[hip].axis;
+        let e = BvhSkeleton::new(&m).unwrap_err();
+        assert!(e.to_string().contains(&m.dofs[hip + 1].name), "{e}");
     }
 
     #[test]

@@ -230,6 +230,12 @@ fn round_trip(dir: &Path, kind: BodyKind, seconds: f64, fps: f64) -> (f64, f64, 
         assert_eq!(j.name, s.name);
     }
     assert_eq!(bvh.joints[0].channels.len(), 6, "the root has 6 channels");
+    // Every other joint turns about X, Y and Z once each (Blender's importer needs it).
+    for j in &bvh.joints[1..] {
+        let mut axes = j.channels.clone();
+        axes.sort();
+        assert_eq!(axes, ["Xrotation", "Yrotation", "Zrotation"], "{}", j.name);
+    }
     assert_eq!(bvh.frame_time, 1.0 / fps);
     let expected = (seconds * fps + 1e-6).floor() as usize + 1;
     assert_eq!(
