@@ -156,6 +156,25 @@ fn readme_commands_run() {
         "--svg",
         &d("ref3d.svg"),
     ]);
+    // The motion for other tools.
+    run(&[
+        "simulate",
+        "--controller",
+        "configs/reference-3d.ctl",
+        "--seconds",
+        "0.5",
+        "--bvh",
+        &d("walk.bvh"),
+        "--qpos",
+        &d("walk.qpos.csv"),
+        "--positions",
+        &d("walk.pos.csv"),
+        "--fps",
+        "100",
+    ]);
+    assert!(std::fs::read_to_string(d("walk.bvh"))
+        .unwrap()
+        .starts_with("HIERARCHY"));
     let my = d("my.ctl");
     run(&[
         "tune",
