@@ -190,8 +190,8 @@ fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     (header, rows)
 }
 
-/// Walk `ctl` on `body` for `seconds` at `fps` writing all three files; the walk's time.
-fn walk(dir: &Path, ctl: &str, body: &str, seconds: &str, fps: &str) -> f64 {
+/// Walk `ctl` on `body` for `seconds` at `fps` writing all three files; the walk's measures.
+fn walk_json(dir: &Path, ctl: &str, body: &str, seconds: &str, fps: &str) -> serde_json::Value {
     let f = |n: &str| dir.join(n).to_str().unwrap().to_string();
     let o = evobiped(&[
         "simulate",
@@ -212,8 +212,14 @@ fn walk(dir: &Path, ctl: &str, body: &str, seconds: &str, fps: &str) -> f64 {
         "--json",
     ]);
     ok(&o);
-    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    v["time"].as_f64().unwrap()
+    serde_json::from_slice(&o.stdout).unwrap()
+}
+
+/// [`walk_json`]'s walk time, s.
+fn walk(dir: &Path, ctl: &str, body: &str, seconds: &str, fps: &str) -> f64 {
+    walk_json(dir, ctl, body, seconds, fps)["time"]
+        .as_f64()
+        .unwrap()
 }
 
 /// The worst differences of the BVH's joints from the body's kinematics at the qpos rows:
@@ -311,6 +317,51 @@ fn a_frame_rate_off_the_step_grid_samples_the_next_step() {
     let t = walk(&dir, CTL_3D, "3d", "0.5", "60");
     let (p, r, _) = round_trip(&dir, BodyKind::ThreeD, t, 60.0);
     assert!(p < 1e-9 && r < 1e-9, "position {p:e} m, rotation {r:e}");
+}
+
+/// A walk that falls is recorded to its end (the fall's last grid frame), and asking for the
+/// motion changes neither the walk nor the `--csv` table.
+#[test]
+fn a_fall_is_recorded_and_recording_changes_nothing() {
+    let dir = scratch("motion-fall");
+    let zero: String = (0..12).map(|k| format!("f{} = 0\n", 2 * k)).collect();
+    let ctl = write(&dir, "zero.ctl", &zero);
+    let v = walk_json(&dir, &ctl, "3d", "3", "100");
+    assert_eq!(v["fell"], true, "the zero controller falls: {v}");
+    let t = v["time"].as_f64().unwrap();
+    let (p, r, _) = round_trip(&dir, BodyKind::ThreeD, t, 100.0);
+    assert!(p < 1e-9 && r < 1e-9, "position {p:e} m, rotation {r:e}");
+
+    let csv = |name: &str, extra: &[&str]| {
+        let path = dir.join(name);
+        let mut args = vec![
+            "simulate",
+            "--controller",
+            CTL_3D,
+            "--seconds",
+            "1",
+            "--json",
+            "--csv",
+            path.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        let o = evobiped(&args);
+        ok(&o);
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        (
+            v["distance"].as_f64().unwrap(),
+            std::fs::read(path).unwrap(),
+        )
+    };
+    let bvh = dir.join("also.bvh");
+    let plain = csv("plain.csv", &[]);
+    let with = csv("with.csv", &["--bvh", bvh.to_str().unwrap(), "--fps", "60"]);
+    assert_eq!(
+        plain.0.to_bits(),
+        with.0.to_bits(),
+        "the same walk to the last bit"
+    );
+    assert!(plain.1 == with.1, "the same CSV");
 }
 
 /// The qpos columns after `time` are the MJCF export's joints in document order (a free root
