@@ -92,7 +92,7 @@ pub struct SimulateArgs {
     svg_interval: f64,
     /// Write the motion as BVH to FILE (for Blender's importer: Y-up, centimetres, one joint
     /// per segment, the root's position and yaw-pitch-roll, every other joint's hinges in its
-    /// own order, degrees; sampled at --fps).
+    /// own order then its unused axes at 0, degrees; sampled at --fps).
     #[arg(long, value_name = "FILE")]
     bvh: Option<PathBuf>,
     /// Write the trajectory in MuJoCo's qpos order for `evobiped model --mjcf` (same --body or
