@@ -12,8 +12,8 @@
 //!   segment order, so `ROOT` + `JOINT` count = number of segments. The OFFSET of a joint is
 //!   its segment's `pos` (the joint centre in the parent frame; every segment frame is parallel
 //!   to the world in the reference posture, as BVH's rest pose is). A leaf segment ends in an
-//!   `End Site` `length` cm along the direction of its centre of mass (the bone's tail for
-//!   Blender).
+//!   `End Site` (the bone's tail for Blender): the middle of its farthest contact points (a
+//!   foot's toes), else `length` along the direction of its centre of mass (a forearm's hand).
 //! - **The root** has 6 channels, `Xposition Yposition Zposition Yrotation Xrotation
 //!   Zrotation`: the root segment's world pose (position; rotation as `Ry(yaw) Rx(pitch)
 //!   Rz(roll)` in the BVH frame, i.e. the world's `Rz Ry Rx`, [`crate::spatial::euler_zyx`]'s
@@ -218,17 +218,12 @@ impl BvhSkeleton {
             .filter(|&c| model.segments[c].parent == Some(b))
             .collect();
         if children.is_empty() {
-            let dir = if seg.com.norm() > 0.0 {
-                seg.com.normalize()
-            } else {
-                -Vector3::z()
-            };
             let _ = writeln!(s, "{ind}  End Site");
             let _ = writeln!(s, "{ind}  {{");
             let _ = writeln!(
                 s,
                 "{ind}    OFFSET {}",
-                join(&to_bvh(&(dir * seg.length * CM_PER_M)))
+                join(&to_bvh(&(end_site(model, b) * CM_PER_M)))
             );
             let _ = writeln!(s, "{ind}  }}");
         }
@@ -271,6 +266,30 @@ impl BvhSkeleton {
         }
         out.push('\n');
     }
+}
+
+/// Where a leaf segment's bone ends, m in its frame: the mean of its contact points farthest
+/// from the joint (a foot's toe line on the ground), else `length` along the direction of its
+/// centre of mass (a forearm's hand).
+fn end_site(model: &BodyModel, b: usize) -> Vector3<f64> {
+    let seg = &model.segments[b];
+    let points: Vec<Vector3<f64>> = model
+        .contact_points
+        .iter()
+        .filter(|c| c.segment == b)
+        .map(|c| c.pos)
+        .collect();
+    let far = points.iter().map(|p| p.norm()).fold(0.0, f64::max);
+    let front: Vec<&Vector3<f64>> = points.iter().filter(|p| p.norm() > far - 1e-3).collect();
+    if !front.is_empty() {
+        return front.iter().copied().sum::<Vector3<f64>>() / front.len() as f64;
+    }
+    let dir = if seg.com.norm() > 0.0 {
+        seg.com.normalize()
+    } else {
+        -Vector3::z()
+    };
+    dir * seg.length
 }
 
 fn join(v: &[f64; 3]) -> String {
