@@ -3,8 +3,8 @@
 
 use gp_core::checkpoint::{CheckpointProblem, FORMAT_VERSION};
 use gp_core::{
-    Adjust, Checkpoint, Engine, EngineError, Evaluation, Func, GpConfig, Group, PrimitiveSet,
-    RayonEvaluator, Selection, SerialEvaluator, Termination, Tree,
+    Adjust, Checkpoint, Engine, EngineError, Evaluation, Evaluator, Func, GpConfig, Group,
+    PrimitiveSet, RayonEvaluator, Selection, SerialEvaluator, Termination, Tree,
 };
 use std::sync::Arc;
 
@@ -220,6 +220,29 @@ fn adaptive_terminal_weights_are_logged_checkpointed_and_thread_independent() {
     );
 }
 
+/// A run of `cfg` from `seed` on `cases` fitness cases with `ev`; with `cut`, checkpointed after
+/// that generation and resumed from the bytes.
+fn run_cases(
+    cfg: &GpConfig,
+    seed: u64,
+    cases: usize,
+    mut ev: impl Evaluator,
+    cut: Option<u64>,
+) -> Engine {
+    let mut e = Engine::new(cfg.clone(), prims(), seed).unwrap();
+    e.set_cases(cases).unwrap();
+    e.init(&mut ev).unwrap();
+    if let Some(g) = cut {
+        while e.state().generation < g {
+            e.step(&mut ev).unwrap();
+        }
+        let bytes = e.checkpoint().to_bytes().unwrap();
+        e = Engine::from_checkpoint(Checkpoint::from_bytes(&bytes).unwrap()).unwrap();
+    }
+    e.run(&mut ev).unwrap();
+    e
+}
+
 /// Lexicase over 3 fitness cases: every case is a job of its own (the evaluator sees
 /// `Batch::cases`), every case counts in the evaluations, `Evaluation::cases` holds each case's
 /// fitness with `fitness` case 0's, and the run is the same on 2 threads and resumed.
@@ -255,19 +278,7 @@ fn lexicase_over_cases_counts_every_case_and_is_reproducible() {
                 .build()
                 .unwrap(),
         );
-        let mut ev = RayonEvaluator::per_job(job, Some(pool));
-        let mut e = Engine::new(cfg.clone(), prims(), 17).unwrap();
-        e.set_cases(3).unwrap();
-        e.init(&mut ev).unwrap();
-        if let Some(g) = cut {
-            while e.state().generation < g {
-                e.step(&mut ev).unwrap();
-            }
-            let bytes = e.checkpoint().to_bytes().unwrap();
-            e = Engine::from_checkpoint(Checkpoint::from_bytes(&bytes).unwrap()).unwrap();
-        }
-        e.run(&mut ev).unwrap();
-        e
+        run_cases(&cfg, 17, 3, RayonEvaluator::per_job(job, Some(pool)), cut)
     };
     let one = run(1, None);
     let s = one.state();
@@ -331,21 +342,7 @@ fn min_case_fitness_takes_the_worst_case() {
         };
         Evaluation::new(f).with_score("case", f64::from(b.case(i)))
     };
-    let run = |cut: Option<u64>| {
-        let mut ev = RayonEvaluator::per_job(job, None);
-        let mut e = Engine::new(cfg.clone(), prims(), 5).unwrap();
-        e.set_cases(3).unwrap();
-        e.init(&mut ev).unwrap();
-        if let Some(g) = cut {
-            while e.state().generation < g {
-                e.step(&mut ev).unwrap();
-            }
-            let bytes = e.checkpoint().to_bytes().unwrap();
-            e = Engine::from_checkpoint(Checkpoint::from_bytes(&bytes).unwrap()).unwrap();
-        }
-        e.run(&mut ev).unwrap();
-        e
-    };
+    let run = |cut: Option<u64>| run_cases(&cfg, 5, 3, RayonEvaluator::per_job(job, None), cut);
     let one = run(None);
     let mut leaves = 0;
     for e in &one.state().evaluations {
