@@ -1,6 +1,7 @@
 //! Standing: passive elements and contact on, a joint PD posture controller; the body must stand
-//! for 10 s without drifting or sinking and carry exactly its weight. The controller: joint PD to
-//! the reference posture leaned over the feet, plus ankle feedback of the COM (posture.rs).
+//! for 10 s without drifting or sinking and carry exactly its weight, on a slope too (the
+//! reaction opposite to the tilted gravity). The controller: joint PD to the reference posture
+//! leaned over the feet, plus ankle feedback of the COM (posture.rs).
 
 use biped_sim::{step, BodyModel, Integrator, PostureController, SimState, StepOutcome};
 
@@ -89,4 +90,85 @@ fn planar_body_stands() {
 #[test]
 fn body_stands_with_rk4() {
     check_standing(&BodyModel::default_3d(), 4.0, Integrator::Rk4);
+}
+
+/// A body standing on a slope below the friction angle (the posture controller, the slope's
+/// gravity tilt added as the walk's ground stage adds it) feels a total ground reaction equal to
+/// its weight: once settled, the vector sum of the contact forces is `m g (sin a, 0, cos a)` in
+/// the slope frame, opposite to the tilted gravity `g (-sin a, 0, -cos a)`. The body stands on
+/// flat ground for 2 s, the slope is ramped in over the next 2 s (the ankle strategy cannot catch
+/// a sudden tilt: the flat-ground posture has the true vertical through the centre of mass at the
+/// heels), then it stands 6 s more; the last 2 s are measured.
+#[test]
+fn body_standing_on_a_slope_feels_a_ground_reaction_equal_to_its_weight() {
+    for (model, slope_percent) in [
+        (BodyModel::default_3d(), 5.0),
+        (BodyModel::default_3d(), -5.0),
+        (BodyModel::planar(), 8.0),
+    ] {
+        let mut st = SimState::new(&model);
+        let (k, d) = (2000.0, 1000.0);
+        let mut pd =
+            PostureController::new(&model, 2000.0, 20.0, st.config.dt).balance(&model, k, d);
+        // Leaning into the slope: the ankle pitch targets lean by a further tan a, and the ankle
+        // COM feedback aims at `com.x = centre + com.z tan a` (the true vertical through the
+        // feet's centre) instead of `centre`.
+        let ankles: Vec<usize> = (0..model.dofs.len())
+            .filter(|&j| {
+                let dof = &model.dofs[j];
+                model.segments[dof.segment].foot.is_some() && dof.axis.y.abs() > 1.0 - 1e-9
+            })
+            .collect();
+        let flat_target = pd.target.clone();
+        let vo = model.qvel_offset();
+        let mut tau = vec![0.0; model.nv()];
+        let n = (10.0 / st.config.dt).round() as usize;
+        let weight = model.total_mass() * model.gravity;
+        let full = biped_sim::walk::Ground { slope_percent };
+        let a = full.angle();
+        let want = nalgebra::Vector3::new(a.sin(), 0.0, a.cos()) * weight;
+        let (mut sum, mut count, mut worst) = (nalgebra::Vector3::zeros(), 0usize, 0.0f64);
+        for _ in 0..n {
+            let ramp = ((st.time - 2.0) / 2.0).clamp(0.0, 1.0);
+            let ground = biped_sim::walk::Ground {
+                slope_percent: slope_percent * ramp,
+            };
+            let tan_a = ground.slope_percent / 100.0;
+            for &j in &ankles {
+                pd.target[j] = flat_target[j] - tan_a * model.dofs[j].axis.y;
+            }
+            pd.torques(&model, &st, &mut tau);
+            for &j in &ankles {
+                tau[vo + j] -= model.dofs[j].axis.y * k * st.sensors.com.z * tan_a;
+            }
+            ground.apply(&model, &st, &mut tau);
+            let out = step(&model, &mut st, &tau);
+            assert_eq!(out, StepOutcome::Ok, "{slope_percent} %, t = {}", st.time);
+            if st.time > 8.0 {
+                assert_eq!(st.sensors.foot_contact, [true, true], "t = {}", st.time);
+                let grf: nalgebra::Vector3<f64> = st.contacts.iter().map(|c| c.force).sum();
+                worst = worst.max((grf - want).norm());
+                sum += grf;
+                count += 1;
+            }
+        }
+        let mean = sum / count as f64;
+        println!(
+            "{} on {slope_percent} %: mean reaction {:?} N vs {:?} N, mean error {:.2e} of the \
+             weight, worst step {:.2e}",
+            model.name,
+            mean.as_slice(),
+            want.as_slice(),
+            (mean - want).norm() / weight,
+            worst / weight
+        );
+        assert!(
+            (mean - want).norm() < 1e-7 * weight,
+            "{slope_percent} %: mean {mean:?} vs {want:?}"
+        );
+        assert!(
+            worst < 1e-5 * weight,
+            "{slope_percent} %: worst step {worst} N off"
+        );
+    }
 }

@@ -64,8 +64,9 @@ impl Ground {
         Vector3::new(-gravity * a.sin(), 0.0, gravity * one_minus_cos)
     }
 
-    /// The ground stage: adds the tilt of gravity to `tau` (nothing on flat ground).
-    pub(crate) fn apply(&self, body: &BodyModel, st: &SimState, tau: &mut [f64]) {
+    /// The ground stage: adds the tilt of gravity to `tau` (nothing on flat ground). Public so
+    /// that a body driven outside a walk (a test's posture controller) can stand on the slope.
+    pub fn apply(&self, body: &BodyModel, st: &SimState, tau: &mut [f64]) {
         if self.is_flat() {
             return;
         }
