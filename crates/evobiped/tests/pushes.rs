@@ -1,9 +1,10 @@
 //! Pushes end to end: `simulate --push` (a phase-given push starts at the right heel strike,
 //! the walk is the unpushed one until then, bad specifications are errors naming the key) and
-//! `robustness` (the JSON shape, thread independence).
+//! `robustness` (the JSON shape, thread independence); pushes and the slope in `--csv` and
+//! `--svg`.
 
 mod common;
-use common::{evobiped, ok, stderr};
+use common::{evobiped, ok, read, scratch, stderr};
 
 const CTL: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../configs/reference.ctl");
 
@@ -171,4 +172,147 @@ fn robustness_json_has_the_issue_shape_and_ignores_threads() {
         .iter()
         .filter(|p| p["magnitude_n"] == 0.0)
         .all(|p| p["survived"] == true));
+}
+
+/// The planar reference walk of 2 s with `more` arguments, written as `--csv` (every 0.01 s)
+/// and `--svg` (every 0.1 s): the two files' text.
+fn csv_and_svg(name: &str, more: &[&str]) -> (String, String) {
+    let dir = scratch(name);
+    let (csv, svg) = (dir.join("walk.csv"), dir.join("walk.svg"));
+    let args = [
+        "simulate",
+        "--body",
+        "planar",
+        "--controller",
+        CTL,
+        "--seconds",
+        "2",
+        "--stop-after-steps",
+        "0",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--svg",
+        svg.to_str().unwrap(),
+        "--svg-interval",
+        "0.1",
+    ];
+    ok(&evobiped(&[&args[..], more].concat()));
+    (read(&csv), read(&svg))
+}
+
+#[test]
+fn pushes_and_the_slope_are_in_the_csv_and_the_filmstrip() {
+    let (plain_csv, plain_svg) = csv_and_svg("csv-plain", &[]);
+    let header = plain_csv.lines().next().unwrap();
+    assert!(
+        !header.contains("push") && !header.contains("ground"),
+        "{header}"
+    );
+    assert!(!plain_svg.contains("#e67e22"), "no arrow without a push");
+    let (csv, svg) = csv_and_svg(
+        "csv-pushed",
+        &[
+            "--slope",
+            "4",
+            "--push",
+            "segment = \"pelvis\", direction = [3, 0, 4], magnitude_n = 50, duration_s = 0.2, \
+             start_s = 1",
+            "--push",
+            "segment = \"upper_torso\", direction = [0, 0, -1], magnitude_n = 20, \
+             duration_s = 0.1, start_s = 1.5",
+        ],
+    );
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    // The plain table's columns first, then the two pushes' and the slope.
+    let plain: Vec<&str> = plain_csv.lines().next().unwrap().split(',').collect();
+    assert_eq!(header[..plain.len()], plain[..]);
+    assert_eq!(
+        header[plain.len()..],
+        [
+            "push0_pelvis_x [N]",
+            "push0_pelvis_y [N]",
+            "push0_pelvis_z [N]",
+            "push1_upper_torso_x [N]",
+            "push1_upper_torso_y [N]",
+            "push1_upper_torso_z [N]",
+            "ground_slope [%]",
+        ]
+    );
+    let n = plain.len();
+    let mut acting = [0, 0];
+    for row in lines {
+        let v: Vec<f64> = row.split(',').map(|x| x.parse().unwrap()).collect();
+        let t = v[0];
+        // Each push acts over the steps from its start (in whole 0.5 ms steps) to its end.
+        let first = if (1.0 - 1e-9..1.2 - 1e-9).contains(&t) {
+            acting[0] += 1;
+            [30.0, 0.0, 40.0]
+        } else {
+            [0.0; 3]
+        };
+        let second = if (1.5 - 1e-9..1.6 - 1e-9).contains(&t) {
+            acting[1] += 1;
+            [0.0, 0.0, -20.0]
+        } else {
+            [0.0; 3]
+        };
+        assert_eq!(v[n..n + 3], first, "t = {t}");
+        assert_eq!(v[n + 3..n + 6], second, "t = {t}");
+        assert_eq!(v[n + 6], 4.0);
+    }
+    assert_eq!(acting, [20, 10], "rows with each push acting");
+    // The arrows: the filmstrip's figures at 1.0 and 1.1 s (the first push) and 1.5 s (the
+    // second), each labelled with its force; the ground line tilted under every figure.
+    assert_eq!(svg.matches(">50 N</text>").count(), 2, "{svg}");
+    assert_eq!(svg.matches(">20 N</text>").count(), 1);
+    let ground: Vec<&str> = svg.lines().filter(|l| l.contains("#8a6d3b")).collect();
+    assert_eq!(ground.len(), 21, "a stretch of slope per figure");
+    let num = |l: &str, key: &str| -> f64 {
+        let at = l.find(&format!(" {key}=\"")).unwrap() + key.len() + 3;
+        l[at..].split('"').next().unwrap().parse().unwrap()
+    };
+    for l in ground {
+        let rise = num(l, "y1") - num(l, "y2");
+        let run = num(l, "x2") - num(l, "x1");
+        assert!((rise / run - 0.04).abs() < 0.002, "{l}");
+    }
+}
+
+/// A push given by phase is in the table from the step it starts in: with a row every step, the
+/// first row with a force is at the push's reported start (the phase start is resolved before
+/// the frame is shown, as the push stage resolves it).
+#[test]
+fn a_phase_push_is_in_the_csv_from_its_first_step() {
+    let dir = scratch("csv-phase");
+    let csv = dir.join("walk.csv");
+    let v = simulate(&[
+        "--seconds",
+        "3",
+        "--stop-after-steps",
+        "0",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--csv-interval",
+        "0",
+        "--push",
+        "segment = \"pelvis\", direction = [1, 0, 0], magnitude_n = 30, duration_s = 0.05, \
+         start = { heel_strike = 1, phase = 0 }",
+    ]);
+    let start = v["pushes"][0]["start_s"]
+        .as_f64()
+        .expect("the push started");
+    let text = read(&csv);
+    let rows: Vec<Vec<f64>> = text
+        .lines()
+        .skip(1)
+        .map(|r| r.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    let pushed: Vec<f64> = rows
+        .iter()
+        .filter(|r| r[r.len() - 3] != 0.0)
+        .map(|r| r[0])
+        .collect();
+    assert_eq!(pushed.len(), 100, "0.05 s of 0.5 ms steps");
+    assert!((pushed[0] - start).abs() < 1e-9, "{} vs {start}", pushed[0]);
 }

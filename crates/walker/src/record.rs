@@ -5,8 +5,9 @@
 //! Both build their output in memory, so the caller writes the file in one go (atomically)
 //! after the walk, and a failure leaves no partial file.
 
-use crate::svg::{render_filmstrip, FilmstripStyle, Pose};
+use crate::svg::{render_filmstrip_on, FilmstripStyle, Pose};
 use biped_sim::model::{BodyModel, DofKind, RootKind};
+use biped_sim::walk::Ground;
 use biped_sim::{qpos_names, BvhError, BvhSkeleton, Frame, Recorder};
 use std::fmt::Write as _;
 
@@ -21,6 +22,14 @@ use std::fmt::Write as _;
 /// the pelvis), `pelvis_roll [rad]`, `pelvis_pitch [rad]`, `pelvis_yaw [rad]`, `thigh_r_roll
 /// [rad]`, ...; and one activation per muscle,
 /// `act_soleus_r [0-1]`, ... Numbers are printed exactly (shortest round-trip form).
+///
+/// A walk with pushes (`[[walk.pushes]]`) adds, for push i in the configuration's order, its
+/// force acting over the step that starts at the row, world components, 0 when it does not act:
+/// `push0_pelvis_x [N]`, `push0_pelvis_y [N]`, `push0_pelvis_z [N]`, ... (the segment's name
+/// after the index). A walk on a slope adds `ground_slope [%]` (the slope, every row) and then
+/// every position, angle and force of the table is in the slope's frame (x along the surface,
+/// uphill for a positive slope; z along its normal; [`biped_sim::walk::ground`]). Walks
+/// without pushes on flat ground have neither, so their tables are as before.
 #[derive(Clone, Debug)]
 pub struct CsvRecorder {
     interval: f64,
@@ -77,6 +86,14 @@ impl CsvRecorder {
         for m in &w.muscles().muscles {
             cols.push(format!("act_{} [0-1]", m.name));
         }
+        for (i, (b, _)) in frame.push_forces().enumerate() {
+            for a in ["x", "y", "z"] {
+                cols.push(format!("push{i}_{}_{a} [N]", w.body().segments[b].name));
+            }
+        }
+        if !frame.ground.is_flat() {
+            cols.push("ground_slope [%]".to_string());
+        }
         self.text.push_str(&cols.join(","));
         self.text.push('\n');
     }
@@ -110,6 +127,12 @@ impl Recorder for CsvRecorder {
         for a in frame.activations {
             let _ = write!(s, ",{a}");
         }
+        for (_, f) in frame.push_forces() {
+            let _ = write!(s, ",{},{},{}", f.x, f.y, f.z);
+        }
+        if !frame.ground.is_flat() {
+            let _ = write!(s, ",{}", frame.ground.slope_percent);
+        }
         s.push('\n');
         self.rows += 1;
     }
@@ -122,6 +145,8 @@ pub struct SvgRecorder {
     interval: f64,
     poses: Vec<Pose>,
     planar: bool,
+    /// The walk's ground (from its frames).
+    ground: Ground,
     /// Layout of the picture.
     pub style: FilmstripStyle,
 }
@@ -134,6 +159,7 @@ impl SvgRecorder {
             interval,
             poses: Vec::new(),
             planar: false,
+            ground: Ground::default(),
             style: FilmstripStyle::default(),
         }
     }
@@ -152,7 +178,7 @@ impl SvgRecorder {
         };
         let every = self.poses.len().div_ceil(style.max_figures.max(1)).max(1);
         let shown: Vec<Pose> = self.poses.iter().step_by(every).cloned().collect();
-        render_filmstrip(&shown, title, &style)
+        render_filmstrip_on(&shown, title, &style, &self.ground)
     }
 }
 
@@ -163,8 +189,15 @@ impl Recorder for SvgRecorder {
 
     fn record(&mut self, frame: &Frame<'_>) {
         self.planar = frame.walker.body().root == RootKind::Planar;
-        self.poses
-            .push(Pose::capture(frame.walker.body(), frame.state, frame.time));
+        self.ground = frame.ground;
+        let st = frame.state;
+        let mut pose = Pose::capture(frame.walker.body(), st, frame.time);
+        for (b, f) in frame.push_forces() {
+            if f != nalgebra::Vector3::zeros() {
+                pose.add_push(st.xcom[b], f);
+            }
+        }
+        self.poses.push(pose);
     }
 }
 

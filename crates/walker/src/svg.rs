@@ -9,7 +9,14 @@
 //! first and paler; the front view looks at the walker from ahead (screen right = +y, the
 //! walker's left). Right limbs are red, left limbs blue, the trunk dark grey. Each figure is
 //! centred on its pelvis horizontally; heights are true (ground at z = 0).
+//!
+//! A push acting at a frame is an orange arrow ending at the pushed segment's centre of mass,
+//! 0.4 m long per 100 N, labelled with its magnitude (a ring where the view looks along it). On
+//! a slope ([`render_filmstrip_on`]) the walk's coordinates (the slope's frame) are turned into
+//! the world's, so the body leans into a ground line drawn tilted under each figure; heights
+//! are then measured from the ground point under the pelvis.
 
+use biped_sim::walk::Ground;
 use biped_sim::{BodyModel, SimState};
 use nalgebra::Vector3;
 use std::fmt::Write as _;
@@ -40,6 +47,8 @@ pub struct Pose {
     sticks: Vec<Stick>,
     /// Head centre (m, world) and radius (m).
     head: Option<(Vector3<f64>, f64)>,
+    /// Pushes acting: point (m) and force (N), world.
+    pushes: Vec<(Vector3<f64>, Vector3<f64>)>,
 }
 
 fn part_of(name: &str) -> Part {
@@ -132,7 +141,14 @@ impl Pose {
             pelvis: state.xpos.first().copied().unwrap_or_else(Vector3::zeros),
             sticks,
             head,
+            pushes: Vec::new(),
         }
+    }
+
+    /// Adds a push acting at this instant: `force` (N) applied at `at` (m), both in the walk's
+    /// coordinates; drawn as an arrow ending at `at`.
+    pub fn add_push(&mut self, at: Vector3<f64>, force: Vector3<f64>) {
+        self.pushes.push((at, force));
     }
 }
 
@@ -183,9 +199,24 @@ fn escape(s: &str) -> String {
 /// Which world coordinate a view puts on the screen's horizontal axis.
 type Horizontal = fn(&Vector3<f64>) -> f64;
 
-/// Render `poses` as one SVG document with a caption line `title` at the top.
+/// Push arrow length per newton, m/N.
+const ARROW_M_PER_N: f64 = 0.004;
+
+/// Render `poses` as one SVG document with a caption line `title` at the top, on flat ground.
 pub fn render_filmstrip(poses: &[Pose], title: &str, style: &FilmstripStyle) -> String {
+    render_filmstrip_on(poses, title, style, &Ground::default())
+}
+
+/// [`render_filmstrip`] of a walk on `ground`: on a slope, each figure turned from the slope's
+/// frame into the world's and a tilted stretch of ground line under it (the module doc).
+pub fn render_filmstrip_on(
+    poses: &[Pose],
+    title: &str,
+    style: &FilmstripStyle,
+    ground: &Ground,
+) -> String {
     let s = style.scale;
+    let (sin_a, cos_a) = ground.angle().sin_cos();
     let n = poses.len().max(1);
     let margin = 20.0;
     let caption_h = 34.0;
@@ -222,15 +253,43 @@ pub fn render_filmstrip(poses: &[Pose], title: &str, style: &FilmstripStyle) -> 
             r##"<text x="{margin}" y="{:.0}" font-size="12" fill="#555">{label}</text>"##,
             top + 10.0
         );
-        let _ = writeln!(
-            out,
-            r##"<line x1="{margin}" y1="{ground_y:.1}" x2="{:.1}" y2="{ground_y:.1}" stroke="#8a6d3b" stroke-width="2"/>"##,
-            width - margin
-        );
+        // A slope is drawn under each figure (below); flat ground is one line.
+        if ground.is_flat() || row > 0 {
+            let _ = writeln!(
+                out,
+                r##"<line x1="{margin}" y1="{ground_y:.1}" x2="{:.1}" y2="{ground_y:.1}" stroke="#8a6d3b" stroke-width="2"/>"##,
+                width - margin
+            );
+        }
         for (i, pose) in poses.iter().enumerate() {
             let cx = margin + (i as f64 + 0.5) * style.panel_width * s;
-            let centre = horiz(&pose.pelvis);
-            let map = |p: &Vector3<f64>| (cx + (horiz(p) - centre) * s, ground_y - p.z * s);
+            // The world's view of a point relative to the ground point under the pelvis: the
+            // identity on flat ground (x relative to the pelvis).
+            let world = |p: &Vector3<f64>| {
+                let d = p - Vector3::new(pose.pelvis.x, 0.0, 0.0);
+                Vector3::new(d.x * cos_a - d.z * sin_a, d.y, d.x * sin_a + d.z * cos_a)
+            };
+            let centre = horiz(&world(&pose.pelvis));
+            let map = |p: &Vector3<f64>| {
+                let w = world(p);
+                (cx + (horiz(&w) - centre) * s, ground_y - w.z * s)
+            };
+            if !ground.is_flat() && row == 0 {
+                // The slope's surface across the panel, through the point under the pelvis.
+                let (x1, x2) = (
+                    cx - 0.5 * style.panel_width * s,
+                    cx + 0.5 * style.panel_width * s,
+                );
+                let under = cx - centre * s;
+                // Screen y grows downwards: uphill (a > 0) is up to the right.
+                let y = |x: f64| ground_y - (x - under) * sin_a / cos_a;
+                let _ = writeln!(
+                    out,
+                    r##"<line x1="{x1:.1}" y1="{:.1}" x2="{x2:.1}" y2="{:.1}" stroke="#8a6d3b" stroke-width="2"/>"##,
+                    y(x1),
+                    y(x2),
+                );
+            }
             // Far side first (left limbs in the side view), so the near side is drawn over it.
             let mut order: Vec<&Stick> = pose.sticks.iter().collect();
             order.sort_by_key(|st| match st.part {
@@ -257,6 +316,9 @@ pub fn render_filmstrip(poses: &[Pose], title: &str, style: &FilmstripStyle) -> 
                 );
             }
             let _ = writeln!(out, "</g>");
+            for (at, f) in &pose.pushes {
+                push_arrow(&mut out, map(at), map(&(at - f * ARROW_M_PER_N)), f.norm());
+            }
             let _ = writeln!(
                 out,
                 r##"<text x="{cx:.1}" y="{:.1}" font-size="12" text-anchor="middle" fill="#000">t = {:.2} s</text>"##,
@@ -275,6 +337,45 @@ pub fn render_filmstrip(poses: &[Pose], title: &str, style: &FilmstripStyle) -> 
     }
     out.push_str("</svg>\n");
     out
+}
+
+/// A push arrow from screen point `tail` to `head`, labelled `newtons` at its tail; a ring at
+/// the head when the view looks along the force.
+fn push_arrow(out: &mut String, head: (f64, f64), tail: (f64, f64), newtons: f64) {
+    const COLOUR: &str = "#e67e22";
+    let (dx, dy) = (head.0 - tail.0, head.1 - tail.1);
+    let len = dx.hypot(dy);
+    if len < 2.0 {
+        let _ = writeln!(
+            out,
+            r#"<circle cx="{:.1}" cy="{:.1}" r="5" fill="none" stroke="{COLOUR}" stroke-width="2"/>"#,
+            head.0, head.1
+        );
+    } else {
+        let (ux, uy) = (dx / len, dy / len);
+        // The barbs: 8 px back along the shaft, 4 px to either side.
+        let (bx, by) = (head.0 - 8.0 * ux, head.1 - 8.0 * uy);
+        let _ = writeln!(
+            out,
+            r#"<g stroke="{COLOUR}" stroke-width="2.5" stroke-linecap="round"><line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}"/><polyline fill="none" points="{:.1},{:.1} {:.1},{:.1} {:.1},{:.1}"/></g>"#,
+            tail.0,
+            tail.1,
+            head.0,
+            head.1,
+            bx - 4.0 * uy,
+            by + 4.0 * ux,
+            head.0,
+            head.1,
+            bx + 4.0 * uy,
+            by - 4.0 * ux,
+        );
+    }
+    let _ = writeln!(
+        out,
+        r#"<text x="{:.1}" y="{:.1}" font-size="11" text-anchor="middle" fill="{COLOUR}">{newtons:.0} N</text>"#,
+        tail.0,
+        tail.1 - 6.0
+    );
 }
 
 #[cfg(test)]
@@ -313,5 +414,69 @@ mod tests {
         if let Ok(dir) = std::env::var("WALKER_SVG_OUT") {
             std::fs::write(format!("{dir}/standing.svg"), &svg).unwrap();
         }
+    }
+
+    /// On a 20 % slope the figure standing on the ground's normal is drawn turned into the
+    /// world (its head behind its feet), the ground line rising to the right at 20 %; a push
+    /// is an arrow ending at its point, pointing along the force.
+    #[test]
+    fn slope_and_push_are_drawn_in_the_world() {
+        let model = BodyModel::planar();
+        let state = SimState::new(&model);
+        let mut pose = Pose::capture(&model, &state, 0.0);
+        let at = state.xcom[0];
+        pose.add_push(at, Vector3::new(100.0, 0.0, 0.0));
+        let ground = Ground {
+            slope_percent: 20.0,
+        };
+        let style = FilmstripStyle {
+            front_view: false,
+            ..FilmstripStyle::default()
+        };
+        let svg = render_filmstrip_on(&[pose.clone()], "slope", &style, &ground);
+        let line = svg.lines().find(|l| l.contains("#8a6d3b")).unwrap();
+        let nums: Vec<f64> = line
+            .split('"')
+            .filter_map(|x| x.parse().ok())
+            .take(4)
+            .collect();
+        let (x1, y1, x2, y2) = (nums[0], nums[1], nums[2], nums[3]);
+        assert!(((y1 - y2) / (x2 - x1) - 0.2).abs() < 0.01, "{line}");
+        // The head circle is left of (behind) the pelvis: the body is normal to the slope.
+        let head = svg.lines().find(|l| l.contains("<circle")).unwrap();
+        let cx: f64 = head
+            .split("cx=\"")
+            .nth(1)
+            .unwrap()
+            .split('"')
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap();
+        let centre = 20.0 + 0.5 * style.panel_width * style.scale;
+        assert!(cx < centre - 5.0, "head at {cx}, pelvis at {centre}");
+        // The arrow: 0.4 m (44 px) long, its head at the point; on the slope it points
+        // uphill along the surface, so it rises to the right.
+        let arrow = svg
+            .lines()
+            .find(|l| l.contains("#e67e22") && l.contains("<line"))
+            .unwrap();
+        assert!(svg.contains(">100 N</text>"));
+        let v: Vec<f64> = arrow
+            .split("<line ")
+            .nth(1)
+            .unwrap()
+            .split('"')
+            .filter_map(|x| x.parse().ok())
+            .take(4)
+            .collect();
+        let (dx, dy) = (v[2] - v[0], v[3] - v[1]);
+        assert!((dx.hypot(dy) - 44.0).abs() < 0.2, "{arrow}");
+        assert!(((-dy / dx) - 0.2).abs() < 0.01, "{arrow}");
+        // Flat ground: the same figure as render_filmstrip draws it.
+        assert_eq!(
+            render_filmstrip_on(&[pose.clone()], "t", &style, &Ground::default()),
+            render_filmstrip(&[pose], "t", &style)
+        );
     }
 }

@@ -3,6 +3,7 @@
 //! its unit and which stage of [`super::walk_step`] writes it.
 
 use super::gait::{HeelStrike, StepCounter};
+use super::ground::Ground;
 use super::push::PushRun;
 use super::{EndReason, WalkConfig, WalkDivergence, Walker};
 use crate::muscle::MuscleState;
@@ -51,6 +52,8 @@ pub struct WalkData {
     pub(crate) started: bool,
     /// The pushes, resolved against the body (their phase starts written by the push stage).
     pub(crate) pushes: Vec<PushRun>,
+    /// The ground (the configuration's; shown to recorders).
+    pub(crate) ground: Ground,
     /// Recorder bookkeeping: time of the next frame due and of the last frame recorded, s.
     pub(crate) next_frame: f64,
     pub(crate) last_frame: f64,
@@ -107,6 +110,7 @@ impl WalkData {
             } else {
                 Vec::new()
             },
+            ground: cfg.ground,
             next_frame: 0.0,
             last_frame: f64::NEG_INFINITY,
             state,

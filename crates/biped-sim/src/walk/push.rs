@@ -152,6 +152,20 @@ impl PushRun {
             .collect()
     }
 
+    /// The pushed segment's index.
+    pub(crate) fn segment(&self) -> usize {
+        self.segment
+    }
+
+    /// The force acting in control step `step` (0-based), N, world: zero outside the push's
+    /// steps or while its start is unknown.
+    pub(crate) fn force_in(&self, step: u64) -> Vector3<f64> {
+        match self.start_step {
+            Some(start) if (start..start + self.steps).contains(&step) => self.force,
+            _ => Vector3::zeros(),
+        }
+    }
+
     /// Control step the push ends before (`None` while its start is unknown).
     pub(crate) fn end_step(&self) -> Option<u64> {
         self.start_step.map(|s| s + self.steps)
@@ -190,6 +204,17 @@ pub struct PushReport {
     pub impulse_ns: f64,
 }
 
+/// Resolves the phase starts whose heel strike has happened (`strikes`, the walk's so far; `dt`,
+/// s, its time step). A pure function of the strikes, so calling it again in the same step (the
+/// recorder's frame, then the push stage) changes nothing.
+pub(crate) fn resolve_starts(strikes: &[HeelStrike], dt: f64, pushes: &mut [PushRun]) {
+    for p in pushes.iter_mut() {
+        if p.start_step.is_none() {
+            p.start_step = p.phase.and_then(|ph| phase_start(strikes, ph, dt));
+        }
+    }
+}
+
 /// The push stage of control step `step` (0-based): resolves phase starts from the heel strikes
 /// so far and adds every active push's generalized forces to `tau`.
 pub(crate) fn apply(
@@ -201,10 +226,8 @@ pub(crate) fn apply(
     pushes: &mut [PushRun],
     tau: &mut [f64],
 ) {
-    for p in pushes.iter_mut() {
-        if p.start_step.is_none() {
-            p.start_step = p.phase.and_then(|ph| phase_start(strikes, ph, dt));
-        }
+    resolve_starts(strikes, dt, pushes);
+    for p in pushes.iter() {
         let Some(start) = p.start_step else { continue };
         if (start..start + p.steps).contains(&step) {
             let b = p.segment;

@@ -159,19 +159,16 @@ fn sensors(walker: &Walker, data: &mut WalkData, all: bool) -> Result<(), EndRea
     }
 }
 
-/// Shows `rec` the current state if a frame is due.
+/// Shows `rec` the current state if a frame is due (with the pushes acting in this step, their
+/// phase starts resolved first as the push stage would).
 fn record_due(walker: &Walker, data: &mut WalkData, rec: &mut dyn Recorder) {
-    let st = &data.state;
-    if st.time >= data.next_frame - 1e-12 {
-        rec.record(&Frame::now(
-            walker,
-            st,
-            &data.sensors,
-            &data.muscles.activation,
-            &data.neurons.y,
-        ));
+    if data.state.time >= data.next_frame - 1e-12 {
+        if !data.pushes.is_empty() {
+            push::resolve_starts(&data.strikes, data.state.config.dt, &mut data.pushes);
+        }
+        rec.record(&Frame::now(walker, data, data.steps_taken - 1));
         data.next_frame += rec.interval().max(0.0);
-        data.last_frame = st.time;
+        data.last_frame = data.state.time;
     }
 }
 
@@ -183,13 +180,11 @@ pub fn record_final(walker: &Walker, data: &mut WalkData, rec: &mut dyn Recorder
         walker
             .layout()
             .fill(walker.body(), &data.state, y, &mut data.sensors);
-        rec.record(&Frame::now(
-            walker,
-            &data.state,
-            &data.sensors,
-            &data.muscles.activation,
-            &data.neurons.y,
-        ));
+        if !data.pushes.is_empty() {
+            push::resolve_starts(&data.strikes, data.state.config.dt, &mut data.pushes);
+        }
+        // The frame before the step that was not taken.
+        rec.record(&Frame::now(walker, data, data.steps_taken));
     }
 }
 
