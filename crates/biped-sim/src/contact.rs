@@ -8,6 +8,24 @@
 //! lands; `F_t = -k_t (p - anchor) - b_t v_t`, capped at `mu F_n`. While the cap is active (the
 //! point slips) the anchor is dragged along so that the force stays on the friction cone. A point
 //! that leaves the ground forgets its anchor.
+//!
+//! A step in the ground ([`GroundStep`], `SimConfig::step`): the ground is z = 0 for x < d and
+//! z = h for x >= d (h > 0 a step up, h < 0 down), the riser the face x = d between the two
+//! levels. The upper level is a solid block. A point over the lower level is in contact with
+//! its plane as above (depth below its height). A point inside the block is pressed out of it
+//! through the face it came in by: one that enters through the top surface (its depth below the
+//! top smaller than its depth behind the riser when it first penetrates, which is how a foot
+//! lands on the step) is in contact with the top plane as above, however close to the edge it
+//! slides; one that enters through the riser (a toe kicking the step) is pushed back
+//! horizontally, `F = k r^e (1 - c v_n)` along the riser's outward normal with `r` its depth
+//! behind the riser face and `v_n` its velocity along that normal, frictionless, until it
+//! leaves the block (over the top edge or back out); the lower level's floor goes on under the
+//! block, so such a point below the lower level is held up by it as well (without that it
+//! would sink while pressed against the riser and be thrown up when it came back out). Deciding by the smaller depth at every
+//! instant instead would switch a point deep in the riser to the top once its height there
+//! exceeds its depth and launch it upwards. Points on the riser forget their friction anchor.
+//! The face is remembered per point (`ContactState::on_riser`, `in_block`), committed with the
+//! anchors.
 //! Writes `contacts`, `xfrc`.
 
 use crate::kinematics::point_velocity;
@@ -15,6 +33,49 @@ use crate::model::BodyModel;
 use crate::spatial::join;
 use crate::state::SimState;
 use nalgebra::{Vector2, Vector3, Vector6};
+
+/// A step in the ground: the level z = `height` (m) for x >= `distance` (m), z = 0 before it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GroundStep {
+    /// Where the step is, m (x of the riser face).
+    pub distance: f64,
+    /// Height of the level beyond it, m (positive up, negative down; not zero).
+    pub height: f64,
+}
+
+impl GroundStep {
+    /// The ground's height at `x`, m.
+    #[inline]
+    pub fn height_at(&self, x: f64) -> f64 {
+        if x >= self.distance {
+            self.height
+        } else {
+            0.0
+        }
+    }
+
+    /// For a point at `p`: `Some((depth below the top, depth behind the riser))` if it is
+    /// inside the upper level's block, m (both positive).
+    #[inline]
+    fn in_block(&self, p: &Vector3<f64>) -> Option<(f64, f64)> {
+        let (top, behind) = if self.height > 0.0 {
+            (self.height, p.x - self.distance)
+        } else {
+            (0.0, self.distance - p.x)
+        };
+        (behind > 0.0 && p.z < top).then_some((top - p.z, behind))
+    }
+
+    /// The riser face's outward normal's x component (towards the lower level).
+    #[inline]
+    fn riser_normal_x(&self) -> f64 {
+        if self.height > 0.0 {
+            -1.0
+        } else {
+            1.0
+        }
+    }
+}
 
 /// Clears the external forces (contact off).
 pub fn no_contact(st: &mut SimState) {
@@ -38,12 +99,55 @@ pub fn contact(model: &BodyModel, st: &mut SimState, commit: bool) {
         let cs = &mut st.contacts[k];
         cs.pos = p;
         cs.vel = vel;
-        let depth = -p.z;
+        let mut depth = -p.z;
+        // The riser's push on a point inside the step's block that came in through the riser.
+        let mut riser_force = None;
+        if let Some(step) = st.config.step {
+            match step.in_block(&p) {
+                Some((below_top, behind)) => {
+                    let riser = if cs.in_block {
+                        cs.on_riser
+                    } else {
+                        behind < below_top
+                    };
+                    if commit {
+                        cs.in_block = true;
+                        cs.on_riser = riser;
+                    }
+                    if riser {
+                        // Pushed back horizontally out of the riser face, frictionless; the
+                        // lower level's floor goes on under the block and holds the point up
+                        // as anywhere else.
+                        let nx = step.riser_normal_x();
+                        let rpow = if cp.exponent == 3.0 {
+                            behind * behind * behind
+                        } else {
+                            behind.powf(cp.exponent)
+                        };
+                        let f = (cp.stiffness * rpow * (1.0 - cp.damping * vel.x * nx)).max(0.0);
+                        riser_force = Some(Vector3::new(f * nx, 0.0, 0.0));
+                        depth = step.height.min(0.0) - p.z;
+                    } else {
+                        depth = below_top;
+                    }
+                }
+                None => {
+                    if commit {
+                        cs.in_block = false;
+                        cs.on_riser = false;
+                    }
+                    depth = step.height_at(p.x) - p.z;
+                }
+            }
+        }
         if depth <= 0.0 {
-            cs.force = Vector3::zeros();
-            cs.active = false;
+            cs.force = riser_force.unwrap_or_else(Vector3::zeros);
+            cs.active = riser_force.is_some();
             if commit {
                 cs.anchored = false;
+            }
+            if let Some(force) = riser_force {
+                st.xfrc[b] += join(&p.cross(&force), &force);
             }
             continue;
         }
@@ -53,6 +157,8 @@ pub fn contact(model: &BodyModel, st: &mut SimState, commit: bool) {
             depth.powf(cp.exponent)
         };
         let f_n = (cp.stiffness * dpow * (1.0 - cp.damping * vel.z)).max(0.0);
+        // (With a step the plane is the lower level's or the block's top: the normal is z
+        // either way, and the anchors are x, y positions on it.)
         let pxy = Vector2::new(p.x, p.y);
         let vxy = Vector2::new(vel.x, vel.y);
         let anchor = if cs.anchored {
@@ -73,7 +179,10 @@ pub fn contact(model: &BodyModel, st: &mut SimState, commit: bool) {
             cs.anchor = Vector3::new(new_anchor.x, new_anchor.y, 0.0);
             cs.anchored = true;
         }
-        let force = Vector3::new(f_t.x, f_t.y, f_n);
+        let mut force = Vector3::new(f_t.x, f_t.y, f_n);
+        if let Some(r) = riser_force {
+            force += r;
+        }
         cs.force = force;
         cs.active = true;
         st.xfrc[b] += join(&p.cross(&force), &force);
@@ -139,5 +248,77 @@ mod tests {
         contact(&m, &mut st, true);
         assert!((st.contacts[0].force.x + 0.8 * f_n).abs() < 1e-9);
         assert!((st.contacts[0].anchor.x - (0.010 - 0.8 * f_n / 1e4)).abs() < 1e-12);
+    }
+
+    /// `at` with a 5 cm step up at x = 0 (contact stage on the step).
+    fn on_step(model: &BodyModel, x: f64, z: f64, vel: [f64; 3]) -> SimState {
+        let mut st = at(model, z, vel);
+        st.config.step = Some(GroundStep {
+            distance: 0.0,
+            height: 0.05,
+        });
+        st.qpos[0] = x;
+        st.refresh(model);
+        st
+    }
+
+    /// A point that enters the block through the riser is pushed back horizontally, however
+    /// deep it gets (no upward force even when its depth behind the riser exceeds its depth
+    /// below the top); one that lands on the top is held up by it, even near the edge.
+    #[test]
+    fn the_riser_pushes_back_horizontally_and_the_top_holds_up() {
+        let m = one_point();
+        // 2 mm behind the riser, 3 cm below the top, moving into it.
+        let mut st = on_step(&m, 0.002, 0.02, [0.5, 0.0, 0.0]);
+        contact(&m, &mut st, true);
+        let f = st.contacts[0].force;
+        let expect = 5e7 * 0.002f64.powi(3) * (1.0 + 0.85 * 0.5);
+        assert!(
+            (f.x + expect).abs() < 1e-9 && f.y == 0.0 && f.z == 0.0,
+            "{f:?}"
+        );
+        assert!(st.contacts[0].on_riser && !st.contacts[0].anchored);
+        // Deeper (4 cm behind, 3 cm below the top): still horizontal.
+        st.qpos[0] = 0.04;
+        st.refresh(&m);
+        contact(&m, &mut st, true);
+        let f = st.contacts[0].force;
+        assert!(f.x < 0.0 && f.z == 0.0, "{f:?}");
+        // Out over the edge it is free again, and landing on the top 1 mm from the edge, 0.5 mm
+        // deep, it is held up by the top.
+        st.qpos[2] = 0.06;
+        st.refresh(&m);
+        contact(&m, &mut st, true);
+        assert!(!st.contacts[0].active && !st.contacts[0].in_block);
+        let mut st = on_step(&m, 0.001, 0.0495, [0.0, 0.0, -0.1]);
+        contact(&m, &mut st, true);
+        let f = st.contacts[0].force;
+        assert!(f.z > 0.0 && f.x.abs() < 1e-12, "{f:?}");
+        assert!(st.contacts[0].in_block && !st.contacts[0].on_riser);
+        // Over the lower level, the plane z = 0 as without a step.
+        let mut st = on_step(&m, -0.1, -0.01, [0.0, 0.0, 0.0]);
+        contact(&m, &mut st, true);
+        assert!((st.contacts[0].force.z - 5e7 * 1e-6).abs() < 1e-9);
+    }
+
+    /// A point mass sliding at 1 m/s on the lower level into a 5 cm riser is stopped by it
+    /// (the riser's push and the floor's friction) and stays on the lower level: it is neither
+    /// launched up onto the step nor let through.
+    #[test]
+    fn a_point_sliding_into_the_riser_is_stopped_and_stays_down() {
+        let m = one_point();
+        let z0 = -(9.81 / 5e7f64).cbrt();
+        let mut st = on_step(&m, -0.01, z0, [1.0, 0.0, 0.0]);
+        let tau = vec![0.0; m.nv()];
+        let (mut top, mut deepest): (f64, f64) = (z0, 0.0);
+        for _ in 0..1000 {
+            assert!(crate::sim::step(&m, &mut st, &tau).is_ok());
+            top = top.max(st.qpos[2]);
+            deepest = deepest.max(st.qpos[0]);
+        }
+        assert!(st.qvel[0].abs() < 1e-6, "still moving: {} m/s", st.qvel[0]);
+        assert!(deepest < 0.02, "{deepest} m into the riser");
+        assert!(top < z0 + 1e-4, "rose to {top} m");
+        assert!((st.qpos[2] - z0).abs() < 1e-4, "ends at z = {}", st.qpos[2]);
     }
 }

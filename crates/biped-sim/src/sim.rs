@@ -203,16 +203,21 @@ fn check(model: &BodyModel, st: &SimState) -> StepOutcome {
     }
     if st.config.contact {
         let limit = -st.config.max_penetration;
+        // Below the ground under the point (a step's lower level is below z = 0); `z` in the
+        // divergence is the height above that ground.
+        let ground = |x: f64| st.config.step.map_or(0.0, |s| s.height_at(x).min(0.0));
         for pt in &model.contact_points {
             let b = pt.segment;
-            let z = (st.xpos[b] + st.xrot[b] * pt.pos).z;
+            let p = st.xpos[b] + st.xrot[b] * pt.pos;
+            let z = p.z - ground(p.x);
             if z < limit {
                 return StepOutcome::Diverged(Divergence::BelowGround { segment: b, z });
             }
         }
         for (b, p) in st.xpos.iter().enumerate() {
-            if p.z < limit {
-                return StepOutcome::Diverged(Divergence::BelowGround { segment: b, z: p.z });
+            let z = p.z - ground(p.x);
+            if z < limit {
+                return StepOutcome::Diverged(Divergence::BelowGround { segment: b, z });
             }
         }
     }

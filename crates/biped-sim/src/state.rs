@@ -53,6 +53,9 @@ pub struct SimConfig {
     /// Contact-point depth below the ground at which a step counts as diverged (body fell
     /// through the ground), m; checked only with contact on. Default 0.1.
     pub max_penetration: f64,
+    /// A step in the ground ([`crate::contact::GroundStep`]); `None`, the default, is the flat
+    /// plane z = 0.
+    pub step: Option<crate::contact::GroundStep>,
 }
 
 impl Default for SimConfig {
@@ -66,6 +69,7 @@ impl Default for SimConfig {
             max_kinetic_energy: 1e5,
             max_speed: 1e3,
             max_penetration: 0.1,
+            step: None,
         }
     }
 }
@@ -85,6 +89,11 @@ pub struct ContactState {
     pub anchor: Vector3<f64>,
     /// True while `anchor` is valid (the point has stayed in contact since it landed).
     pub anchored: bool,
+    /// With a ground step: the point is inside the upper level's block pressing on its riser
+    /// (it entered through the riser face; [`crate::contact`]), as of the last committed step.
+    pub on_riser: bool,
+    /// With a ground step: the point is inside the upper level's block (committed).
+    pub in_block: bool,
 }
 
 /// Outputs computed at the end of each step for the state after the step (the future GP's

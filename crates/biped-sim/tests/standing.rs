@@ -124,7 +124,10 @@ fn body_standing_on_a_slope_feels_a_ground_reaction_equal_to_its_weight() {
         let mut tau = vec![0.0; model.nv()];
         let n = (10.0 / st.config.dt).round() as usize;
         let weight = model.total_mass() * model.gravity;
-        let full = biped_sim::walk::Ground { slope_percent };
+        let full = biped_sim::walk::Ground {
+            slope_percent,
+            ..Default::default()
+        };
         let a = full.angle();
         let want = nalgebra::Vector3::new(a.sin(), 0.0, a.cos()) * weight;
         let (mut sum, mut count, mut worst) = (nalgebra::Vector3::zeros(), 0usize, 0.0f64);
@@ -132,6 +135,7 @@ fn body_standing_on_a_slope_feels_a_ground_reaction_equal_to_its_weight() {
             let ramp = ((st.time - 2.0) / 2.0).clamp(0.0, 1.0);
             let ground = biped_sim::walk::Ground {
                 slope_percent: slope_percent * ramp,
+                ..Default::default()
             };
             let tan_a = ground.slope_percent / 100.0;
             for &j in &ankles {
@@ -170,5 +174,62 @@ fn body_standing_on_a_slope_feels_a_ground_reaction_equal_to_its_weight() {
             worst < 1e-5 * weight,
             "{slope_percent} %: worst step {worst} N off"
         );
+    }
+}
+
+/// The body standing (the posture controller) for `seconds` with its feet 1 m ahead of the
+/// start and `height` (m) higher, on `step` (if any): the final root height (m) and the total
+/// ground reaction (N).
+fn stand_on(
+    model: &BodyModel,
+    step: Option<biped_sim::contact::GroundStep>,
+    height: f64,
+    seconds: f64,
+) -> (f64, nalgebra::Vector3<f64>) {
+    let mut st = SimState::new(model);
+    st.config.step = step;
+    st.qpos[0] += 1.0;
+    st.qpos[2] += height;
+    st.refresh(model);
+    let pd =
+        PostureController::new(model, 2000.0, 20.0, st.config.dt).balance(model, 2000.0, 1000.0);
+    let mut tau = vec![0.0; model.nv()];
+    let n = (seconds / st.config.dt).round() as usize;
+    for _ in 0..n {
+        pd.torques(model, &st, &mut tau);
+        assert_eq!(
+            step_body(model, &mut st, &tau),
+            StepOutcome::Ok,
+            "t = {}",
+            st.time
+        );
+    }
+    let grf = st.contacts.iter().map(|c| c.force).sum();
+    (st.xpos[0].z, grf)
+}
+
+use biped_sim::step as step_body;
+
+/// A body standing on the upper level of a step up (5 cm, its riser 0.5 m behind the feet)
+/// rests at the step's height: its root is 5 cm above where it rests on flat ground, and the
+/// top carries its weight; on the lower level of a step down (-5 cm) it rests 5 cm lower.
+#[test]
+fn body_standing_on_a_step_rests_at_its_height() {
+    let model = BodyModel::default_3d();
+    let weight = model.total_mass() * model.gravity;
+    let (flat, _) = stand_on(&model, None, 0.0, 3.0);
+    for h in [0.05, -0.05] {
+        let step = biped_sim::contact::GroundStep {
+            distance: 0.5,
+            height: h,
+        };
+        let (z, grf) = stand_on(&model, Some(step), h, 3.0);
+        println!("step {h} m: root {z} m vs flat {flat} m + {h}; reaction {grf:?}");
+        assert!(
+            (z - flat - h).abs() < 1e-6,
+            "step {h}: root at {z}, flat {flat}"
+        );
+        assert!((grf.z / weight - 1.0).abs() < 1e-3, "{grf:?}");
+        assert!(grf.x.abs() < 1e-2 * weight, "{grf:?}");
     }
 }

@@ -6,8 +6,8 @@
 //! falls before its push starts has not survived it either (`start_s` is then null).
 //!
 //! Then the file's walk (no step stop rule) on slopes of -10 % to +10 % (`biped_sim::walk::
-//! ground`), its distance along the slope and whether it fell. Steps up and down are not
-//! simulated yet.
+//! ground`), its distance along the slope and whether it fell; and on flat ground with a step up
+//! or down of 1-5 cm (`--steps`) at 2 m, its distance and whether it fell.
 //!
 //! The walks are the controller file's own (its tail's `[walk]`, with no step stop rule and a
 //! time limit long enough for the push and the 10 s after it); they run in parallel on a rayon
@@ -16,7 +16,7 @@
 use crate::cli::emit;
 use crate::simulate::{load_walker_and_controller, WalkerBody};
 use anyhow::{Context, Result};
-use biped_sim::walk::{walk_step, PhaseStart, Push, WalkConfig, WalkData, Walker};
+use biped_sim::walk::{walk_step, Ground, PhaseStart, Push, WalkConfig, WalkData, Walker};
 use clap::Args;
 use rayon::prelude::*;
 use serde::Serialize;
@@ -44,6 +44,9 @@ pub struct RobustnessArgs {
     /// Slopes, percent (default -10, -7.5, ..., 10).
     #[arg(long, value_name = "S,...", value_delimiter = ',', allow_hyphen_values = true, default_values_t = SLOPES)]
     slopes: Vec<f64>,
+    /// Step heights, cm, positive up (default -5, ..., -1, 1, ..., 5), each 2 m ahead.
+    #[arg(long, value_name = "CM,...", value_delimiter = ',', allow_hyphen_values = true, default_values_t = STEPS)]
+    steps: Vec<f64>,
     /// Worker threads (default: all cores).
     #[arg(long, value_name = "N")]
     threads: Option<usize>,
@@ -66,6 +69,13 @@ const DURATION_S: f64 = 0.1;
 const PHASES: [f64; 8] = [0.0, 0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875];
 /// Slopes walked, percent.
 const SLOPES: [f64; 9] = [-10.0, -7.5, -5.0, -2.5, 0.0, 2.5, 5.0, 7.5, 10.0];
+/// Step heights walked, cm.
+const STEPS: [f64; 10] = [-5.0, -4.0, -3.0, -2.0, -1.0, 1.0, 2.0, 3.0, 4.0, 5.0];
+
+/// Where the step is, m ahead of the start (the reference walkers reach it in their second
+/// second, at full speed).
+pub const STEP_DISTANCE_M: f64 = 2.0;
+
 /// Time after a push's end the walker must not fall in, s.
 const SURVIVE_S: f64 = 10.0;
 /// A push not started by this time is given up (the walker never reached its heel strike), s.
@@ -101,6 +111,17 @@ pub struct SlopeCase {
     pub fell: bool,
 }
 
+/// One step and the walk over it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct StepCase {
+    /// Step height, cm (positive up).
+    pub height_cm: f64,
+    /// Distance walked, m (horizontal).
+    pub distance_m: f64,
+    /// Whether the walk ended in a fall (or diverged).
+    pub fell: bool,
+}
+
 /// The report (`--json`).
 #[derive(Clone, Debug, Serialize)]
 pub struct Report {
@@ -108,27 +129,34 @@ pub struct Report {
     pub pushes: Vec<PushCase>,
     /// Every slope, in order.
     pub slopes: Vec<SlopeCase>,
+    /// Every step, in order.
+    pub steps: Vec<StepCase>,
 }
 
-/// Walks the file's walk (no step stop rule) on a slope.
-fn walk_slope(
+/// The ground with a slope of `slope_percent` or a step of `step_cm` at [`STEP_DISTANCE_M`].
+fn ground(slope_percent: f64, step_cm: f64) -> Ground {
+    Ground {
+        slope_percent,
+        step_height_cm: step_cm,
+        step_distance_m: if step_cm != 0.0 { STEP_DISTANCE_M } else { 0.0 },
+    }
+}
+
+/// Walks the file's walk (no step stop rule) on `ground`: the distance and whether it fell.
+fn walk_ground(
     walker: &Walker,
     base: &WalkConfig,
     ctl: &Controller,
-    slope_percent: f64,
-) -> SlopeCase {
+    ground: Ground,
+) -> (f64, bool) {
     let cfg = WalkConfig {
         stop_after_steps: 0,
-        ground: biped_sim::walk::Ground { slope_percent },
+        ground,
         ..base.clone()
     };
     let mut fb = TapeFeedback::new(&ctl.networks);
     let r = biped_sim::simulate(walker, &cfg, &mut fb, None);
-    SlopeCase {
-        slope_percent,
-        distance_m: r.distance,
-        fell: r.fell || r.diverged,
-    }
+    (r.distance, r.fell || r.diverged)
 }
 
 /// Walks one push: the file's walk with `push` added, until 10 s after the push ends.
@@ -214,14 +242,15 @@ pub fn run(args: RobustnessArgs) -> Result<()> {
             .validate_for(walker.body())
             .map_err(|e| anyhow::anyhow!("--magnitudes, --phases or the file's [walk]: {e}"))?;
     }
-    for &slope_percent in &args.slopes {
+    let grounds = args.slopes.iter().map(|&s| ("--slopes", ground(s, 0.0)));
+    for (flag, g) in grounds.chain(args.steps.iter().map(|&h| ("--steps", ground(0.0, h)))) {
         let probe = WalkConfig {
-            ground: biped_sim::walk::Ground { slope_percent },
+            ground: g,
             ..params.walk.clone()
         };
         probe
             .validate()
-            .map_err(|e| anyhow::anyhow!("--slopes: {e}"))?;
+            .map_err(|e| anyhow::anyhow!("{flag}: {e}"))?;
     }
     let mut pool = rayon::ThreadPoolBuilder::new();
     if let Some(n) = args.threads {
@@ -249,11 +278,36 @@ pub fn run(args: RobustnessArgs) -> Result<()> {
     let slopes: Vec<SlopeCase> = pool.install(|| {
         args.slopes
             .par_iter()
-            .map(|&s| s)
-            .map(|s| walk_slope(&walker, &params.walk, &ctl, s))
+            .map(|&slope_percent| {
+                let g = ground(slope_percent, 0.0);
+                let (distance_m, fell) = walk_ground(&walker, &params.walk, &ctl, g);
+                SlopeCase {
+                    slope_percent,
+                    distance_m,
+                    fell,
+                }
+            })
             .collect()
     });
-    let report = Report { pushes, slopes };
+    let steps: Vec<StepCase> = pool.install(|| {
+        args.steps
+            .par_iter()
+            .map(|&height_cm| {
+                let g = ground(0.0, height_cm);
+                let (distance_m, fell) = walk_ground(&walker, &params.walk, &ctl, g);
+                StepCase {
+                    height_cm,
+                    distance_m,
+                    fell,
+                }
+            })
+            .collect()
+    });
+    let report = Report {
+        pushes,
+        slopes,
+        steps,
+    };
     if args.json {
         emit(&format!("{}\n", serde_json::to_string(&report)?))
     } else {
@@ -307,6 +361,15 @@ fn table(origin: &str, body: &str, phases: &[f64], r: &Report) -> String {
         s.push_str(&format!(
             "{:>7} {:>12.3}  {}\n",
             c.slope_percent, c.distance_m, c.fell
+        ));
+    }
+    s.push_str(&format!(
+        "\nstep cm (at {STEP_DISTANCE_M} m)   distance m  fell\n"
+    ));
+    for c in &r.steps {
+        s.push_str(&format!(
+            "{:>7}            {:>12.3}  {}\n",
+            c.height_cm, c.distance_m, c.fell
         ));
     }
     s

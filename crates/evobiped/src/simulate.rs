@@ -121,6 +121,14 @@ pub struct SimulateArgs {
     /// slope_percent; default 0).
     #[arg(long, value_name = "PERCENT", allow_hyphen_values = true)]
     slope: Option<f64>,
+    /// A step up (positive) or down (negative) in the ground of this many cm, at
+    /// --step-distance-m (overrides the file's [walk.ground] step_height_cm).
+    #[arg(long, value_name = "CM", allow_hyphen_values = true)]
+    step_height_cm: Option<f64>,
+    /// Where the step is, m ahead of the start (overrides the file's [walk.ground]
+    /// step_distance_m; at least 0.5 with a step).
+    #[arg(long, value_name = "M")]
+    step_distance_m: Option<f64>,
 }
 
 /// A `--push` value: the keys of one `[[walk.pushes]]` entry, with or without the braces.
@@ -230,12 +238,19 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
     for spec in &args.push {
         cfg.pushes.push(parse_push(spec)?);
     }
+    if let Some(h) = args.step_height_cm {
+        cfg.ground.step_height_cm = h;
+    }
+    if let Some(d) = args.step_distance_m {
+        cfg.ground.step_distance_m = d;
+    }
     if let Some(s) = args.slope {
         cfg.ground.slope_percent = s;
     }
     cfg.validate_for(walker.body()).map_err(|e| {
         anyhow::anyhow!(
-            "walk settings (--seconds, --dt, --push, --slope or the file's [walk]): {e}"
+            "walk settings (--seconds, --dt, --push, --slope, --step-height-cm, \
+             --step-distance-m or the file's [walk]): {e}"
         )
     })?;
     if motion_wanted && fps * cfg.dt > 1.0 + 1e-9 {
@@ -394,10 +409,23 @@ fn report(origin: &str, body: &str, cfg: &WalkConfig, r: &WalkResult, wall: f64)
     for (k, v) in lines {
         s.push_str(&format!("{k:<15} {v}\n"));
     }
-    if !cfg.ground.is_flat() {
+    if !cfg.ground.is_level() {
         s.push_str(&format!(
             "{:<15} slope {} % (the distance is along it)\n",
             "ground", cfg.ground.slope_percent
+        ));
+    }
+    if cfg.ground.step_height_cm != 0.0 {
+        s.push_str(&format!(
+            "{:<15} step {} {} cm at {} m\n",
+            "ground",
+            if cfg.ground.step_height_cm > 0.0 {
+                "up"
+            } else {
+                "down"
+            },
+            cfg.ground.step_height_cm.abs(),
+            cfg.ground.step_distance_m
         ));
     }
     for p in &r.pushes {

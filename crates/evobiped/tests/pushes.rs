@@ -84,6 +84,49 @@ fn a_slope_is_in_the_report_and_bad_ones_name_the_key() {
     fails_naming(&["--slope", "300"], "ground.slope_percent");
 }
 
+#[test]
+fn a_step_is_in_the_report_and_bad_ones_name_the_key() {
+    let v = simulate(&[
+        "--seconds",
+        "3",
+        "--step-height-cm",
+        "-2",
+        "--step-distance-m",
+        "1.5",
+    ]);
+    assert_eq!(v["ground"]["step_height_cm"], -2.0);
+    assert_eq!(v["ground"]["step_distance_m"], 1.5);
+    // The walk before the step is the flat one: the same first heel strikes.
+    let flat = simulate(&["--seconds", "3"]);
+    let first = |v: &serde_json::Value| v["heel_strikes"][0].clone();
+    assert_eq!(first(&v), first(&flat));
+    fails_naming(
+        &["--step-height-cm", "30", "--step-distance-m", "2"],
+        "ground.step_height_cm",
+    );
+    fails_naming(&["--step-height-cm", "3"], "ground.step_distance_m");
+    fails_naming(
+        &["--step-height-cm", "3", "--step-distance-m", "0.1"],
+        "ground.step_distance_m",
+    );
+    fails_naming(&["--step-distance-m", "2"], "ground.step_distance_m");
+    let o = evobiped(&[
+        "robustness",
+        "--controller",
+        CTL,
+        "--body",
+        "planar",
+        "--steps",
+        "50",
+    ]);
+    assert!(!o.status.success());
+    let e = stderr(&o);
+    assert!(
+        e.contains("--steps") && e.contains("ground.step_height_cm"),
+        "{e}"
+    );
+}
+
 /// `simulate` of the planar reference walker with `more` arguments fails with an error
 /// naming `key`.
 fn fails_naming(more: &[&str], key: &str) {
@@ -134,6 +177,8 @@ fn robustness_json_has_the_issue_shape_and_ignores_threads() {
             "0,0.5",
             "--slopes",
             "-5,0,5",
+            "--steps",
+            "-2,1",
             "--threads",
             threads,
         ])
@@ -161,6 +206,14 @@ fn robustness_json_has_the_issue_shape_and_ignores_threads() {
     assert_eq!(slopes.len(), 3);
     for s in slopes {
         for key in ["slope_percent", "distance_m", "fell"] {
+            assert!(s.get(key).is_some(), "{key} in {s}");
+        }
+    }
+    let steps = one["steps"].as_array().unwrap();
+    assert_eq!(steps.len(), 2);
+    for (s, h) in steps.iter().zip([-2.0, 1.0]) {
+        assert_eq!(s["height_cm"], h);
+        for key in ["distance_m", "fell"] {
             assert!(s.get(key).is_some(), "{key} in {s}");
         }
     }

@@ -254,7 +254,7 @@ pub fn render_filmstrip_on(
             top + 10.0
         );
         // A slope is drawn under each figure (below); flat ground is one line.
-        if ground.is_flat() || row > 0 {
+        if ground.is_level() || row > 0 {
             let _ = writeln!(
                 out,
                 r##"<line x1="{margin}" y1="{ground_y:.1}" x2="{:.1}" y2="{ground_y:.1}" stroke="#8a6d3b" stroke-width="2"/>"##,
@@ -274,7 +274,7 @@ pub fn render_filmstrip_on(
                 let w = world(p);
                 (cx + (horiz(&w) - centre) * s, ground_y - w.z * s)
             };
-            if !ground.is_flat() && row == 0 {
+            if !ground.is_level() && row == 0 {
                 // The slope's surface across the panel, through the point under the pelvis.
                 let (x1, x2) = (
                     cx - 0.5 * style.panel_width * s,
@@ -428,6 +428,7 @@ mod tests {
         pose.add_push(at, Vector3::new(100.0, 0.0, 0.0));
         let ground = Ground {
             slope_percent: 20.0,
+            ..Ground::default()
         };
         let style = FilmstripStyle {
             front_view: false,

@@ -70,6 +70,7 @@ impl WalkData {
             SimConfig {
                 dt: cfg.dt,
                 integrator: cfg.integrator,
+                step: cfg.ground.step(),
                 ..SimConfig::default()
             },
         );

@@ -91,7 +91,9 @@ impl StepCounter {
 }
 /// The first fall rule ([`FallRules`]) the state `st` breaks, described; `None` if it stands.
 pub(crate) fn fallen(walker: &Walker, rules: &FallRules, st: &SimState) -> Option<Fall> {
-    let z = st.xpos[0].z;
+    // Heights above the ground under the point (a step's level; 0 on flat ground).
+    let ground = |x: f64| st.config.step.map_or(0.0, |s| s.height_at(x));
+    let z = st.xpos[0].z - ground(st.xpos[0].x);
     if z < rules.min_pelvis_height {
         return Some(Fall::PelvisLow {
             height: z,
@@ -109,7 +111,7 @@ pub(crate) fn fallen(walker: &Walker, rules: &FallRules, st: &SimState) -> Optio
         for (b, (check, tip)) in walker.tips().iter().enumerate() {
             if *check {
                 let end = st.xpos[b] + st.xrot[b] * tip;
-                let low = st.xpos[b].z.min(end.z);
+                let low = (st.xpos[b].z - ground(st.xpos[b].x)).min(end.z - ground(end.x));
                 if low <= 0.0 {
                     let segment = walker.body().segments[b].name.clone();
                     return Some(Fall::SegmentOnGround { segment });
