@@ -28,8 +28,10 @@ use std::fmt::Write as _;
 /// `push0_pelvis_x [N]`, `push0_pelvis_y [N]`, `push0_pelvis_z [N]`, ... (the segment's name
 /// after the index). A walk on a slope adds `ground_slope [%]` (the slope, every row) and then
 /// every position, angle and force of the table is in the slope's frame (x along the surface,
-/// uphill for a positive slope; z along its normal; [`biped_sim::walk::ground`]). Walks
-/// without pushes on flat ground have neither, so their tables are as before.
+/// uphill for a positive slope; z along its normal; [`biped_sim::walk::ground`]). A walk with
+/// a step adds `ground_z [m]`, the ground's height under the centre of mass (0 before the
+/// step, its height beyond). Walks without pushes on flat ground have none of these, so their
+/// tables are as before.
 #[derive(Clone, Debug)]
 pub struct CsvRecorder {
     interval: f64,
@@ -91,8 +93,11 @@ impl CsvRecorder {
                 cols.push(format!("push{i}_{}_{a} [N]", w.body().segments[b].name));
             }
         }
-        if !frame.ground.is_flat() {
+        if !frame.ground.is_level() {
             cols.push("ground_slope [%]".to_string());
+        }
+        if frame.ground.step().is_some() {
+            cols.push("ground_z [m]".to_string());
         }
         self.text.push_str(&cols.join(","));
         self.text.push('\n');
@@ -130,8 +135,11 @@ impl Recorder for CsvRecorder {
         for (_, f) in frame.push_forces() {
             let _ = write!(s, ",{},{},{}", f.x, f.y, f.z);
         }
-        if !frame.ground.is_flat() {
+        if !frame.ground.is_level() {
             let _ = write!(s, ",{}", frame.ground.slope_percent);
+        }
+        if let Some(step) = frame.ground.step() {
+            let _ = write!(s, ",{}", step.height_at(st.sensors.com.x));
         }
         s.push('\n');
         self.rows += 1;

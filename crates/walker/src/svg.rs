@@ -14,7 +14,10 @@
 //! 0.4 m long per 100 N, labelled with its magnitude (a ring where the view looks along it). On
 //! a slope ([`render_filmstrip_on`]) the walk's coordinates (the slope's frame) are turned into
 //! the world's, so the body leans into a ground line drawn tilted under each figure; heights
-//! are then measured from the ground point under the pelvis.
+//! are then measured from the ground point under the pelvis. A step is drawn in the side view
+//! as the ground's two levels and the riser between them (heights true, the lower level of a
+//! step up or the upper level of a step down at z = 0); the front view's ground line is then
+//! the level under the pelvis.
 
 use biped_sim::walk::Ground;
 use biped_sim::{BodyModel, SimState};
@@ -253,8 +256,9 @@ pub fn render_filmstrip_on(
             r##"<text x="{margin}" y="{:.0}" font-size="12" fill="#555">{label}</text>"##,
             top + 10.0
         );
-        // A slope is drawn under each figure (below); flat ground is one line.
-        if ground.is_level() || row > 0 {
+        // A slope or a step is drawn under each figure (below); flat ground is one line.
+        let step = ground.step();
+        if (ground.is_level() || row > 0) && step.is_none() {
             let _ = writeln!(
                 out,
                 r##"<line x1="{margin}" y1="{ground_y:.1}" x2="{:.1}" y2="{ground_y:.1}" stroke="#8a6d3b" stroke-width="2"/>"##,
@@ -274,6 +278,34 @@ pub fn render_filmstrip_on(
                 let w = world(p);
                 (cx + (horiz(&w) - centre) * s, ground_y - w.z * s)
             };
+            if let Some(step) = step {
+                // Screen y of a ground height; the panel's world x range about the pelvis.
+                let gy = |h: f64| ground_y - h * s;
+                let (x1, x2) = (
+                    cx - 0.5 * style.panel_width * s,
+                    cx + 0.5 * style.panel_width * s,
+                );
+                let points = if row > 0 {
+                    let y = gy(step.height_at(pose.pelvis.x));
+                    format!("{x1:.1},{y:.1} {x2:.1},{y:.1}")
+                } else {
+                    let edge = cx + (step.distance - pose.pelvis.x) * s;
+                    let (lo, hi) = (gy(0.0), gy(step.height));
+                    if edge <= x1 {
+                        format!("{x1:.1},{hi:.1} {x2:.1},{hi:.1}")
+                    } else if edge >= x2 {
+                        format!("{x1:.1},{lo:.1} {x2:.1},{lo:.1}")
+                    } else {
+                        format!(
+                            "{x1:.1},{lo:.1} {edge:.1},{lo:.1} {edge:.1},{hi:.1} {x2:.1},{hi:.1}"
+                        )
+                    }
+                };
+                let _ = writeln!(
+                    out,
+                    r##"<polyline points="{points}" fill="none" stroke="#8a6d3b" stroke-width="2"/>"##
+                );
+            }
             if !ground.is_level() && row == 0 {
                 // The slope's surface across the panel, through the point under the pelvis.
                 let (x1, x2) = (
@@ -478,6 +510,44 @@ mod tests {
         assert_eq!(
             render_filmstrip_on(&[pose.clone()], "t", &style, &Ground::default()),
             render_filmstrip(&[pose], "t", &style)
+        );
+    }
+
+    /// A step up 10 cm ahead of the standing figure: its panel's ground is the lower level, the
+    /// riser 10 cm (11 px) ahead of the pelvis and the upper level 5 cm (5.5 px) higher.
+    #[test]
+    fn a_step_is_drawn_as_two_levels_and_the_riser() {
+        let model = BodyModel::planar();
+        let state = SimState::new(&model);
+        let pose = Pose::capture(&model, &state, 0.0);
+        let ground = Ground {
+            step_height_cm: 5.0,
+            step_distance_m: pose.pelvis.x + 0.1,
+            ..Ground::default()
+        };
+        let style = FilmstripStyle {
+            front_view: false,
+            ..FilmstripStyle::default()
+        };
+        let svg = render_filmstrip_on(&[pose], "step", &style, &ground);
+        let line = svg.lines().find(|l| l.contains("#8a6d3b")).unwrap();
+        assert!(line.starts_with("<polyline"), "{line}");
+        let pts: Vec<f64> = line
+            .split('"')
+            .nth(1)
+            .unwrap()
+            .split([' ', ','])
+            .map(|x| x.parse().unwrap())
+            .collect();
+        let cx = 20.0 + 0.5 * style.panel_width * style.scale;
+        assert_eq!(pts.len(), 8, "{line}");
+        assert!(
+            (pts[2] - (cx + 11.0)).abs() < 0.11 && pts[2] == pts[4],
+            "{line}"
+        );
+        assert!(
+            (pts[3] - pts[5] - 5.5).abs() < 0.11 && pts[1] == pts[3],
+            "{line}"
         );
     }
 }
