@@ -17,7 +17,8 @@
 //! are then measured from the ground point under the pelvis. A step is drawn in the side view
 //! as the ground's two levels and the riser between them (heights true, the lower level of a
 //! step up or the upper level of a step down at z = 0); the front view's ground line is then
-//! the level under the pelvis.
+//! the level under the pelvis. (A step on a slope is drawn in the slope's frame, untilted, over
+//! the tilted line: readable, not to scale.)
 
 use biped_sim::walk::Ground;
 use biped_sim::{BodyModel, SimState};
