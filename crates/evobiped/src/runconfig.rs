@@ -675,20 +675,40 @@ mod tests {
                 lexicase
             );
         }
-        // The scratch configs' commented lexicase lines work when uncommented.
-        let on = include_str!("../../../configs/scratch-planar.toml")
-            .replace("# cases = ", "cases = ")
-            .replace("selection = { method = \"tournament\", size = 7 }", "")
-            .replace(
-                "# selection = { method = \"lexicase\" }",
-                "selection = { method = \"lexicase\" }",
-            );
-        let c = parse(&on, &[]).unwrap();
+        // The options the scratch configs' comments describe work as written there.
+        let planar_text = include_str!("../../../configs/scratch-planar.toml");
+        for line in [
+            "cases = [{ forward_speed = 0.8 }, { forward_speed = 1.2 }]",
+            "selection = { method = \"lexicase\" }",
+            "cases = [{ dt = 0.00025 }]",
+            "case_fitness = \"min\"",
+        ] {
+            assert!(planar_text.contains(line), "the comment names `{line}`");
+        }
+        let c = parse(
+            planar_text,
+            &[
+                "problem.cases=[{ forward_speed = 0.8 }, { forward_speed = 1.2 }]",
+                "gp.selection={ method = \"lexicase\" }",
+            ],
+        )
+        .unwrap();
         assert_eq!(c.problem.cases.len(), 2);
         assert!(matches!(
             c.gp.selection,
             gp_core::Selection::Lexicase { .. }
         ));
+        let c = parse(
+            planar_text,
+            &[
+                "problem.cases=[{ dt = 0.00025 }]",
+                "gp.case_fitness=\"min\"",
+            ],
+        )
+        .unwrap();
+        assert_eq!(c.problem.cases[0].dt, Some(0.00025));
+        assert_eq!(c.gp.case_fitness, gp_core::CaseFitness::Min);
+        assert!(c.to_toml().contains("case_fitness"));
         let planar = parse(include_str!("../../../configs/scratch-planar.toml"), &[]).unwrap();
         assert_eq!(planar.gp.max_evaluations, Some(100_000));
         let paper = parse(include_str!("../../../configs/paper.toml"), &[])
@@ -719,7 +739,7 @@ mod tests {
         let e = err("[problem]\ncases = [{ dt = -0.001 }]\n", &[]);
         assert!(e.contains("problem.cases[0]") && e.contains("dt"), "{e}");
         let e = err("[problem]\ncases = [{ integrator = \"rk5\" }]\n", &[]);
-        assert!(e.contains("integrator"), "{e}");
+        assert!(e.contains("problem.cases") && e.contains("rk5"), "{e}");
         let e = err("[problem]\nhorizon = { min_speed = -1.0 }\n", &[]);
         assert!(e.contains("problem.horizon.min_speed"), "{e}");
         let e = err("[problem]\ncases = [{ speed = 1.0 }]\n", &[]);
