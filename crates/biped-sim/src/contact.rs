@@ -77,6 +77,17 @@ impl GroundStep {
     }
 }
 
+/// `depth^exponent` of the contact spring, the usual cubic multiplied out (bit-identical to
+/// the product `d * d * d` the walks were pinned with).
+#[inline]
+fn spring_power(depth: f64, exponent: f64) -> f64 {
+    if exponent == 3.0 {
+        depth * depth * depth
+    } else {
+        depth.powf(exponent)
+    }
+}
+
 /// Clears the external forces (contact off).
 pub fn no_contact(st: &mut SimState) {
     st.xfrc.iter_mut().for_each(|f| *f = Vector6::zeros());
@@ -119,12 +130,10 @@ pub fn contact(model: &BodyModel, st: &mut SimState, commit: bool) {
                         // lower level's floor goes on under the block and holds the point up
                         // as anywhere else.
                         let nx = step.riser_normal_x();
-                        let rpow = if cp.exponent == 3.0 {
-                            behind * behind * behind
-                        } else {
-                            behind.powf(cp.exponent)
-                        };
-                        let f = (cp.stiffness * rpow * (1.0 - cp.damping * vel.x * nx)).max(0.0);
+                        let f = (cp.stiffness
+                            * spring_power(behind, cp.exponent)
+                            * (1.0 - cp.damping * vel.x * nx))
+                            .max(0.0);
                         riser_force = Some(Vector3::new(f * nx, 0.0, 0.0));
                         depth = step.height.min(0.0) - p.z;
                     } else {
@@ -151,12 +160,8 @@ pub fn contact(model: &BodyModel, st: &mut SimState, commit: bool) {
             }
             continue;
         }
-        let dpow = if cp.exponent == 3.0 {
-            depth * depth * depth
-        } else {
-            depth.powf(cp.exponent)
-        };
-        let f_n = (cp.stiffness * dpow * (1.0 - cp.damping * vel.z)).max(0.0);
+        let f_n =
+            (cp.stiffness * spring_power(depth, cp.exponent) * (1.0 - cp.damping * vel.z)).max(0.0);
         // (With a step the plane is the lower level's or the block's top: the normal is z
         // either way, and the anchors are x, y positions on it.)
         let pxy = Vector2::new(p.x, p.y);
