@@ -28,11 +28,20 @@ pub enum Objective {
 }
 
 /// Weights of [`Objective::Forward`]:
-/// `F = step * forward_steps + distance * d + time * t_credit - speed * band_miss - energy * E`,
+/// `F = step * forward_steps + distance * d + time * t_credit - speed * band_miss
+///  - speed_over * over * t - energy * E`,
 /// with `forward_steps` from [`forward_steps`], `d` the forward distance of the centre of mass
 /// (m), `t_credit` the time survived (the whole horizon if the walk did not fall, s),
-/// `band_miss` how far the mean speed lies outside `[speed_min, speed_max]` (m/s; counted only
+/// `band_miss` how far the mean speed lies outside `[speed_min, speed_max]` (m/s), `over` how
+/// far it lies above `speed_max` (m/s), `t` the time walked (s; both speed terms counted only
 /// once two forward steps are made) and `E` the positive muscle work (J).
+///
+/// Why `speed_over` is per second walked: a walk faster by `dv` gains about `dv / L` steps
+/// and `dv` metres per second (`L` the step length), `(step / L + distance) dv` of fitness per
+/// second, about 175 dv at 0.6 m steps with the default weights. The flat `speed` penalty
+/// cannot outweigh that over a 20 s walk (it costs 100 dv once), so with it alone the search
+/// always prefers the fastest gait it finds; `speed_over` above that rate makes running past
+/// the band's top unprofitable at every horizon.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ForwardWeights {
@@ -51,6 +60,9 @@ pub struct ForwardWeights {
     pub speed_max: f64,
     /// Penalty per m/s outside the band. Default 100.
     pub speed: f64,
+    /// Penalty per m/s above `speed_max` per second walked. Default 0 (off); the scratch
+    /// configs use 250, above the ~175 a faster gait gains per m/s per second (struct doc).
+    pub speed_over: f64,
     /// Penalty per joule of positive muscle work. Default 0.
     pub energy: f64,
 }
@@ -65,6 +77,7 @@ impl Default for ForwardWeights {
             speed_min: 0.5,
             speed_max: 1.8,
             speed: 100.0,
+            speed_over: 0.0,
             energy: 0.0,
         }
     }
@@ -87,6 +100,7 @@ impl Objective {
             ("distance", w.distance),
             ("time", w.time),
             ("speed", w.speed),
+            ("speed_over", w.speed_over),
             ("energy", w.energy),
             ("speed_min", w.speed_min),
         ];
@@ -168,14 +182,22 @@ pub fn forward_fitness(w: &ForwardWeights, m: &Measures<'_>) -> f64 {
     } else {
         0.0
     };
-    let miss = if fwd >= 2.0 {
-        (w.speed_min - speed).max(0.0) + (speed - w.speed_max).max(0.0)
+    let (miss, over) = if fwd >= 2.0 {
+        let over = (speed - w.speed_max).max(0.0);
+        ((w.speed_min - speed).max(0.0) + over, over)
     } else {
-        0.0
+        (0.0, 0.0)
     };
-    w.step * fwd + w.distance * m.distance + w.time * t_credit
+    let fitness = w.step * fwd + w.distance * m.distance + w.time * t_credit
         - w.speed * miss
-        - w.energy * m.energy
+        - w.energy * m.energy;
+    // Off by default: the term is left out rather than added as 0 x ..., which keeps every
+    // earlier run bit-identical even when `over * m.time` is not finite.
+    if w.speed_over == 0.0 {
+        fitness
+    } else {
+        fitness - w.speed_over * over * m.time
+    }
 }
 
 #[cfg(test)]
@@ -230,6 +252,50 @@ mod tests {
             forward_fitness(&w, &m(&walking, 2.1))
                 > forward_fitness(&w, &m(&in_place, 0.1)) + 300.0
         );
+    }
+
+    /// Over 20 s a faster gait (longer steps at a higher cadence) outscores a gait inside the
+    /// band under the flat band penalty alone; `speed_over` at the scratch configs' 250 turns
+    /// that round, and a gait inside the band scores the same with or without it.
+    #[test]
+    fn speed_over_makes_running_past_the_band_unprofitable() {
+        fn gait(steps: usize, length: f64) -> Vec<HeelStrike> {
+            (0..steps)
+                .map(|k| strike(k % 2, length * (k + 1) as f64, length, true))
+                .collect()
+        }
+        let fast = gait(53, 0.62); // 32.9 m in 20 s: 1.64 m/s
+        let in_band = gait(45, 0.6); // 27 m: 1.35 m/s
+        let score = |w: &ForwardWeights, strikes: &[HeelStrike]| {
+            forward_fitness(
+                w,
+                &Measures {
+                    distance: strikes.last().unwrap().x,
+                    steps: strikes.len() as u32,
+                    time: 20.0,
+                    horizon: 20.0,
+                    fell: false,
+                    energy: 0.0,
+                    strikes,
+                },
+            )
+        };
+        let flat = ForwardWeights {
+            speed_max: 1.4,
+            ..ForwardWeights::default()
+        };
+        assert!(score(&flat, &fast) > score(&flat, &in_band) + 500.0);
+        let over = ForwardWeights {
+            speed_over: 250.0,
+            ..flat.clone()
+        };
+        assert!(score(&over, &fast) < score(&over, &in_band));
+        assert_eq!(score(&over, &in_band), score(&flat, &in_band));
+        let bad = Objective::Forward(ForwardWeights {
+            speed_over: -1.0,
+            ..ForwardWeights::default()
+        });
+        assert_eq!(bad.validate().unwrap_err().field, "objective.speed_over");
     }
 
     #[test]
