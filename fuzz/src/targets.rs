@@ -72,24 +72,24 @@ pub const CTL_TOKENS: &[&str] = &[
     "# evobiped controller v1\n",
 ];
 
-/// `.ctl` files ([`walker::parse_ctl`], what `simulate`, `tune` and `problem.fixed_from` read)
-/// against the 3D walker, and their parameter tail ([`walker::resolve`]).
+/// `.ctl` files ([`controller::parse_ctl`], what `simulate`, `tune` and `problem.fixed_from` read)
+/// against the 3D walker, and their parameter tail ([`controller::resolve`]).
 ///
-/// Round trips: [`walker::write_ctl`] of the parsed networks and tail parses back to the same
-/// trees and tail; an applied tail written with [`walker::tail_toml`] applies to the same
+/// Round trips: [`controller::write_ctl`] of the parsed networks and tail parses back to the same
+/// trees and tail; an applied tail written with [`controller::tail_toml`] applies to the same
 /// neural model and walk settings.
 pub fn ctl(bytes: &[u8]) -> Outcome {
     let src = text(bytes);
     let w = walker_3d();
     let (names, k) = (w.sensor_names(), w.num_oscillators());
-    let ctl = match walker::parse_ctl(&src, "fuzz.ctl", names, k) {
+    let ctl = match controller::parse_ctl(&src, "fuzz.ctl", names, k) {
         Ok(c) => c,
         Err(e) => return refused("parse_ctl", e.to_string()),
     };
     let tail_text = ctl.tail.as_ref().map(|t| t.text());
     let tail = tail_text.as_deref();
-    let written = walker::write_ctl(&ctl.networks, &ctl.prims, &[], tail);
-    let back = walker::parse_ctl(&written, "written.ctl", names, k)
+    let written = controller::write_ctl(&ctl.networks, &ctl.prims, &[], tail);
+    let back = controller::parse_ctl(&written, "written.ctl", names, k)
         .unwrap_or_else(|e| panic!("write_ctl's output does not parse: {e}\n{written}"));
     assert_eq!(back.networks.len(), ctl.networks.len());
     for (i, (a, b)) in ctl.networks.iter().zip(&back.networks).enumerate() {
@@ -111,22 +111,22 @@ pub fn ctl(bytes: &[u8]) -> Outcome {
     let Some(t) = &ctl.tail else {
         return Outcome::Accepted;
     };
-    let over = walker::Overrides::default();
-    let (applied, params) = match walker::resolve(w, Some(t), &over) {
+    let over = controller::Overrides::default();
+    let (applied, params) = match controller::resolve(w, Some(t), &over) {
         Ok(a) => a,
         // Not held to MAX_MESSAGE yet: the tail's TOML messages can name an unknown key
         // whole (a 200 KB key gave a 200 KB message); check them like the others once cut.
         Err(_) => return Outcome::Refused,
     };
-    let tail1 = walker::tail_toml(Some(applied.neural()), Some(&params.walk))
+    let tail1 = controller::tail_toml(Some(applied.neural()), Some(&params.walk))
         .unwrap_or_else(|e| panic!("tail_toml of an applied tail fails: {e}"));
     let reread = |tail: &str| {
-        let file = walker::write_ctl(&ctl.networks, &ctl.prims, &[], Some(tail));
-        let c = walker::parse_ctl(&file, "tail.ctl", names, k)
+        let file = controller::write_ctl(&ctl.networks, &ctl.prims, &[], Some(tail));
+        let c = controller::parse_ctl(&file, "tail.ctl", names, k)
             .unwrap_or_else(|e| panic!("a written tail does not parse: {e}\n{tail}"));
-        let (walker, params) = walker::resolve(w, c.tail.as_ref(), &over)
+        let (walker, params) = controller::resolve(w, c.tail.as_ref(), &over)
             .unwrap_or_else(|e| panic!("a written tail does not apply: {e}\n{tail}"));
-        walker::tail_toml(Some(walker.neural()), Some(&params.walk)).expect("tail_toml")
+        controller::tail_toml(Some(walker.neural()), Some(&params.walk)).expect("tail_toml")
     };
     assert_eq!(
         reread(&tail1),

@@ -32,7 +32,7 @@ use gp_core::{Checkpoint, Group, PrimitiveSet, Tree};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 use std::time::Instant;
-use walker::{TapeFeedback, WalkProblem};
+use controller::{TapeFeedback, WalkProblem};
 
 /// The 3D reference walker, built in so that `evobiped bench` runs from any folder.
 pub const REFERENCE_3D_CTL: &str = include_str!("../../../configs/reference-3d.ctl");
@@ -65,21 +65,21 @@ pub struct WalkBench {
 }
 
 /// The reference walker, its walk configuration and its networks.
-pub fn reference_walker() -> Result<(Walker, WalkConfig, walker::Controller)> {
+pub fn reference_walker() -> Result<(Walker, WalkConfig, controller::Controller)> {
     let base = Walker::builtin(biped_sim::BodyKind::ThreeD);
-    let ctl = walker::parse_ctl(
+    let ctl = controller::parse_ctl(
         REFERENCE_3D_CTL,
         "configs/reference-3d.ctl",
         base.sensor_names(),
         base.num_oscillators(),
     )?;
     let (walker, params) =
-        walker::resolve(&base, ctl.tail.as_ref(), &walker::Overrides::default())?;
+        controller::resolve(&base, ctl.tail.as_ref(), &controller::Overrides::default())?;
     Ok((walker, params.walk, ctl))
 }
 
 /// `networks` padded with random trees to about `nodes` function nodes in all, value for value
-/// the same (module doc). `walker` supplies the sensors the random trees read.
+/// the same (module doc). `controller` supplies the sensors the random trees read.
 pub fn padded_networks(walker: &Walker, networks: &[Tree], nodes: usize) -> Result<Vec<Tree>> {
     let ctl_prims = PrimitiveSet::new(
         walker.sensor_names().to_vec(),

@@ -1,6 +1,6 @@
 //! `evobiped ctl`: edit a controller file through the project's own parser, not `sed`
 //! (`scripts/tune_reference.sh`'s rewrites between tuning stages). Each edit changes only the
-//! text it concerns (`walker::ctl_edit`), checks that the result reads back, and writes it
+//! text it concerns (`controller::ctl_edit`), checks that the result reads back, and writes it
 //! atomically: over the input, or to `--out`.
 
 use crate::fsutil::write_atomic;
@@ -9,7 +9,7 @@ use anyhow::{Context, Result};
 use biped_sim::Walker;
 use clap::{Args, Subcommand, ValueEnum};
 use std::path::PathBuf;
-use walker::ctl_edit::{CtlDoc, Frame};
+use controller::ctl_edit::{CtlDoc, Frame};
 
 /// Arguments of `evobiped ctl`.
 #[derive(Args, Debug)]

@@ -25,7 +25,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Instant;
-use walker::problem::WalkProblem;
+use controller::problem::WalkProblem;
 
 /// Options of `evobiped evolve` and `evobiped-master` (the same in both).
 #[derive(clap::Args, Debug, Clone, Default)]
@@ -70,7 +70,7 @@ pub struct Session {
     /// (`problem.fixed_from`; on resume the run folder's copy `fixed.ctl`).
     pub fixed_ctl: Option<String>,
     /// That controller, parsed once when the run is prepared ([`parse_fixed`]).
-    pub fixed: Option<walker::Controller>,
+    pub fixed: Option<controller::Controller>,
     /// The run's tag ([`Depends::tag`]), stored in every checkpoint it writes.
     pub run_tag: u64,
 }
@@ -108,7 +108,7 @@ fn read_fixed_text(cfg: &RunConfig, builtin: bool) -> Result<Option<String>> {
 
 /// Parse the fixed controller's text against the sensors of the run's walker, once per run
 /// (or per MPI worker).
-pub fn parse_fixed(cfg: &RunConfig, text: Option<&str>) -> Result<Option<walker::Controller>> {
+pub fn parse_fixed(cfg: &RunConfig, text: Option<&str>) -> Result<Option<controller::Controller>> {
     let Some(text) = text else {
         return Ok(None);
     };
@@ -119,7 +119,7 @@ pub fn parse_fixed(cfg: &RunConfig, text: Option<&str>) -> Result<Option<walker:
         .as_ref()
         .map(|p| p.display().to_string())
         .unwrap_or_else(|| FIXED_CTL.to_string());
-    walker::ctl::parse_ctl(
+    controller::ctl::parse_ctl(
         text,
         &origin,
         walker.sensor_names(),
@@ -133,13 +133,13 @@ pub fn parse_fixed(cfg: &RunConfig, text: Option<&str>) -> Result<Option<walker:
 /// fixed controller, its parameter tail (`[neural]`, `[muscles]`, `[initial]`) configures the
 /// walker, since the fixed networks were designed for those oscillators; its `[walk]` table is
 /// ignored (the run's `[walk]` defines the experiment).
-pub fn build_problem(cfg: &RunConfig, fixed: Option<&walker::Controller>) -> Result<WalkProblem> {
+pub fn build_problem(cfg: &RunConfig, fixed: Option<&controller::Controller>) -> Result<WalkProblem> {
     let base = biped_sim::walk::Walker::builtin(cfg.problem.body);
-    let over = walker::Overrides {
+    let over = controller::Overrides {
         walk: Some(cfg.walk.clone()),
-        ..walker::Overrides::default()
+        ..controller::Overrides::default()
     };
-    let (walker, _) = walker::resolve(&base, fixed.and_then(|c| c.tail.as_ref()), &over)
+    let (walker, _) = controller::resolve(&base, fixed.and_then(|c| c.tail.as_ref()), &over)
         .with_context(|| "`problem.fixed_from`: its parameter tail".to_string())?;
     let [lo, hi] = cfg.problem.erc_range;
     let mut prims = if cfg.problem.trunk_terminals {
@@ -147,7 +147,7 @@ pub fn build_problem(cfg: &RunConfig, fixed: Option<&walker::Controller>) -> Res
     } else {
         WalkProblem::paper_primitives(&walker, (lo, hi))
     };
-    let constant = walker::problem::constant_sensors(&walker);
+    let constant = controller::problem::constant_sensors(&walker);
     for p in &mut prims {
         for (t, w) in p.terminals.iter().zip(p.terminal_weights.iter_mut()) {
             match *t {
@@ -218,7 +218,7 @@ pub fn guarded(evaluate: impl FnOnce() -> Evaluation) -> (Evaluation, Option<Str
 
 fn read_fixed(
     cfg: &RunConfig,
-    fixed: Option<&walker::Controller>,
+    fixed: Option<&controller::Controller>,
     problem: &WalkProblem,
 ) -> Result<Vec<(usize, gp_core::Tree)>> {
     let (Some(ctl), Some(names)) = (fixed, &cfg.problem.evolve) else {
@@ -464,7 +464,7 @@ fn check_memory(config: &RunConfig, positions: usize) -> Result<()> {
 
 fn fresh_engine(
     config: &RunConfig,
-    fixed_ctl: Option<&walker::Controller>,
+    fixed_ctl: Option<&controller::Controller>,
     problem: &WalkProblem,
 ) -> Result<Engine> {
     let prims = problem.gp_primitive_sets();
@@ -619,11 +619,11 @@ pub fn best_ctl(session: &Session) -> String {
     }
     if session.config.problem.symmetric {
         header.push(
-            "symmetric run: the partner networks are the evolved ones mirrored (walker::mirror)"
+            "symmetric run: the partner networks are the evolved ones mirrored (controller::mirror)"
                 .to_string(),
         );
     }
-    walker::ctl::write_ctl(
+    controller::ctl::write_ctl(
         &session.problem.networks(&best.group),
         prims,
         &header,
@@ -649,7 +649,7 @@ fn best_tail(session: &Session, horizon: Option<f64>) -> String {
     }
     match session.fixed.as_ref().and_then(|c| c.tail.as_ref()) {
         Some(tail) => tail.with_walk(&walk_cfg),
-        None => walker::params::tail_toml(None, Some(&walk_cfg)).expect("walk settings serialize"),
+        None => controller::params::tail_toml(None, Some(&walk_cfg)).expect("walk settings serialize"),
     }
 }
 

@@ -21,7 +21,7 @@ use clap::Args;
 use rayon::prelude::*;
 use serde::Serialize;
 use std::path::PathBuf;
-use walker::{Controller, TapeFeedback};
+use controller::{Controller, TapeFeedback};
 
 /// Arguments of `evobiped robustness`.
 #[derive(Args, Debug)]
@@ -231,7 +231,7 @@ pub fn run(args: RobustnessArgs) -> Result<()> {
     }
     let (base, _, ctl) = load_walker_and_controller(&args.controller, None, args.body)?;
     let (walker, params) =
-        walker::resolve(&base, ctl.tail.as_ref(), &walker::Overrides::default())?;
+        controller::resolve(&base, ctl.tail.as_ref(), &controller::Overrides::default())?;
     let cases = cases(&args);
     for (_, push, _) in &cases {
         let probe = WalkConfig {

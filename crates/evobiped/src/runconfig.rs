@@ -92,14 +92,14 @@ pub struct ProblemSection {
     /// the objective. Default true.
     pub diverged_last: bool,
     /// Symmetric oscillators: each left/right pair of oscillators shares one evolved tree,
-    /// the partner's network being it mirrored (`walker::mirror`: left and right sensors
+    /// the partner's network being it mirrored (`controller::mirror`: left and right sensors
     /// swapped, lateral terms sign-flipped, the output negated where the oscillator table says
     /// so), so a group holds 7 trees instead of 12. `best.ctl` writes all twelve networks out.
     /// Not with `evolve` (fixed networks). Default false.
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub symmetric: bool,
     /// Give weight 0 to the sensors that read 0 on this body whatever the motion
-    /// (`walker::problem::constant_sensors`: axes without a DOF, and on the planar body every
+    /// (`controller::problem::constant_sensors`: axes without a DOF, and on the planar body every
     /// lateral measure), so the GP never draws them; adaptive terminal selection would
     /// otherwise reward trees that multiply by them (an output of 0 is a safe one). Default
     /// false (the paper's terminal set, every sensor drawn).

@@ -1,7 +1,7 @@
 //! `evobiped simulate`: walk one controller file and report the gait measures, optionally with
 //! a CSV trajectory, an SVG filmstrip and the motion for other tools at `--fps` frames per
 //! second (`--bvh` for Blender, `--qpos` for MuJoCo with `evobiped model --mjcf`,
-//! `--positions`, the segment positions both are checked against; [`walker::MotionRecorder`]).
+//! `--positions`, the segment positions both are checked against; [`controller::MotionRecorder`]).
 //!
 //! Order of precedence for the walk settings: `WalkConfig`'s defaults, then the controller
 //! file's `[walk]` table, then `--seconds` / `--stop-after-steps`. Output files are built in
@@ -14,7 +14,7 @@ use biped_sim::{Recorder, WalkConfig, WalkResult, Walker};
 use clap::Args;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-use walker::{Controller, CsvRecorder, MotionRecorder, SvgRecorder, TapeFeedback};
+use controller::{Controller, CsvRecorder, MotionRecorder, SvgRecorder, TapeFeedback};
 
 /// Default of `--fps`: 100 frames per second, a whole number of 0.5 ms steps per frame.
 pub const DEFAULT_FPS: f64 = 100.0;
@@ -41,7 +41,7 @@ pub fn load_walker_and_controller(
         }
         None => (Walker::builtin(body), body.name().to_string()),
     };
-    let ctl = walker::read_ctl(controller, base.sensor_names(), base.num_oscillators())?;
+    let ctl = controller::read_ctl(controller, base.sensor_names(), base.num_oscillators())?;
     Ok((base, name, ctl))
 }
 
@@ -226,14 +226,14 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
     }
     let (base, body_name, ctl) =
         load_walker_and_controller(&args.controller, args.model.as_deref(), args.body)?;
-    let over = walker::Overrides {
+    let over = controller::Overrides {
         seconds: args.seconds,
         stop_after_steps: args.stop_after_steps,
         dt: args.dt,
         integrator: args.integrator,
-        ..walker::Overrides::default()
+        ..controller::Overrides::default()
     };
-    let (walker, params) = walker::resolve(&base, ctl.tail.as_ref(), &over)?;
+    let (walker, params) = controller::resolve(&base, ctl.tail.as_ref(), &over)?;
     let mut cfg = params.walk;
     for spec in &args.push {
         cfg.pushes.push(parse_push(spec)?);

@@ -160,7 +160,7 @@ fn save_diverged(
             "[walk]\nseconds = {:?}\nstop_after_steps = 0\n",
             args.seconds
         );
-        let text = walker::ctl::write_ctl(&group.trees, prims, &header, Some(&tail));
+        let text = controller::ctl::write_ctl(&group.trees, prims, &header, Some(&tail));
         let path = dir.join(format!("group-{i}.ctl"));
         crate::fsutil::write_atomic(&path, text.as_bytes())?;
     }

@@ -1,7 +1,7 @@
 //! `evobiped tune`: CMA-ES over the numeric constants of a fixed-structure controller file
 //! (the hand-designed networks keep every node; only `Const` leaves and the `--params` numbers
 //! of the TOML tail change), with the evaluations spread over a rayon pool. The library part
-//! (coding, objective, CMA-ES) is `walker::tune`.
+//! (coding, objective, CMA-ES) is `controller::tune`.
 //!
 //! Output: the best controller, written atomically with a provenance header (structure file,
 //! body, seed, evaluations, best fitness and its walk) and the structure file's tail (with the
@@ -18,7 +18,7 @@ use rayon::prelude::*;
 use std::io::Write;
 use std::path::PathBuf;
 use std::time::Instant;
-use walker::tune::{self, CmaesOptions, Objective, SpaceOptions, TuneSpace};
+use controller::tune::{self, CmaesOptions, Objective, SpaceOptions, TuneSpace};
 
 /// Arguments of `evobiped tune`.
 #[derive(Args, Debug)]
@@ -199,13 +199,13 @@ pub fn run(args: TuneArgs) -> Result<()> {
     // The tuner decides the walk length and the balance aid, and walks without the step stop
     // rule. The tail is resolved once here (a bad file is an error, not a run of INVALIDs);
     // each candidate edits these typed parameters.
-    let over = walker::Overrides {
+    let over = controller::Overrides {
         seconds: Some(args.seconds),
         stop_after_steps: Some(0),
         assist: Some(assist),
-        ..walker::Overrides::default()
+        ..controller::Overrides::default()
     };
-    let (_, params) = walker::resolve(&base, ctl.tail.as_ref(), &over)?;
+    let (_, params) = controller::resolve(&base, ctl.tail.as_ref(), &over)?;
     params
         .walk
         .validate()
@@ -266,7 +266,7 @@ pub fn run(args: TuneArgs) -> Result<()> {
         false => None,
     };
     // The candidate's fitness, and its walk in the tuned body.
-    let score = |c: &walker::tune::Candidate| -> (f64, Option<biped_sim::WalkResult>) {
+    let score = |c: &controller::tune::Candidate| -> (f64, Option<biped_sim::WalkResult>) {
         let (own, walk) = tune::evaluate_robust(&base, &objective, c, &variants);
         let fitness = match &planar {
             Some(p) => own.min(tune::evaluate(p, &objective, c).0),
@@ -391,7 +391,7 @@ pub fn run(args: TuneArgs) -> Result<()> {
         header.extend(changed.iter().map(|c| format!("  {c}")));
     }
     let tail = space.tail_text(&best);
-    let text = walker::write_ctl(&best.networks, &ctl.prims, &header, tail.as_deref());
+    let text = controller::write_ctl(&best.networks, &ctl.prims, &header, tail.as_deref());
     write_atomic(&args.out, text.as_bytes())?;
     eprintln!(
         "wrote {} (fitness {:.3}, start {:.3}; {} evaluations in {:.1} s)",
@@ -405,7 +405,7 @@ pub fn run(args: TuneArgs) -> Result<()> {
 }
 
 /// The `--tie` pairs: `A:B` as given, `mirror` for each left/right pair of
-/// `biped_sim::oscillators::LAYOUT` (right side first) whose joints `walker`'s body has.
+/// `biped_sim::oscillators::LAYOUT` (right side first) whose joints `controller`'s body has.
 fn parse_ties(specs: &[String], walker: &Walker) -> Result<Vec<(usize, usize)>> {
     let mut ties = Vec::new();
     for t in specs {

@@ -126,7 +126,7 @@ fn check_run_folder_and_thread_independence(
     // best.ctl is a controller file for the walker's sensors, and its best fitness is the
     // maximum over the statistics.
     let walker = biped_sim::walk::Walker::planar();
-    let ctl = walker::ctl::parse_ctl(
+    let ctl = controller::ctl::parse_ctl(
         &read(&a.join("best.ctl")),
         "best.ctl",
         walker.sensor_names(),
@@ -158,8 +158,8 @@ fn scratch_mechanisms_are_independent_of_threads() {
     // `exclude_constant_sensors`: no network reads a sensor that is always 0 on the planar
     // body (the partners' mirrored networks included).
     let planar = biped_sim::walk::Walker::planar();
-    let constant = walker::problem::constant_sensors(&planar);
-    let ctl = walker::ctl::parse_ctl(&best, "best.ctl", planar.sensor_names(), 12).unwrap();
+    let constant = controller::problem::constant_sensors(&planar);
+    let ctl = controller::ctl::parse_ctl(&best, "best.ctl", planar.sensor_names(), 12).unwrap();
     for (k, t) in ctl.networks.iter().enumerate() {
         for n in t.nodes() {
             if let gp_core::NodeKind::Var(v) = n.kind {
@@ -578,7 +578,7 @@ fn one_network_evolves_the_others_come_from_the_controller_file() {
         out.to_str().unwrap(),
     ]));
     let parse = |src: &str, origin: &str| {
-        walker::ctl::parse_ctl(src, origin, names, walker.num_oscillators()).unwrap()
+        controller::ctl::parse_ctl(src, origin, names, walker.num_oscillators()).unwrap()
     };
     let reference = parse(&text, "ref.ctl");
     let best = parse(&read(&out.join("best.ctl")), "best.ctl");

@@ -6,7 +6,7 @@
 
 use biped_sim::{simulate, WalkResult, Walker};
 use std::path::PathBuf;
-use walker::{read_ctl, resolve, Overrides, TapeFeedback};
+use controller::{read_ctl, resolve, Overrides, TapeFeedback};
 
 /// Walks the controller file `name` as `evobiped simulate` does without overrides.
 fn walk(name: &str, base: Walker) -> WalkResult {

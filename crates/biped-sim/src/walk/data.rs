@@ -60,7 +60,7 @@ pub struct WalkData {
 }
 
 impl WalkData {
-    /// A walk of `walker` under `cfg`, at its start: the body in the initial posture, neurons
+    /// A walk of `controller` under `cfg`, at its start: the body in the initial posture, neurons
     /// and muscles at rest. An invalid `cfg` gives a walk that has already ended as diverged
     /// (its first [`super::walk_step`] reports that).
     pub fn new(walker: &Walker, cfg: &WalkConfig) -> WalkData {

@@ -126,7 +126,7 @@ pub fn run(world: &SimpleCommunicator) -> Result<()> {
 
 /// Build the problem from the master's hello; returns it and the hash of the configuration as
 /// this build resolves it.
-fn setup(m: &Message<'_>) -> Result<(walker::problem::WalkProblem, u64)> {
+fn setup(m: &Message<'_>) -> Result<(controller::problem::WalkProblem, u64)> {
     if m.kind != Kind::Hello {
         bail!("expected the master's hello, got {:?}", m.kind);
     }

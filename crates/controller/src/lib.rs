@@ -1,4 +1,7 @@
-//! # walker: the walking problem, gluing gp-core to biped-sim
+//! # controller: the walking problem and the controller file, gluing gp-core to biped-sim
+//!
+//! (Named `controller`, not `walker`, so that the crate and `biped_sim::Walker`, the body
+//! model, no longer share a name.)
 //!
 //! gp-core knows nothing of physics and biped-sim nothing of genetic programming; this crate
 //! depends on both and holds everything that needs the two together:

@@ -55,7 +55,7 @@ pub struct WalkProblem {
 }
 
 impl WalkProblem {
-    /// A problem over `walker` with `cfg`; `prims[k]` is the primitive set of position `k`
+    /// A problem over `controller` with `cfg`; `prims[k]` is the primitive set of position `k`
     /// (oscillator `k`), whose variables must be `walker.terminal_names()` (or all of
     /// `walker.sensor_names()`) in order.
     pub fn new(
@@ -100,7 +100,7 @@ impl WalkProblem {
         })
     }
 
-    /// The paper's primitive sets (Table 3) for `walker`: at each of its oscillators the
+    /// The paper's primitive sets (Table 3) for `controller`: at each of its oscillators the
     /// functions `+ - * H K` and every sensor plus an ephemeral random constant drawn from
     /// `erc_range`, all terminals weighted equally. The sets share one name list.
     ///
@@ -263,7 +263,7 @@ impl WalkProblem {
     }
 }
 
-/// Which of `walker`'s sensors read 0 whatever the motion (in `sensor_names` order): a
+/// Which of `controller`'s sensors read 0 whatever the motion (in `sensor_names` order): a
 /// relative-angle axis without a DOF on this body (e.g. `r8x`, the knee's roll, on both bodies;
 /// `r7x`, hip adduction, on the planar body) and its rate, and on the planar body (no motion
 /// out of the sagittal plane) every lateral measure: the roll and yaw of the pelvis (`r1x`,

@@ -2,8 +2,8 @@
 //! every bad parameter is reported with its file line.
 
 use biped_sim::{WalkConfig, Walker};
-use walker::ctl::{parse_ctl, write_ctl, CtlErrorKind};
-use walker::{resolve, tail_toml, Overrides, WalkProblem};
+use controller::ctl::{parse_ctl, write_ctl, CtlErrorKind};
+use controller::{resolve, tail_toml, Overrides, WalkProblem};
 
 /// A controller with all-zero networks and the given tail.
 fn ctl(tail: &str) -> String {
@@ -16,7 +16,7 @@ fn ctl(tail: &str) -> String {
     s
 }
 
-fn apply(tail: &str) -> Result<(Walker, WalkConfig), walker::CtlError> {
+fn apply(tail: &str) -> Result<(Walker, WalkConfig), controller::CtlError> {
     let w = Walker::default_3d();
     let c = parse_ctl(&ctl(tail), "t.ctl", w.sensor_names(), 12)?;
     let (w, p) = resolve(&w, c.tail.as_ref(), &Overrides::default())?;

@@ -10,7 +10,7 @@
 use biped_sim::{simulate, Integrator, WalkResult, Walker};
 use gp_core::NodeKind;
 use std::path::PathBuf;
-use walker::{read_ctl, resolve, Controller, Overrides, TapeFeedback};
+use controller::{read_ctl, resolve, Controller, Overrides, TapeFeedback};
 
 /// Measured with the committed controller (see the module doc); the tolerances below allow for
 /// small model changes, not for a different gait.
@@ -187,7 +187,7 @@ fn check_structure(name: &str) {
 /// faster is a different walk with a different score.
 #[test]
 fn robust_score_is_the_mean_over_the_varied_starts() {
-    use walker::tune::{evaluate, evaluate_robust, Candidate, Objective, Variant};
+    use controller::tune::{evaluate, evaluate_robust, Candidate, Objective, Variant};
     let base = Walker::planar();
     let ctl = load("reference.ctl", &base);
     // What `tune` walks: 3 s, no step stop rule.
@@ -245,7 +245,7 @@ impl biped_sim::Feedback for Watch {
     }
 }
 
-/// `walker::problem::constant_sensors` names sensors that read 0 throughout the reference walks
+/// `controller::problem::constant_sensors` names sensors that read 0 throughout the reference walks
 /// (5 s, each body, with every sensor computed; the planar body's sideways centre of mass is
 /// rounding noise, below 1e-15 m), and no sensor the walks move.
 #[test]
@@ -268,7 +268,7 @@ fn constant_sensors_read_zero_in_the_reference_walks() {
         };
         let r = simulate(&walker, &params.walk, &mut watch, None);
         assert!(!r.fell, "{name}");
-        let constant = walker::problem::constant_sensors(&walker);
+        let constant = controller::problem::constant_sensors(&walker);
         let names = walker.sensor_names();
         for i in 0..n {
             if constant[i] {

@@ -7,7 +7,7 @@ use gp_core::init::TreeBuilder;
 use gp_core::rng::{stream, Purpose};
 use gp_core::{Group, NodeKind, PrimitiveSet, Tree};
 use rand::Rng;
-use walker::{TapeFeedback, WalkProblem, WalkProblemError};
+use controller::{TapeFeedback, WalkProblem, WalkProblemError};
 
 fn short(seconds: f64) -> WalkConfig {
     WalkConfig {
@@ -187,17 +187,17 @@ fn diverged_walks_rank_last() {
     let w = Walker::planar();
     let mut r = simulate(&w, &short(0.5), &mut ZeroFeedback, None);
     assert!(!r.diverged && r.fitness.is_finite());
-    assert_eq!(walker::problem::ranked_fitness(&r, true), r.fitness);
+    assert_eq!(controller::problem::ranked_fitness(&r, true), r.fitness);
     let honest = r.fitness;
     r.diverged = true;
     r.fitness = 1e9;
-    let ranked = walker::problem::ranked_fitness(&r, true);
+    let ranked = controller::problem::ranked_fitness(&r, true);
     assert!(ranked.is_nan());
     assert!(gp_core::select::rank_key(ranked) < gp_core::select::rank_key(-1e300));
     assert!(gp_core::select::rank_key(ranked) < gp_core::select::rank_key(honest));
-    assert_eq!(walker::problem::ranked_fitness(&r, false), 1e9);
+    assert_eq!(controller::problem::ranked_fitness(&r, false), 1e9);
     assert_eq!(
-        walker::problem::scores(&r)
+        controller::problem::scores(&r)
             .iter()
             .find(|(k, _)| *k == "diverged")
             .unwrap()
@@ -251,9 +251,9 @@ fn controller_files_read_r5_which_is_no_gp_terminal() {
     for k in 1..12 {
         text.push_str(&format!("f{} = (* 0.0 gx)\n", 2 * k));
     }
-    let c = walker::ctl::parse_ctl(&text, "r5.ctl", w.sensor_names(), 12).unwrap();
+    let c = controller::ctl::parse_ctl(&text, "r5.ctl", w.sensor_names(), 12).unwrap();
     assert_eq!(c.networks.len(), 12);
-    let prims = walker::problem::WalkProblem::paper_primitives(&w, (-1.0, 1.0));
+    let prims = controller::problem::WalkProblem::paper_primitives(&w, (-1.0, 1.0));
     assert!(!prims[0].var_names.iter().any(|n| n.starts_with("r5")));
     assert!(w.sensor_names().iter().any(|n| n == "dr5y"));
     // The walk reads the trunk pitch: the feedback is not zero, so the walk differs.
@@ -261,7 +261,7 @@ fn controller_files_read_r5_which_is_no_gp_terminal() {
         seconds: 0.3,
         ..biped_sim::WalkConfig::default()
     };
-    let r = biped_sim::simulate(&w, &cfg, &mut walker::TapeFeedback::new(&c.networks), None);
+    let r = biped_sim::simulate(&w, &cfg, &mut controller::TapeFeedback::new(&c.networks), None);
     let zero = biped_sim::simulate(&w, &cfg, &mut biped_sim::ZeroFeedback, None);
     assert_ne!(r.distance.to_bits(), zero.distance.to_bits());
 }
@@ -281,8 +281,8 @@ fn symmetric_group_walks_as_its_written_controller() {
         let g = random_group(&gp, seed);
         let networks = sym.networks(&g);
         assert_eq!(networks.len(), 12);
-        let text = walker::write_ctl(&networks, &prims[0], &[], None);
-        let ctl = walker::parse_ctl(&text, "sym.ctl", w.sensor_names(), 12).unwrap();
+        let text = controller::write_ctl(&networks, &prims[0], &[], None);
+        let ctl = controller::parse_ctl(&text, "sym.ctl", w.sensor_names(), 12).unwrap();
         let written = Group::new(ctl.networks);
         let (a, b) = (sym.evaluate(&g), plain.evaluate(&written));
         assert_eq!(a.fitness.to_bits(), b.fitness.to_bits(), "seed {seed}");
@@ -294,7 +294,7 @@ fn symmetric_group_walks_as_its_written_controller() {
         for (k, src) in s.sources.iter().enumerate() {
             let t = &g.trees[src.position];
             if src.mirrored {
-                let m = walker::mirror::mirror_tree(t, s.sensor_mirror(), src.negate);
+                let m = controller::mirror::mirror_tree(t, s.sensor_mirror(), src.negate);
                 assert!(written.trees[k].bit_eq(&m));
             } else {
                 assert!(written.trees[k].bit_eq(t));

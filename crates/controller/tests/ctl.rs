@@ -4,7 +4,7 @@
 use gp_core::sexpr::parse;
 use gp_core::{NodeKind, Tree};
 use rand::{Rng, SeedableRng};
-use walker::ctl::{ctl_primitives, parse_ctl, write_ctl, CtlError, CtlErrorKind};
+use controller::ctl::{ctl_primitives, parse_ctl, write_ctl, CtlError, CtlErrorKind};
 
 const OSC: usize = 3;
 
@@ -15,7 +15,7 @@ fn names() -> Vec<String> {
         .collect()
 }
 
-fn parse_src(src: &str) -> Result<walker::ctl::Controller, CtlError> {
+fn parse_src(src: &str) -> Result<controller::ctl::Controller, CtlError> {
     parse_ctl(src, "test.ctl", &names(), OSC)
 }
 

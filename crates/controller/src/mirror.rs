@@ -39,7 +39,7 @@ pub struct SensorMirror {
 
 /// A sensor name the mirror does not know.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
-#[error("sensor `{0}` has no known left/right mirror (walker::mirror's table)")]
+#[error("sensor `{0}` has no known left/right mirror (controller::mirror's table)")]
 pub struct UnknownSensor(pub String);
 
 /// The mirror of one sensor name: (name, sign changes).
