@@ -12,9 +12,9 @@ use crate::fsutil::write_atomic;
 use anyhow::{Context, Result};
 use biped_sim::{Recorder, WalkConfig, WalkResult, Walker};
 use clap::Args;
+use controller::{Controller, CsvRecorder, MotionRecorder, SvgRecorder, TapeFeedback};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-use controller::{Controller, CsvRecorder, MotionRecorder, SvgRecorder, TapeFeedback};
 
 /// Default of `--fps`: 100 frames per second, a whole number of 0.5 ms steps per frame.
 pub const DEFAULT_FPS: f64 = 100.0;

@@ -14,11 +14,11 @@ use anyhow::{bail, Context, Result};
 use biped_sim::oscillators::LAYOUT;
 use biped_sim::Walker;
 use clap::Args;
+use controller::tune::{self, CmaesOptions, Objective, SpaceOptions, TuneSpace};
 use rayon::prelude::*;
 use std::io::Write;
 use std::path::PathBuf;
 use std::time::Instant;
-use controller::tune::{self, CmaesOptions, Objective, SpaceOptions, TuneSpace};
 
 /// Arguments of `evobiped tune`.
 #[derive(Args, Debug)]
@@ -131,6 +131,153 @@ pub struct TuneArgs {
 
 /// Run `evobiped tune`.
 pub fn run(args: TuneArgs) -> Result<()> {
+    check_args(&args)?;
+    let (base, body_name, ctl) =
+        load_walker_and_controller(&args.controller, args.model.as_deref(), args.body)?;
+    let ties = parse_ties(&args.tie, &base)?;
+    let assist = assist_arg(&args.assist)?;
+    // The tuner decides the walk length and the balance aid, and walks without the step stop
+    // rule. The tail is resolved once here (a bad file is an error, not a run of INVALIDs);
+    // each candidate edits these typed parameters.
+    let over = controller::Overrides {
+        seconds: Some(args.seconds),
+        stop_after_steps: Some(0),
+        assist: Some(assist),
+        ..controller::Overrides::default()
+    };
+    let (_, params) = controller::resolve(&base, ctl.tail.as_ref(), &over)?;
+    params
+        .walk
+        .validate()
+        .map_err(|e| anyhow::anyhow!("--assist or --seconds: {e}"))?;
+    let cfg = &params.walk;
+    let (space, variants) = space_and_variants(&args, &ctl, &params, &ties)?;
+    let objective = objective_arg(&args);
+    let opts = CmaesOptions {
+        seed: args.seed,
+        population: args.population,
+        sigma: args.sigma,
+        generations: args.generations,
+    };
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.threads.unwrap_or(0))
+        .build()
+        .context("building the thread pool")?;
+    // With --also-planar every candidate also walks in the planar variant of the body, and
+    // scores the worse of its two walks: the controller must walk in both.
+    let planar = match args.also_planar {
+        true => Some(
+            Walker::with_body(base.body().to_planar())
+                .map_err(|e| anyhow::anyhow!("--also-planar: building the planar walker: {e}"))?,
+        ),
+        false => None,
+    };
+    // The candidate's fitness, and its walk in the tuned body.
+    let score = |c: &controller::tune::Candidate| -> (f64, Option<biped_sim::WalkResult>) {
+        let (own, walk) = tune::evaluate_robust(&base, &objective, c, &variants);
+        let fitness = match &planar {
+            Some(p) => own.min(tune::evaluate(p, &objective, c).0),
+            None => own,
+        };
+        (fitness, walk)
+    };
+    let eval = |ys: &[Vec<f64>]| -> Vec<f64> {
+        pool.install(|| ys.par_iter().map(|y| score(&space.decode(y)).0).collect())
+    };
+    let (outcome, wall) = tune_logged(&args, space.dim(), &opts, &eval)?;
+    let best = space.decode(&outcome.best_y);
+    let (fitness, walk) = score(&best);
+    let changed: Vec<String> = space
+        .slots
+        .iter()
+        .zip(space.values(&outcome.best_y))
+        .zip(&space.x0)
+        .filter(|((_, v), x0)| v.to_bits() != x0.to_bits())
+        .map(|((s, v), x0)| format!("{} {x0} -> {v}", s.name()))
+        .collect();
+    let header = header(&Tuned {
+        args: &args,
+        origin: &ctl.origin,
+        body_name: &body_name,
+        dim: space.dim(),
+        lambda: cmaes_lambda(space.dim(), &opts),
+        ties: &ties,
+        start_fitness: outcome.start_fitness,
+        evaluations: outcome.evaluations,
+        fitness,
+        walk: walk.as_ref(),
+        wall,
+        assist: cfg.assist,
+        variants: variants.len(),
+        changed: &changed,
+    });
+    let tail = space.tail_text(&best);
+    let text = controller::write_ctl(&best.networks, &ctl.prims, &header, tail.as_deref());
+    write_atomic(&args.out, text.as_bytes())?;
+    eprintln!(
+        "wrote {} (fitness {:.3}, start {:.3}; {} evaluations in {:.1} s)",
+        args.out.display(),
+        fitness,
+        outcome.start_fitness,
+        outcome.evaluations,
+        wall
+    );
+    Ok(())
+}
+
+/// The numbers to tune (`--networks`, `--params`, `--tie`, `--keep`, `--min-scale`) and the
+/// `--vary` starts, checked against them.
+fn space_and_variants(
+    args: &TuneArgs,
+    ctl: &controller::Controller,
+    params: &controller::Params,
+    ties: &[(usize, usize)],
+) -> Result<(TuneSpace, Vec<tune::Variant>)> {
+    let space = TuneSpace::new(
+        ctl,
+        params,
+        &SpaceOptions {
+            networks: args.networks.clone(),
+            params: args.params.clone(),
+            ties: ties.to_vec(),
+            min_scale: args.min_scale,
+            keep: args.keep.clone(),
+        },
+    )
+    .map_err(anyhow::Error::msg)?;
+    let mut variants = Vec::new();
+    for spec in &args.vary {
+        variants.extend(tune::Variant::parse(spec).map_err(|e| anyhow::anyhow!("--vary {e}"))?);
+    }
+    for v in &variants {
+        v.check(&space)
+            .map_err(|e| anyhow::anyhow!("--vary: {}: {e}", ctl.origin))?;
+    }
+    if space.dim() == 0 {
+        bail!(
+            "{}: nothing to tune (no constants in the chosen networks, no --params)",
+            ctl.origin
+        );
+    }
+    Ok((space, variants))
+}
+
+/// The tuning objective from the `--survival`, `--speed-*`, `--period*` and `--energy-penalty`
+/// arguments.
+fn objective_arg(args: &TuneArgs) -> Objective {
+    Objective {
+        survival: args.survival,
+        speed_min: args.speed_min,
+        speed_max: args.speed_max,
+        period_target: args.period,
+        speed_penalty: args.speed_penalty,
+        period_penalty: args.period_penalty,
+        energy_penalty: args.energy_penalty,
+    }
+}
+
+/// The numeric arguments' ranges and the outputs' writability, checked before any walk.
+fn check_args(args: &TuneArgs) -> Result<()> {
     let max = biped_sim::walk::MAX_SECONDS;
     if !(args.seconds.is_finite() && args.seconds > 0.0 && args.seconds <= max) {
         bail!("--seconds: must be in (0, {max}] s, got {}", args.seconds);
@@ -180,10 +327,12 @@ pub fn run(args: TuneArgs) -> Result<()> {
     if let Some(log) = &args.log {
         crate::fsutil::check_writable(log, "--log")?;
     }
-    let (base, body_name, ctl) =
-        load_walker_and_controller(&args.controller, args.model.as_deref(), args.body)?;
-    let ties = parse_ties(&args.tie, &base)?;
-    let assist = match args.assist.as_slice() {
+    Ok(())
+}
+
+/// `--assist ROLL,ROLL_DAMPING,YAW,YAW_DAMPING` (none: no aid).
+fn assist_arg(values: &[f64]) -> Result<biped_sim::walk::Assist> {
+    Ok(match values {
         [] => biped_sim::walk::Assist::default(),
         &[roll, roll_damping, yaw, yaw_damping] => biped_sim::walk::Assist {
             roll,
@@ -195,88 +344,17 @@ pub fn run(args: TuneArgs) -> Result<()> {
             "--assist: expected four numbers ROLL,ROLL_DAMPING,YAW,YAW_DAMPING, got {}",
             other.len()
         ),
-    };
-    // The tuner decides the walk length and the balance aid, and walks without the step stop
-    // rule. The tail is resolved once here (a bad file is an error, not a run of INVALIDs);
-    // each candidate edits these typed parameters.
-    let over = controller::Overrides {
-        seconds: Some(args.seconds),
-        stop_after_steps: Some(0),
-        assist: Some(assist),
-        ..controller::Overrides::default()
-    };
-    let (_, params) = controller::resolve(&base, ctl.tail.as_ref(), &over)?;
-    params
-        .walk
-        .validate()
-        .map_err(|e| anyhow::anyhow!("--assist or --seconds: {e}"))?;
-    let cfg = &params.walk;
-    let space = TuneSpace::new(
-        &ctl,
-        &params,
-        &SpaceOptions {
-            networks: args.networks.clone(),
-            params: args.params.clone(),
-            ties: ties.clone(),
-            min_scale: args.min_scale,
-            keep: args.keep.clone(),
-        },
-    )
-    .map_err(anyhow::Error::msg)?;
-    let mut variants = Vec::new();
-    for spec in &args.vary {
-        variants.extend(tune::Variant::parse(spec).map_err(|e| anyhow::anyhow!("--vary {e}"))?);
-    }
-    for v in &variants {
-        v.check(&space)
-            .map_err(|e| anyhow::anyhow!("--vary: {}: {e}", ctl.origin))?;
-    }
-    if space.dim() == 0 {
-        bail!(
-            "{}: nothing to tune (no constants in the chosen networks, no --params)",
-            ctl.origin
-        );
-    }
-    let objective = Objective {
-        survival: args.survival,
-        speed_min: args.speed_min,
-        speed_max: args.speed_max,
-        period_target: args.period,
-        speed_penalty: args.speed_penalty,
-        period_penalty: args.period_penalty,
-        energy_penalty: args.energy_penalty,
-    };
-    let opts = CmaesOptions {
-        seed: args.seed,
-        population: args.population,
-        sigma: args.sigma,
-        generations: args.generations,
-    };
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.threads.unwrap_or(0))
-        .build()
-        .context("building the thread pool")?;
-    // With --also-planar every candidate also walks in the planar variant of the body, and
-    // scores the worse of its two walks: the controller must walk in both.
-    let planar = match args.also_planar {
-        true => Some(
-            Walker::with_body(base.body().to_planar())
-                .map_err(|e| anyhow::anyhow!("--also-planar: building the planar walker: {e}"))?,
-        ),
-        false => None,
-    };
-    // The candidate's fitness, and its walk in the tuned body.
-    let score = |c: &controller::tune::Candidate| -> (f64, Option<biped_sim::WalkResult>) {
-        let (own, walk) = tune::evaluate_robust(&base, &objective, c, &variants);
-        let fitness = match &planar {
-            Some(p) => own.min(tune::evaluate(p, &objective, c).0),
-            None => own,
-        };
-        (fitness, walk)
-    };
-    let eval = |ys: &[Vec<f64>]| -> Vec<f64> {
-        pool.install(|| ys.par_iter().map(|y| score(&space.decode(y)).0).collect())
-    };
+    })
+}
+
+/// CMA-ES over `dim` numbers with `eval`, one JSON line per generation on `--log` (or standard
+/// error), each with the wall time so far; returns the outcome and the wall time.
+fn tune_logged(
+    args: &TuneArgs,
+    dim: usize,
+    opts: &CmaesOptions,
+    eval: &dyn Fn(&[Vec<f64>]) -> Vec<f64>,
+) -> Result<(tune::TuneOutcome, f64)> {
     let mut log_out: Box<dyn Write> = match &args.log {
         Some(p) => Box::new(
             std::fs::File::create(p).with_context(|| format!("{}: cannot create", p.display()))?,
@@ -285,7 +363,7 @@ pub fn run(args: TuneArgs) -> Result<()> {
     };
     let t0 = Instant::now();
     let mut log_err = None;
-    let outcome = tune::run(space.dim(), &opts, &eval, &mut |line| {
+    let outcome = tune::run(dim, opts, eval, &mut |line| {
         let mut v = serde_json::to_value(line).expect("a log line serialises");
         if let Some(o) = v.as_object_mut() {
             o.insert("wall_s".into(), t0.elapsed().as_secs_f64().into());
@@ -297,111 +375,113 @@ pub fn run(args: TuneArgs) -> Result<()> {
     if let Some(e) = log_err {
         return Err(e).context("writing the tuning log");
     }
-    let wall = t0.elapsed().as_secs_f64();
+    Ok((outcome, t0.elapsed().as_secs_f64()))
+}
 
-    let best = space.decode(&outcome.best_y);
-    let (fitness, walk) = score(&best);
-    let walk_line = match &walk {
+/// What [`header`] reports of a finished tuning.
+struct Tuned<'a> {
+    args: &'a TuneArgs,
+    origin: &'a str,
+    body_name: &'a str,
+    dim: usize,
+    lambda: usize,
+    ties: &'a [(usize, usize)],
+    start_fitness: f64,
+    evaluations: usize,
+    fitness: f64,
+    walk: Option<&'a biped_sim::WalkResult>,
+    wall: f64,
+    assist: biped_sim::walk::Assist,
+    variants: usize,
+    changed: &'a [String],
+}
+
+/// The provenance header of the tuned controller file.
+fn header(t: &Tuned<'_>) -> Vec<String> {
+    let walk_line = match t.walk {
         Some(r) => format!(
             "{:.2} m, {} steps in {:.2} s ({}), {:.3} m/s, stride period {:.3} s",
             r.distance, r.steps, r.time, r.end, r.speed, r.stride_period
         ),
         None => "not simulated".into(),
     };
-    let changed: Vec<String> = space
-        .slots
-        .iter()
-        .zip(space.values(&outcome.best_y))
-        .zip(&space.x0)
-        .filter(|((_, v), x0)| v.to_bits() != x0.to_bits())
-        .map(|((s, v), x0)| format!("{} {x0} -> {v}", s.name()))
-        .collect();
     let mut header = vec![
         format!(
             "tuned by `evobiped tune` from {} (structure kept; {} numbers tuned: Const leaves{}{})",
-            ctl.origin,
-            space.dim(),
-            if args.params.is_empty() {
+            t.origin,
+            t.dim,
+            if t.args.params.is_empty() {
                 String::new()
             } else {
-                format!(" and tail {}", args.params.join(", "))
+                format!(" and tail {}", t.args.params.join(", "))
             },
-            if ties.is_empty() {
+            if t.ties.is_empty() {
                 String::new()
             } else {
-                let shown: Vec<String> = ties.iter().map(|(a, b)| format!("{a}:{b}")).collect();
+                let shown: Vec<String> = t.ties.iter().map(|(a, b)| format!("{a}:{b}")).collect();
                 format!("; ties {}", shown.join(","))
             }
         ),
         format!(
-            "body {body_name}, seed {}, {} generations x {} candidates, sigma {}, {} s walks, \
-             {} evaluations, {wall:.1} s wall",
-            args.seed,
-            args.generations,
-            cmaes_lambda(space.dim(), &opts),
-            args.sigma,
-            args.seconds,
-            outcome.evaluations
+            "body {}, seed {}, {} generations x {} candidates, sigma {}, {} s walks, \
+             {} evaluations, {:.1} s wall",
+            t.body_name,
+            t.args.seed,
+            t.args.generations,
+            t.lambda,
+            t.args.sigma,
+            t.args.seconds,
+            t.evaluations,
+            t.wall
         ),
         format!(
             "tuning fitness: start {:.3}, best {:.3} (objective: walk fitness + {} per s \
              survived - {} per s and m/s outside [{}, {}] m/s - {} per s and s of stride \
              period off {} s)",
-            outcome.start_fitness,
-            fitness,
-            args.survival,
-            args.speed_penalty,
-            args.speed_min,
-            args.speed_max,
-            args.period_penalty,
-            args.period
+            t.start_fitness,
+            t.fitness,
+            t.args.survival,
+            t.args.speed_penalty,
+            t.args.speed_min,
+            t.args.speed_max,
+            t.args.period_penalty,
+            t.args.period
         ),
         format!(
             "energy penalty {} per J of positive muscle work",
-            args.energy_penalty
+            t.args.energy_penalty
         ),
-        format!("best walk ({} s): {walk_line}", args.seconds),
+        format!("best walk ({} s): {walk_line}", t.args.seconds),
     ];
-    if cfg.assist.is_on() {
-        let a = cfg.assist;
+    if t.assist.is_on() {
+        let a = t.assist;
         header.push(format!(
             "tuned WITH the balance aid (roll {} N m/rad, {} N m s/rad; yaw {} N m/rad, {} N m \
              s/rad): the fitness above is an aided walk's; `simulate` walks unaided",
             a.roll, a.roll_damping, a.yaw, a.yaw_damping
         ));
     }
-    if args.also_planar {
+    if t.args.also_planar {
         header
             .push("each candidate also walked in the planar body; fitness = the worse walk".into());
     }
-    if !variants.is_empty() {
+    if t.variants > 0 {
         header.push(format!(
             "robust: each candidate also walked from {} varied starts ({}); fitness = the mean \
              over its {} walks (the best walk above is from its own start)",
-            variants.len(),
-            args.vary.join(", "),
-            variants.len() + 1
+            t.variants,
+            t.args.vary.join(", "),
+            t.variants + 1
         ));
     }
-    if !args.keep.is_empty() {
-        header.push(format!("constants kept (not tuned): {:?}", args.keep));
+    if !t.args.keep.is_empty() {
+        header.push(format!("constants kept (not tuned): {:?}", t.args.keep));
     }
-    if !changed.is_empty() && changed.len() <= 200 {
+    if !t.changed.is_empty() && t.changed.len() <= 200 {
         header.push("changed numbers (structure file -> tuned):".into());
-        header.extend(changed.iter().map(|c| format!("  {c}")));
+        header.extend(t.changed.iter().map(|c| format!("  {c}")));
     }
-    let tail = space.tail_text(&best);
-    let text = controller::write_ctl(&best.networks, &ctl.prims, &header, tail.as_deref());
-    write_atomic(&args.out, text.as_bytes())?;
-    eprintln!(
-        "wrote {} (fitness {:.3}, start {:.3}; {} evaluations in {:.1} s)",
-        args.out.display(),
-        fitness,
-        outcome.start_fitness,
-        outcome.evaluations,
-        wall
-    );
-    Ok(())
+    header
 }
 
 /// The `--tie` pairs: `A:B` as given, `mirror` for each left/right pair of

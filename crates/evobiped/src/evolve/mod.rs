@@ -1,0 +1,271 @@
+//! Evolution end to end: configuration, run folder, engine, evaluation, progress.
+//!
+//! ```text
+//! prepare:  config (file, embedded quick.toml, or the run folder's on --resume)
+//!           -> walking problem -> engine (fresh, with frozen networks, or from the checkpoint)
+//! drive:    init / step one generation -> checkpoint, stats.jsonl, best.ctl, timings.jsonl
+//!           -> progress (bar on a terminal, tracing lines otherwise) -> until termination
+//! ```
+//!
+//! The same [`prepare`] and [`drive`] serve `evobiped evolve` (a [`LocalEvaluator`] on a
+//! thread pool) and the MPI master (`crate::dist::master`), so the two modes differ only in
+//! who evaluates. Evaluation is a pure function of the group and the configuration, and the
+//! engine derives all randomness from (seed, generation, index): a run's `stats.jsonl` and
+//! `best.ctl` are the same bit for bit whatever the thread or rank count, and a resumed run
+//! equals one that never stopped.
+
+use crate::runconfig::{network_position, RunConfig, BUILTIN_DIR, QUICK_TOML, REFERENCE_CTL};
+use crate::rundir::{Depends, RunDir};
+use anyhow::{anyhow, bail, Context, Result};
+use biped_sim::walk::score;
+use controller::problem::WalkProblem;
+use gp_core::{Batch, EvalError, Evaluation, Evaluator, Group, Termination};
+use gp_core::{Engine, GenerationStats};
+use std::io::IsTerminal;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::time::Instant;
+
+mod evaluator;
+mod output;
+mod resume;
+mod setup;
+
+pub use evaluator::{failed_evaluation, guarded, guarded_evaluate, LocalEvaluator, RunEvaluator};
+use output::Progress;
+pub use output::{best_ctl, finish, milestones, summary};
+pub use setup::{build_problem, parse_fixed, population_bytes, run_hash};
+use setup::{default_out, fresh_engine, read_fixed_text};
+
+/// Options of `evobiped evolve` and `evobiped-master` (the same in both).
+#[derive(clap::Args, Debug, Clone, Default)]
+pub struct EvolveArgs {
+    /// Experiment configuration (TOML); default: the built-in configs/quick.toml.
+    #[arg(long, value_name = "FILE", conflicts_with = "resume")]
+    pub config: Option<PathBuf>,
+    /// Run seed (overrides `run.seed`).
+    #[arg(long, conflicts_with = "resume")]
+    pub seed: Option<u64>,
+    /// Run folder to create; default runs/<config name>-seed<seed>.
+    #[arg(long, value_name = "DIR", conflicts_with = "resume")]
+    pub out: Option<PathBuf>,
+    /// Continue the run in DIR from its last checkpoint (its own configuration is used).
+    #[arg(long, value_name = "DIR")]
+    pub resume: Option<PathBuf>,
+    /// Evaluation threads in local mode (1 to 1024); default: all cores. Does not change
+    /// results.
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..=MAX_THREADS))]
+    pub threads: Option<u64>,
+    /// Override a configuration key, e.g. `--set gp.population_size=50` (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE", conflicts_with = "resume")]
+    pub set: Vec<String>,
+}
+
+/// Most evaluation threads `--threads` accepts (`evolve`, `tune`).
+pub const MAX_THREADS: u64 = 1024;
+
+/// A prepared run: everything [`drive`] needs.
+pub struct Session {
+    /// The resolved configuration.
+    pub config: RunConfig,
+    /// The run folder.
+    pub dir: RunDir,
+    /// The engine (fresh or restored).
+    pub engine: Engine,
+    /// The walking problem, shared by the evaluation threads.
+    pub problem: Arc<WalkProblem>,
+    /// True when continuing from a checkpoint.
+    pub resumed: bool,
+    /// Text of the controller file the fixed networks and walker parameters come from
+    /// (`problem.fixed_from`; on resume the run folder's copy `fixed.ctl`).
+    pub fixed_ctl: Option<String>,
+    /// That controller, parsed once when the run is prepared ([`parse_fixed`]).
+    pub fixed: Option<controller::Controller>,
+    /// The run's tag ([`Depends::tag`]), stored in every checkpoint it writes.
+    pub run_tag: u64,
+}
+
+/// Name of the copy of `problem.fixed_from` kept in the run folder.
+pub const FIXED_CTL: &str = "fixed.ctl";
+
+/// Resolve the configuration, open or create the run folder and build the engine. Nothing is
+/// written on an error.
+pub fn prepare(args: &EvolveArgs) -> Result<Session> {
+    match &args.resume {
+        Some(dir) => resume::resume(dir),
+        None => start(args),
+    }
+}
+
+/// A new run: the configuration from `--config` (or the built-in one) with `--seed` and
+/// `--set`, a fresh engine, and the run folder created with its start files.
+fn start(args: &EvolveArgs) -> Result<Session> {
+    let mut sets = args.set.clone();
+    if let Some(seed) = args.seed {
+        sets.push(format!("run.seed={seed}"));
+    }
+    let config = match &args.config {
+        Some(path) => RunConfig::load(path, &sets)?,
+        None => RunConfig::parse(
+            QUICK_TOML,
+            "built-in configs/quick.toml",
+            &sets,
+            Path::new(BUILTIN_DIR),
+        )?,
+    };
+    let fixed_ctl = read_fixed_text(&config, args.config.is_none())?;
+    let fixed = parse_fixed(&config, fixed_ctl.as_deref())?;
+    let problem = build_problem(&config, fixed.as_ref())?;
+    let engine = fresh_engine(&config, fixed.as_ref(), &problem)?;
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| default_out(args, config.run.seed));
+    let config_toml = config.to_toml();
+    let depends = Depends::of(&config_toml, fixed_ctl.as_deref(), problem.walker());
+    let dir = RunDir::create(&out)?;
+    let started = (|| -> Result<()> {
+        if let Some(text) = &fixed_ctl {
+            // The run's own copy: a resumed run must not depend on the original file staying
+            // put.
+            crate::fsutil::write_atomic(&dir.path.join(FIXED_CTL), text.as_bytes())?;
+        }
+        dir.write_start(
+            &config_toml,
+            run_hash(&config, fixed_ctl.as_deref()),
+            &depends,
+        )
+    })();
+    if let Err(e) = started {
+        dir.remove_unstarted();
+        return Err(e);
+    }
+    Ok(Session {
+        config,
+        dir,
+        engine,
+        problem: Arc::new(problem),
+        resumed: false,
+        fixed_ctl,
+        fixed,
+        run_tag: depends.tag(),
+    })
+}
+
+/// The growing horizon's rule (`[problem.horizon]`): after a generation whose best walk did not
+/// fall (it reached the horizon or the step target) and moved at `min_speed` or faster, the
+/// next generations walk `step` seconds longer, up to `walk.seconds`. A function of the engine state only, so a resumed run grows
+/// it exactly as an uninterrupted one.
+pub fn next_horizon(config: &RunConfig, engine: &Engine) -> Option<f64> {
+    let h = config.problem.horizon.as_ref()?;
+    let current = engine.state().horizon?;
+    let stats = engine.last_stats()?;
+    let score = |k: &str| stats.best_scores.get(k).copied().unwrap_or(1.0);
+    let reached = stats.best_fitness.is_finite()
+        && score("fell") == 0.0
+        && score("diverged") == 0.0
+        && stats.best_scores.get("speed").copied().unwrap_or(0.0) >= h.min_speed;
+    Some(if reached {
+        (current + h.step).min(config.walk.seconds)
+    } else {
+        current
+    })
+}
+
+/// Run generations until a termination criterion holds, saving after each one. A new run that
+/// fails before its first checkpoint leaves no run folder behind.
+pub fn drive(session: &mut Session, evaluator: &mut dyn RunEvaluator) -> Result<Termination> {
+    let result = drive_generations(session, evaluator);
+    if result.is_err() && !session.resumed && !session.dir.checkpoint_path().exists() {
+        session.dir.remove_unstarted();
+    }
+    result
+}
+
+fn drive_generations(
+    session: &mut Session,
+    evaluator: &mut dyn RunEvaluator,
+) -> Result<Termination> {
+    let progress = Progress::new(
+        session.config.gp.generations,
+        session.engine.state().generation,
+    );
+    if session.engine.is_initialised() {
+        // Resumed: rewrite stats.jsonl and best.ctl from the checkpoint (a kill may have
+        // fallen between the checkpoint and them), leaving the checkpoint itself alone.
+        let ck = session.engine.checkpoint();
+        let stats: String = ck
+            .state
+            .history
+            .iter()
+            .map(|s| crate::rundir::stats_line(s) + "\n")
+            .collect();
+        crate::fsutil::write_atomic(&session.dir.path.join("stats.jsonl"), stats.as_bytes())?;
+        crate::fsutil::write_atomic(
+            &session.dir.path.join("best.ctl"),
+            best_ctl(session).as_bytes(),
+        )?;
+        tracing::info!(
+            "resuming {} after generation {}",
+            session.dir.path.display(),
+            session.engine.state().generation
+        );
+    }
+    loop {
+        if session.engine.is_initialised() {
+            if let Some(t) = session.engine.termination() {
+                progress.finish();
+                return Ok(t);
+            }
+        }
+        let t0 = Instant::now();
+        let before = session.engine.state().evaluations_done;
+        if session.engine.is_initialised() {
+            session.engine.step(evaluator)
+        } else {
+            session.engine.init(evaluator)
+        }
+        .map_err(|e| anyhow!("generation failed: {e}"))?;
+        let next = next_horizon(&session.config, &session.engine);
+        if next.is_some() {
+            session.engine.set_horizon(next);
+        }
+        let seconds = t0.elapsed().as_secs_f64();
+        let t1 = Instant::now();
+        let mut ck = session.engine.checkpoint();
+        ck.run_tag = session.run_tag;
+        session.dir.save_generation(&ck, &best_ctl(session))?;
+        let save_seconds = t1.elapsed().as_secs_f64();
+        let s = session.engine.state();
+        let evaluated = s.evaluations_done - before;
+        let mut line = serde_json::Map::new();
+        line.insert("generation".into(), s.generation.into());
+        line.insert("mode".into(), evaluator.mode().into());
+        line.insert("parallelism".into(), evaluator.parallelism().into());
+        line.insert("evaluated".into(), evaluated.into());
+        line.insert("seconds".into(), seconds.into());
+        line.insert(
+            "evals_per_second".into(),
+            (evaluated as f64 / seconds.max(1e-9)).into(),
+        );
+        line.insert("save_seconds".into(), save_seconds.into());
+        line.extend(evaluator.take_timing());
+        session
+            .dir
+            .append_timing(&serde_json::Value::Object(line))?;
+        progress.update(session);
+    }
+}
+
+/// `evobiped evolve`: local mode on a thread pool.
+pub fn run_local(args: &EvolveArgs) -> Result<()> {
+    let mut session = prepare(args)?;
+    let mut evaluator = LocalEvaluator::new(
+        Arc::clone(&session.problem),
+        args.threads.map(|t| t as usize),
+    )?;
+    let t = drive(&mut session, &mut evaluator)?;
+    println!("{}", finish(&session, t)?);
+    Ok(())
+}

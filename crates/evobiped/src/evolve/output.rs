@@ -1,0 +1,222 @@
+//! What a run shows and leaves: `best.ctl`, the progress display, the milestones and the
+//! summary line.
+
+use super::*;
+
+/// The best group so far as controller file text (no wall-clock content).
+pub fn best_ctl(session: &Session) -> String {
+    let state = session.engine.state();
+    let prims = &session.engine.primitive_sets()[0];
+    let Some(best) = &state.best else {
+        return String::new();
+    };
+    let ev = &best.evaluation;
+    let shown = |k: &str| {
+        ev.scores
+            .get(k)
+            .map(|v| format!("{v}"))
+            .unwrap_or_else(|| "-".into())
+    };
+    let body = session.config.problem.body.name();
+    let horizon = best_horizon(session);
+    let mut header = vec![
+        format!("body: {body}"),
+        format!(
+            "best of evobiped evolve: seed {}, generation {}, fitness {}, steps {}, distance {} m",
+            state.seed,
+            best.generation,
+            ev.fitness,
+            shown(score::STEPS),
+            shown(score::DISTANCE)
+        ),
+        format!(
+            "run hash {:016x}",
+            run_hash(&session.config, session.fixed_ctl.as_deref())
+        ),
+    ];
+    if let Some(h) = horizon {
+        header.push(format!(
+            "scored over the run's horizon then, {h} s ([walk] seconds below); `evobiped simulate --seconds {}` walks the full time",
+            session.config.walk.seconds
+        ));
+    }
+    if session.config.problem.symmetric {
+        header.push(
+            "symmetric run: the partner networks are the evolved ones mirrored (controller::mirror)"
+                .to_string(),
+        );
+    }
+    controller::ctl::write_ctl(
+        &session.problem.networks(&best.group),
+        prims,
+        &header,
+        Some(&best_tail(session, horizon)),
+    )
+}
+
+/// The growing horizon the best group was scored over, when it was shorter than `walk.seconds`.
+fn best_horizon(session: &Session) -> Option<f64> {
+    let state = session.engine.state();
+    let g = state.best.as_ref()?.generation as usize;
+    let h = state.history.get(g)?.horizon?;
+    (h < session.config.walk.seconds).then_some(h)
+}
+
+/// The parameter tail of `best.ctl`, so the file reproduces its walk without the run's
+/// configuration: the fixed controller's tail (its `[neural]`, `[muscles]`, `[initial]`
+/// tables, which configured the walker) with the run's `[walk]` in place of its own.
+fn best_tail(session: &Session, horizon: Option<f64>) -> String {
+    let mut walk_cfg = session.config.walk.clone();
+    if let Some(h) = horizon {
+        walk_cfg.seconds = h;
+    }
+    match session.fixed.as_ref().and_then(|c| c.tail.as_ref()) {
+        Some(tail) => tail.with_walk(&walk_cfg),
+        None => {
+            controller::params::tail_toml(None, Some(&walk_cfg)).expect("walk settings serialize")
+        }
+    }
+}
+
+/// Progress display: a bar on a terminal, `tracing` lines otherwise.
+pub(super) struct Progress {
+    bar: Option<indicatif::ProgressBar>,
+}
+
+impl Progress {
+    pub(super) fn new(total: u64, at: u64) -> Progress {
+        if !std::io::stderr().is_terminal() {
+            return Progress { bar: None };
+        }
+        let bar = indicatif::ProgressBar::new(total);
+        bar.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{elapsed_precise} [{bar:30}] gen {pos}/{len} {msg} ETA {eta}",
+            )
+            .expect("valid template")
+            .progress_chars("=> "),
+        );
+        bar.set_position(at);
+        Progress { bar: Some(bar) }
+    }
+
+    pub(super) fn update(&self, session: &Session) {
+        let s = session.engine.state();
+        let Some(stats) = s.history.last() else {
+            return;
+        };
+        let best = s
+            .best
+            .as_ref()
+            .map(|b| b.evaluation.fitness)
+            .unwrap_or(f64::NAN);
+        let steps = stats
+            .best_scores
+            .get(score::STEPS)
+            .copied()
+            .unwrap_or(f64::NAN);
+        let dist = stats
+            .best_scores
+            .get(score::DISTANCE)
+            .copied()
+            .unwrap_or(f64::NAN);
+        match &self.bar {
+            Some(bar) => {
+                bar.set_position(s.generation);
+                bar.set_message(format!(
+                    "evals {} best {best:.2} (this gen {:.2}, steps {steps}, {dist:.2} m)",
+                    s.evaluations_done, stats.best_fitness
+                ));
+            }
+            None => tracing::info!(
+                "generation {} evals {} best {best:.3} this generation {:.3} steps {steps} distance {dist:.3} mean {:.3}",
+                s.generation,
+                s.evaluations_done,
+                stats.best_fitness,
+                stats.mean_fitness
+            ),
+        }
+    }
+
+    pub(super) fn finish(&self) {
+        if let Some(bar) = &self.bar {
+            bar.finish();
+        }
+    }
+}
+
+/// Walks simulated (tuning included) up to the first generation whose best walk satisfied
+/// `reached`, from the run's statistics; `None` if none did.
+fn walks_until(session: &Session, reached: impl Fn(&GenerationStats) -> bool) -> Option<u64> {
+    session
+        .engine
+        .state()
+        .history
+        .iter()
+        .find(|s| reached(s))
+        .map(|s| s.evaluations_total)
+}
+
+/// The run's milestones: `walks_to_8_steps` (the first best walk with at least 8 counted steps
+/// and 4 m forward) and `walks_to_20_s` (the first best walk that lasted 20 s without falling),
+/// each the walks simulated until then, tuning included, or null.
+pub fn milestones(session: &Session) -> serde_json::Value {
+    let score = |s: &GenerationStats, k: &str| s.best_scores.get(k).copied().unwrap_or(f64::NAN);
+    let eight = walks_until(session, |s| {
+        score(s, "steps") >= 8.0 && score(s, "distance") >= 4.0
+    });
+    let twenty = walks_until(session, |s| {
+        score(s, "time") >= 20.0 - 1e-9 && score(s, "fell") == 0.0 && score(s, "diverged") == 0.0
+    });
+    serde_json::json!({
+        "generation": session.engine.state().generation,
+        "walks_total": session.engine.state().evaluations_done,
+        "walks_to_8_steps": eight,
+        "walks_to_20_s": twenty,
+    })
+}
+
+/// Record the milestones in `run.json` and return the summary line (both binaries call this
+/// when a run ends).
+pub fn finish(session: &Session, t: Termination) -> Result<String> {
+    let m = milestones(session);
+    session.dir.write_result(m.clone())?;
+    let show = |k: &str| match m[k].as_u64() {
+        Some(w) => format!("{w} walks"),
+        None => "never".to_string(),
+    };
+    Ok(format!(
+        "{}\n8 steps and 4 m: {}; 20 s: {}",
+        summary(session, t),
+        show("walks_to_8_steps"),
+        show("walks_to_20_s")
+    ))
+}
+
+/// One-line summary of a finished run for standard output.
+pub fn summary(session: &Session, t: Termination) -> String {
+    let s = session.engine.state();
+    let best = s.best.as_ref();
+    let shown = |k: &str| {
+        best.and_then(|b| b.evaluation.scores.get(k).copied())
+            .map(|v| format!("{v}"))
+            .unwrap_or_else(|| "-".into())
+    };
+    format!(
+        "{}: stopped after generation {} ({}); {} evaluations; best fitness {} (steps {}, distance {}) from generation {}; controller {}",
+        session.dir.path.display(),
+        s.generation,
+        match t {
+            Termination::Success => "a group walked the target steps",
+            Termination::FitnessTarget => "fitness target reached",
+            Termination::GenerationLimit => "generation limit",
+            Termination::EvaluationLimit => "walk budget (gp.max_evaluations) spent",
+        },
+        s.evaluations_done,
+        best.map(|b| b.evaluation.fitness).unwrap_or(f64::NAN),
+        shown(score::STEPS),
+        shown(score::DISTANCE),
+        best.map(|b| b.generation).unwrap_or(0),
+        session.dir.path.join("best.ctl").display()
+    )
+}

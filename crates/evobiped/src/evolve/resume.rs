@@ -1,0 +1,133 @@
+//! `evobiped evolve --resume DIR`: the run folder's own configuration, checked against this
+//! build, and the engine restored from its checkpoint (or started afresh if generation 0 never
+//! finished). Every refusal names the file and leaves the folder as it is.
+
+use super::*;
+use gp_core::checkpoint::Checkpoint;
+
+/// Reopen the run in `dir` (module doc).
+pub(super) fn resume(dir: &Path) -> Result<Session> {
+    let (rd, text, recorded, config_hash) = RunDir::open(dir)?;
+    let origin = rd.path.join("config.toml").display().to_string();
+    let config = RunConfig::parse(&text, &origin, &[], &rd.path)?;
+    let resolves_same = config.to_toml() == text;
+    if !resolves_same {
+        tracing::warn!(
+            "{origin}: this build resolves the configuration differently from the build that started the run (new or changed defaults); results may differ from an uninterrupted run"
+        );
+    }
+    let fixed_ctl = match &config.problem.fixed_from {
+        None => None,
+        Some(_) => {
+            let p = rd.path.join(FIXED_CTL);
+            Some(std::fs::read_to_string(&p).with_context(|| {
+                format!(
+                    "{}: cannot read the run's copy of the fixed controller",
+                    p.display()
+                )
+            })?)
+        }
+    };
+    let fixed = parse_fixed(&config, fixed_ctl.as_deref())?;
+    let problem = build_problem(&config, fixed.as_ref())?;
+    let now = Depends::of(&text, fixed_ctl.as_deref(), problem.walker());
+    for w in recorded.check_against(&now, &rd.path)? {
+        tracing::warn!("{w}");
+    }
+    let expected_hash = format!("{:016x}", run_hash(&config, fixed_ctl.as_deref()));
+    if resolves_same && config_hash != expected_hash {
+        bail!(
+            "{}: `config_hash` {config_hash} does not match the run's config.toml and fixed controller ({expected_hash}); refusing to resume",
+            rd.path.join("run.json").display()
+        );
+    }
+    let run_tag = recorded.tag();
+    rd.clean_temporaries()?;
+    let engine = match rd.load_checkpoint()? {
+        Some(ck) => {
+            check_checkpoint(&ck, &rd, &config, &problem, run_tag, &origin)?;
+            Engine::from_checkpoint(ck).with_context(|| {
+                format!("{}: cannot restore the run", rd.checkpoint_path().display())
+            })?
+        }
+        None => {
+            // No generation finished (killed during generation 0) is a fresh start; a run
+            // that has statistics but no checkpoint lost it.
+            for f in ["stats.jsonl", "best.ctl"] {
+                if rd.path.join(f).exists() {
+                    bail!(
+                        "{}: missing, but the run has finished generations ({f} exists); cannot resume. Start afresh with `evobiped evolve --config {origin} --out NEW_DIR`",
+                        rd.checkpoint_path().display()
+                    );
+                }
+            }
+            fresh_engine(&config, fixed.as_ref(), &problem)?
+        }
+    };
+    Ok(Session {
+        config,
+        dir: rd,
+        engine,
+        problem: Arc::new(problem),
+        resumed: true,
+        fixed_ctl,
+        fixed,
+        run_tag,
+    })
+}
+
+/// Refuse a checkpoint that does not belong to this run: another run's tag, other `[gp]`
+/// settings, seed, primitive sets or number of fitness cases.
+fn check_checkpoint(
+    ck: &Checkpoint,
+    rd: &RunDir,
+    config: &RunConfig,
+    problem: &WalkProblem,
+    run_tag: u64,
+    origin: &str,
+) -> Result<()> {
+    let p = rd.checkpoint_path();
+    if ck.run_tag != run_tag {
+        bail!(
+            "{}: the checkpoint belongs to another run (its run tag {:016x}, this run's {run_tag:016x}: written with another configuration, fixed controller or model, e.g. copied from another run folder); refusing to resume (the file is left as it is)",
+            p.display(),
+            ck.run_tag
+        );
+    }
+    if ck.config != config.gp {
+        bail!(
+            "{}: the checkpoint's [gp] settings differ from {origin}; refusing to resume",
+            p.display()
+        );
+    }
+    if ck.state.seed != config.run.seed {
+        bail!(
+            "{}: checkpoint seed {} but {origin} says {}; refusing to resume",
+            p.display(),
+            ck.state.seed,
+            config.run.seed
+        );
+    }
+    let gp_prims = problem.gp_primitive_sets();
+    if ck.prims.len() != gp_prims.len()
+        || ck
+            .prims
+            .iter()
+            .zip(&gp_prims)
+            .any(|(a, b)| a.var_names != b.var_names || a.functions != b.functions)
+    {
+        bail!(
+            "{}: the checkpoint's primitive sets (sensors, functions) differ from this build's walker; refusing to resume",
+            p.display()
+        );
+    }
+    if ck.state.cases != problem.num_cases() {
+        bail!(
+            "{}: the checkpoint has {} fitness cases, {origin} {}; refusing to resume",
+            p.display(),
+            ck.state.cases,
+            problem.num_cases()
+        );
+    }
+    Ok(())
+}
