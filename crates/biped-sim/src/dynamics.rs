@@ -52,7 +52,10 @@ pub fn aba(model: &BodyModel, st: &mut SimState, implicit_dt: f64) {
     st.kinetic_energy = kinetic;
 
     // Backward pass: articulated inertias and bias forces, leaves to root.
-    for j in (0..n).rev() {
+    // Children before parents, the limbs interleaved and the sums into one parent in
+    // decreasing index order (`crate::schedule`: the values of the depth-first order).
+    for k in 0..n {
+        let j = st.schedule.backward[k];
         let s = st.dof_s[j];
         let u = st.ia[j] * s;
         let d = s.dot(&u) + implicit_dt * (st.dof_damping[j] + st.passive_damping[j]);
@@ -112,7 +115,8 @@ pub fn aba(model: &BodyModel, st: &mut SimState, implicit_dt: f64) {
     };
 
     // Forward pass: joint accelerations, root to leaves.
-    for j in 0..n {
+    for k in 0..n {
+        let j = st.schedule.forward[k];
         let ap = match model.dofs[j].parent {
             Some(p) => st.acc[p],
             None => a_root,

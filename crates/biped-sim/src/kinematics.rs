@@ -22,7 +22,10 @@ pub fn ensure_kinematics(model: &BodyModel, st: &mut SimState) {
 pub fn kinematics(model: &BodyModel, st: &mut SimState) {
     let qo = model.qpos_offset();
     let vo = model.qvel_offset();
-    for (b, seg) in model.segments.iter().enumerate() {
+    // Parents before children, the limbs interleaved (`crate::schedule`: same values).
+    for k in 0..st.schedule.segments.len() {
+        let b = st.schedule.segments[k];
+        let seg = &model.segments[b];
         let (mut p, mut r, mut v) = match seg.parent {
             Some(pb) => (
                 st.xpos[pb] + st.xrot[pb] * seg.pos,

@@ -58,6 +58,7 @@ pub mod objective;
 pub mod oscillators;
 pub mod passive;
 pub mod posture;
+pub mod schedule;
 pub mod sensors;
 pub mod sim;
 pub mod spatial;

@@ -4,6 +4,7 @@
 //! says its unit, its shape and which stage writes it.
 
 use crate::model::{BodyModel, RootKind};
+use crate::schedule::Schedule;
 use crate::timers::StageTimers;
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 
@@ -172,6 +173,9 @@ pub struct SimState {
     pub timers: StageTimers,
 
     // ---- scratch, written by kinematics and dynamics ----
+    /// The order in which kinematics and the ABA visit segments and DOFs (from the model, set
+    /// once by [`SimState::with_config`]; see [`crate::schedule`]).
+    pub(crate) schedule: Schedule,
     /// Motion subspace of each joint DOF (world, about the origin).
     pub(crate) dof_s: Vec<Vector6<f64>>,
     /// Velocity-product acceleration of each joint DOF.
@@ -258,6 +262,7 @@ impl SimState {
             rk_dv: vec![0.0; nv],
             rk_sq: vec![0.0; nq],
             rk_sv: vec![0.0; nv],
+            schedule: Schedule::new(model),
         };
         st.reset(model);
         st
