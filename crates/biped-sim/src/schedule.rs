@@ -172,11 +172,15 @@ impl Schedule {
 }
 
 /// Greedy list scheduling of `preds.len()` items, one per slot: item `i` may take a slot once
-/// every `(p, latency)` in `preds[i]` has been placed, and is ready without waiting `latency`
-/// slots after `p`'s. Each slot takes a ready item if one is, else the one that will be ready
+/// every `(p, latency)` in `preds[i]` has been placed, and is ready (takes a slot without a
+/// wait) from `latency` slots after `p`'s on. Each slot takes a ready item if one is, else the one that will be ready
 /// soonest; ties go to the highest `priority`, then to the highest index (`high_first`) or the
 /// lowest. Deterministic.
-fn list_schedule(preds: &[Vec<(usize, usize)>], priority: &[usize], high_first: bool) -> Vec<usize> {
+fn list_schedule(
+    preds: &[Vec<(usize, usize)>],
+    priority: &[usize],
+    high_first: bool,
+) -> Vec<usize> {
     let n = preds.len();
     let mut slot_of: Vec<Option<usize>> = vec![None; n];
     let mut order = Vec::with_capacity(n);
@@ -321,6 +325,8 @@ mod tests {
         let rest: Vec<usize> = s.backward.iter().copied().filter(|j| *j >= 6).collect();
         s.backward = right_leg.into_iter().chain(rest).collect();
         assert!(!s.is_valid_for(&model));
-        assert!(trajectory_bits(&model, s) != trajectory_bits(&model, Schedule::depth_first(&model)));
+        assert!(
+            trajectory_bits(&model, s) != trajectory_bits(&model, Schedule::depth_first(&model))
+        );
     }
 }
