@@ -41,6 +41,9 @@ enum Command {
     /// Push a controller's walk at the pelvis at every phase of the stride and tabulate which
     /// pushes it survives.
     Robustness(crate::robustness::RobustnessArgs),
+    /// A run folder's story as one HTML page: fitness, steps, tree sizes, diversity per
+    /// generation, the best controller's formulas and its walk; the plots also as SVG files.
+    Report(crate::report::ReportArgs),
 }
 
 /// Where the body model comes from.
@@ -139,6 +142,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Stability(a) => crate::stability::run(a),
         Command::Ctl(a) => crate::ctl::run(a),
         Command::Robustness(a) => crate::robustness::run(a),
+        Command::Report(a) => crate::report::run(a),
     }
 }
 

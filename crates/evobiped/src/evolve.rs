@@ -18,6 +18,7 @@ use crate::runconfig::{network_position, RunConfig, BUILTIN_DIR, QUICK_TOML, REF
 use crate::rundir::{Depends, RunDir};
 use anyhow::{anyhow, bail, Context, Result};
 use biped_sim::walk::score;
+use controller::problem::WalkProblem;
 use gp_core::{Batch, EvalError, Evaluation, Evaluator, Group, Termination};
 use gp_core::{Engine, GenerationStats};
 use std::io::IsTerminal;
@@ -25,7 +26,6 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Instant;
-use controller::problem::WalkProblem;
 
 /// Options of `evobiped evolve` and `evobiped-master` (the same in both).
 #[derive(clap::Args, Debug, Clone, Default)]
@@ -133,7 +133,10 @@ pub fn parse_fixed(cfg: &RunConfig, text: Option<&str>) -> Result<Option<control
 /// fixed controller, its parameter tail (`[neural]`, `[muscles]`, `[initial]`) configures the
 /// walker, since the fixed networks were designed for those oscillators; its `[walk]` table is
 /// ignored (the run's `[walk]` defines the experiment).
-pub fn build_problem(cfg: &RunConfig, fixed: Option<&controller::Controller>) -> Result<WalkProblem> {
+pub fn build_problem(
+    cfg: &RunConfig,
+    fixed: Option<&controller::Controller>,
+) -> Result<WalkProblem> {
     let base = biped_sim::walk::Walker::builtin(cfg.problem.body);
     let over = controller::Overrides {
         walk: Some(cfg.walk.clone()),
@@ -649,7 +652,9 @@ fn best_tail(session: &Session, horizon: Option<f64>) -> String {
     }
     match session.fixed.as_ref().and_then(|c| c.tail.as_ref()) {
         Some(tail) => tail.with_walk(&walk_cfg),
-        None => controller::params::tail_toml(None, Some(&walk_cfg)).expect("walk settings serialize"),
+        None => {
+            controller::params::tail_toml(None, Some(&walk_cfg)).expect("walk settings serialize")
+        }
     }
 }
 
@@ -846,10 +851,11 @@ pub fn finish(session: &Session, t: Termination) -> Result<String> {
         None => "never".to_string(),
     };
     Ok(format!(
-        "{}\n8 steps and 4 m: {}; 20 s: {}",
+        "{}\n8 steps and 4 m: {}; 20 s: {}\nreport: evobiped report {}",
         summary(session, t),
         show("walks_to_8_steps"),
-        show("walks_to_20_s")
+        show("walks_to_20_s"),
+        session.dir.path.display()
     ))
 }
 

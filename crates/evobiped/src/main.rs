@@ -16,12 +16,15 @@
 
 mod cli;
 mod ctl;
+mod plot;
+mod report;
 // The library's module, so `crate::fsutil` names the same code in the binary and the library.
 use evobiped::fsutil;
 mod robustness;
 mod simulate;
 mod stability;
 mod tune;
+mod viewer;
 
 use clap::Parser;
 use std::process::ExitCode;

@@ -9,12 +9,13 @@
 
 use crate::cli::emit;
 use crate::fsutil::write_atomic;
+use crate::viewer::{page, Viewer, ViewerRecorder};
 use anyhow::{Context, Result};
 use biped_sim::{Recorder, WalkConfig, WalkResult, Walker};
 use clap::Args;
+use controller::{Controller, CsvRecorder, MotionRecorder, SvgRecorder, TapeFeedback};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-use controller::{Controller, CsvRecorder, MotionRecorder, SvgRecorder, TapeFeedback};
 
 /// Default of `--fps`: 100 frames per second, a whole number of 0.5 ms steps per frame.
 pub const DEFAULT_FPS: f64 = 100.0;
@@ -111,6 +112,13 @@ pub struct SimulateArgs {
     /// multiple of the time step); the walk's final state ends the motion.
     #[arg(long, value_name = "N", allow_hyphen_values = true)]
     fps: Option<f64>,
+    /// Write the walk as one self-contained HTML page to FILE (opens from disk, no network):
+    /// the body in 3D with the ground, the feet's ground reaction forces, a following camera,
+    /// play / pause / scrub / speed; beside it hip, knee and ankle angles, the ground reaction
+    /// force, the neuron outputs and the muscle activations over the gait cycle. Sampled at
+    /// --fps (default 60 for the page alone; with --bvh, --qpos or --positions theirs).
+    #[arg(long, value_name = "FILE")]
+    html: Option<PathBuf>,
     /// A push, added to the file's [walk] pushes (repeatable): the keys of a `[[walk.pushes]]`
     /// entry as a TOML inline table, e.g. `segment = "pelvis", direction = [1, 0, 0],
     /// magnitude_n = 50, duration_s = 0.1, start_s = 2.0` (or `start = { heel_strike = 3,
@@ -153,6 +161,8 @@ struct Both {
     svg: Option<SvgRecorder>,
     /// Sees every step (its own grid picks the frames).
     motion: Option<MotionRecorder>,
+    /// Sees every step, as `motion`.
+    viewer: Option<ViewerRecorder>,
     /// The smaller interval; each recorder is only fed at its own pace.
     interval: f64,
     next_csv: f64,
@@ -182,6 +192,9 @@ impl Recorder for Both {
         if let Some(m) = self.motion.as_mut() {
             m.offer(frame);
         }
+        if let Some(v) = self.viewer.as_mut() {
+            v.offer(frame);
+        }
     }
 }
 
@@ -210,15 +223,17 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
         if !(fps.is_finite() && fps > 0.0) {
             anyhow::bail!("--fps: must be a positive number of frames per second, got {fps}");
         }
-        if !motion_wanted {
-            anyhow::bail!("--fps: only with --bvh, --qpos or --positions");
+        if !motion_wanted && args.html.is_none() {
+            anyhow::bail!("--fps: only with --bvh, --qpos, --positions or --html");
         }
     }
     let fps = args.fps.unwrap_or(DEFAULT_FPS);
+    let html_fps = args.fps.unwrap_or(crate::viewer::DEFAULT_FPS);
     for (flag, p) in [
         ("--bvh", &args.bvh),
         ("--qpos", &args.qpos),
         ("--positions", &args.positions),
+        ("--html", &args.html),
     ] {
         if let Some(p) = p {
             crate::fsutil::check_writable(p, flag)?;
@@ -253,9 +268,17 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
              --step-distance-m or the file's [walk]): {e}"
         )
     })?;
-    if motion_wanted && fps * cfg.dt > 1.0 + 1e-9 {
+    // The highest frame rate any output samples at.
+    let top_fps = [
+        motion_wanted.then_some(fps),
+        args.html.is_some().then_some(html_fps),
+    ]
+    .into_iter()
+    .flatten()
+    .fold(0.0, f64::max);
+    if top_fps * cfg.dt > 1.0 + 1e-9 {
         anyhow::bail!(
-            "--fps: at most one frame per time step, 1 / dt = {} frames per second, got {fps}",
+            "--fps: at most one frame per time step, 1 / dt = {} frames per second, got {top_fps}",
             1.0 / cfg.dt
         );
     }
@@ -275,8 +298,9 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
             .as_ref()
             .map(|_| SvgRecorder::new(args.svg_interval)),
         motion: motion_wanted.then(|| MotionRecorder::new(fps)),
+        viewer: args.html.as_ref().map(|_| ViewerRecorder::new(html_fps)),
         interval: match (&args.csv, &args.svg) {
-            _ if motion_wanted => 0.0,
+            _ if motion_wanted || args.html.is_some() => 0.0,
             (Some(_), Some(_)) => args.csv_interval.min(args.svg_interval),
             (Some(_), None) => args.csv_interval,
             _ => args.svg_interval,
@@ -284,7 +308,8 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
         next_csv: 0.0,
         next_svg: 0.0,
     };
-    let recording = rec.csv.is_some() || rec.svg.is_some() || rec.motion.is_some();
+    let recording =
+        rec.csv.is_some() || rec.svg.is_some() || rec.motion.is_some() || rec.viewer.is_some();
     let mut fb = TapeFeedback::new(&ctl.networks);
     let t0 = Instant::now();
     let result = biped_sim::simulate(
@@ -317,6 +342,14 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
         if let Some(path) = &args.positions {
             write_atomic(path, m.positions_csv(body).as_bytes())?;
         }
+    }
+    if let (Some(path), Some(v)) = (&args.html, &rec.viewer) {
+        let title = format!("{} ({body_name})", file_name(&args.controller));
+        let viewer = Viewer::new(&walker, v, &result, &title);
+        write_atomic(
+            path,
+            page(&viewer, &title, &walk_summary(&result)).as_bytes(),
+        )?;
     }
     if let (Some(path), Some(s)) = (&args.svg, rec.svg.as_mut()) {
         s.style.max_figures = 40;
@@ -358,7 +391,15 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
     Ok(())
 }
 
-fn file_name(p: &std::path::Path) -> String {
+/// One line for a viewer's caption: how the walk went.
+pub fn walk_summary(r: &WalkResult) -> String {
+    format!(
+        "{:.2} m, {} steps in {:.2} s ({:.2} m/s, cadence {:.0} steps/min, stride {:.2} m); {}",
+        r.distance, r.steps, r.time, r.speed, r.cadence, r.stride_length, r.end
+    )
+}
+
+pub fn file_name(p: &std::path::Path) -> String {
     p.file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_else(|| p.display().to_string())
