@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Every check and test of the project, from a fresh machine: installs what is missing (OpenMPI and
-# libclang for the `mpi` feature, via apt), then formatting, lints (warnings are errors), and all
-# tests with and without the `mpi` feature. CI (.ci/run) calls exactly this script.
+# libclang for the `mpi` feature, headless Chromium for the viewer and report tests, via apt), then
+# formatting, lints (warnings are errors), and all tests with and without the `mpi` feature. CI
+# (.ci/run) calls exactly this script.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -22,6 +23,16 @@ if need_mpi_packages; then
   $SUDO apt-get update -qq
   $SUDO apt-get install -y -qq --no-install-recommends \
     libopenmpi-dev openmpi-bin libclang1-14 libclang-common-14-dev >/dev/null
+fi
+
+# crates/evobiped/tests/browser.rs opens `simulate --html` and `report` pages in headless
+# Chromium (WebGL through SwiftShader); Debian's package is chromium-headless-shell.
+if ! command -v chromium-headless-shell >/dev/null 2>&1 && [ -z "${EVOBIPED_CHROMIUM:-}" ]; then
+  log "installing headless Chromium (apt)"
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends chromium-headless-shell >/dev/null
 fi
 
 # mpirun as root inside CI containers, oversubscribed 2-core machines, loopback only.

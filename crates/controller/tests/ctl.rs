@@ -1,10 +1,10 @@
 //! Controller file tests: every error kind with its line and column, and the write/parse round
 //! trip. They use a small hand-made sensor list so they test the format, not one body.
 
+use controller::ctl::{ctl_primitives, parse_ctl, write_ctl, CtlError, CtlErrorKind};
 use gp_core::sexpr::parse;
 use gp_core::{NodeKind, Tree};
 use rand::{Rng, SeedableRng};
-use controller::ctl::{ctl_primitives, parse_ctl, write_ctl, CtlError, CtlErrorKind};
 
 const OSC: usize = 3;
 

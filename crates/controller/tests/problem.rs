@@ -3,11 +3,11 @@
 //! fraction of a second) so the tests stay fast.
 
 use biped_sim::{simulate, Feedback, WalkConfig, Walker, ZeroFeedback};
+use controller::{TapeFeedback, WalkProblem, WalkProblemError};
 use gp_core::init::TreeBuilder;
 use gp_core::rng::{stream, Purpose};
 use gp_core::{Group, NodeKind, PrimitiveSet, Tree};
 use rand::Rng;
-use controller::{TapeFeedback, WalkProblem, WalkProblemError};
 
 fn short(seconds: f64) -> WalkConfig {
     WalkConfig {
@@ -261,7 +261,12 @@ fn controller_files_read_r5_which_is_no_gp_terminal() {
         seconds: 0.3,
         ..biped_sim::WalkConfig::default()
     };
-    let r = biped_sim::simulate(&w, &cfg, &mut controller::TapeFeedback::new(&c.networks), None);
+    let r = biped_sim::simulate(
+        &w,
+        &cfg,
+        &mut controller::TapeFeedback::new(&c.networks),
+        None,
+    );
     let zero = biped_sim::simulate(&w, &cfg, &mut biped_sim::ZeroFeedback, None);
     assert_ne!(r.distance.to_bits(), zero.distance.to_bits());
 }

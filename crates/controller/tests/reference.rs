@@ -8,9 +8,9 @@
 //! changed.
 
 use biped_sim::{simulate, Integrator, WalkResult, Walker};
+use controller::{read_ctl, resolve, Controller, Overrides, TapeFeedback};
 use gp_core::NodeKind;
 use std::path::PathBuf;
-use controller::{read_ctl, resolve, Controller, Overrides, TapeFeedback};
 
 /// Measured with the committed controller (see the module doc); the tolerances below allow for
 /// small model changes, not for a different gait.

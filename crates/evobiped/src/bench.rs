@@ -26,13 +26,13 @@ use crate::evolve::build_problem;
 use crate::runconfig::RunConfig;
 use anyhow::{anyhow, bail, Context, Result};
 use biped_sim::walk::{simulate, Feedback, FeedbackError, WalkConfig, Walker};
+use controller::{TapeFeedback, WalkProblem};
 use gp_core::init::TreeBuilder;
 use gp_core::sexpr::{parse_with, to_sexpr, ParseOptions};
 use gp_core::{Checkpoint, Group, PrimitiveSet, Tree};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 use std::time::Instant;
-use controller::{TapeFeedback, WalkProblem};
 
 /// The 3D reference walker, built in so that `evobiped bench` runs from any folder.
 pub const REFERENCE_3D_CTL: &str = include_str!("../../../configs/reference-3d.ctl");

@@ -8,8 +8,8 @@ use crate::simulate::WalkerBody;
 use anyhow::{Context, Result};
 use biped_sim::Walker;
 use clap::{Args, Subcommand, ValueEnum};
-use std::path::PathBuf;
 use controller::ctl_edit::{CtlDoc, Frame};
+use std::path::PathBuf;
 
 /// Arguments of `evobiped ctl`.
 #[derive(Args, Debug)]

@@ -3,7 +3,9 @@
 //! Subcommands (arguments and dispatch in `cli.rs`):
 //! - `evolve`: the GP on the walking evaluation, on all cores (library: `evolve`, `runconfig`,
 //!   `rundir`); `evobiped-master`/`evobiped-worker` run the same under MPI.
-//! - `simulate`: one walk of a controller file: measures, CSV trajectory, SVG filmstrip.
+//! - `simulate`: one walk of a controller file: measures, CSV trajectory, SVG filmstrip, motion
+//!   files, the HTML viewer (`viewer`, `plot`).
+//! - `report`: a run folder's plots, best formulas and best walk as one HTML page (`report`).
 //! - `tune`: CMA-ES over the constants of a fixed-structure controller.
 //! - `ctl`: edit a controller file (a tail key, the velocity frame, switched-off terms).
 //! - `model`: check a body model and export it as MuJoCo MJCF.

@@ -18,10 +18,10 @@ use crate::simulate::{load_walker_and_controller, WalkerBody};
 use anyhow::{Context, Result};
 use biped_sim::walk::{walk_step, Ground, PhaseStart, Push, WalkConfig, WalkData, Walker};
 use clap::Args;
+use controller::{Controller, TapeFeedback};
 use rayon::prelude::*;
 use serde::Serialize;
 use std::path::PathBuf;
-use controller::{Controller, TapeFeedback};
 
 /// Arguments of `evobiped robustness`.
 #[derive(Args, Debug)]

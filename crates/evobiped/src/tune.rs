@@ -14,11 +14,11 @@ use anyhow::{bail, Context, Result};
 use biped_sim::oscillators::LAYOUT;
 use biped_sim::Walker;
 use clap::Args;
+use controller::tune::{self, CmaesOptions, Objective, SpaceOptions, TuneSpace};
 use rayon::prelude::*;
 use std::io::Write;
 use std::path::PathBuf;
 use std::time::Instant;
-use controller::tune::{self, CmaesOptions, Objective, SpaceOptions, TuneSpace};
 
 /// Arguments of `evobiped tune`.
 #[derive(Args, Debug)]

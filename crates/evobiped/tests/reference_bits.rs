@@ -5,8 +5,8 @@
 //! meant to change results updates these numbers and says so in CHANGELOG.md.
 
 use biped_sim::{simulate, WalkResult, Walker};
-use std::path::PathBuf;
 use controller::{read_ctl, resolve, Overrides, TapeFeedback};
+use std::path::PathBuf;
 
 /// Walks the controller file `name` as `evobiped simulate` does without overrides.
 fn walk(name: &str, base: Walker) -> WalkResult {

@@ -116,6 +116,24 @@ fn readme_commands_run() {
     .concat());
     // --resume continues (here: nothing left to do, the generation limit is reached).
     run(&["evolve", "--resume", &waist]);
+    let page = d("waist3.html");
+    run(&["report", &waist, "--out", &page]);
+    assert!(std::fs::read_to_string(&page)
+        .unwrap()
+        .contains("data-plot=\"fitness\""));
+    let walk = d("walk.html");
+    run(&[
+        "simulate",
+        "--controller",
+        "configs/reference-3d.ctl",
+        "--seconds",
+        "0.5",
+        "--html",
+        &walk,
+    ]);
+    assert!(std::fs::read_to_string(&walk)
+        .unwrap()
+        .contains("id=\"walk-data\""));
     let svg = d("ref.svg");
     run(&[
         "simulate",
