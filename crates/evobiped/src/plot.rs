@@ -61,6 +61,8 @@ pub struct LinePlot {
     pub lines: Vec<Line>,
     /// Fixed x range (default: the data's).
     pub x_range: Option<(f64, f64)>,
+    /// x takes whole numbers only (generations): no fractional ticks.
+    pub x_integer: bool,
 }
 
 /// Plot size, px.
@@ -156,10 +158,14 @@ fn header(s: &mut String, name: &str, title: &str, x: (f64, f64), right: f64) {
 }
 
 /// The x axis (ticks, labels, the axis label) under a plot area spanning `x`.
-fn x_axis(s: &mut String, x: (f64, f64), label: &str, right: f64) {
+fn x_axis(s: &mut String, x: (f64, f64), label: &str, right: f64, integer: bool) {
     let px = |v: f64| LEFT + (v - x.0) / (x.1 - x.0) * (WIDTH - LEFT - right);
-    let xt = ticks(x.0, x.1, 6);
+    let mut xt = ticks(x.0, x.1, 6);
+    if integer {
+        xt.retain(|v| v.fract() == 0.0);
+    }
     let step = if xt.len() > 1 { xt[1] - xt[0] } else { 1.0 };
+    let step = if integer { step.max(1.0) } else { step };
     let y0 = HEIGHT - BOTTOM;
     for v in &xt {
         let _ = writeln!(
@@ -228,7 +234,7 @@ impl LinePlot {
             TOP + h / 2.0,
             esc(&self.y_label)
         );
-        x_axis(&mut s, x, &self.x_label, right);
+        x_axis(&mut s, x, &self.x_label, right, self.x_integer);
         let _ = writeln!(
             s,
             "<clipPath id=\"clip-{0}\"><rect x=\"{LEFT}\" y=\"{TOP}\" width=\"{w}\" height=\"{h}\"/></clipPath>\
@@ -485,6 +491,7 @@ mod tests {
                 Line::new("mean <x>", vec![(0.0, 0.5)], PALETTE[1]),
             ],
             x_range: None,
+            x_integer: true,
         };
         let s = p.svg();
         assert!(s.starts_with("<svg") && s.ends_with("</svg>\n"));
@@ -505,6 +512,8 @@ mod tests {
         assert_eq!(best.matches('M').count(), 2);
         // A single point is drawn as a dot.
         assert!(s.contains("<circle"));
+        // Whole-number ticks only: 0, 1, 2, 3 (not 0.5).
+        assert!(s.contains(">3</text>") && !s.contains(">0.5</text>"));
     }
 
     #[test]

@@ -112,14 +112,28 @@ fn plot(name: &str, title: &str, y_label: &str, lines: Vec<Line>) -> LinePlot {
         y_label: y_label.into(),
         lines,
         x_range: None,
+        x_integer: true,
     }
 }
 
-/// Position k's name: the network's (`f0`, `f2`, ...) for 12 positions, else `tree k` (a
-/// symmetric run's positions are mirror classes).
+/// Position k's name: the network's (`f0`, `f2`, ...) for 12 positions; for a symmetric run
+/// (`problem.symmetric`: one position per central oscillator and per mirror pair, in
+/// `LAYOUT` order, as `controller::mirror::Symmetry`) the network and its mirror's, `f2|f8`;
+/// else `tree k`.
 fn position_name(k: usize, n: usize) -> String {
-    if n == biped_sim::oscillators::LAYOUT.len() {
-        biped_sim::oscillators::LAYOUT[k].network.to_string()
+    let layout = &biped_sim::oscillators::LAYOUT;
+    let symmetric: Vec<usize> = (0..layout.len())
+        .filter(|&i| layout[i].mirror >= i)
+        .collect();
+    if n == layout.len() {
+        layout[k].network.to_string()
+    } else if n == symmetric.len() {
+        let o = &layout[symmetric[k]];
+        if o.mirror == symmetric[k] {
+            o.network.to_string()
+        } else {
+            format!("{}|{}", o.network, layout[o.mirror].network)
+        }
     } else {
         format!("tree {k}")
     }
@@ -528,6 +542,17 @@ fn page(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn symmetric_positions_are_named_by_their_networks() {
+        let names: Vec<String> = (0..7).map(|k| position_name(k, 7)).collect();
+        assert_eq!(
+            names,
+            ["f0", "f2|f8", "f4|f10", "f6|f12", "f14|f22", "f16", "f18|f20"]
+        );
+        assert_eq!(position_name(3, 12), "f6");
+        assert_eq!(position_name(1, 3), "tree 1");
+    }
 
     #[test]
     fn plots_follow_the_fields_present() {

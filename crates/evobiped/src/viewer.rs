@@ -601,6 +601,7 @@ fn gait_plots(walker: &Walker, rec: &ViewerRecorder, axis: &Axis) -> Vec<String>
                 y_label: "angle [deg]".to_string(),
                 lines,
                 x_range: Some(axis.range()),
+                x_integer: false,
             }
             .svg(),
         );
@@ -621,6 +622,7 @@ fn gait_plots(walker: &Walker, rec: &ViewerRecorder, axis: &Axis) -> Vec<String>
             y_label: "force [N]".into(),
             lines,
             x_range: Some(axis.range()),
+            x_integer: false,
         }
         .svg(),
     );

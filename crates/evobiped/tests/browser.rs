@@ -42,8 +42,8 @@ fn browser() -> Option<PathBuf> {
 /// What the browser saw of a page: its self-check and its screenshot's pixels.
 struct Seen {
     check: Value,
-    /// RGBA rows of the screenshot.
-    png: png_image::Image,
+    /// The screenshot, when taken.
+    png: Option<png_image::Image>,
 }
 
 mod png_image {
@@ -86,27 +86,31 @@ mod png_image {
     }
 }
 
-/// Open `page` headless: the DOM after the page ran, then its self-check and screenshot.
-fn open(browser: &Path, page: &Path, dir: &Path) -> Seen {
+/// Open `page` headless: the DOM after the page ran, then its self-check and (with `shoot`)
+/// its screenshot.
+fn open(browser: &Path, page: &Path, dir: &Path, shoot: bool) -> Seen {
     let shot = dir.join(format!(
         "{}.png",
         page.file_stem().unwrap().to_string_lossy()
     ));
     let _ = std::fs::remove_file(&shot);
     let url = format!("file://{}", page.canonicalize().unwrap().display());
+    let mut args = vec![
+        "--headless".to_string(),
+        "--no-sandbox".into(),
+        "--use-angle=swiftshader".into(),
+        "--enable-unsafe-swiftshader".into(),
+        "--hide-scrollbars".into(),
+        "--window-size=1400,1000".into(),
+        "--virtual-time-budget=2000".into(),
+        "--dump-dom".into(),
+    ];
+    if shoot {
+        args.push(format!("--screenshot={}", shot.display()));
+    }
+    args.push(url);
     let o = Command::new(browser)
-        .args([
-            "--headless",
-            "--no-sandbox",
-            "--use-angle=swiftshader",
-            "--enable-unsafe-swiftshader",
-            "--hide-scrollbars",
-            "--window-size=1400,1000",
-            "--virtual-time-budget=2000",
-            &format!("--screenshot={}", shot.display()),
-            "--dump-dom",
-            &url,
-        ])
+        .args(&args)
         .output()
         .unwrap_or_else(|e| panic!("{}: {e}", browser.display()));
     let dom = stdout(&o);
@@ -130,7 +134,7 @@ fn open(browser: &Path, page: &Path, dir: &Path) -> Seen {
     let check: Value = serde_json::from_str(&json).unwrap_or_else(|e| panic!("{e}: {json}"));
     Seen {
         check,
-        png: png_image::decode(&shot),
+        png: shoot.then(|| png_image::decode(&shot)),
     }
 }
 
@@ -147,7 +151,8 @@ fn assert_drawn(seen: &Seen, what: &str) {
         "{what}: not ready: {}",
         seen.check
     );
-    let all = seen.png.colours(0, 0, seen.png.width, seen.png.height);
+    let png = seen.png.as_ref().expect("a screenshot");
+    let all = png.colours(0, 0, png.width, png.height);
     assert!(all > 200, "{what}: a blank screenshot? {all} colours");
 }
 
@@ -169,7 +174,7 @@ fn the_viewer_draws_a_short_walk_without_errors() {
     ]);
     ok(&o);
     let measures: Value = serde_json::from_slice(&o.stdout).unwrap();
-    let seen = open(&chromium, &page, &dir);
+    let seen = open(&chromium, &page, &dir, true);
     assert_drawn(&seen, "viewer");
     let c = &seen.check;
     assert_eq!(c["segments"], 12, "{c}");
@@ -182,14 +187,14 @@ fn the_viewer_draws_a_short_walk_without_errors() {
     );
     // The 3D view (top left, about 600 x 400 px under two title lines) shows a scene, not a
     // flat background: the body's shaded solids, the grid, the arrows.
-    let view = seen.png.colours(30, 120, 560, 480);
+    let view = seen.png.as_ref().unwrap().colours(30, 120, 560, 480);
     assert!(view > 100, "the 3D view looks blank: {view} colours");
 
     // The check can fail: the same page with a script error in it is caught.
     let broken = dir.join("broken.html");
     let text = read(&page).replacen("</body>", "<script>notAFunction();</script></body>", 1);
     std::fs::write(&broken, text).unwrap();
-    let seen = open(&chromium, &broken, &dir);
+    let seen = open(&chromium, &broken, &dir, false);
     assert_eq!(seen.check["errors"], 1, "{}", seen.check);
     assert!(
         seen.check["messages"][0]
@@ -223,7 +228,7 @@ fn the_report_of_a_tiny_run_draws_every_plot_and_the_walk() {
     ]));
     let generations = read(&run.join("stats.jsonl")).lines().count();
     let svgs = std::fs::read_dir(dir.join("report-plots")).unwrap().count();
-    let seen = open(&chromium, &page, &dir);
+    let seen = open(&chromium, &page, &dir, true);
     assert_drawn(&seen, "report");
     let c = &seen.check;
     assert_eq!(c["generations"], generations, "{c}");
