@@ -186,10 +186,11 @@ pub fn finish(session: &Session, t: Termination) -> Result<String> {
         None => "never".to_string(),
     };
     Ok(format!(
-        "{}\n8 steps and 4 m: {}; 20 s: {}",
+        "{}\n8 steps and 4 m: {}; 20 s: {}\nreport: evobiped report {}",
         summary(session, t),
         show("walks_to_8_steps"),
-        show("walks_to_20_s")
+        show("walks_to_20_s"),
+        session.dir.path.display()
     ))
 }
 
