@@ -135,21 +135,7 @@ pub fn run(args: TuneArgs) -> Result<()> {
     let (base, body_name, ctl) =
         load_walker_and_controller(&args.controller, args.model.as_deref(), args.body)?;
     let ties = parse_ties(&args.tie, &base)?;
-    let assist = assist_arg(&args.assist)?;
-    // The tuner decides the walk length and the balance aid, and walks without the step stop
-    // rule. The tail is resolved once here (a bad file is an error, not a run of INVALIDs);
-    // each candidate edits these typed parameters.
-    let over = controller::Overrides {
-        seconds: Some(args.seconds),
-        stop_after_steps: Some(0),
-        assist: Some(assist),
-        ..controller::Overrides::default()
-    };
-    let (_, params) = controller::resolve(&base, ctl.tail.as_ref(), &over)?;
-    params
-        .walk
-        .validate()
-        .map_err(|e| anyhow::anyhow!("--assist or --seconds: {e}"))?;
+    let params = tuned_params(&args, &base, &ctl)?;
     let cfg = &params.walk;
     let (space, variants) = space_and_variants(&args, &ctl, &params, &ties)?;
     let objective = objective_arg(&args);
@@ -163,15 +149,7 @@ pub fn run(args: TuneArgs) -> Result<()> {
         .num_threads(args.threads.unwrap_or(0))
         .build()
         .context("building the thread pool")?;
-    // With --also-planar every candidate also walks in the planar variant of the body, and
-    // scores the worse of its two walks: the controller must walk in both.
-    let planar = match args.also_planar {
-        true => Some(
-            Walker::with_body(base.body().to_planar())
-                .map_err(|e| anyhow::anyhow!("--also-planar: building the planar walker: {e}"))?,
-        ),
-        false => None,
-    };
+    let planar = planar_variant(&args, &base)?;
     // The candidate's fitness, and its walk in the tuned body.
     let score = |c: &controller::tune::Candidate| -> (f64, Option<biped_sim::WalkResult>) {
         let (own, walk) = tune::evaluate_robust(&base, &objective, c, &variants);
@@ -187,14 +165,7 @@ pub fn run(args: TuneArgs) -> Result<()> {
     let (outcome, wall) = tune_logged(&args, space.dim(), &opts, &eval)?;
     let best = space.decode(&outcome.best_y);
     let (fitness, walk) = score(&best);
-    let changed: Vec<String> = space
-        .slots
-        .iter()
-        .zip(space.values(&outcome.best_y))
-        .zip(&space.x0)
-        .filter(|((_, v), x0)| v.to_bits() != x0.to_bits())
-        .map(|((s, v), x0)| format!("{} {x0} -> {v}", s.name()))
-        .collect();
+    let changed = changed_numbers(&space, &outcome.best_y);
     let header = header(&Tuned {
         args: &args,
         origin: &ctl.origin,
@@ -223,6 +194,51 @@ pub fn run(args: TuneArgs) -> Result<()> {
         wall
     );
     Ok(())
+}
+
+/// The walk parameters every candidate starts from: the controller's tail resolved once (a bad
+/// file is an error, not a run of INVALIDs), with the tuner's own walk length and balance aid
+/// and no step stop rule. Each candidate edits these typed parameters.
+fn tuned_params(
+    args: &TuneArgs,
+    base: &Walker,
+    ctl: &controller::Controller,
+) -> Result<controller::Params> {
+    let over = controller::Overrides {
+        seconds: Some(args.seconds),
+        stop_after_steps: Some(0),
+        assist: Some(assist_arg(&args.assist)?),
+        ..controller::Overrides::default()
+    };
+    let (_, params) = controller::resolve(base, ctl.tail.as_ref(), &over)?;
+    params
+        .walk
+        .validate()
+        .map_err(|e| anyhow::anyhow!("--assist or --seconds: {e}"))?;
+    Ok(params)
+}
+
+/// With `--also-planar` every candidate also walks in the planar variant of the body, and
+/// scores the worse of its two walks: the controller must walk in both.
+fn planar_variant(args: &TuneArgs, base: &Walker) -> Result<Option<Walker>> {
+    if !args.also_planar {
+        return Ok(None);
+    }
+    Walker::with_body(base.body().to_planar())
+        .map(Some)
+        .map_err(|e| anyhow::anyhow!("--also-planar: building the planar walker: {e}"))
+}
+
+/// The tuned numbers that differ from the structure file's, as `name old -> new`.
+fn changed_numbers(space: &TuneSpace, best_y: &[f64]) -> Vec<String> {
+    space
+        .slots
+        .iter()
+        .zip(space.values(best_y))
+        .zip(&space.x0)
+        .filter(|((_, v), x0)| v.to_bits() != x0.to_bits())
+        .map(|((s, v), x0)| format!("{} {x0} -> {v}", s.name()))
+        .collect()
 }
 
 /// The numbers to tune (`--networks`, `--params`, `--tie`, `--keep`, `--min-scale`) and the
@@ -453,6 +469,14 @@ fn header(t: &Tuned<'_>) -> Vec<String> {
         ),
         format!("best walk ({} s): {walk_line}", t.args.seconds),
     ];
+    header.extend(header_options(t));
+    header
+}
+
+/// The header's lines for the options that change what the fitness means (aid, planar,
+/// varied starts), the kept constants and the changed numbers.
+fn header_options(t: &Tuned<'_>) -> Vec<String> {
+    let mut header = Vec::new();
     if t.assist.is_on() {
         let a = t.assist;
         header.push(format!(
