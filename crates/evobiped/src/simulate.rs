@@ -200,6 +200,62 @@ impl Recorder for Both {
 
 /// Run `evobiped simulate`.
 pub fn simulate(args: SimulateArgs) -> Result<()> {
+    // Outputs are checked before the walk, not after it.
+    let rates = check_outputs(&args)?;
+    let (base, body_name, ctl) =
+        load_walker_and_controller(&args.controller, args.model.as_deref(), args.body)?;
+    let over = controller::Overrides {
+        seconds: args.seconds,
+        stop_after_steps: args.stop_after_steps,
+        dt: args.dt,
+        integrator: args.integrator,
+        ..controller::Overrides::default()
+    };
+    let (walker, params) = controller::resolve(&base, ctl.tail.as_ref(), &over)?;
+    let cfg = walk_settings(&args, params.walk, &walker, &rates)?;
+    if args.bvh.is_some() {
+        // Checked before the walk: a body BVH cannot describe is an error, not a lost walk.
+        biped_sim::BvhSkeleton::new(walker.body())
+            .map_err(|e| anyhow::anyhow!("--bvh: the body {body_name}: {e}"))?;
+    }
+
+    let mut rec = Both::for_args(&args, &rates);
+    let recording =
+        rec.csv.is_some() || rec.svg.is_some() || rec.motion.is_some() || rec.viewer.is_some();
+    let mut fb = TapeFeedback::new(&ctl.networks);
+    let t0 = Instant::now();
+    let result = biped_sim::simulate(
+        &walker,
+        &cfg,
+        &mut fb,
+        if recording {
+            Some(&mut rec as &mut dyn Recorder)
+        } else {
+            None
+        },
+    );
+    let wall = t0.elapsed().as_secs_f64();
+    write_outputs(&args, &mut rec, &walker, &body_name, &result)?;
+    if args.json {
+        emit(&json_line(&ctl.origin, &body_name, &cfg, &result, wall)?)
+    } else {
+        emit(&report(&ctl.origin, &body_name, &cfg, &result, wall))
+    }
+}
+
+/// The frame rates the recorders sample at, as the options ask.
+struct Rates {
+    /// `--bvh`, `--qpos` or `--positions` is given.
+    motion_wanted: bool,
+    /// Frames per second of the motion files.
+    fps: f64,
+    /// Frames per second of the `--html` page.
+    html_fps: f64,
+}
+
+/// The output options checked before the walk: intervals and rates in range, every output
+/// path writable.
+fn check_outputs(args: &SimulateArgs) -> Result<Rates> {
     for (name, v) in [
         ("--csv-interval", args.csv_interval),
         ("--svg-interval", args.svg_interval),
@@ -211,13 +267,6 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
     if args.svg_interval == 0.0 && args.svg.is_some() {
         anyhow::bail!("--svg-interval: must be positive (a figure per 0.5 ms step is unreadable)");
     }
-    // Outputs are checked before the walk, not after it.
-    if let Some(p) = &args.csv {
-        crate::fsutil::check_writable(p, "--csv")?;
-    }
-    if let Some(p) = &args.svg {
-        crate::fsutil::check_writable(p, "--svg")?;
-    }
     let motion_wanted = args.bvh.is_some() || args.qpos.is_some() || args.positions.is_some();
     if let Some(fps) = args.fps {
         if !(fps.is_finite() && fps > 0.0) {
@@ -227,9 +276,9 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
             anyhow::bail!("--fps: only with --bvh, --qpos, --positions or --html");
         }
     }
-    let fps = args.fps.unwrap_or(DEFAULT_FPS);
-    let html_fps = args.fps.unwrap_or(crate::viewer::DEFAULT_FPS);
     for (flag, p) in [
+        ("--csv", &args.csv),
+        ("--svg", &args.svg),
         ("--bvh", &args.bvh),
         ("--qpos", &args.qpos),
         ("--positions", &args.positions),
@@ -239,17 +288,21 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
             crate::fsutil::check_writable(p, flag)?;
         }
     }
-    let (base, body_name, ctl) =
-        load_walker_and_controller(&args.controller, args.model.as_deref(), args.body)?;
-    let over = controller::Overrides {
-        seconds: args.seconds,
-        stop_after_steps: args.stop_after_steps,
-        dt: args.dt,
-        integrator: args.integrator,
-        ..controller::Overrides::default()
-    };
-    let (walker, params) = controller::resolve(&base, ctl.tail.as_ref(), &over)?;
-    let mut cfg = params.walk;
+    Ok(Rates {
+        motion_wanted,
+        fps: args.fps.unwrap_or(DEFAULT_FPS),
+        html_fps: args.fps.unwrap_or(crate::viewer::DEFAULT_FPS),
+    })
+}
+
+/// The walk settings of the file's tail with the command line's pushes and ground, checked
+/// against the body and against the frame rates asked for.
+fn walk_settings(
+    args: &SimulateArgs,
+    mut cfg: WalkConfig,
+    walker: &Walker,
+    rates: &Rates,
+) -> Result<WalkConfig> {
     for spec in &args.push {
         cfg.pushes.push(parse_push(spec)?);
     }
@@ -270,8 +323,8 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
     })?;
     // The highest frame rate any output samples at.
     let top_fps = [
-        motion_wanted.then_some(fps),
-        args.html.is_some().then_some(html_fps),
+        rates.motion_wanted.then_some(rates.fps),
+        args.html.is_some().then_some(rates.html_fps),
     ]
     .into_iter()
     .flatten()
@@ -282,49 +335,46 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
             1.0 / cfg.dt
         );
     }
-    if args.bvh.is_some() {
-        // Checked before the walk: a body BVH cannot describe is an error, not a lost walk.
-        biped_sim::BvhSkeleton::new(walker.body())
-            .map_err(|e| anyhow::anyhow!("--bvh: the body {body_name}: {e}"))?;
+    Ok(cfg)
+}
+
+impl Both {
+    /// The recorders the output options ask for.
+    fn for_args(args: &SimulateArgs, rates: &Rates) -> Both {
+        Both {
+            csv: args
+                .csv
+                .as_ref()
+                .map(|_| CsvRecorder::new(args.csv_interval)),
+            svg: args
+                .svg
+                .as_ref()
+                .map(|_| SvgRecorder::new(args.svg_interval)),
+            motion: rates.motion_wanted.then(|| MotionRecorder::new(rates.fps)),
+            viewer: args
+                .html
+                .as_ref()
+                .map(|_| ViewerRecorder::new(rates.html_fps)),
+            interval: match (&args.csv, &args.svg) {
+                _ if rates.motion_wanted || args.html.is_some() => 0.0,
+                (Some(_), Some(_)) => args.csv_interval.min(args.svg_interval),
+                (Some(_), None) => args.csv_interval,
+                _ => args.svg_interval,
+            },
+            next_csv: 0.0,
+            next_svg: 0.0,
+        }
     }
+}
 
-    let mut rec = Both {
-        csv: args
-            .csv
-            .as_ref()
-            .map(|_| CsvRecorder::new(args.csv_interval)),
-        svg: args
-            .svg
-            .as_ref()
-            .map(|_| SvgRecorder::new(args.svg_interval)),
-        motion: motion_wanted.then(|| MotionRecorder::new(fps)),
-        viewer: args.html.as_ref().map(|_| ViewerRecorder::new(html_fps)),
-        interval: match (&args.csv, &args.svg) {
-            _ if motion_wanted || args.html.is_some() => 0.0,
-            (Some(_), Some(_)) => args.csv_interval.min(args.svg_interval),
-            (Some(_), None) => args.csv_interval,
-            _ => args.svg_interval,
-        },
-        next_csv: 0.0,
-        next_svg: 0.0,
-    };
-    let recording =
-        rec.csv.is_some() || rec.svg.is_some() || rec.motion.is_some() || rec.viewer.is_some();
-    let mut fb = TapeFeedback::new(&ctl.networks);
-    let t0 = Instant::now();
-    let result = biped_sim::simulate(
-        &walker,
-        &cfg,
-        &mut fb,
-        if recording {
-            Some(&mut rec as &mut dyn Recorder)
-        } else {
-            None
-        },
-    );
-    let wall = t0.elapsed().as_secs_f64();
-    let body_name = body_name.as_str();
-
+/// Write the files the recorders filled (each atomically).
+fn write_outputs(
+    args: &SimulateArgs,
+    rec: &mut Both,
+    walker: &Walker,
+    body_name: &str,
+    result: &WalkResult,
+) -> Result<()> {
     if let (Some(path), Some(c)) = (&args.csv, rec.csv.take()) {
         write_atomic(path, c.into_string().as_bytes())?;
     }
@@ -345,10 +395,10 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
     }
     if let (Some(path), Some(v)) = (&args.html, &rec.viewer) {
         let title = format!("{} ({body_name})", file_name(&args.controller));
-        let viewer = Viewer::new(&walker, v, &result, &title);
+        let viewer = Viewer::new(walker, v, result, &title);
         write_atomic(
             path,
-            page(&viewer, &title, &walk_summary(&result)).as_bytes(),
+            page(&viewer, &title, &walk_summary(result)).as_bytes(),
         )?;
     }
     if let (Some(path), Some(s)) = (&args.svg, rec.svg.as_mut()) {
@@ -363,32 +413,37 @@ pub fn simulate(args: SimulateArgs) -> Result<()> {
         );
         write_atomic(path, s.render(&title).as_bytes())?;
     }
-
-    if args.json {
-        let mut v = serde_json::to_value(&result).context("encoding the result")?;
-        if let Some(obj) = v.as_object_mut() {
-            obj.insert("controller".into(), ctl.origin.clone().into());
-            obj.insert("body".into(), body_name.into());
-            obj.insert("seconds_limit".into(), cfg.seconds.into());
-            obj.insert("wall_time_s".into(), wall.into());
-            if !cfg.ground.is_flat() {
-                obj.insert(
-                    "ground".into(),
-                    serde_json::to_value(cfg.ground).expect("the ground serialises"),
-                );
-            }
-            if cfg.assist.is_on() {
-                obj.insert(
-                    "assist".into(),
-                    serde_json::to_value(cfg.assist).expect("the assist serialises"),
-                );
-            }
-        }
-        emit(&format!("{v}\n"))?;
-    } else {
-        emit(&report(&ctl.origin, body_name, &cfg, &result, wall))?;
-    }
     Ok(())
+}
+
+/// `--json`: the walk's result with the controller, body, limits and wall time, one line.
+fn json_line(
+    origin: &str,
+    body_name: &str,
+    cfg: &WalkConfig,
+    result: &WalkResult,
+    wall: f64,
+) -> Result<String> {
+    let mut v = serde_json::to_value(result).context("encoding the result")?;
+    if let Some(obj) = v.as_object_mut() {
+        obj.insert("controller".into(), origin.into());
+        obj.insert("body".into(), body_name.into());
+        obj.insert("seconds_limit".into(), cfg.seconds.into());
+        obj.insert("wall_time_s".into(), wall.into());
+        if !cfg.ground.is_flat() {
+            obj.insert(
+                "ground".into(),
+                serde_json::to_value(cfg.ground).expect("the ground serialises"),
+            );
+        }
+        if cfg.assist.is_on() {
+            obj.insert(
+                "assist".into(),
+                serde_json::to_value(cfg.assist).expect("the assist serialises"),
+            );
+        }
+    }
+    Ok(format!("{v}\n"))
 }
 
 /// One line for a viewer's caption: how the walk went.
