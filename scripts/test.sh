@@ -6,7 +6,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-log() { printf '\n=== %s\n' "$*"; }
+# Each phase is stamped with the seconds since the script started, so a CI log shows where the
+# time goes.
+log() { printf '\n=== [%4ds] %s\n' "$SECONDS" "$*"; }
 
 need_mpi_packages() {
   command -v mpirun >/dev/null 2>&1 || return 0
@@ -55,3 +57,5 @@ cargo test --workspace --locked
 # tests/mpi.rs); every other test ran above with identical code, so only those run again.
 log "cargo test --features mpi (evobiped: library and the MPI tests)"
 cargo test -p evobiped --locked --features mpi --lib --test mpi
+
+log "all checks and tests passed"
