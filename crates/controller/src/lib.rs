@@ -35,4 +35,4 @@ pub use ctl::{parse_ctl, read_ctl, write_ctl, Controller, CtlError, CtlErrorKind
 pub use feedback::TapeFeedback;
 pub use params::{resolve, tail_toml, Overrides, Params, Tail};
 pub use problem::{WalkProblem, WalkProblemError};
-pub use record::{CsvRecorder, MotionRecorder, SvgRecorder};
+pub use record::{CsvRecorder, FrameGrid, MotionRecorder, SvgRecorder};

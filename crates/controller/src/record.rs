@@ -209,6 +209,49 @@ impl Recorder for SvgRecorder {
     }
 }
 
+/// Which of a walk's frames a fixed-rate recorder keeps: frame k is the first state the walk
+/// shows at or after `k / fps` s (within 1e-9 s), and a frame with a non-finite qpos (a
+/// diverged walk) ends the recording. Shared by [`MotionRecorder`] and the viewer's recorder.
+#[derive(Clone, Debug)]
+pub struct FrameGrid {
+    fps: f64,
+    kept: usize,
+    /// No frames after a non-finite one.
+    stopped: bool,
+}
+
+impl FrameGrid {
+    /// The grid of `fps` frames per second (positive and finite).
+    pub fn new(fps: f64) -> FrameGrid {
+        FrameGrid {
+            fps,
+            kept: 0,
+            stopped: false,
+        }
+    }
+
+    /// Frames per second.
+    pub fn fps(&self) -> f64 {
+        self.fps
+    }
+
+    /// Whether to keep `frame` (counted as kept when true): the next grid time is due and the
+    /// state is finite.
+    pub fn keep(&mut self, frame: &Frame<'_>) -> bool {
+        const EPS: f64 = 1e-9;
+        let due = self.kept as f64 / self.fps;
+        if self.stopped || frame.time < due - EPS {
+            return false;
+        }
+        if frame.state.qpos.iter().any(|q| !q.is_finite()) {
+            self.stopped = true;
+            return false;
+        }
+        self.kept += 1;
+        true
+    }
+}
+
 /// The motion sampled at a fixed frame rate, for other tools: a BVH file for animation
 /// programs ([`MotionRecorder::bvh`], [`biped_sim::bvh`]), the qpos trajectory in MuJoCo's
 /// order for the exported MJCF ([`MotionRecorder::qpos_csv`]) and every segment's world
@@ -223,25 +266,22 @@ impl Recorder for SvgRecorder {
 /// ends the recording.
 #[derive(Clone, Debug)]
 pub struct MotionRecorder {
-    fps: f64,
+    grid: FrameGrid,
     times: Vec<f64>,
     /// `nq` values per frame, MuJoCo's order.
     qpos: Vec<f64>,
     /// 3 values per segment per frame, m, world.
     xpos: Vec<f64>,
-    /// No frames after a non-finite one.
-    stopped: bool,
 }
 
 impl MotionRecorder {
     /// A recorder of `fps` frames per second (positive and finite).
     pub fn new(fps: f64) -> MotionRecorder {
         MotionRecorder {
-            fps,
+            grid: FrameGrid::new(fps),
             times: Vec::new(),
             qpos: Vec::new(),
             xpos: Vec::new(),
-            stopped: false,
         }
     }
 
@@ -252,16 +292,10 @@ impl MotionRecorder {
 
     /// Offer a frame; it is kept when the next grid time `k / fps` is due.
     pub fn offer(&mut self, frame: &Frame<'_>) {
-        const EPS: f64 = 1e-9;
-        let due = self.times.len() as f64 / self.fps;
-        if self.stopped || frame.time < due - EPS {
+        if !self.grid.keep(frame) {
             return;
         }
         let st = frame.state;
-        if st.qpos.iter().any(|q| !q.is_finite()) {
-            self.stopped = true;
-            return;
-        }
         self.times.push(frame.time);
         self.qpos.extend_from_slice(&st.qpos);
         for p in &st.xpos {
@@ -276,7 +310,7 @@ impl MotionRecorder {
         let mut s = sk.hierarchy(body);
         let _ = writeln!(s, "MOTION");
         let _ = writeln!(s, "Frames: {}", self.frames());
-        let _ = writeln!(s, "Frame Time: {}", 1.0 / self.fps);
+        let _ = writeln!(s, "Frame Time: {}", 1.0 / self.grid.fps());
         for q in self.qpos.chunks_exact(body.nq()) {
             sk.write_frame(body, q, &mut s);
         }

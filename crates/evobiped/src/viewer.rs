@@ -19,6 +19,7 @@
 use crate::plot::{esc, Heatmap, Line, LinePlot, PALETTE};
 use biped_sim::model::Side;
 use biped_sim::{Frame, WalkResult, Walker};
+use controller::FrameGrid;
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 use std::fmt::Write as _;
 
@@ -63,7 +64,7 @@ pub fn three_script() -> String {
 /// The frames of a walk for the viewer, on the `k / fps` grid.
 #[derive(Clone, Debug)]
 pub struct ViewerRecorder {
-    fps: f64,
+    grid: FrameGrid,
     /// Frame times, s.
     times: Vec<f64>,
     /// Per frame and segment: position (m) and orientation quaternion (w, x, y, z).
@@ -77,7 +78,6 @@ pub struct ViewerRecorder {
     neurons: Vec<Vec<f64>>,
     /// Per frame: the muscle activations, 0-1.
     activations: Vec<Vec<f64>>,
-    stopped: bool,
 }
 
 /// The DOFs of the joint-angle plots, right then left, and the sign that makes flexion (or
@@ -96,14 +96,13 @@ impl ViewerRecorder {
     /// A recorder of `fps` frames per second (positive, at most one per time step).
     pub fn new(fps: f64) -> ViewerRecorder {
         ViewerRecorder {
-            fps,
+            grid: FrameGrid::new(fps),
             times: Vec::new(),
             pose: Vec::new(),
             grf: Vec::new(),
             joints: Vec::new(),
             neurons: Vec::new(),
             activations: Vec::new(),
-            stopped: false,
         }
     }
 
@@ -115,16 +114,10 @@ impl ViewerRecorder {
     /// Offer a frame (every step is offered); kept when the next grid time is due. A frame with
     /// a non-finite position ends the recording (a diverged walk).
     pub fn offer(&mut self, frame: &Frame<'_>) {
-        const EPS: f64 = 1e-9;
-        let due = self.times.len() as f64 / self.fps;
-        if self.stopped || frame.time < due - EPS {
+        if !self.grid.keep(frame) {
             return;
         }
         let st = frame.state;
-        if st.qpos.iter().any(|q| !q.is_finite()) {
-            self.stopped = true;
-            return;
-        }
         let body = frame.walker.body();
         self.times.push(frame.time);
         for (p, r) in st.xpos.iter().zip(&st.xrot) {
@@ -525,7 +518,7 @@ impl Viewer {
         let (x_min, x_max) = xs.fold((0.0f64, 0.0f64), |(lo, hi), x| (lo.min(x), hi.max(x)));
         let data = serde_json::json!({
             "title": title,
-            "fps": rec.fps,
+            "fps": rec.grid.fps(),
             "n": n,
             "nseg": nseg,
             "names": body.segments.iter().map(|s| s.name.as_str()).collect::<Vec<_>>(),
