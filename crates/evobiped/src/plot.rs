@@ -167,17 +167,7 @@ fn x_axis(s: &mut String, x: (f64, f64), label: &str, right: f64, integer: bool)
     let step = if xt.len() > 1 { xt[1] - xt[0] } else { 1.0 };
     let step = if integer { step.max(1.0) } else { step };
     let y0 = HEIGHT - BOTTOM;
-    for v in &xt {
-        let _ = writeln!(
-            s,
-            "<line x1=\"{0:.1}\" y1=\"{y0}\" x2=\"{0:.1}\" y2=\"{1}\" stroke=\"black\"/>\
-             <text x=\"{0:.1}\" y=\"{2}\" text-anchor=\"middle\">{3}</text>",
-            px(*v),
-            y0 + 4.0,
-            y0 + 16.0,
-            tick_label(*v, step)
-        );
-    }
+    x_ticks(s, &xt, px, y0, step, "");
     let _ = writeln!(
         s,
         "<line x1=\"{LEFT}\" y1=\"{y0}\" x2=\"{}\" y2=\"{y0}\" stroke=\"black\"/>\
@@ -410,17 +400,7 @@ impl Heatmap {
         let xt = ticks(self.x.0, self.x.1, 6);
         let step = if xt.len() > 1 { xt[1] - xt[0] } else { 1.0 };
         let y0 = TOP + h;
-        for v in &xt {
-            let _ = writeln!(
-                s,
-                "<line x1=\"{0:.1}\" y1=\"{y0}\" x2=\"{0:.1}\" y2=\"{1}\" stroke=\"black\"/>\
-                 <text x=\"{0:.1}\" y=\"{2}\" font-size=\"11\" text-anchor=\"middle\">{3}</text>",
-                px(*v),
-                y0 + 4.0,
-                y0 + 16.0,
-                tick_label(*v, step)
-            );
-        }
+        x_ticks(&mut s, &xt, px, y0, step, " font-size=\"11\"");
         let _ = writeln!(
             s,
             "<text x=\"{}\" y=\"{}\" font-size=\"11\" text-anchor=\"middle\">{}</text>",
@@ -457,6 +437,22 @@ impl Heatmap {
         );
         s.push_str("</svg>\n");
         s
+    }
+}
+
+/// The x axis' tick marks and labels at `xt` (drawn at `px(v)`, below `y0`); `attrs` are extra
+/// attributes of the labels.
+fn x_ticks(s: &mut String, xt: &[f64], px: impl Fn(f64) -> f64, y0: f64, step: f64, attrs: &str) {
+    for v in xt {
+        let _ = writeln!(
+            s,
+            "<line x1=\"{0:.1}\" y1=\"{y0}\" x2=\"{0:.1}\" y2=\"{1}\" stroke=\"black\"/>\
+             <text x=\"{0:.1}\" y=\"{2}\"{attrs} text-anchor=\"middle\">{3}</text>",
+            px(*v),
+            y0 + 4.0,
+            y0 + 16.0,
+            tick_label(*v, step)
+        );
     }
 }
 
