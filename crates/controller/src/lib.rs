@@ -34,5 +34,5 @@ pub mod tune;
 pub use ctl::{parse_ctl, read_ctl, write_ctl, Controller, CtlError, CtlErrorKind};
 pub use feedback::TapeFeedback;
 pub use params::{resolve, tail_toml, Overrides, Params, Tail};
-pub use problem::{WalkProblem, WalkProblemError};
+pub use problem::{HorizonAssist, WalkProblem, WalkProblemError};
 pub use record::{CsvRecorder, FrameGrid, MotionRecorder, SvgRecorder};

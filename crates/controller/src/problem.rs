@@ -52,6 +52,52 @@ pub struct WalkProblem {
     /// Fitness cases after case 0 (the walker and configuration above): each its own walker
     /// (e.g. another start speed) and walk configuration (e.g. other pushes).
     cases: Vec<(Walker, WalkConfig)>,
+    /// A balance aid that fades as the horizon grows ([`WalkProblem::with_horizon_assist`]).
+    horizon_assist: Option<HorizonAssist>,
+}
+
+/// A balance aid for the growing horizon (`[problem.horizon] assist`): a walk at horizon `h`
+/// gets `assist` scaled by `(T - h) / (T - start)` (clamped to 0-1; `T` the walk's full
+/// length), so the aid is full at the first horizon, shrinks as the walkers earn longer walks,
+/// and is gone once they walk the full length: the search finds lateral balance a step at a
+/// time (the tuner's aided stages, inside a run), and the run's walkers at full length are
+/// unaided. A walk without a horizon is a full-length walk (no aid).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HorizonAssist {
+    /// The aid at the first horizon.
+    pub assist: biped_sim::walk::Assist,
+    /// The first horizon, s.
+    pub start: f64,
+}
+
+impl HorizonAssist {
+    /// The fraction of the aid a walk at horizon `h` (s) of a `seconds` s walk gets.
+    pub fn fraction(&self, h: Option<f64>, seconds: f64) -> f64 {
+        let h = h.unwrap_or(seconds).min(seconds);
+        if seconds > self.start {
+            ((seconds - h) / (seconds - self.start)).clamp(0.0, 1.0)
+        } else {
+            0.0
+        }
+    }
+
+    /// The walk configuration `base` at horizon `h`: time limit cut to `h` (when shorter)
+    /// and the aid at its fraction. Shared by the evaluation and the run's `best.ctl`, so the
+    /// file walks as the run scored it.
+    pub fn config_at(
+        this: Option<&HorizonAssist>,
+        base: &WalkConfig,
+        h: Option<f64>,
+    ) -> WalkConfig {
+        let mut c = base.clone();
+        if let Some(h) = h.filter(|&h| h < base.seconds) {
+            c.seconds = h;
+        }
+        if let Some(a) = this {
+            c.assist = a.assist.scaled(a.fraction(h, base.seconds));
+        }
+        c
+    }
 }
 
 impl WalkProblem {
@@ -97,6 +143,7 @@ impl WalkProblem {
             diverged_last: true,
             symmetry: None,
             cases: Vec::new(),
+            horizon_assist: None,
         })
     }
 
@@ -201,6 +248,32 @@ impl WalkProblem {
         self
     }
 
+    /// Walks at a horizon get a fading balance aid ([`HorizonAssist`]), on every fitness case.
+    /// The configuration's own `assist` must be off (the fading aid replaces it).
+    pub fn with_horizon_assist(
+        mut self,
+        aid: Option<HorizonAssist>,
+    ) -> Result<WalkProblem, WalkProblemError> {
+        if let Some(a) = &aid {
+            let own = std::iter::once(&self.cfg).chain(self.cases.iter().map(|(_, c)| c));
+            if own.into_iter().any(|c| c.assist.is_on()) {
+                return Err(WalkProblemError::Config(biped_sim::walk::ConfigError {
+                    field: "assist".into(),
+                    problem: "a fading balance aid (the horizon's) replaces the walk's own; \
+                              turn the walk's assist off"
+                        .into(),
+                }));
+            }
+            let probe = WalkConfig {
+                assist: a.assist,
+                ..self.cfg.clone()
+            };
+            probe.validate().map_err(WalkProblemError::Config)?;
+        }
+        self.horizon_assist = aid;
+        Ok(self)
+    }
+
     /// Simulate the walker driven by `group`, optionally recording frames.
     ///
     /// A group that does not fit (not one tree per oscillator, or a tree reading a sensor the
@@ -237,8 +310,12 @@ impl WalkProblem {
             None => (&self.walker, &self.cfg),
         };
         let cut;
-        let cfg = match horizon {
-            Some(h) if h < base.seconds => {
+        let cfg = match (horizon, &self.horizon_assist) {
+            (_, Some(_)) => {
+                cut = HorizonAssist::config_at(self.horizon_assist.as_ref(), base, horizon);
+                &cut
+            }
+            (Some(h), None) if h < base.seconds => {
                 cut = WalkConfig {
                     seconds: h,
                     ..base.clone()
@@ -258,6 +335,12 @@ impl WalkProblem {
         let mut e = Evaluation::new(fitness).with_success(success);
         for (name, value) in scores(&r) {
             e = e.with_score(name, value);
+        }
+        if let Some(a) = &self.horizon_assist {
+            let f = a.fraction(horizon, base.seconds);
+            if f > 0.0 {
+                e = e.with_score(biped_sim::walk::score::AIDED, f);
+            }
         }
         e
     }

@@ -307,3 +307,76 @@ fn symmetric_group_walks_as_its_written_controller() {
         }
     }
 }
+
+/// The fading balance aid (`[problem.horizon] assist`): full at the first horizon, half way at
+/// the middle one, none at full length (and for a walk without a horizon); a walk at a horizon
+/// is bit for bit the walk of a problem whose configuration has the aid at its fraction, and
+/// at full length the walk of a problem without the aid; the aided walks say so in a score.
+#[test]
+fn a_horizon_aid_fades_to_none_at_full_length() {
+    use biped_sim::walk::{score, Assist};
+    use controller::HorizonAssist;
+    let aid = Assist {
+        roll: 400.0,
+        roll_damping: 40.0,
+        yaw: 100.0,
+        yaw_damping: 10.0,
+    };
+    let fade = HorizonAssist {
+        assist: aid,
+        start: 0.25,
+    };
+    assert_eq!(fade.fraction(Some(0.25), 0.75), 1.0);
+    assert_eq!(fade.fraction(Some(0.5), 0.75), 0.5);
+    assert_eq!(fade.fraction(Some(0.75), 0.75), 0.0);
+    assert_eq!(fade.fraction(Some(0.9), 0.75), 0.0);
+    assert_eq!(fade.fraction(None, 0.75), 0.0);
+
+    let w = Walker::default_3d();
+    let prims = WalkProblem::paper_primitives(&w, (-1.0, 1.0));
+    let g = random_group(&prims, 11);
+    let plain = WalkProblem::new(w.clone(), short(0.75), prims.clone()).unwrap();
+    let faded = plain.clone().with_horizon_assist(Some(fade)).unwrap();
+    let fixed = |seconds: f64, f: f64| {
+        let cfg = WalkConfig {
+            assist: aid.scaled(f),
+            ..short(seconds)
+        };
+        WalkProblem::new(w.clone(), cfg, prims.clone())
+            .unwrap()
+            .evaluate(&g)
+    };
+    for (h, f) in [(0.25, 1.0), (0.5, 0.5)] {
+        let e = faded.evaluate_at(&g, Some(h));
+        let want = fixed(h, f);
+        assert_eq!(e.fitness.to_bits(), want.fitness.to_bits(), "horizon {h}");
+        assert_eq!(e.scores[score::AIDED], f);
+        assert_ne!(
+            e.fitness.to_bits(),
+            plain.evaluate_at(&g, Some(h)).fitness.to_bits(),
+            "the aid changes the walk at horizon {h}"
+        );
+    }
+    for h in [Some(0.75), None] {
+        let e = faded.evaluate_at(&g, h);
+        assert_eq!(e, plain.evaluate_at(&g, h), "no aid at full length");
+        assert!(!e.scores.contains_key(score::AIDED));
+    }
+    // The fading aid replaces the walk's own, which must be off.
+    let own = WalkConfig {
+        assist: aid,
+        ..short(0.75)
+    };
+    let e = WalkProblem::new(w.clone(), own, prims.clone())
+        .unwrap()
+        .with_horizon_assist(Some(fade))
+        .unwrap_err();
+    assert!(e.to_string().contains("assist"), "{e}");
+    // A negative gain is refused.
+    let bad = HorizonAssist {
+        assist: Assist { roll: -1.0, ..aid },
+        start: 0.25,
+    };
+    let e = plain.with_horizon_assist(Some(bad)).unwrap_err();
+    assert!(e.to_string().contains("assist"), "{e}");
+}

@@ -172,6 +172,59 @@ pub struct HorizonSection {
     /// m/s: a walker that stands still to the horizon does not lengthen it. Default 0 (any).
     #[serde(skip_serializing_if = "is_zero")]
     pub min_speed: f64,
+    /// A balance aid that fades as the horizon grows (`controller::HorizonAssist`): full at
+    /// `start`, none at the walk's full `seconds`; the walks at full length are unaided. Off
+    /// (all zero) by default; `[walk] assist` must then be off.
+    #[serde(skip_serializing_if = "assist_is_off")]
+    pub assist: biped_sim::walk::Assist,
+}
+
+fn assist_is_off(a: &biped_sim::walk::Assist) -> bool {
+    !a.is_on()
+}
+
+impl HorizonSection {
+    /// The fading aid, when the section has one.
+    pub fn aid(&self) -> Option<controller::HorizonAssist> {
+        self.assist.is_on().then_some(controller::HorizonAssist {
+            assist: self.assist,
+            start: self.start,
+        })
+    }
+
+    fn validate(&self, walk: &WalkConfig) -> Result<()> {
+        if !(self.start.is_finite() && self.start > 0.0) {
+            bail!(
+                "invalid configuration: `problem.horizon.start` must be positive, got {}",
+                self.start
+            );
+        }
+        if !(self.step.is_finite() && self.step >= 0.0) {
+            bail!(
+                "invalid configuration: `problem.horizon.step` must be >= 0, got {}",
+                self.step
+            );
+        }
+        if !(self.min_speed.is_finite() && self.min_speed >= 0.0) {
+            bail!(
+                "invalid configuration: `problem.horizon.min_speed` must be a speed >= 0 (m/s), got {}",
+                self.min_speed
+            );
+        }
+        if self.assist.is_on() {
+            let a = self.assist;
+            if ![a.roll, a.roll_damping, a.yaw, a.yaw_damping]
+                .iter()
+                .all(|v| v.is_finite() && *v >= 0.0)
+            {
+                bail!("invalid configuration: `problem.horizon.assist` gains must be numbers >= 0, got {a:?}");
+            }
+            if walk.assist.is_on() {
+                bail!("invalid configuration: `problem.horizon.assist` replaces `walk.assist` (a fading aid and a fixed one); turn `walk.assist` off");
+            }
+        }
+        Ok(())
+    }
 }
 
 fn is_zero(v: &f64) -> bool {
@@ -184,6 +237,7 @@ impl Default for HorizonSection {
             start: 4.0,
             step: 4.0,
             min_speed: 0.0,
+            assist: biped_sim::walk::Assist::default(),
         }
     }
 }
@@ -467,24 +521,7 @@ impl RunConfig {
             bail!("invalid configuration: `problem.erc_weight` must be a number >= 0, got {w}");
         }
         if let Some(h) = &self.problem.horizon {
-            if !(h.start.is_finite() && h.start > 0.0) {
-                bail!(
-                    "invalid configuration: `problem.horizon.start` must be positive, got {}",
-                    h.start
-                );
-            }
-            if !(h.step.is_finite() && h.step >= 0.0) {
-                bail!(
-                    "invalid configuration: `problem.horizon.step` must be >= 0, got {}",
-                    h.step
-                );
-            }
-            if !(h.min_speed.is_finite() && h.min_speed >= 0.0) {
-                bail!(
-                    "invalid configuration: `problem.horizon.min_speed` must be a speed >= 0 (m/s), got {}",
-                    h.min_speed
-                );
-            }
+            h.validate(&self.walk)?;
         }
         if self.problem.symmetric && self.problem.evolve.is_some() {
             bail!("invalid configuration: `problem.symmetric` evolves every network (one tree per mirror pair); it cannot be combined with `problem.evolve` / `problem.fixed_from`");
@@ -742,10 +779,47 @@ mod tests {
         assert!(e.contains("problem.cases") && e.contains("rk5"), "{e}");
         let e = err("[problem]\nhorizon = { min_speed = -1.0 }\n", &[]);
         assert!(e.contains("problem.horizon.min_speed"), "{e}");
+        let e = err(
+            "[problem]\nhorizon = { assist = { roll = -1.0 } }\n[walk]\nseconds = 2.0\n",
+            &[],
+        );
+        assert!(e.contains("problem.horizon.assist"), "{e}");
+        let e = err(
+            "[problem]\nhorizon = { assist = { roll = 1.0 } }\n[walk]\nassist = { yaw = 1.0 }\n",
+            &[],
+        );
+        assert!(
+            e.contains("problem.horizon.assist") && e.contains("walk.assist"),
+            "{e}"
+        );
         let e = err("[problem]\ncases = [{ speed = 1.0 }]\n", &[]);
         assert!(e.contains("speed"), "{e}");
         let e = err("[gp]\nadaptive_terminals = { rate = 0.0 }\n", &[]);
         assert!(e.contains("adaptive_terminals.rate"), "{e}");
+    }
+
+    /// `[problem.horizon] assist`: parsed into the fading aid, kept by the config's TOML (so
+    /// the run's hash and a resume see it), and absent from a config without it (whose hash
+    /// is unchanged by the option's existence).
+    #[test]
+    fn a_horizon_aid_parses_and_round_trips() {
+        let c = parse(
+            "[problem]\nhorizon = { start = 2.0, assist = { roll = 300.0, yaw_damping = 5.0 } }\n",
+            &[],
+        )
+        .unwrap();
+        let aid = c.problem.horizon.as_ref().unwrap().aid().unwrap();
+        assert_eq!(aid.start, 2.0);
+        assert_eq!(aid.assist.roll, 300.0);
+        assert_eq!(aid.assist.yaw_damping, 5.0);
+        let again = parse(&c.to_toml(), &[]).unwrap();
+        assert_eq!(again.problem.horizon, c.problem.horizon);
+        let plain = parse("[problem]\nhorizon = { start = 2.0 }\n", &[]).unwrap();
+        assert!(plain.problem.horizon.as_ref().unwrap().aid().is_none());
+        let h = toml::to_string(plain.problem.horizon.as_ref().unwrap()).unwrap();
+        assert!(!h.contains("assist"), "{h}");
+        let h = toml::to_string(c.problem.horizon.as_ref().unwrap()).unwrap();
+        assert!(h.contains("assist"), "{h}");
     }
 
     #[test]

@@ -252,6 +252,64 @@ fn min_over_time_steps_scores_the_worse_walk_and_min_speed_holds_the_horizon() {
     assert_eq!(best, coarse, "the best group's fitness is its worse case's");
 }
 
+/// `[problem.horizon] assist`: every generation's best walked with the aid at the fraction its
+/// horizon gives (none at full length, and then no `aided` score), no aided walk counts as a
+/// milestone, and `best.ctl` carries the aid its walk had, so `simulate` walks it as the run
+/// scored it.
+#[test]
+fn a_horizon_aid_fades_as_the_horizon_grows_and_best_ctl_carries_it() {
+    let dir = scratch("evolve-horizon-aid");
+    let out = dir.join("run");
+    evolve_local(
+        &smoke_scratch(),
+        &out,
+        &[
+            "--set",
+            "problem.body=\"3d\"",
+            "--set",
+            "walk.seconds=0.9",
+            "--set",
+            "problem.horizon={ start = 0.3, step = 0.3, assist = { roll = 400.0, roll_damping = 40.0, yaw = 100.0, yaw_damping = 10.0 } }",
+            "--threads",
+            "1",
+        ],
+    );
+    let fraction = |h: f64| ((0.9 - h) / (0.9 - 0.3)).clamp(0.0, 1.0);
+    let mut last = None;
+    for l in read(&out.join("stats.jsonl")).lines() {
+        let l: serde_json::Value = serde_json::from_str(l).unwrap();
+        let h = l["horizon_s"].as_f64().unwrap();
+        let aided = l["best_scores"]["aided"].as_f64();
+        if h < 0.9 {
+            assert_eq!(aided, Some(fraction(h)), "{l}");
+        } else {
+            assert_eq!(aided, None, "{l}");
+        }
+        last = Some((h, l["best_fitness"].as_f64().unwrap()));
+    }
+    let (h, _) = last.expect("statistics were written");
+    let run: serde_json::Value = serde_json::from_str(&read(&out.join("run.json"))).unwrap();
+    assert!(run["result"].is_object(), "{run}");
+    assert!(run["result"]["walks_to_8_steps"].is_null(), "{run}");
+    let o = common::evobiped(&[
+        "simulate",
+        "--json",
+        "--controller",
+        out.join("best.ctl").to_str().unwrap(),
+    ]);
+    ok(&o);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    if h < 0.9 {
+        assert_eq!(
+            v["assist"]["roll"].as_f64(),
+            Some(400.0 * fraction(h)),
+            "{v}"
+        );
+    } else {
+        assert!(v.get("assist").is_none(), "{v}");
+    }
+}
+
 /// A resumed from-scratch run restores the adaptive terminal weights exactly (they are in the
 /// checkpoint's primitive sets).
 #[test]

@@ -146,6 +146,16 @@ impl Assist {
         *self != Assist::default()
     }
 
+    /// The aid with every gain multiplied by `f`.
+    pub fn scaled(&self, f: f64) -> Assist {
+        Assist {
+            roll: self.roll * f,
+            roll_damping: self.roll_damping * f,
+            yaw: self.yaw * f,
+            yaw_damping: self.yaw_damping * f,
+        }
+    }
+
     /// Adds the aid's generalized forces to `tau` (free root only: its angular DOFs 3..6 are in
     /// the root frame).
     pub(crate) fn apply(&self, body: &BodyModel, st: &SimState, tau: &mut [f64]) {

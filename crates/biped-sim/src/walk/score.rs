@@ -33,3 +33,7 @@ pub const FORWARD_STEPS: &str = "forward_steps";
 
 /// 1 if the walk ended as diverged, else 0.
 pub const DIVERGED: &str = "diverged";
+
+/// The fraction of the balance aid the walk had (0-1]; only reported when it had some (a
+/// fading aid, `[problem.horizon] assist`): such a walk is not an unaided one.
+pub const AIDED: &str = "aided";

@@ -66,7 +66,15 @@ fn best_horizon(session: &Session) -> Option<f64> {
 /// configuration: the fixed controller's tail (its `[neural]`, `[muscles]`, `[initial]`
 /// tables, which configured the walker) with the run's `[walk]` in place of its own.
 fn best_tail(session: &Session, horizon: Option<f64>) -> String {
-    let mut walk_cfg = session.config.walk.clone();
+    // The walk as the run scored it: cut to the horizon, with the fading aid at its fraction.
+    let aid = session
+        .config
+        .problem
+        .horizon
+        .as_ref()
+        .and_then(|h| h.aid());
+    let mut walk_cfg =
+        controller::HorizonAssist::config_at(aid.as_ref(), &session.config.walk, horizon);
     if let Some(h) = horizon {
         walk_cfg.seconds = h;
     }
@@ -161,12 +169,17 @@ fn walks_until(session: &Session, reached: impl Fn(&GenerationStats) -> bool) ->
 /// and 4 m forward) and `walks_to_20_s` (the first best walk that lasted 20 s without falling),
 /// each the walks simulated until then, tuning included, or null.
 pub fn milestones(session: &Session) -> serde_json::Value {
-    let score = |s: &GenerationStats, k: &str| s.best_scores.get(k).copied().unwrap_or(f64::NAN);
+    let best = |s: &GenerationStats, k: &str| s.best_scores.get(k).copied().unwrap_or(f64::NAN);
+    // A walk with the fading balance aid (`problem.horizon.assist`) is no milestone.
+    let unaided = |s: &GenerationStats| !s.best_scores.contains_key(score::AIDED);
     let eight = walks_until(session, |s| {
-        score(s, "steps") >= 8.0 && score(s, "distance") >= 4.0
+        unaided(s) && best(s, score::STEPS) >= 8.0 && best(s, score::DISTANCE) >= 4.0
     });
     let twenty = walks_until(session, |s| {
-        score(s, "time") >= 20.0 - 1e-9 && score(s, "fell") == 0.0 && score(s, "diverged") == 0.0
+        unaided(s)
+            && best(s, score::TIME) >= 20.0 - 1e-9
+            && best(s, score::FELL) == 0.0
+            && best(s, score::DIVERGED) == 0.0
     });
     serde_json::json!({
         "generation": session.engine.state().generation,

@@ -103,6 +103,7 @@ pub fn build_problem(
     let problem = WalkProblem::new(walker, cfg.walk.clone(), prims)
         .and_then(|p| p.with_cases(cases))
         .map(|p| p.with_diverged_last(cfg.problem.diverged_last))
+        .and_then(|p| p.with_horizon_assist(cfg.problem.horizon.as_ref().and_then(|h| h.aid())))
         .map_err(|e| anyhow!("cannot build the walking problem: {e}"))?;
     if cfg.problem.symmetric {
         return problem
