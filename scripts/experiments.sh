@@ -34,6 +34,8 @@ RUNS=(
   # in turn on scratch-planar, 3 seeds at half the budget (scripts/scratch_table.py).
   "scratch-planar|configs/scratch-planar.toml|1 2 3 4 5|"
   "scratch-3d|configs/scratch-3d.toml|1 2 3 4 5|"
+  # The 3D runs with a balance aid that fades as the horizon grows (problem.horizon.assist).
+  "scratch-3d-aid|configs/scratch-3d-aid.toml|1 2 3 4 5|"
   "scratchoff-all-on|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000"
   "scratchoff-symmetric|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 problem.symmetric=false"
   "scratchoff-adaptive|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 gp.adaptive_terminals.rate=1e-9"
