@@ -5,7 +5,7 @@ experiments/scratch-*/seed<N>/ of `evobiped evolve --config configs/scratch-*.to
 Per run: walks to 8 steps and to 20 s (run.json's result: every walk simulated until the first
 generation whose best reached it, tuning walks included), the walks spent in all, and the final
 best controller walked again as the issue checks it (`evobiped simulate --seconds 20
---stop-after-steps 0`): distance, counted steps, speed, stride period, time survived, why it
+--stop-after-steps 0 --unaided`, so a fading aid the file still carries is off): distance, counted steps, speed, stride period, time survived, why it
 ended, and the time it survives at dt 0.25 ms and with RK4; wall time from timings.jsonl (this 2-core machine, one thread per run, two runs at a
 time). Prints Markdown to stdout and writes experiments/scratch-tables.md.
 
@@ -29,7 +29,7 @@ def row(d):
     body = cfg["problem"]["body"]
     out = subprocess.run(
         [str(BIN), "simulate", "--controller", str(d / "best.ctl"), "--body", body,
-         "--seconds", "20", "--stop-after-steps", "0", "--json"],
+         "--seconds", "20", "--stop-after-steps", "0", "--unaided", "--json"],
         capture_output=True, text=True, check=True)
     w = json.loads(out.stdout)
     # The same walk at half the time step and with RK4 (issue 14: a gait must not depend on
@@ -38,7 +38,7 @@ def row(d):
     for extra in (["--dt", "0.00025"], ["--integrator", "rk4"]):
         o = subprocess.run(
             [str(BIN), "simulate", "--controller", str(d / "best.ctl"), "--body", body,
-             "--seconds", "20", "--stop-after-steps", "0", "--json", *extra],
+             "--seconds", "20", "--stop-after-steps", "0", "--unaided", "--json", *extra],
             capture_output=True, text=True, check=True)
         other.append(json.loads(o.stdout)["time"])
     wall = 0.0

@@ -137,6 +137,10 @@ pub struct SimulateArgs {
     /// step_distance_m; at least 0.5 with a step).
     #[arg(long, value_name = "M")]
     step_distance_m: Option<f64>,
+    /// Walk without the file's balance aid (`[walk.assist]`, as a run with a fading aid writes
+    /// into `best.ctl` before its horizon reaches the full walk): the unaided walk.
+    #[arg(long)]
+    unaided: bool,
 }
 
 /// A `--push` value: the keys of one `[[walk.pushes]]` entry, with or without the braces.
@@ -314,6 +318,9 @@ fn walk_settings(
     }
     if let Some(s) = args.slope {
         cfg.ground.slope_percent = s;
+    }
+    if args.unaided {
+        cfg.assist = biped_sim::walk::Assist::default();
     }
     cfg.validate_for(walker.body()).map_err(|e| {
         anyhow::anyhow!(

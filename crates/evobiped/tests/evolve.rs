@@ -308,6 +308,17 @@ fn a_horizon_aid_fades_as_the_horizon_grows_and_best_ctl_carries_it() {
     } else {
         assert!(v.get("assist").is_none(), "{v}");
     }
+    // `--unaided` walks the file without its aid.
+    let o = common::evobiped(&[
+        "simulate",
+        "--json",
+        "--unaided",
+        "--controller",
+        out.join("best.ctl").to_str().unwrap(),
+    ]);
+    ok(&o);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert!(v.get("assist").is_none(), "{v}");
 }
 
 /// A resumed from-scratch run restores the adaptive terminal weights exactly (they are in the
