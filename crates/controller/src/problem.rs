@@ -309,20 +309,13 @@ impl WalkProblem {
             Some((w, c)) => (w, c),
             None => (&self.walker, &self.cfg),
         };
+        // A configuration of its own only when the horizon cuts the walk or sets its aid.
         let cut;
-        let cfg = match (horizon, &self.horizon_assist) {
-            (_, Some(_)) => {
-                cut = HorizonAssist::config_at(self.horizon_assist.as_ref(), base, horizon);
-                &cut
-            }
-            (Some(h), None) if h < base.seconds => {
-                cut = WalkConfig {
-                    seconds: h,
-                    ..base.clone()
-                };
-                &cut
-            }
-            _ => base,
+        let cfg = if self.horizon_assist.is_some() || horizon.is_some_and(|h| h < base.seconds) {
+            cut = HorizonAssist::config_at(self.horizon_assist.as_ref(), base, horizon);
+            &cut
+        } else {
+            base
         };
         let r = simulate(
             walker,
