@@ -10,11 +10,14 @@
 //! DIR/checkpoint.bin   gp-core checkpoint of the last finished generation
 //! DIR/stats.jsonl      one JSON object per generation (from the checkpoint's history)
 //! DIR/best.ctl         the best group so far, a controller file for `evobiped simulate`
-//! DIR/timings.jsonl    wall-clock figures per generation (the only thing that varies
-//!                      between identical runs)
+//! DIR/timings.jsonl    wall-clock figures per generation (with walks.jsonl, the only
+//!                      thing that varies between identical runs)
+//! DIR/walks.jsonl      one line per evaluated batch: each walk's wall duration and the
+//!                      worker that ran it (`evolve::BatchWalks`; for
+//!                      scripts/replay_utilisation.py)
 //! ```
 //!
-//! Every file except `timings.jsonl` is written atomically (temporary file, fsync, rename), in
+//! Every file except `timings.jsonl` and `walks.jsonl` is written atomically (temporary file, fsync, rename), in
 //! the order checkpoint, statistics, best: a kill at any moment leaves the last good
 //! checkpoint readable, and `--resume` rewrites the other two from it. `stats.jsonl` and
 //! `best.ctl` depend only on the configuration and seed, never on the wall clock, the thread
@@ -367,6 +370,22 @@ impl RunDir {
             .open(&p)
             .with_context(|| format!("{}: cannot open", p.display()))?;
         f.write_all(format!("{line}\n").as_bytes())
+            .with_context(|| format!("{}: cannot write", p.display()))
+    }
+
+    /// Append the lines of `walks.jsonl` (one write; not atomic, and not needed for resume).
+    pub fn append_walks(&self, lines: &[serde_json::Value]) -> Result<()> {
+        if lines.is_empty() {
+            return Ok(());
+        }
+        let p = self.path.join("walks.jsonl");
+        let text: String = lines.iter().map(|l| format!("{l}\n")).collect();
+        let mut f = std::fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(&p)
+            .with_context(|| format!("{}: cannot open", p.display()))?;
+        f.write_all(text.as_bytes())
             .with_context(|| format!("{}: cannot write", p.display()))
     }
 }

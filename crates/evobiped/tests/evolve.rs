@@ -5,8 +5,8 @@
 mod common;
 
 use common::{
-    configs, evolve_local, fails, ok, read, scratch, simulate_planar_json, smoke, smoke_scratch,
-    smoke_search,
+    check_walk_records, configs, evolve_local, fails, ok, read, scratch, simulate_planar_json,
+    smoke, smoke_scratch, smoke_search,
 };
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
@@ -96,9 +96,13 @@ fn check_run_folder_and_thread_independence(
         "stats.jsonl",
         "best.ctl",
         "timings.jsonl",
+        "walks.jsonl",
     ] {
         assert!(a.join(f).is_file(), "{f} missing");
     }
+    // One duration record per walk, each from one of the run's threads.
+    check_walk_records(&a, 0..1);
+    check_walk_records(&b, 0..2);
     let stats = read(&a.join("stats.jsonl"));
     let lines: Vec<serde_json::Value> = stats
         .lines()

@@ -7,7 +7,8 @@
 mod common;
 
 use common::{
-    evobiped, evolve_local, ok, read, scratch, smoke, smoke_scratch, smoke_search, EVOBIPED,
+    check_walk_records, evobiped, evolve_local, ok, read, scratch, smoke, smoke_scratch,
+    smoke_search, EVOBIPED,
 };
 use std::path::Path;
 use std::process::{Command, Output};
@@ -96,6 +97,7 @@ fn check_mpi_equals_local(name: &str, cfg: &str, sets: &[&str]) {
         args.extend(sets);
         ok(&mpirun(&args));
         check(&run);
+        check_walk_records(&run, 1..np.parse().unwrap());
     }
     let run = dir.join("mpmd");
     let mut args = vec![

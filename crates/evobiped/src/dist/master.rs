@@ -8,11 +8,12 @@
 //! generation takes, never its results.
 
 use crate::dist::wire::{encode, Hello, Job, Kind, Message, Outcome, Ready};
-use crate::evolve::{drive, prepare, EvolveArgs, RunEvaluator};
+use crate::evolve::{drive, prepare, BatchWalks, EvolveArgs, RunEvaluator};
 use anyhow::{anyhow, bail, Result};
 use gp_core::{Batch, EvalError, Evaluation, Evaluator};
 use mpi::topology::SimpleCommunicator;
 use mpi::traits::*;
+use std::cell::OnceCell;
 use std::time::{Duration, Instant};
 
 /// Receive the next message from any rank, polling gently (see [`crate::dist::Backoff`]).
@@ -65,6 +66,10 @@ pub struct MpiEvaluator<'a> {
     sending: Duration,
     worker_seconds: f64,
     jobs: u64,
+    /// The clock `walks.jsonl` times are measured on.
+    origin: Instant,
+    /// Batches evaluated since the last [`RunEvaluator::take_walks`].
+    walks: Vec<BatchWalks>,
 }
 
 impl<'a> MpiEvaluator<'a> {
@@ -78,6 +83,8 @@ impl<'a> MpiEvaluator<'a> {
             sending: Duration::ZERO,
             worker_seconds: 0.0,
             jobs: 0,
+            origin: Instant::now(),
+            walks: Vec::new(),
         }
     }
 }
@@ -97,40 +104,52 @@ impl Evaluator for MpiEvaluator<'_> {
         let mut order: Vec<usize> = (0..n).collect();
         // Stable sort: equal sizes keep index order, so the schedule is reproducible too.
         order.sort_by_key(|&i| std::cmp::Reverse(batch.groups[i].total_nodes()));
-        // Every job is encoded before the first send so that sends can be non-blocking (the
-        // buffers outlive the request scope below): the master never waits for a worker to
-        // take a job, only for results.
-        let messages: Vec<Vec<u8>> = order
-            .iter()
-            .map(|&slot| {
-                let job = Job {
-                    generation: batch.generation,
-                    index: batch.indices[slot] as u64,
-                    group: batch.groups[slot].clone(),
-                    horizon: batch.horizon,
-                    case: batch.case(slot),
-                };
-                encode(Kind::Job, slot as u64, &job)
-            })
-            .collect();
+        let mut record = BatchWalks::new(batch.generation, self.origin.elapsed().as_secs_f64(), n);
+        for (i, g) in batch.groups.iter().enumerate() {
+            record.nodes[i] = g.total_nodes() as u32;
+        }
+        let encode_job = |&slot: &usize| {
+            let job = Job {
+                generation: batch.generation,
+                index: batch.indices[slot] as u64,
+                group: batch.groups[slot].clone(),
+                horizon: batch.horizon,
+                case: batch.case(slot),
+            };
+            encode(Kind::Job, slot as u64, &job)
+        };
+        // Jobs are encoded before they are sent so that sends can be non-blocking (the buffers
+        // outlive the request scope below): the master never waits for a worker to take a job,
+        // only for results. Only the first wave (`depth` per worker) is encoded before the
+        // first send; the rest is encoded while the workers walk, off the critical path, into
+        // a cell that outlives the scope.
+        let wave = (self.depth * self.workers).min(n);
+        let first: Vec<Vec<u8>> = order[..wave].iter().map(encode_job).collect();
+        let rest: OnceCell<Vec<Vec<u8>>> = OnceCell::new();
         let world = self.world;
         let mut results: Vec<Option<Evaluation>> = vec![None; n];
         let mut worker_seconds = 0.0;
+        let origin = self.origin;
         let sending = mpi::request::scope(|scope| {
             let mut requests = Vec::with_capacity(n);
             let mut sending = Duration::ZERO;
             let mut next = 0;
             let mut send = |rank: i32, next: &mut usize| {
                 let t = Instant::now();
+                let bytes = match first.get(*next) {
+                    Some(b) => b,
+                    None => &rest.get().expect("encoded after the first wave")[*next - wave],
+                };
                 requests.push(
                     world
                         .process_at_rank(rank)
-                        .immediate_send(scope, &messages[*next][..]),
+                        .immediate_send(scope, &bytes[..]),
                 );
                 sending += t.elapsed();
                 *next += 1;
             };
             let mut pending = 0;
+            record.dispatch = origin.elapsed().as_secs_f64();
             for _ in 0..self.depth {
                 for w in 1..=self.workers {
                     if next < n {
@@ -139,6 +158,7 @@ impl Evaluator for MpiEvaluator<'_> {
                     }
                 }
             }
+            let _ = rest.set(order[wave..].iter().map(encode_job).collect());
             while pending > 0 {
                 let t = Instant::now();
                 let (bytes, source) = receive_any(world);
@@ -169,6 +189,8 @@ impl Evaluator for MpiEvaluator<'_> {
                     );
                 }
                 worker_seconds += outcome.seconds;
+                record.micros[slot] = (outcome.seconds * 1e6).round() as u64;
+                record.worker[slot] = source as u32;
                 results[slot] = Some(outcome.evaluation);
                 pending -= 1;
                 if next < n {
@@ -176,6 +198,7 @@ impl Evaluator for MpiEvaluator<'_> {
                     pending += 1;
                 }
             }
+            record.end = origin.elapsed().as_secs_f64();
             // Every job was answered, so every send has completed; this only frees them.
             for r in requests {
                 r.wait();
@@ -186,6 +209,7 @@ impl Evaluator for MpiEvaluator<'_> {
         self.worker_seconds += worker_seconds;
         self.busy += start.elapsed().saturating_sub(waiting);
         self.jobs += n as u64;
+        self.walks.push(record);
         Ok(results
             .into_iter()
             .map(|r| r.expect("every job answered"))
@@ -223,6 +247,9 @@ impl RunEvaluator for MpiEvaluator<'_> {
             std::mem::take(&mut self.worker_seconds).into(),
         );
         m
+    }
+    fn take_walks(&mut self) -> Vec<BatchWalks> {
+        std::mem::take(&mut self.walks)
     }
 }
 

@@ -1,6 +1,8 @@
-//! Local evaluation on a thread pool, each walk under a panic guard.
+//! Local evaluation on a thread pool, each walk under a panic guard, and the per-walk records
+//! both evaluators keep for `walks.jsonl`.
 
 use super::*;
+use std::sync::Mutex;
 
 /// The evaluation of a group that could not be scored (its simulation panicked): NaN fitness,
 /// which ranks below every other, and the score `failed = 1`.
@@ -42,6 +44,75 @@ pub trait RunEvaluator: Evaluator {
     fn parallelism(&self) -> usize;
     /// Figures gathered since the last call (e.g. the master's busy time), as JSON fields.
     fn take_timing(&mut self) -> serde_json::Map<String, serde_json::Value>;
+    /// The batches evaluated since the last call, each walk's duration and who ran it.
+    fn take_walks(&mut self) -> Vec<BatchWalks>;
+}
+
+/// One evaluated batch as `walks.jsonl` records it: when it started and ended on the
+/// evaluator's clock and, per job in batch order, the group's size (the MPI master's dispatch
+/// key: longest-expected first, by total node count, ties in batch order), the walk's wall
+/// duration and the worker that ran it. Wall-clock only: never part of a result.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct BatchWalks {
+    /// Generation the batch belongs to.
+    pub generation: u64,
+    /// When `evaluate` was called, s since the evaluator was made.
+    pub start: f64,
+    /// When the first job went out, s (MPI: after encoding the first jobs; local: `start`).
+    pub dispatch: f64,
+    /// When the last result came in, s.
+    pub end: f64,
+    /// Total node count of each job's group.
+    pub nodes: Vec<u32>,
+    /// Wall duration of each job's walk, us (measured where it ran).
+    pub micros: Vec<u64>,
+    /// Who ran each job: the worker's MPI rank, or the local pool's thread index.
+    pub worker: Vec<u32>,
+}
+
+impl BatchWalks {
+    /// A batch of `n` jobs started at `start`, all records zero until filled.
+    pub fn new(generation: u64, start: f64, n: usize) -> BatchWalks {
+        BatchWalks {
+            generation,
+            start,
+            dispatch: start,
+            end: start,
+            nodes: vec![0; n],
+            micros: vec![0; n],
+            worker: vec![0; n],
+        }
+    }
+
+    /// The `walks.jsonl` line of the `batch`-th batch of its generation (times rounded to
+    /// microseconds).
+    pub fn to_json(&self, batch: usize) -> serde_json::Value {
+        let us = |s: f64| (s * 1e6).round() / 1e6;
+        serde_json::json!({
+            "generation": self.generation,
+            "batch": batch,
+            "start": us(self.start),
+            "dispatch": us(self.dispatch),
+            "end": us(self.end),
+            "nodes": self.nodes,
+            "us": self.micros,
+            "worker": self.worker,
+        })
+    }
+}
+
+/// The `walks.jsonl` lines of a generation's batches, numbered from 0.
+pub fn walks_lines(batches: &[BatchWalks]) -> Vec<serde_json::Value> {
+    batches
+        .iter()
+        .enumerate()
+        .map(|(i, b)| b.to_json(i))
+        .collect()
+}
+
+/// Microseconds in `d`, saturating.
+pub(crate) fn micros(d: std::time::Duration) -> u64 {
+    d.as_micros().min(u64::MAX as u128) as u64
 }
 
 /// The per-job function of [`LocalEvaluator`].
@@ -52,6 +123,12 @@ type GuardedJob = Box<dyn Fn(&Batch<'_>, usize) -> Evaluation + Send + Sync>;
 pub struct LocalEvaluator {
     inner: gp_core::RayonEvaluator<GuardedJob>,
     threads: usize,
+    /// The clock `walks.jsonl` times are measured on.
+    origin: Instant,
+    /// (job, duration us, thread) of each walk of the batch being evaluated.
+    current: Arc<Mutex<Vec<(usize, u64, u32)>>>,
+    /// Batches evaluated since the last [`RunEvaluator::take_walks`].
+    walks: Vec<BatchWalks>,
 }
 
 impl LocalEvaluator {
@@ -67,9 +144,17 @@ impl LocalEvaluator {
             .thread_name(|i| format!("eval-{i}"))
             .build()
             .context("cannot start the evaluation thread pool")?;
+        let current = Arc::new(Mutex::new(Vec::new()));
+        let record = Arc::clone(&current);
         let job: GuardedJob = Box::new(move |batch: &Batch<'_>, i: usize| {
+            let t = Instant::now();
             let (e, failure) =
                 guarded_evaluate(&problem, batch.groups[i], batch.horizon, batch.case(i));
+            let thread = rayon::current_thread_index().unwrap_or(0) as u32;
+            record
+                .lock()
+                .unwrap_or_else(|p| p.into_inner())
+                .push((i, micros(t.elapsed()), thread));
             if let Some(msg) = failure {
                 tracing::warn!(
                     "generation {} group {}: simulation panicked ({msg}); scored as failed",
@@ -82,13 +167,30 @@ impl LocalEvaluator {
         Ok(LocalEvaluator {
             inner: gp_core::RayonEvaluator::per_job(job, Some(Arc::new(pool))),
             threads,
+            origin: Instant::now(),
+            current,
+            walks: Vec::new(),
         })
     }
 }
 
 impl Evaluator for LocalEvaluator {
     fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Vec<Evaluation>, EvalError> {
-        self.inner.evaluate(batch)
+        let n = batch.groups.len();
+        let mut record = BatchWalks::new(batch.generation, self.origin.elapsed().as_secs_f64(), n);
+        let out = self.inner.evaluate(batch);
+        record.end = self.origin.elapsed().as_secs_f64();
+        let mut current = self.current.lock().unwrap_or_else(|p| p.into_inner());
+        for (i, us, thread) in current.drain(..) {
+            record.micros[i] = us;
+            record.worker[i] = thread;
+        }
+        drop(current);
+        for (i, g) in batch.groups.iter().enumerate() {
+            record.nodes[i] = g.total_nodes() as u32;
+        }
+        self.walks.push(record);
+        out
     }
 }
 
@@ -101,6 +203,9 @@ impl RunEvaluator for LocalEvaluator {
     }
     fn take_timing(&mut self) -> serde_json::Map<String, serde_json::Value> {
         serde_json::Map::new()
+    }
+    fn take_walks(&mut self) -> Vec<BatchWalks> {
+        std::mem::take(&mut self.walks)
     }
 }
 

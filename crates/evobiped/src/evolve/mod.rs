@@ -3,8 +3,10 @@
 //! ```text
 //! prepare:  config (file, embedded quick.toml, or the run folder's on --resume)
 //!           -> walking problem -> engine (fresh, with frozen networks, or from the checkpoint)
-//! drive:    init / step one generation -> checkpoint, stats.jsonl, best.ctl, timings.jsonl
-//!           -> progress (bar on a terminal, tracing lines otherwise) -> until termination
+//! drive:    init / step one generation -> snapshot to the writer thread (checkpoint,
+//!           stats.jsonl, best.ctl, timings.jsonl, walks.jsonl, written while the next
+//!           generation runs) -> progress (bar on a terminal, tracing lines otherwise)
+//!           -> until termination; the writer is joined before drive returns
 //! ```
 //!
 //! The same [`prepare`] and [`drive`] serve `evobiped evolve` (a [`LocalEvaluator`] on a
@@ -31,8 +33,12 @@ mod evaluator;
 mod output;
 mod resume;
 mod setup;
+pub mod writer;
 
-pub use evaluator::{failed_evaluation, guarded, guarded_evaluate, LocalEvaluator, RunEvaluator};
+pub use evaluator::{
+    failed_evaluation, guarded, guarded_evaluate, walks_lines, BatchWalks, LocalEvaluator,
+    RunEvaluator,
+};
 use output::Progress;
 pub use output::{best_ctl, finish, milestones, summary};
 pub use setup::{build_problem, parse_fixed, population_bytes, run_hash};
@@ -173,10 +179,18 @@ pub fn next_horizon(config: &RunConfig, engine: &Engine) -> Option<f64> {
     })
 }
 
-/// Run generations until a termination criterion holds, saving after each one. A new run that
+/// Run generations until a termination criterion holds, saving after each one (on the
+/// [`writer`] thread, joined before this returns, on success and on error). A new run that
 /// fails before its first checkpoint leaves no run folder behind.
 pub fn drive(session: &mut Session, evaluator: &mut dyn RunEvaluator) -> Result<Termination> {
-    let result = drive_generations(session, evaluator);
+    let result = writer::Writer::start(session.dir.clone()).and_then(|mut writer| {
+        let result = drive_generations(session, evaluator, &mut writer);
+        // Every queued generation is written before anything else happens; a run that
+        // failed reports its own error first.
+        let written = writer.finish();
+        let t = result?;
+        written.map(|()| t)
+    });
     if result.is_err() && !session.resumed && !session.dir.checkpoint_path().exists() {
         session.dir.remove_unstarted();
     }
@@ -186,6 +200,7 @@ pub fn drive(session: &mut Session, evaluator: &mut dyn RunEvaluator) -> Result<
 fn drive_generations(
     session: &mut Session,
     evaluator: &mut dyn RunEvaluator,
+    writer: &mut writer::Writer,
 ) -> Result<Termination> {
     let progress = Progress::new(
         session.config.gp.generations,
@@ -212,6 +227,7 @@ fn drive_generations(
             session.engine.state().generation
         );
     }
+    let mut writer_wait = 0.0;
     loop {
         if session.engine.is_initialised() {
             if let Some(t) = session.engine.termination() {
@@ -235,8 +251,8 @@ fn drive_generations(
         let t1 = Instant::now();
         let mut ck = session.engine.checkpoint();
         ck.run_tag = session.run_tag;
-        session.dir.save_generation(&ck, &best_ctl(session))?;
-        let save_seconds = t1.elapsed().as_secs_f64();
+        let best = best_ctl(session);
+        let snapshot_seconds = t1.elapsed().as_secs_f64();
         let s = session.engine.state();
         let evaluated = s.evaluations_done - before;
         let mut line = serde_json::Map::new();
@@ -249,11 +265,21 @@ fn drive_generations(
             "evals_per_second".into(),
             (evaluated as f64 / seconds.max(1e-9)).into(),
         );
-        line.insert("save_seconds".into(), save_seconds.into());
+        line.insert("snapshot_seconds".into(), snapshot_seconds.into());
+        line.insert("writer_wait_seconds".into(), writer_wait.into());
         line.extend(evaluator.take_timing());
-        session
-            .dir
-            .append_timing(&serde_json::Value::Object(line))?;
+        let walks = walks_lines(&evaluator.take_walks());
+        let t2 = Instant::now();
+        writer.submit(writer::Save {
+            checkpoint: ck,
+            best_ctl: best,
+            timing: line,
+            walks,
+        })?;
+        // The writer adds `save_seconds` (its own, off the critical path). The time this
+        // hand-off waited for a lagging writer goes into the next generation's line, as the
+        // writer owns this one now.
+        writer_wait = t2.elapsed().as_secs_f64();
         progress.update(session);
     }
 }

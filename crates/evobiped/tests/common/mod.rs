@@ -115,3 +115,39 @@ pub fn smoke_search() -> String {
 pub fn smoke_scratch() -> String {
     configs().join("smoke-scratch.toml").display().to_string()
 }
+
+/// `walks.jsonl` of the run in `dir` holds one record per walk: its batches' `us` arrays
+/// together are as long as the run's walks (`walks_total` of the last statistics line), each
+/// walk took some time, each worker is one of `workers`, and each batch ends after it starts.
+#[allow(dead_code)]
+pub fn check_walk_records(dir: &Path, workers: std::ops::Range<u64>) {
+    let stats = read(&dir.join("stats.jsonl"));
+    let last: serde_json::Value = serde_json::from_str(stats.lines().last().unwrap()).unwrap();
+    let walks = last["walks_total"].as_u64().unwrap();
+    let mut recorded = 0;
+    let mut generations = std::collections::BTreeSet::new();
+    for line in read(&dir.join("walks.jsonl")).lines() {
+        let v: serde_json::Value = serde_json::from_str(line).unwrap();
+        let us = v["us"].as_array().unwrap();
+        let n = us.len();
+        assert!(n > 0, "an empty batch: {line}");
+        assert_eq!(v["nodes"].as_array().unwrap().len(), n);
+        assert_eq!(v["worker"].as_array().unwrap().len(), n);
+        assert!(us.iter().all(|u| u.as_u64().unwrap() > 0), "{line}");
+        assert!(v["worker"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|w| workers.contains(&w.as_u64().unwrap())));
+        let (s, d, e) = (
+            v["start"].as_f64().unwrap(),
+            v["dispatch"].as_f64().unwrap(),
+            v["end"].as_f64().unwrap(),
+        );
+        assert!(s <= d && d <= e, "{line}");
+        generations.insert(v["generation"].as_u64().unwrap());
+        recorded += n as u64;
+    }
+    assert_eq!(recorded, walks, "one record per walk");
+    assert_eq!(generations.len(), stats.lines().count());
+}
