@@ -1,14 +1,11 @@
 //! Rank 0 of an MPI run: prepares the run exactly as `evobiped evolve` does, checks every
 //! worker, and evaluates each generation by handing groups out dynamically.
 //!
-//! Order of work: longest-expected first. The expected cost of a group is its total node count
-//! (the compiled feedback networks run every 0.5 ms step, and a large group costs as much as
-//! the physics or more); see the crate report for why the parent's time survived, the better
-//! estimate, is not available through `gp_core::Batch`. The order changes only how long a
-//! generation takes, never its results.
+//! Order of work: longest-expected first by total node count ([`dispatch_order`]). The order
+//! changes only how long a generation takes, never its results.
 
 use crate::dist::wire::{encode, Hello, Job, Kind, Message, Outcome, Ready};
-use crate::evolve::{drive, prepare, BatchWalks, EvolveArgs, RunEvaluator};
+use crate::evolve::{dispatch_order, drive, prepare, BatchWalks, EvolveArgs, RunEvaluator};
 use anyhow::{anyhow, bail, Result};
 use gp_core::{Batch, EvalError, Evaluation, Evaluator};
 use mpi::topology::SimpleCommunicator;
@@ -101,9 +98,7 @@ impl Evaluator for MpiEvaluator<'_> {
         let n = batch.groups.len();
         let start = Instant::now();
         let mut waiting = Duration::ZERO;
-        let mut order: Vec<usize> = (0..n).collect();
-        // Stable sort: equal sizes keep index order, so the schedule is reproducible too.
-        order.sort_by_key(|&i| std::cmp::Reverse(batch.groups[i].total_nodes()));
+        let order = dispatch_order(batch);
         let mut record = BatchWalks::new(batch.generation, self.origin.elapsed().as_secs_f64(), n);
         for (i, g) in batch.groups.iter().enumerate() {
             record.nodes[i] = g.total_nodes() as u32;
@@ -209,6 +204,7 @@ impl Evaluator for MpiEvaluator<'_> {
         self.worker_seconds += worker_seconds;
         self.busy += start.elapsed().saturating_sub(waiting);
         self.jobs += n as u64;
+        record.order = order.iter().map(|&i| i as u32).collect();
         self.walks.push(record);
         Ok(results
             .into_iter()

@@ -49,7 +49,8 @@ pub trait RunEvaluator: Evaluator {
 }
 
 /// One evaluated batch as `walks.jsonl` records it: when it started and ended on the
-/// evaluator's clock and, per job in batch order, the group's size (the MPI master's dispatch
+/// evaluator's clock (which starts again in a resumed process: `pid` tells the processes
+/// apart) and, per job in batch order, the group's size (the MPI master's dispatch
 /// key: longest-expected first, by total node count, ties in batch order), the walk's wall
 /// duration and the worker that ran it. Wall-clock only: never part of a result.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -68,6 +69,9 @@ pub struct BatchWalks {
     pub micros: Vec<u64>,
     /// Who ran each job: the worker's MPI rank, or the local pool's thread index.
     pub worker: Vec<u32>,
+    /// The master's dispatch order ([`dispatch_order`]; in local mode the order the master would
+    /// have used), job indices.
+    pub order: Vec<u32>,
 }
 
 impl BatchWalks {
@@ -81,6 +85,7 @@ impl BatchWalks {
             nodes: vec![0; n],
             micros: vec![0; n],
             worker: vec![0; n],
+            order: Vec::new(),
         }
     }
 
@@ -91,12 +96,14 @@ impl BatchWalks {
         serde_json::json!({
             "generation": self.generation,
             "batch": batch,
+            "pid": std::process::id(),
             "start": us(self.start),
             "dispatch": us(self.dispatch),
             "end": us(self.end),
             "nodes": self.nodes,
             "us": self.micros,
             "worker": self.worker,
+            "order": self.order,
         })
     }
 }
@@ -108,6 +115,20 @@ pub fn walks_lines(batches: &[BatchWalks]) -> Vec<serde_json::Value> {
         .enumerate()
         .map(|(i, b)| b.to_json(i))
         .collect()
+}
+
+/// The order the MPI master hands a batch's jobs out in: longest-expected first, the expected
+/// cost of a group being its total node count (the compiled feedback networks run every 0.5 ms
+/// step); a stable sort, so equal sizes keep batch order and the schedule is reproducible. The
+/// order changes only how long a generation takes, never its results (they are placed by batch
+/// index). The local evaluator records it too, so `scripts/replay_utilisation.py` replays a
+/// local run with the master's schedule. (Ordering by the parent's measured walk time instead
+/// was tried for issue 19: better by 1-2 points on early generations, worse by 6 on the late
+/// ones, see cluster/README.md.)
+pub fn dispatch_order(batch: &Batch<'_>) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..batch.groups.len()).collect();
+    order.sort_by_key(|&i| std::cmp::Reverse(batch.groups[i].total_nodes()));
+    order
 }
 
 /// Microseconds in `d`, saturating.
@@ -189,6 +210,11 @@ impl Evaluator for LocalEvaluator {
         for (i, g) in batch.groups.iter().enumerate() {
             record.nodes[i] = g.total_nodes() as u32;
         }
+        // The order the MPI master would have used (the pool takes jobs in its own).
+        record.order = dispatch_order(batch)
+            .into_iter()
+            .map(|i| i as u32)
+            .collect();
         self.walks.push(record);
         out
     }
@@ -223,5 +249,25 @@ mod tests {
         assert_eq!(failure.as_deref(), Some("simulation blew up at step 7"));
         let (_, failure) = guarded(|| std::panic::panic_any(5u8));
         assert_eq!(failure.as_deref(), Some("non-string panic"));
+    }
+
+    /// A group of `k` one-node trees (total node count `k`).
+    fn group(k: usize) -> Group {
+        Group::new(vec![gp_core::Tree::leaf(gp_core::NodeKind::Const(1.0)); k])
+    }
+
+    #[test]
+    fn jobs_go_out_largest_first_ties_in_batch_order() {
+        let (a, b, c, d) = (group(1), group(3), group(2), group(3));
+        let groups = [&a, &b, &c, &d];
+        let batch = Batch {
+            seed: 1,
+            generation: 0,
+            indices: &[0, 1, 2, 3],
+            groups: &groups,
+            horizon: None,
+            cases: &[],
+        };
+        assert_eq!(dispatch_order(&batch), [1, 3, 2, 0]);
     }
 }

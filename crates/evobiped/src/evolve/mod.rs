@@ -36,8 +36,8 @@ mod setup;
 pub mod writer;
 
 pub use evaluator::{
-    failed_evaluation, guarded, guarded_evaluate, walks_lines, BatchWalks, LocalEvaluator,
-    RunEvaluator,
+    dispatch_order, failed_evaluation, guarded, guarded_evaluate, walks_lines, BatchWalks,
+    LocalEvaluator, RunEvaluator,
 };
 use output::Progress;
 pub use output::{best_ctl, finish, milestones, summary};

@@ -118,7 +118,8 @@ pub fn smoke_scratch() -> String {
 
 /// `walks.jsonl` of the run in `dir` holds one record per walk: its batches' `us` arrays
 /// together are as long as the run's walks (`walks_total` of the last statistics line), each
-/// walk took some time, each worker is one of `workers`, and each batch ends after it starts.
+/// walk took some time, each worker is one of `workers`, the dispatch order is a permutation of
+/// the batch, and each batch ends after it starts.
 #[allow(dead_code)]
 pub fn check_walk_records(dir: &Path, workers: std::ops::Range<u64>) {
     let stats = read(&dir.join("stats.jsonl"));
@@ -133,6 +134,15 @@ pub fn check_walk_records(dir: &Path, workers: std::ops::Range<u64>) {
         assert!(n > 0, "an empty batch: {line}");
         assert_eq!(v["nodes"].as_array().unwrap().len(), n);
         assert_eq!(v["worker"].as_array().unwrap().len(), n);
+        // The dispatch order is a permutation of the batch's jobs.
+        let mut order: Vec<u64> = v["order"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|o| o.as_u64().unwrap())
+            .collect();
+        order.sort_unstable();
+        assert_eq!(order, (0..n as u64).collect::<Vec<_>>(), "{line}");
         assert!(us.iter().all(|u| u.as_u64().unwrap() > 0), "{line}");
         assert!(v["worker"]
             .as_array()
