@@ -19,7 +19,9 @@ and RUN_DIR/timings.jsonl (the run's mode). The schedule is evobiped-master's
   every worker at the batch's start, worker by worker; then each result that comes back is
   answered with the next job, to the worker that sent it (any_process order).
 - A worker runs its queued jobs one after another with no gap (its main thread receives while
-  its evaluation thread walks). A message takes `latency` one way.
+  its evaluation thread walks). A message takes `latency` one way. Once fewer jobs are left
+  than there are workers, a job goes only to a worker with none queued (`--tail 1`, the
+  master's rule since issue 19; `--tail 0`: always to the worker that answered).
 - The master is one thread: handling a result and posting the next send costs
   `master-us-per-job` (measured under MPI: `master_us_per_eval` in timings.jsonl, 5-11 us here).
 - Between two batches the master works alone, on the critical path: the measured gap between
@@ -95,10 +97,13 @@ def config_depth(run):
     return 2
 
 
-def replay_batch(durations, order, workers, depth, latency, master_cost):
-    """Seconds from the first dispatch to the master's handling of the last result."""
+def replay_batch(durations, order, workers, depth, latency, master_cost, tail=0):
+    """Seconds from the first dispatch to the master's handling of the last result. With
+    `tail` > 0, once fewer than `tail` jobs are left to send, a worker gets a job only when it
+    has none queued (depth 1 for the tail)."""
     n = len(order)
     free_at = [0.0] * workers  # when each worker's evaluation thread becomes free
+    outstanding = [0] * workers
     events = []  # (time a result reaches the master, worker)
     master = 0.0  # when the master is next free
     nxt = 0
@@ -109,6 +114,7 @@ def replay_batch(durations, order, workers, depth, latency, master_cost):
         start = max(arrive, free_at[w])
         free_at[w] = start + durations[order[nxt]]
         heapq.heappush(events, (free_at[w] + latency, w))
+        outstanding[w] += 1
         nxt += 1
 
     for _ in range(depth):
@@ -121,7 +127,8 @@ def replay_batch(durations, order, workers, depth, latency, master_cost):
         t, w = heapq.heappop(events)
         master = max(master, t) + master_cost
         end = master
-        if nxt < n:
+        outstanding[w] -= 1
+        if nxt < n and (n - nxt >= tail or outstanding[w] == 0):
             send(w, master)
     return end
 
@@ -163,6 +170,13 @@ def main():
         help="a generation of long walks only: each batch's walks longer than MS, repeated in "
         "turn until the batch has its original number of jobs (a late generation where every "
         "walk lasts the full time, built from measured long walks)",
+    )
+    ap.add_argument(
+        "--tail",
+        type=float,
+        default=1.0,
+        help="once fewer than TAIL x W jobs are left, send only to workers with none queued "
+        "(the master's rule: 1; 0 = the master before issue 19)",
     )
     ap.add_argument("--no-master", action="store_true", help="leave out the master's gaps (a bound)")
     ap.add_argument("--quiet", action="store_true", help="only the overall line per W")
@@ -229,7 +243,9 @@ def main():
                 order = b["order"]  # the master's (evobiped's DispatchOrder)
             else:
                 order = sorted(range(len(d)), key=lambda i: -b["nodes"][i])  # stable
-            span = replay_batch(d, order, w, depth, a.latency_us * 1e-6, a.master_us_per_job * 1e-6)
+            span = replay_batch(
+                d, order, w, depth, a.latency_us * 1e-6, a.master_us_per_job * 1e-6, a.tail * w
+            )
             if a.no_master:
                 gap, extra = 0.0, 0.0
             r = per_gen.setdefault(g, {"walks": 0, "walk": 0.0, "gap": 0.0, "wall": 0.0, "max": 0.0})

@@ -144,11 +144,14 @@ impl Evaluator for MpiEvaluator<'_> {
                 *next += 1;
             };
             let mut pending = 0;
+            // Jobs sent to each worker (by rank) and not answered yet.
+            let mut outstanding = vec![0usize; self.workers + 1];
             record.dispatch = origin.elapsed().as_secs_f64();
             for _ in 0..self.depth {
-                for w in 1..=self.workers {
+                for (w, queued) in outstanding.iter_mut().enumerate().skip(1) {
                     if next < n {
                         send(w as i32, &mut next);
+                        *queued += 1;
                         pending += 1;
                     }
                 }
@@ -188,8 +191,14 @@ impl Evaluator for MpiEvaluator<'_> {
                 record.worker[slot] = source as u32;
                 results[slot] = Some(outcome.evaluation);
                 pending -= 1;
-                if next < n {
+                let w = source as usize;
+                outstanding[w] = outstanding[w].saturating_sub(1);
+                // The tail of a batch: once fewer jobs are left than there are workers, a job
+                // goes only to a worker with nothing queued, so no job waits behind a long walk
+                // while another worker idles (a round trip per job is far shorter than a walk).
+                if next < n && (n - next >= self.workers || outstanding[w] == 0) {
                     send(source, &mut next);
+                    outstanding[w] += 1;
                     pending += 1;
                 }
             }
