@@ -207,25 +207,7 @@ fn drive_generations(
         session.engine.state().generation,
     );
     if session.engine.is_initialised() {
-        // Resumed: rewrite stats.jsonl and best.ctl from the checkpoint (a kill may have
-        // fallen between the checkpoint and them), leaving the checkpoint itself alone.
-        let ck = session.engine.checkpoint();
-        let stats: String = ck
-            .state
-            .history
-            .iter()
-            .map(|s| crate::rundir::stats_line(s) + "\n")
-            .collect();
-        crate::fsutil::write_atomic(&session.dir.path.join("stats.jsonl"), stats.as_bytes())?;
-        crate::fsutil::write_atomic(
-            &session.dir.path.join("best.ctl"),
-            best_ctl(session).as_bytes(),
-        )?;
-        tracing::info!(
-            "resuming {} after generation {}",
-            session.dir.path.display(),
-            session.engine.state().generation
-        );
+        rewrite_after_resume(session)?;
     }
     let mut writer_wait = 0.0;
     loop {
@@ -253,18 +235,8 @@ fn drive_generations(
         ck.run_tag = session.run_tag;
         let best = best_ctl(session);
         let snapshot_seconds = t1.elapsed().as_secs_f64();
-        let s = session.engine.state();
-        let evaluated = s.evaluations_done - before;
-        let mut line = serde_json::Map::new();
-        line.insert("generation".into(), s.generation.into());
-        line.insert("mode".into(), evaluator.mode().into());
-        line.insert("parallelism".into(), evaluator.parallelism().into());
-        line.insert("evaluated".into(), evaluated.into());
-        line.insert("seconds".into(), seconds.into());
-        line.insert(
-            "evals_per_second".into(),
-            (evaluated as f64 / seconds.max(1e-9)).into(),
-        );
+        let evaluated = session.engine.state().evaluations_done - before;
+        let mut line = timing_line(session, evaluator, evaluated, seconds);
         line.insert("snapshot_seconds".into(), snapshot_seconds.into());
         line.insert("writer_wait_seconds".into(), writer_wait.into());
         line.extend(evaluator.take_timing());
@@ -282,6 +254,52 @@ fn drive_generations(
         writer_wait = t2.elapsed().as_secs_f64();
         progress.update(session);
     }
+}
+
+/// Resumed: rewrite stats.jsonl and best.ctl from the checkpoint (a kill may have fallen
+/// between the checkpoint and them), leaving the checkpoint itself alone.
+fn rewrite_after_resume(session: &Session) -> Result<()> {
+    let ck = session.engine.checkpoint();
+    let stats: String = ck
+        .state
+        .history
+        .iter()
+        .map(|s| crate::rundir::stats_line(s) + "\n")
+        .collect();
+    crate::fsutil::write_atomic(&session.dir.path.join("stats.jsonl"), stats.as_bytes())?;
+    crate::fsutil::write_atomic(
+        &session.dir.path.join("best.ctl"),
+        best_ctl(session).as_bytes(),
+    )?;
+    tracing::info!(
+        "resuming {} after generation {}",
+        session.dir.path.display(),
+        session.engine.state().generation
+    );
+    Ok(())
+}
+
+/// The start of a generation's `timings.jsonl` line: generation, mode, walks and their rate.
+fn timing_line(
+    session: &Session,
+    evaluator: &dyn RunEvaluator,
+    evaluated: u64,
+    seconds: f64,
+) -> serde_json::Map<String, serde_json::Value> {
+    let mut line = serde_json::Map::new();
+    line.insert(
+        "generation".into(),
+        session.engine.state().generation.into(),
+    );
+    line.insert("mode".into(), evaluator.mode().into());
+    line.insert("parallelism".into(), evaluator.parallelism().into());
+    line.insert("evaluated".into(), evaluated.into());
+    line.insert("seconds".into(), seconds.into());
+    line.insert(
+        "evals_per_second".into(),
+        (evaluated as f64 / seconds.max(1e-9)).into(),
+    );
+    line
 }
 
 /// `evobiped evolve`: local mode on a thread pool.
