@@ -86,7 +86,7 @@ def main():
     prefix = sys.argv[1] if len(sys.argv) > 1 else "scratch"
     lines = []
     for cfg_dir in sorted(EXP.glob(prefix + "*")):
-        runs = sorted(cfg_dir.glob("seed*"), key=lambda p: int(p.name.removeprefix("seed")))
+        runs = sorted((p for p in cfg_dir.glob("seed*") if p.is_dir()), key=lambda p: int(p.name.removeprefix("seed")))
         rows = [row(d) for d in runs if (d / "run.json").exists() and (d / "best.ctl").exists()]
         if not rows:
             continue
