@@ -42,6 +42,8 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export OMPI_MCA_rmaps_base_oversubscribe=1
 export OMPI_MCA_btl=self,vader OMPI_MCA_oob_tcp_if_include=lo OMPI_MCA_btl_tcp_if_include=lo
 export CARGO_TERM_COLOR=never
+# A clean build gains nothing from the incremental cache it would write (CI builds from scratch).
+export CARGO_INCREMENTAL=${CARGO_INCREMENTAL:-0}
 
 log "cargo fmt --check"
 cargo fmt --all -- --check
