@@ -80,24 +80,20 @@ impl HorizonAssist {
             0.0
         }
     }
+}
 
-    /// The walk configuration `base` at horizon `h`: time limit cut to `h` (when shorter)
-    /// and the aid at its fraction. Shared by the evaluation and the run's `best.ctl`, so the
-    /// file walks as the run scored it.
-    pub fn config_at(
-        this: Option<&HorizonAssist>,
-        base: &WalkConfig,
-        h: Option<f64>,
-    ) -> WalkConfig {
-        let mut c = base.clone();
-        if let Some(h) = h.filter(|&h| h < base.seconds) {
-            c.seconds = h;
-        }
-        if let Some(a) = this {
-            c.assist = a.assist.scaled(a.fraction(h, base.seconds));
-        }
-        c
+/// The walk configuration `base` at horizon `h`: time limit cut to `h` (when shorter) and the
+/// fading aid, if any, at its fraction. The one place a walk at a horizon is configured
+/// ([`WalkProblem::evaluate_case`], [`WalkProblem::walk_config_at`]).
+fn config_at(aid: Option<&HorizonAssist>, base: &WalkConfig, h: Option<f64>) -> WalkConfig {
+    let mut c = base.clone();
+    if let Some(h) = h.filter(|&h| h < base.seconds) {
+        c.seconds = h;
     }
+    if let Some(a) = aid {
+        c.assist = a.assist.scaled(a.fraction(h, base.seconds));
+    }
+    c
 }
 
 impl WalkProblem {
@@ -274,6 +270,13 @@ impl WalkProblem {
         Ok(self)
     }
 
+    /// The walk configuration of case 0 at `horizon`, as [`WalkProblem::evaluate_at`] walks it
+    /// (cut to the horizon, the fading aid at its fraction): what `best.ctl` records, so the
+    /// file walks as the run scored it.
+    pub fn walk_config_at(&self, horizon: Option<f64>) -> WalkConfig {
+        config_at(self.horizon_assist.as_ref(), &self.cfg, horizon)
+    }
+
     /// Simulate the walker driven by `group`, optionally recording frames.
     ///
     /// A group that does not fit (not one tree per oscillator, or a tree reading a sensor the
@@ -312,7 +315,7 @@ impl WalkProblem {
         // A configuration of its own only when the horizon cuts the walk or sets its aid.
         let cut;
         let cfg = if self.horizon_assist.is_some() || horizon.is_some_and(|h| h < base.seconds) {
-            cut = HorizonAssist::config_at(self.horizon_assist.as_ref(), base, horizon);
+            cut = config_at(self.horizon_assist.as_ref(), base, horizon);
             &cut
         } else {
             base

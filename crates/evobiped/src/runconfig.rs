@@ -212,12 +212,13 @@ impl HorizonSection {
             );
         }
         if self.assist.is_on() {
-            let a = self.assist;
-            if ![a.roll, a.roll_damping, a.yaw, a.yaw_damping]
-                .iter()
-                .all(|v| v.is_finite() && *v >= 0.0)
-            {
-                bail!("invalid configuration: `problem.horizon.assist` gains must be numbers >= 0, got {a:?}");
+            // The walk's own check of the aid's gains, reported under this section's key.
+            let probe = WalkConfig {
+                assist: self.assist,
+                ..walk.clone()
+            };
+            if let Err(e) = probe.validate() {
+                bail!("invalid configuration: `problem.horizon.{e}`");
             }
             if walk.assist.is_on() {
                 bail!("invalid configuration: `problem.horizon.assist` replaces `walk.assist` (a fading aid and a fixed one); turn `walk.assist` off");

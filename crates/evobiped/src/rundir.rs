@@ -363,14 +363,7 @@ impl RunDir {
 
     /// Append one line to `timings.jsonl` (one write; not atomic, and not needed for resume).
     pub fn append_timing(&self, line: &serde_json::Value) -> Result<()> {
-        let p = self.path.join("timings.jsonl");
-        let mut f = std::fs::OpenOptions::new()
-            .create(true)
-            .append(true)
-            .open(&p)
-            .with_context(|| format!("{}: cannot open", p.display()))?;
-        f.write_all(format!("{line}\n").as_bytes())
-            .with_context(|| format!("{}: cannot write", p.display()))
+        self.append("timings.jsonl", &format!("{line}\n"))
     }
 
     /// Append the lines of `walks.jsonl` (one write; not atomic, and not needed for resume).
@@ -378,8 +371,15 @@ impl RunDir {
         if lines.is_empty() {
             return Ok(());
         }
-        let p = self.path.join("walks.jsonl");
-        let text: String = lines.iter().map(|l| format!("{l}\n")).collect();
+        self.append(
+            "walks.jsonl",
+            &lines.iter().map(|l| format!("{l}\n")).collect::<String>(),
+        )
+    }
+
+    /// Append `text` to the run file `name` in one write (created if missing).
+    fn append(&self, name: &str, text: &str) -> Result<()> {
+        let p = self.path.join(name);
         let mut f = std::fs::OpenOptions::new()
             .create(true)
             .append(true)

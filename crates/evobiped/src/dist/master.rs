@@ -1,11 +1,12 @@
 //! Rank 0 of an MPI run: prepares the run exactly as `evobiped evolve` does, checks every
 //! worker, and evaluates each generation by handing groups out dynamically.
 //!
-//! Order of work: longest-expected first by total node count ([`dispatch_order`]). The order
+//! Order of work: longest-expected first by total node count
+//! ([`crate::evolve::dispatch_order`], carried by the batch's [`BatchWalks`] record). The order
 //! changes only how long a generation takes, never its results.
 
 use crate::dist::wire::{encode, Hello, Job, Kind, Message, Outcome, Ready};
-use crate::evolve::{dispatch_order, drive, prepare, BatchWalks, EvolveArgs, RunEvaluator};
+use crate::evolve::{drive, prepare, BatchWalks, EvolveArgs, RunEvaluator};
 use anyhow::{anyhow, bail, Result};
 use gp_core::{Batch, EvalError, Evaluation, Evaluator};
 use mpi::topology::SimpleCommunicator;
@@ -98,11 +99,8 @@ impl Evaluator for MpiEvaluator<'_> {
         let n = batch.groups.len();
         let start = Instant::now();
         let mut waiting = Duration::ZERO;
-        let order = dispatch_order(batch);
-        let mut record = BatchWalks::new(batch.generation, self.origin.elapsed().as_secs_f64(), n);
-        for (i, g) in batch.groups.iter().enumerate() {
-            record.nodes[i] = g.total_nodes() as u32;
-        }
+        let mut record = BatchWalks::for_batch(batch, self.origin.elapsed().as_secs_f64());
+        let order: Vec<usize> = record.order.iter().map(|&i| i as usize).collect();
         let encode_job = |&slot: &usize| {
             let job = Job {
                 generation: batch.generation,
@@ -213,7 +211,6 @@ impl Evaluator for MpiEvaluator<'_> {
         self.worker_seconds += worker_seconds;
         self.busy += start.elapsed().saturating_sub(waiting);
         self.jobs += n as u64;
-        record.order = order.iter().map(|&i| i as u32).collect();
         self.walks.push(record);
         Ok(results
             .into_iter()

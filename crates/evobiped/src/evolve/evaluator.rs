@@ -75,17 +75,28 @@ pub struct BatchWalks {
 }
 
 impl BatchWalks {
-    /// A batch of `n` jobs started at `start`, all records zero until filled.
-    pub fn new(generation: u64, start: f64, n: usize) -> BatchWalks {
+    /// The record of `batch`, started at `start`: each group's size and the dispatch order
+    /// ([`dispatch_order`]) filled in, durations and workers zero until the walks come back.
+    pub fn for_batch(batch: &Batch<'_>, start: f64) -> BatchWalks {
+        let n = batch.groups.len();
+        let nodes: Vec<u32> = batch
+            .groups
+            .iter()
+            .map(|g| g.total_nodes() as u32)
+            .collect();
+        let order = dispatch_order(&nodes)
+            .into_iter()
+            .map(|i| i as u32)
+            .collect();
         BatchWalks {
-            generation,
+            generation: batch.generation,
             start,
             dispatch: start,
             end: start,
-            nodes: vec![0; n],
+            nodes,
             micros: vec![0; n],
             worker: vec![0; n],
-            order: Vec::new(),
+            order,
         }
     }
 
@@ -125,9 +136,9 @@ pub fn walks_lines(batches: &[BatchWalks]) -> Vec<serde_json::Value> {
 /// local run with the master's schedule. (Ordering by the parent's measured walk time instead
 /// was tried for issue 19: better by 1-2 points on early generations, worse by 6 on the late
 /// ones, see cluster/README.md.)
-pub fn dispatch_order(batch: &Batch<'_>) -> Vec<usize> {
-    let mut order: Vec<usize> = (0..batch.groups.len()).collect();
-    order.sort_by_key(|&i| std::cmp::Reverse(batch.groups[i].total_nodes()));
+pub fn dispatch_order(nodes: &[u32]) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..nodes.len()).collect();
+    order.sort_by_key(|&i| std::cmp::Reverse(nodes[i]));
     order
 }
 
@@ -197,8 +208,9 @@ impl LocalEvaluator {
 
 impl Evaluator for LocalEvaluator {
     fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Vec<Evaluation>, EvalError> {
-        let n = batch.groups.len();
-        let mut record = BatchWalks::new(batch.generation, self.origin.elapsed().as_secs_f64(), n);
+        // The record carries the order the MPI master would have used (the pool takes jobs in
+        // its own).
+        let mut record = BatchWalks::for_batch(batch, self.origin.elapsed().as_secs_f64());
         let out = self.inner.evaluate(batch);
         record.end = self.origin.elapsed().as_secs_f64();
         let mut current = self.current.lock().unwrap_or_else(|p| p.into_inner());
@@ -207,14 +219,6 @@ impl Evaluator for LocalEvaluator {
             record.worker[i] = thread;
         }
         drop(current);
-        for (i, g) in batch.groups.iter().enumerate() {
-            record.nodes[i] = g.total_nodes() as u32;
-        }
-        // The order the MPI master would have used (the pool takes jobs in its own).
-        record.order = dispatch_order(batch)
-            .into_iter()
-            .map(|i| i as u32)
-            .collect();
         self.walks.push(record);
         out
     }
@@ -268,6 +272,9 @@ mod tests {
             horizon: None,
             cases: &[],
         };
-        assert_eq!(dispatch_order(&batch), [1, 3, 2, 0]);
+        let record = BatchWalks::for_batch(&batch, 0.0);
+        assert_eq!(record.nodes, [1, 3, 2, 3]);
+        assert_eq!(record.order, [1, 3, 2, 0]);
+        assert_eq!(dispatch_order(&record.nodes), [1, 3, 2, 0]);
     }
 }

@@ -67,17 +67,7 @@ fn best_horizon(session: &Session) -> Option<f64> {
 /// tables, which configured the walker) with the run's `[walk]` in place of its own.
 fn best_tail(session: &Session, horizon: Option<f64>) -> String {
     // The walk as the run scored it: cut to the horizon, with the fading aid at its fraction.
-    let aid = session
-        .config
-        .problem
-        .horizon
-        .as_ref()
-        .and_then(|h| h.aid());
-    let mut walk_cfg =
-        controller::HorizonAssist::config_at(aid.as_ref(), &session.config.walk, horizon);
-    if let Some(h) = horizon {
-        walk_cfg.seconds = h;
-    }
+    let walk_cfg = session.problem.walk_config_at(horizon);
     match session.fixed.as_ref().and_then(|c| c.tail.as_ref()) {
         Some(tail) => tail.with_walk(&walk_cfg),
         None => {
