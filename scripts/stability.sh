@@ -3,7 +3,7 @@
 # terminals, ERC in [-1, 1]; exactly the population `evolve` starts from) for 20 s each with the
 # usual fall rules, in the 3D and the planar body, and prints how many walks diverged (NaN,
 # speed or energy blow-up, sinking through the ground). Exits non-zero if any did. Issue 14's
-# target: 0 of 10 000 in each body. CI runs 200 per body (crates/evobiped/tests/stability.rs).
+# target: 0 of 10 000 in each body. CI runs 200 per body (crates/evobiped/tests/it/stability.rs).
 #
 #   scripts/stability.sh [N] [SEED...]     (default N = 10000, seed 1; about 1 minute per body
 #                                           and seed on 2 cores)

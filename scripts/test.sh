@@ -27,7 +27,7 @@ if need_mpi_packages; then
     libopenmpi-dev openmpi-bin libclang1-14 libclang-common-14-dev >/dev/null
 fi
 
-# crates/evobiped/tests/browser.rs opens `simulate --html` and `report` pages in headless
+# crates/evobiped/tests/it/browser.rs opens `simulate --html` and `report` pages in headless
 # Chromium (WebGL through SwiftShader); Debian's package is chromium-headless-shell.
 if ! command -v chromium-headless-shell >/dev/null 2>&1 && [ -z "${EVOBIPED_CHROMIUM:-}" ]; then
   log "installing headless Chromium (apt)"

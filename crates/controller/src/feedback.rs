@@ -10,7 +10,7 @@
 //! Non-finite outputs are passed on unchanged: what a NaN or an infinite feedback means is the
 //! simulator's decision, not this crate's. Today biped-sim's `neural::Sigmoid::apply` maps
 //! `sig(NaN) = 0`, so a NaN network output acts as no feedback for that step, and
-//! `sig(+-inf) = +-range`; the walk goes on either way. `tests/problem.rs`
+//! `sig(+-inf) = +-range`; the walk goes on either way. `tests/it/problem.rs`
 //! (`nan_feedback_acts_as_no_feedback`) pins this, so a change there is noticed here.
 
 use biped_sim::walk::FeedbackError;

@@ -14,7 +14,7 @@
 //! The page checks itself: once loaded and drawn, `<body data-selfcheck>` holds a JSON object
 //! `{ready, errors, frames, duration_s, segments, messages}`; `errors` counts the JavaScript
 //! errors (window errors, unhandled rejections, `console.error`) and `messages` the first few
-//! of them. The browser test (`tests/browser.rs`) reads it.
+//! of them. The browser test (`tests/it/browser.rs`) reads it.
 
 use crate::plot::{esc, Heatmap, Line, LinePlot, PALETTE};
 use biped_sim::model::Side;

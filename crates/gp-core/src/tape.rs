@@ -17,7 +17,7 @@
 //!   computed changes, which cannot change a value because evaluation has no side effects.
 //!   Nothing is reassociated or fused (no FMA). (IEEE 754 leaves open which payload an
 //!   operation on two NaNs returns; both evaluators compile `a + b` with the same operand order
-//!   in every build tested, and `tests/tape_equivalence.rs` checks NaN bits too.)
+//!   in every build tested, and `tests/it/tape_equivalence.rs` checks NaN bits too.)
 //!
 //! [`Kernel::Batched`] (the default): every function node gets its own memory cell in
 //! `[inputs | constants | results]`; nodes are sorted by level (1 + the highest level among

@@ -1,7 +1,6 @@
 //! `evobiped stability`: random generation-0 groups never make the body diverge (issue 14).
 
-mod common;
-use common::*;
+use crate::common::*;
 
 fn stability(body: &str, groups: &str, seed: &str) -> serde_json::Value {
     let out = evobiped(&[

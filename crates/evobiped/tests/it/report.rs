@@ -1,10 +1,8 @@
-//! `simulate --html` and `report` without a browser (`tests/browser.rs` opens the pages): the
+//! `simulate --html` and `report` without a browser (`tests/it/browser.rs` opens the pages): the
 //! viewer's size bound and self-containment, the report's files and plots, the command
 //! `evolve` prints, and bad arguments (a clear error naming the path, no file left).
 
-mod common;
-
-use common::{configs, evobiped, fails, ok, read, scratch, smoke_scratch, stdout};
+use crate::common::{configs, evobiped, fails, ok, read, scratch, smoke_scratch, stdout};
 use std::path::Path;
 
 fn reference_3d() -> String {

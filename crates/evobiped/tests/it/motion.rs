@@ -3,10 +3,8 @@
 //! with the body's kinematics at the qpos of every frame; frame and joint counts; the qpos
 //! columns against the MJCF export; bad arguments named, no file left.
 
-mod common;
-
+use crate::common::{evobiped, fails, ok, scratch, write};
 use biped_sim::{BodyKind, BodyModel, SimState};
-use common::{evobiped, fails, ok, scratch, write};
 use std::path::Path;
 
 const CTL_3D: &str = concat!(

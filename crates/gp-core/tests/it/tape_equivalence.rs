@@ -1,9 +1,7 @@
 //! The group tape and `cases::eval_cases` agree with `Tree::eval` on random groups and random
 //! inputs, including NaN, infinities and signed zeros.
 
-mod common;
-
-use common::{random_inputs, random_tree, random_tree_of_size, Consts, Gen};
+use crate::common::{random_inputs, random_tree, random_tree_of_size, Consts, Gen};
 use gp_core::cases::{eval_cases, CasesScratch, CHUNK};
 use gp_core::tape::{GroupTape, Kernel, Tape, TapeScratch};
 use gp_core::{Func, PrimitiveSet, Tree};

@@ -1,8 +1,6 @@
 //! End-to-end tests of the `evobiped` command line: real processes, real files.
 
-mod common;
-
-use common::{evobiped, scratch, stderr, stdout, write, EVOBIPED};
+use crate::common::{evobiped, scratch, stderr, stdout, write, EVOBIPED};
 use std::path::Path;
 use std::process::{Command, Stdio};
 
@@ -67,7 +65,7 @@ fn unwritable_output_is_an_error_and_leaves_no_file() {
 #[test]
 fn bad_model_file_names_file_field_and_reason() {
     let dir = scratch("cli-badmodel");
-    let good = include_str!("../../biped-sim/models/body3d.toml");
+    let good = include_str!("../../../biped-sim/models/body3d.toml");
     // Make the first mass negative.
     let idx = good.find("mass = ").expect("model file has masses");
     let end = idx + good[idx..].find('\n').unwrap();

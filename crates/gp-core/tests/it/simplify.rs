@@ -1,9 +1,7 @@
 //! Simplification preserves values on random finite inputs, as documented in `infix.rs`, and
 //! the infix printer handles every random tree.
 
-mod common;
-
-use common::{prims_for, random_inputs, random_tree, Consts, Gen};
+use crate::common::{prims_for, random_inputs, random_tree, Consts, Gen};
 use gp_core::infix::{simplify, to_infix, to_infix_simplified};
 use gp_core::{Func, NodeKind, Tree};
 use rand::{Rng, SeedableRng};

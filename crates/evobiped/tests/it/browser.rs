@@ -8,9 +8,8 @@
 //! with a message saying so, unless `EVOBIPED_SKIP_BROWSER=1` is set. `EVOBIPED_CHROMIUM`
 //! names another binary.
 
-mod common;
-
-use common::{configs, evobiped, ok, read, scratch, smoke_scratch, stdout};
+use crate::common;
+use crate::common::{configs, evobiped, ok, read, scratch, smoke_scratch, stdout};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::Command;

@@ -3,8 +3,7 @@
 //! `robustness` (the JSON shape, thread independence); pushes and the slope in `--csv` and
 //! `--svg`.
 
-mod common;
-use common::{evobiped, ok, read, scratch, stderr};
+use crate::common::{evobiped, ok, read, scratch, stderr};
 
 const CTL: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../configs/reference.ctl");
 

@@ -2,9 +2,7 @@
 //! controller and log whatever the thread count, keeps every network's shape, and bad
 //! arguments are errors that write nothing.
 
-mod common;
-
-use common::{configs, evobiped, scratch, stderr};
+use crate::common::{configs, evobiped, scratch, stderr};
 
 fn structure() -> String {
     configs()

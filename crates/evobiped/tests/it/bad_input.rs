@@ -1,9 +1,8 @@
 //! Bad input and foreign state (issue 12): every case is refused with a message naming the
 //! file and the problem, or handled; nothing is lost, replaced or left half-written.
 
-mod common;
-
-use common::{evobiped, fails, ok, read, scratch, smoke, write};
+use crate::common;
+use crate::common::{evobiped, fails, ok, read, scratch, smoke, write};
 use std::path::Path;
 
 /// A finished smoke run in `dir/name` with extra `--set` pairs.
@@ -393,7 +392,7 @@ fn an_empty_or_keyless_config_is_an_error() {
 }
 
 /// The built-in 3D body model file.
-const BODY3D: &str = include_str!("../../biped-sim/models/body3d.toml");
+const BODY3D: &str = include_str!("../../../biped-sim/models/body3d.toml");
 
 #[test]
 fn extra_array_elements_in_model_and_config_files_are_rejected() {

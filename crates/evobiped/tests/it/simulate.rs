@@ -1,9 +1,7 @@
 //! End-to-end tests of `evobiped simulate`: real processes, hand-written controller files.
 //! Walks are short (at most a second of simulated time).
 
-mod common;
-
-use common::{evobiped, scratch, stderr, stdout, write};
+use crate::common::{evobiped, scratch, stderr, stdout, write};
 use std::process::Output;
 
 /// A controller with every network 0 except those given, plus an optional tail.
@@ -263,7 +261,7 @@ fn csv_segment_angles_follow_the_planar_joints() {
 fn simulate_takes_a_model_file() {
     let dir = scratch("sim-model");
     let file = write(&dir, "zero.ctl", &ctl(&[], ""));
-    let text = include_str!("../../biped-sim/models/body3d.toml");
+    let text = include_str!("../../../biped-sim/models/body3d.toml");
     let good = write(&dir, "good.toml", text);
     let base = json(&evobiped(&[
         "simulate",

@@ -3,9 +3,7 @@
 //! `ctl` existed), a link is written through, and a bad edit is an error naming the file that
 //! writes nothing.
 
-mod common;
-
-use common::{configs, evobiped, scratch, stderr};
+use crate::common::{configs, evobiped, scratch, stderr};
 
 fn stage(name: &str) -> String {
     configs()

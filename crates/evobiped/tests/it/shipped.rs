@@ -3,8 +3,8 @@
 //! cluster commands (`mpirun -np 64`, `sbatch`), `pip install` and the long scripts are left out;
 //! the MPI tests cover the master and worker binaries.
 
-mod common;
-use common::{evobiped, ok, scratch};
+use crate::common;
+use crate::common::{evobiped, ok, scratch};
 use std::path::{Path, PathBuf};
 
 /// The repository's `configs/` folder.

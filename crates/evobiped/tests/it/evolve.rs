@@ -2,9 +2,8 @@
 //! reproducibility across thread counts, resume after SIGKILL, damaged checkpoints, bad input,
 //! and evolving one network with the others fixed from a controller file.
 
-mod common;
-
-use common::{
+use crate::common;
+use crate::common::{
     check_walk_records, configs, evolve_local, fails, ok, read, scratch, simulate_planar_json,
     smoke, smoke_scratch, smoke_search,
 };
@@ -694,7 +693,7 @@ fn one_network_evolves_the_others_come_from_the_controller_file() {
 /// The smoke run's `stats.jsonl` and `best.ctl` are pinned byte for byte in
 /// `tests/pinned/smoke/`: a refactoring must not change a run. A change that alters results on
 /// purpose regenerates them with
-/// `EVOBIPED_REPIN=1 cargo test -p evobiped --test evolve smoke_run_is_pinned` and says so in
+/// `EVOBIPED_REPIN=1 cargo test -p evobiped --test it evolve::smoke_run_is_pinned` and says so in
 /// CHANGELOG.md.
 #[test]
 fn smoke_run_is_pinned() {

@@ -1,9 +1,7 @@
 //! Printing and parsing s-expressions: random trees round-trip bit for bit, and no input makes
 //! the parser panic.
 
-mod common;
-
-use common::{prims_for, random_tree, Consts, Gen};
+use crate::common::{prims_for, random_tree, Consts, Gen};
 use gp_core::sexpr::{parse, parse_with, to_sexpr, ParseErrorKind, ParseOptions};
 use gp_core::{Func, PrimitiveSet};
 use proptest::prelude::*;
