@@ -48,8 +48,16 @@ export CARGO_INCREMENTAL=${CARGO_INCREMENTAL:-0}
 log "cargo fmt --check"
 cargo fmt --all -- --check
 
-log "cargo clippy (all targets, warnings are errors)"
-cargo clippy --workspace --all-targets --locked -- -D warnings
+# Compiler warnings are errors in every build below. The same flags for clippy and the tests
+# let the tests reuse clippy's build scripts and proc macros (a different RUSTFLAGS rebuilds
+# everything; so after this script a plain `cargo build` compiles the workspace afresh).
+export RUSTFLAGS="${RUSTFLAGS:-} -D warnings"
+
+# One clippy run, with the `mpi` feature: no code is compiled only without it (no
+# `cfg(not(feature = "mpi"))` anywhere; the repo test checks that), so this run lints every
+# line, and the build without MPI is checked by `cargo test` below (warnings are errors there
+# too). A second clippy run without the feature took 2-3 minutes of CI for nothing.
+log "cargo clippy (all targets, the mpi feature on, warnings are errors)"
 cargo clippy --workspace --all-targets --locked --features evobiped/mpi -- -D warnings
 
 log "cargo test (no MPI)"

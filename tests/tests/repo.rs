@@ -85,3 +85,37 @@ fn architecture_names_every_workspace_crate() {
     let changelog = read("CHANGELOG.md");
     assert!(changelog.contains("## "), "CHANGELOG.md has no sections");
 }
+
+/// Every `.rs` file under `dir`, recursively.
+fn rust_files(dir: &std::path::Path, out: &mut Vec<std::path::PathBuf>) {
+    for entry in std::fs::read_dir(dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display())) {
+        let path = entry.unwrap().path();
+        if path.is_dir() {
+            rust_files(&path, out);
+        } else if path.extension().is_some_and(|e| e == "rs") {
+            out.push(path);
+        }
+    }
+}
+
+/// No code is compiled only without the `mpi` feature, so `scripts/test.sh`'s one clippy run
+/// (with the feature) lints every line of the workspace.
+#[test]
+fn no_code_is_compiled_only_without_mpi() {
+    let root = workspace_root();
+    let mut files = Vec::new();
+    for member in members() {
+        rust_files(&root.join(member), &mut files);
+    }
+    assert!(files.len() > 50, "found only {} source files", files.len());
+    let pattern = ["not(feature", " = \"mpi\")"].concat();
+    let offenders: Vec<_> = files
+        .iter()
+        .filter(|f| std::fs::read_to_string(f).unwrap().contains(&pattern))
+        .map(|f| f.display().to_string())
+        .collect();
+    assert!(
+        offenders.is_empty(),
+        "code compiled only without MPI escapes scripts/test.sh's clippy run: {offenders:?}"
+    );
+}

@@ -28,13 +28,21 @@ pub enum Objective {
 }
 
 /// Weights of [`Objective::Forward`]:
-/// `F = step * forward_steps + distance * d + time * t_credit - speed * band_miss
+/// `F = s * (step * forward_steps + distance * d) + time * t_credit - speed * band_miss
 ///  - speed_over * over * t - energy * E`,
 /// with `forward_steps` from [`forward_steps`], `d` the forward distance of the centre of mass
 /// (m), `t_credit` the time survived (the whole horizon if the walk did not fall, s),
 /// `band_miss` how far the mean speed lies outside `[speed_min, speed_max]` (m/s), `over` how
 /// far it lies above `speed_max` (m/s), `t` the time walked (s; both speed terms counted only
-/// once two forward steps are made) and `E` the positive muscle work (J).
+/// once two forward steps are made), `E` the positive muscle work (J) and `s` the survival
+/// factor `(t_credit / horizon)^survival` (1 for a walk that did not fall, and for every walk
+/// with `survival = 0`, the default).
+///
+/// Why a survival factor: under the horizon, a gait that dives forward and falls after six
+/// quick steps outscores one that takes four and stays up, although only the second can grow
+/// the horizon; the runs that stalled below a 4 s horizon held such divers for hundreds of
+/// generations. With `survival = 1` the diver's step credit for 6 steps in 2.5 of 4 s falls
+/// to 375, below the 400 of four steps that stay up.
 ///
 /// Why `speed_over` is per second walked: a walk faster by `dv` gains about `dv / L` steps
 /// and `dv` metres per second (`L` the step length), `(step / L + distance) dv` of fitness per
@@ -65,6 +73,9 @@ pub struct ForwardWeights {
     pub speed_over: f64,
     /// Penalty per joule of positive muscle work. Default 0.
     pub energy: f64,
+    /// Exponent of the survival factor that scales a fallen walk's step and distance credit
+    /// (struct doc). Default 0 (off).
+    pub survival: f64,
 }
 
 impl Default for ForwardWeights {
@@ -79,6 +90,7 @@ impl Default for ForwardWeights {
             speed: 100.0,
             speed_over: 0.0,
             energy: 0.0,
+            survival: 0.0,
         }
     }
 }
@@ -103,6 +115,7 @@ impl Objective {
             ("speed_over", w.speed_over),
             ("energy", w.energy),
             ("speed_min", w.speed_min),
+            ("survival", w.survival),
         ];
         for (name, v) in fields {
             if !(v.is_finite() && v >= 0.0) {
@@ -188,9 +201,14 @@ pub fn forward_fitness(w: &ForwardWeights, m: &Measures<'_>) -> f64 {
     } else {
         (0.0, 0.0)
     };
-    let fitness = w.step * fwd + w.distance * m.distance + w.time * t_credit
-        - w.speed * miss
-        - w.energy * m.energy;
+    let credit = w.step * fwd + w.distance * m.distance;
+    // Off (0) by default: left out rather than multiplied by 1, as `speed_over` below.
+    let credit = if w.survival == 0.0 || !m.fell {
+        credit
+    } else {
+        credit * (t_credit / m.horizon).clamp(0.0, 1.0).powf(w.survival)
+    };
+    let fitness = credit + w.time * t_credit - w.speed * miss - w.energy * m.energy;
     // Off by default: the term is left out rather than added as 0 x ..., which keeps every
     // earlier run bit-identical even when `over * m.time` is not finite.
     if w.speed_over == 0.0 {
@@ -296,6 +314,54 @@ mod tests {
             ..ForwardWeights::default()
         });
         assert_eq!(bad.validate().unwrap_err().field, "objective.speed_over");
+    }
+
+    /// The survival factor ranks a walker that stays up over one that dives forward with more
+    /// steps and falls, leaves walks that did not fall and `survival = 0` untouched.
+    #[test]
+    fn survival_factor_prefers_staying_up() {
+        let steps = |n: usize| -> Vec<HeelStrike> {
+            (0..n)
+                .map(|k| strike(k % 2, 0.3 * (k + 1) as f64, 0.3, true))
+                .collect()
+        };
+        let (dive, stay) = (steps(6), steps(4));
+        let score = |w: &ForwardWeights, strikes: &[HeelStrike], time: f64, fell: bool| {
+            forward_fitness(
+                w,
+                &Measures {
+                    distance: strikes.last().unwrap().x,
+                    steps: strikes.len() as u32,
+                    time,
+                    horizon: 4.0,
+                    fell,
+                    energy: 0.0,
+                    strikes,
+                },
+            )
+        };
+        let plain = ForwardWeights::default();
+        let survival = ForwardWeights {
+            survival: 1.0,
+            ..plain.clone()
+        };
+        assert!(score(&plain, &dive, 2.5, true) > score(&plain, &stay, 4.0, false));
+        assert!(score(&survival, &dive, 2.5, true) < score(&survival, &stay, 4.0, false));
+        assert_eq!(
+            score(&survival, &stay, 4.0, false),
+            score(&plain, &stay, 4.0, false)
+        );
+        // A fall at the horizon's half halves the credit: 6 steps and 1.8 m.
+        let half = score(&survival, &dive, 2.0, true);
+        assert!(
+            (half - (0.5 * (600.0 + 18.0) + 20.0)).abs() < 1e-9,
+            "{half}"
+        );
+        let bad = Objective::Forward(ForwardWeights {
+            survival: f64::NAN,
+            ..plain
+        });
+        assert_eq!(bad.validate().unwrap_err().field, "objective.survival");
     }
 
     #[test]
