@@ -601,31 +601,160 @@ fn link_dofs(m: &mut BodyModel) {
 }
 
 fn build(raw: RawFile, origin: &str) -> Result<BodyModel, ModelError> {
-    // Field paths and reasons name segments and values as written: cut long ones.
-    let err = |field: String, reason: String| ModelError::Invalid {
-        origin: origin.to_string(),
-        field: cut(&field, 200),
-        reason: cut(&reason, 300),
-    };
+    let e = Invalid { origin };
     let h = &raw.model;
     let root = match h.root.as_str() {
         "free" => RootKind::Free,
         "planar" => RootKind::Planar,
         "fixed" => RootKind::Fixed,
         other => {
-            return Err(err(
+            return Err(e.at(
                 "model.root".into(),
                 format!("must be one of free, planar, fixed, got {other:?}"),
             ))
         }
     };
     if !(h.gravity.is_finite() && h.gravity >= 0.0) {
-        return Err(err(
+        return Err(e.at(
             "model.gravity".into(),
             format!("must be finite and >= 0, got {}", h.gravity),
         ));
     }
-    let c = &raw.contact;
+    check_contact(&raw.contact, &e)?;
+    if raw.segments.is_empty() {
+        return Err(e.at("segments".into(), "at least one segment is required".into()));
+    }
+
+    let mut segments: Vec<Segment> = Vec::new();
+    let mut dofs: Vec<Dof> = Vec::new();
+    let mut contact_points = Vec::new();
+    let mut path: Vec<usize> = Vec::new();
+    for (i, rs) in raw.segments.iter().enumerate() {
+        let parent = segment_parent(&raw.segments, &segments, i, &e)?;
+        if let Some(p) = parent {
+            // Depth-first order: the parent must be on the path from the root to the previous
+            // segment.
+            while path.last().is_some_and(|&top| top != p) {
+                path.pop();
+            }
+            if path.is_empty() {
+                return Err(e.at(
+                    e.segment(rs, "parent"),
+                    format!(
+                        "segments must be listed depth-first: {:?}'s subtree must follow it contiguously",
+                        segments[p].name
+                    ),
+                ));
+            }
+        }
+        path.push(i);
+        check_segment_body(rs, i, &e)?;
+        let foot = match rs.foot.as_deref() {
+            None => None,
+            Some("right") => Some(Side::Right),
+            Some("left") => Some(Side::Left),
+            Some(other) => {
+                return Err(e.at(
+                    e.segment(rs, "foot"),
+                    format!("must be \"right\" or \"left\", got {other:?}"),
+                ))
+            }
+        };
+        if i == 0 {
+            if root != RootKind::Planar && !rs.dofs.is_empty() {
+                return Err(e.at(
+                    e.segment(rs, "dofs"),
+                    format!("the root of a {} model has no joint DOFs", h.root),
+                ));
+            }
+        } else if rs.dofs.is_empty() {
+            return Err(e.at(
+                e.segment(rs, "dofs"),
+                "a non-root segment needs at least one DOF (no welds)".into(),
+            ));
+        }
+        let joint = rs.joint.clone().unwrap_or_else(|| rs.name.clone());
+        let start = dofs.len();
+        for (k, rd) in rs.dofs.iter().enumerate() {
+            if dofs.iter().any(|d| d.name == rd.name) {
+                return Err(e.at(
+                    e.dof(rs, k, "name"),
+                    format!("duplicate DOF name {:?}", rd.name),
+                ));
+            }
+            dofs.push(build_dof(rs, k, rd, i, &joint, &e)?);
+        }
+        if let Some(mid) = gimbal_middle(&dofs[start..]) {
+            dofs[start + mid].guard = Some(GIMBAL_GUARD_ANGLE);
+        }
+        for (k, cp) in rs.contacts.iter().enumerate() {
+            if !cp.iter().all(|x| x.is_finite()) {
+                return Err(e.at(
+                    format!("segments.{}.contacts[{k}]", rs.name),
+                    format!("must be finite, got {cp:?}"),
+                ));
+            }
+            contact_points.push(ContactPoint {
+                segment: i,
+                pos: v3(*cp),
+                side: foot,
+            });
+        }
+        segments.push(Segment {
+            name: rs.name.clone(),
+            parent,
+            mass: rs.mass,
+            inertia: v3(rs.inertia),
+            com: v3(rs.com),
+            pos: v3(rs.pos.unwrap_or([0.0; 3])),
+            length: rs.length,
+            dofs: start..dofs.len(),
+            foot,
+        });
+    }
+    check_one_foot_per_side(&segments, &e)?;
+    let mut m = BodyModel {
+        name: h.name.clone(),
+        description: h.description.clone(),
+        gravity: h.gravity,
+        root,
+        segments,
+        dofs,
+        contact_points,
+        contact: raw.contact,
+    };
+    link_dofs(&mut m);
+    Ok(m)
+}
+
+/// Builds the [`ModelError::Invalid`] errors of one model file: field paths and reasons name
+/// segments and values as written, cut when long.
+struct Invalid<'a> {
+    origin: &'a str,
+}
+
+impl Invalid<'_> {
+    fn at(&self, field: String, reason: String) -> ModelError {
+        ModelError::Invalid {
+            origin: self.origin.to_string(),
+            field: cut(&field, 200),
+            reason: cut(&reason, 300),
+        }
+    }
+
+    /// `segments.NAME.FIELD`.
+    fn segment(&self, rs: &RawSegment, field: &str) -> String {
+        format!("segments.{}.{}", rs.name, field)
+    }
+
+    /// `segments.NAME.dofs[K].FIELD`.
+    fn dof(&self, rs: &RawSegment, k: usize, field: &str) -> String {
+        format!("segments.{}.dofs[{}].{}", rs.name, k, field)
+    }
+}
+
+/// The contact constants are finite and in range.
+fn check_contact(c: &ContactParams, e: &Invalid<'_>) -> Result<(), ModelError> {
     let checks: [(&str, f64, bool); 6] = [
         ("stiffness", c.stiffness, c.stiffness > 0.0),
         ("exponent", c.exponent, c.exponent >= 1.0),
@@ -649,232 +778,164 @@ fn build(raw: RawFile, origin: &str) -> Result<BodyModel, ModelError> {
                 "exponent" => "must be >= 1",
                 _ => "must be >= 0",
             };
-            return Err(err(
-                format!("contact.{name}"),
-                format!("{rule}, got {value}"),
-            ));
+            return Err(e.at(format!("contact.{name}"), format!("{rule}, got {value}")));
         }
     }
-    if raw.segments.is_empty() {
-        return Err(err(
-            "segments".into(),
-            "at least one segment is required".into(),
+    Ok(())
+}
+
+/// Segment `i`'s parent index among the segments built so far (`None` for the root), with its
+/// name checked: non-empty, not a duplicate, the parent listed before it.
+fn segment_parent(
+    raw: &[RawSegment],
+    built: &[Segment],
+    i: usize,
+    e: &Invalid<'_>,
+) -> Result<Option<usize>, ModelError> {
+    let rs = &raw[i];
+    if rs.name.is_empty() {
+        return Err(e.at(format!("segments[{i}].name"), "must not be empty".into()));
+    }
+    if built.iter().any(|s| s.name == rs.name) {
+        return Err(e.at(
+            e.segment(rs, "name"),
+            format!("duplicate segment name {:?}", rs.name),
         ));
     }
-
-    let mut segments: Vec<Segment> = Vec::new();
-    let mut dofs: Vec<Dof> = Vec::new();
-    let mut contact_points = Vec::new();
-    let mut dof_names: Vec<String> = Vec::new();
-    let mut path: Vec<usize> = Vec::new();
-    for (i, rs) in raw.segments.iter().enumerate() {
-        let f = |name: &str| format!("segments.{}.{}", rs.name, name);
-        if rs.name.is_empty() {
-            return Err(err(
-                format!("segments[{i}].name"),
-                "must not be empty".into(),
-            ));
-        }
-        if segments.iter().any(|s| s.name == rs.name) {
-            return Err(err(
-                f("name"),
-                format!("duplicate segment name {:?}", rs.name),
-            ));
-        }
-        let parent = match (&rs.parent, i) {
-            (None, 0) => None,
-            (Some(_), 0) => {
-                return Err(err(
-                    f("parent"),
-                    "the first segment is the root and has no parent".into(),
-                ))
+    match (&rs.parent, i) {
+        (None, 0) => Ok(None),
+        (Some(_), 0) => Err(e.at(
+            e.segment(rs, "parent"),
+            "the first segment is the root and has no parent".into(),
+        )),
+        (None, _) => Err(e.at(
+            e.segment(rs, "parent"),
+            "missing: only the first segment (the root) has no parent".into(),
+        )),
+        (Some(p), _) => match built.iter().position(|s| &s.name == p) {
+            Some(k) => Ok(Some(k)),
+            None => {
+                let later = raw.iter().any(|s| &s.name == p);
+                let why = if later {
+                    format!("parent {p:?} must be listed before its child")
+                } else {
+                    format!("unknown parent segment {p:?}")
+                };
+                Err(e.at(e.segment(rs, "parent"), why))
             }
-            (None, _) => {
-                return Err(err(
-                    f("parent"),
-                    "missing: only the first segment (the root) has no parent".into(),
-                ))
-            }
-            (Some(p), _) => match segments.iter().position(|s| &s.name == p) {
-                Some(k) => Some(k),
-                None => {
-                    let later = raw.segments.iter().any(|s| &s.name == p);
-                    let why = if later {
-                        format!("parent {p:?} must be listed before its child")
-                    } else {
-                        format!("unknown parent segment {p:?}")
-                    };
-                    return Err(err(f("parent"), why));
-                }
-            },
-        };
-        if let Some(p) = parent {
-            // Depth-first order: the parent must be on the path from the root to the previous
-            // segment.
-            while path.last().is_some_and(|&top| top != p) {
-                path.pop();
-            }
-            if path.is_empty() {
-                return Err(err(
-                    f("parent"),
-                    format!(
-                        "segments must be listed depth-first: {:?}'s subtree must follow it contiguously",
-                        segments[p].name
-                    ),
-                ));
-            }
-        }
-        path.push(i);
-        if !(rs.mass.is_finite() && rs.mass > 0.0) {
-            return Err(err(f("mass"), format!("must be positive, got {}", rs.mass)));
-        }
-        let [a, b, cc] = rs.inertia;
-        if !rs.inertia.iter().all(|x| x.is_finite() && *x > 0.0) {
-            return Err(err(
-                f("inertia"),
-                format!(
-                    "principal moments must be positive (positive definite), got {:?}",
-                    rs.inertia
-                ),
-            ));
-        }
-        let tol = 1e-12 * (a + b + cc);
-        if a + b < cc - tol || b + cc < a - tol || a + cc < b - tol {
-            return Err(err(
-                f("inertia"),
-                format!(
-                    "principal moments {:?} violate the triangle inequality (each must be <= the sum of the other two)",
-                    rs.inertia
-                ),
-            ));
-        }
-        for (name, v) in [("com", rs.com), ("pos", rs.pos.unwrap_or([0.0; 3]))] {
-            if !v.iter().all(|x| x.is_finite()) {
-                return Err(err(f(name), format!("must be finite, got {v:?}")));
-            }
-        }
-        if i == 0 && rs.pos.is_some_and(|p| p != [0.0; 3]) {
-            return Err(err(
-                f("pos"),
-                "the root segment's frame is the root joint frame; omit pos".into(),
-            ));
-        }
-        if !(rs.length.is_finite() && rs.length >= 0.0) {
-            return Err(err(f("length"), format!("must be >= 0, got {}", rs.length)));
-        }
-        let foot = match rs.foot.as_deref() {
-            None => None,
-            Some("right") => Some(Side::Right),
-            Some("left") => Some(Side::Left),
-            Some(other) => {
-                return Err(err(
-                    f("foot"),
-                    format!("must be \"right\" or \"left\", got {other:?}"),
-                ))
-            }
-        };
-        let joint = rs.joint.clone().unwrap_or_else(|| rs.name.clone());
-        if i == 0 {
-            let want_dofs = root == RootKind::Planar;
-            if !want_dofs && !rs.dofs.is_empty() {
-                return Err(err(
-                    f("dofs"),
-                    format!("the root of a {} model has no joint DOFs", h.root),
-                ));
-            }
-        } else if rs.dofs.is_empty() {
-            return Err(err(
-                f("dofs"),
-                "a non-root segment needs at least one DOF (no welds)".into(),
-            ));
-        }
-        let start = dofs.len();
-        for (k, rd) in rs.dofs.iter().enumerate() {
-            let df = |name: &str| format!("segments.{}.dofs[{}].{}", rs.name, k, name);
-            if dof_names.contains(&rd.name) {
-                return Err(err(df("name"), format!("duplicate DOF name {:?}", rd.name)));
-            }
-            let kind = match rd.kind.as_deref() {
-                None | Some("hinge") => DofKind::Hinge,
-                Some("slide") => DofKind::Slide,
-                Some(other) => {
-                    return Err(err(
-                        df("kind"),
-                        format!("must be hinge or slide, got {other:?}"),
-                    ))
-                }
-            };
-            let axis = v3(rd.axis);
-            let n = axis.norm();
-            if !(n.is_finite() && (n - 1.0).abs() < 1e-6) {
-                return Err(err(
-                    df("axis"),
-                    format!("must be a unit vector, got {:?} (norm {n})", rd.axis),
-                ));
-            }
-            if rd.range[0].is_nan() || rd.range[1].is_nan() || rd.range[0] >= rd.range[1] {
-                return Err(err(
-                    df("range"),
-                    format!("must be [lo, hi] with lo < hi, got {:?}", rd.range),
-                ));
-            }
-            let passive = rd.passive.unwrap_or(PassiveParams::NONE);
-            let p = passive;
-            if ![p.k1, p.k2, p.k3, p.k4, p.theta1, p.theta2, p.damping]
-                .iter()
-                .all(|x| x.is_finite())
-            {
-                return Err(err(df("passive"), "all constants must be finite".into()));
-            }
-            if p.damping < 0.0 {
-                return Err(err(
-                    df("passive.damping"),
-                    format!("must be >= 0, got {}", p.damping),
-                ));
-            }
-            dof_names.push(rd.name.clone());
-            dofs.push(Dof {
-                name: rd.name.clone(),
-                joint: joint.clone(),
-                kind,
-                axis: axis / n,
-                range: rd.range,
-                passive,
-                guard: None,
-                segment: i,
-                parent: None,
-            });
-        }
-        if let Some(mid) = gimbal_middle(&dofs[start..]) {
-            dofs[start + mid].guard = Some(GIMBAL_GUARD_ANGLE);
-        }
-        for (k, cp) in rs.contacts.iter().enumerate() {
-            if !cp.iter().all(|x| x.is_finite()) {
-                return Err(err(
-                    format!("segments.{}.contacts[{k}]", rs.name),
-                    format!("must be finite, got {cp:?}"),
-                ));
-            }
-            contact_points.push(ContactPoint {
-                segment: i,
-                pos: v3(*cp),
-                side: foot,
-            });
-        }
-        segments.push(Segment {
-            name: rs.name.clone(),
-            parent,
-            mass: rs.mass,
-            inertia: v3(rs.inertia),
-            com: v3(rs.com),
-            pos: v3(rs.pos.unwrap_or([0.0; 3])),
-            length: rs.length,
-            dofs: start..dofs.len(),
-            foot,
-        });
+        },
     }
-    // One segment per foot side: per-side contact outputs (and the walker's sensors) index
-    // the feet by side.
+}
+
+/// A segment's mass, inertia (positive definite, triangle inequality), centre of mass, frame
+/// position and length.
+fn check_segment_body(rs: &RawSegment, i: usize, e: &Invalid<'_>) -> Result<(), ModelError> {
+    let f = |name: &str| e.segment(rs, name);
+    if !(rs.mass.is_finite() && rs.mass > 0.0) {
+        return Err(e.at(f("mass"), format!("must be positive, got {}", rs.mass)));
+    }
+    let [a, b, cc] = rs.inertia;
+    if !rs.inertia.iter().all(|x| x.is_finite() && *x > 0.0) {
+        return Err(e.at(
+            f("inertia"),
+            format!(
+                "principal moments must be positive (positive definite), got {:?}",
+                rs.inertia
+            ),
+        ));
+    }
+    let tol = 1e-12 * (a + b + cc);
+    if a + b < cc - tol || b + cc < a - tol || a + cc < b - tol {
+        return Err(e.at(
+            f("inertia"),
+            format!(
+                "principal moments {:?} violate the triangle inequality (each must be <= the sum of the other two)",
+                rs.inertia
+            ),
+        ));
+    }
+    for (name, v) in [("com", rs.com), ("pos", rs.pos.unwrap_or([0.0; 3]))] {
+        if !v.iter().all(|x| x.is_finite()) {
+            return Err(e.at(f(name), format!("must be finite, got {v:?}")));
+        }
+    }
+    if i == 0 && rs.pos.is_some_and(|p| p != [0.0; 3]) {
+        return Err(e.at(
+            f("pos"),
+            "the root segment's frame is the root joint frame; omit pos".into(),
+        ));
+    }
+    if !(rs.length.is_finite() && rs.length >= 0.0) {
+        return Err(e.at(f("length"), format!("must be >= 0, got {}", rs.length)));
+    }
+    Ok(())
+}
+
+/// DOF `k` of segment `i` (`rs`), checked: kind, unit axis, range, passive constants.
+fn build_dof(
+    rs: &RawSegment,
+    k: usize,
+    rd: &RawDof,
+    i: usize,
+    joint: &str,
+    e: &Invalid<'_>,
+) -> Result<Dof, ModelError> {
+    let kind = match rd.kind.as_deref() {
+        None | Some("hinge") => DofKind::Hinge,
+        Some("slide") => DofKind::Slide,
+        Some(other) => {
+            return Err(e.at(
+                e.dof(rs, k, "kind"),
+                format!("must be hinge or slide, got {other:?}"),
+            ))
+        }
+    };
+    let axis = v3(rd.axis);
+    let n = axis.norm();
+    if !(n.is_finite() && (n - 1.0).abs() < 1e-6) {
+        return Err(e.at(
+            e.dof(rs, k, "axis"),
+            format!("must be a unit vector, got {:?} (norm {n})", rd.axis),
+        ));
+    }
+    if rd.range[0].is_nan() || rd.range[1].is_nan() || rd.range[0] >= rd.range[1] {
+        return Err(e.at(
+            e.dof(rs, k, "range"),
+            format!("must be [lo, hi] with lo < hi, got {:?}", rd.range),
+        ));
+    }
+    let p = rd.passive.unwrap_or(PassiveParams::NONE);
+    if ![p.k1, p.k2, p.k3, p.k4, p.theta1, p.theta2, p.damping]
+        .iter()
+        .all(|x| x.is_finite())
+    {
+        return Err(e.at(
+            e.dof(rs, k, "passive"),
+            "all constants must be finite".into(),
+        ));
+    }
+    if p.damping < 0.0 {
+        return Err(e.at(
+            e.dof(rs, k, "passive.damping"),
+            format!("must be >= 0, got {}", p.damping),
+        ));
+    }
+    Ok(Dof {
+        name: rd.name.clone(),
+        joint: joint.to_string(),
+        kind,
+        axis: axis / n,
+        range: rd.range,
+        passive: p,
+        guard: None,
+        segment: i,
+        parent: None,
+    })
+}
+
+/// One segment per foot side: per-side contact outputs (and the walker's sensors) index the
+/// feet by side.
+fn check_one_foot_per_side(segments: &[Segment], e: &Invalid<'_>) -> Result<(), ModelError> {
     for side in [Side::Right, Side::Left] {
         let feet: Vec<&str> = segments
             .iter()
@@ -882,7 +943,7 @@ fn build(raw: RawFile, origin: &str) -> Result<BodyModel, ModelError> {
             .map(|s| s.name.as_str())
             .collect();
         if feet.len() > 1 {
-            return Err(err(
+            return Err(e.at(
                 format!("segments.{}.foot", feet[1]),
                 format!(
                     "a second {} foot (`{}` is one already); a body has at most one foot per side",
@@ -892,18 +953,7 @@ fn build(raw: RawFile, origin: &str) -> Result<BodyModel, ModelError> {
             ));
         }
     }
-    let mut m = BodyModel {
-        name: h.name.clone(),
-        description: h.description.clone(),
-        gravity: h.gravity,
-        root,
-        segments,
-        dofs,
-        contact_points,
-        contact: raw.contact,
-    };
-    link_dofs(&mut m);
-    Ok(m)
+    Ok(())
 }
 
 /// `text` cut to at most `max` characters for an error message (`...` marks the cut), so that
