@@ -236,48 +236,13 @@ pub fn parse_ctl(
     } else {
         src
     };
-    let mut found: BTreeMap<usize, (usize, Tree, std::ops::Range<usize>)> = BTreeMap::new();
+    let mut found: Found = BTreeMap::new();
     let mut pending: Option<Pending> = None;
     let mut params = None;
     let mut last_line = 0;
     let mut saw_content = false;
 
-    type Found = BTreeMap<usize, (usize, Tree, std::ops::Range<usize>)>;
-    let finish = |p: Pending, found: &mut Found| -> Result<(), CtlError> {
-        let tree = parse_with(&p.text, &prims, &ParseOptions::default()).map_err(|e| {
-            // Map gp-core's line/column inside the collected text back to the file. Its line
-            // counts the pieces; a position past the last piece (end of input) stays on it.
-            let piece = p.pieces[(e.line - 1).min(p.pieces.len() - 1)];
-            let kind = match e.kind {
-                ParseErrorKind::UnknownVariable { name, hint } => CtlErrorKind::UnknownTerminal {
-                    number: p.number,
-                    name,
-                    hint,
-                },
-                ParseErrorKind::UnclosedParen {
-                    open_line,
-                    open_column,
-                } => {
-                    let open = p.pieces[(open_line - 1).min(p.pieces.len() - 1)];
-                    CtlErrorKind::MalformedExpression {
-                        number: p.number,
-                        reason: format!(
-                            "expected ')' but found the end of the expression (to close the '(' at line {}, column {})",
-                            open.line,
-                            open.column0 + open_column
-                        ),
-                    }
-                }
-                other => CtlErrorKind::MalformedExpression {
-                    number: p.number,
-                    reason: other.to_string(),
-                },
-            };
-            fail(piece.line, Some(piece.column0 + e.column), kind)
-        })?;
-        found.insert(p.number / 2, (p.line, tree, p.span));
-        Ok(())
-    };
+    let finish = |p: Pending, found: &mut Found| finish_network(p, &prims, &fail, found);
 
     let mut next_line_start = 0;
     for (i, raw) in src.split('\n').enumerate() {
@@ -316,24 +281,7 @@ pub fn parse_ctl(
         }
         saw_content = true;
         if trimmed.starts_with('[') {
-            // The TOML tail: this line and every line after it.
-            let start = src.split('\n').take(i).map(|l| l.len() + 1).sum::<usize>();
-            // A network line in the tail is a network misplaced, not a TOML key (no table of
-            // the tail has keys named like networks).
-            for (j, later) in src.split('\n').enumerate().skip(i + 1) {
-                let later = later.split('#').next().unwrap_or("");
-                if let Some((_, digits, _)) = parse_header(later) {
-                    return Err(fail(
-                        j + 1,
-                        None,
-                        CtlErrorKind::NetworkAfterTail {
-                            number: digits,
-                            tail_line: line_no,
-                        },
-                    ));
-                }
-            }
-            params = Some((src[start.min(src.len())..].to_string(), line_no));
+            params = Some(tail_from(src, i, &fail)?);
             break;
         }
         let Some((number, digits, expr_col)) = header else {
@@ -347,45 +295,7 @@ pub fn parse_ctl(
                 CtlErrorKind::BadLine { found: shown },
             ));
         };
-        if digits.len() > 1 && digits.starts_with('0') {
-            return Err(fail(
-                line_no,
-                None,
-                CtlErrorKind::LeadingZero { number: digits },
-            ));
-        }
-        // Range first: a huge number (saturated) is out of range whatever its parity.
-        if number >= 2 * oscillators as u64 {
-            return Err(fail(
-                line_no,
-                None,
-                CtlErrorKind::NetworkOutOfRange {
-                    number: digits,
-                    oscillators,
-                },
-            ));
-        }
-        if number % 2 == 1 {
-            return Err(fail(
-                line_no,
-                None,
-                CtlErrorKind::OddNetwork {
-                    number: digits,
-                    oscillators,
-                },
-            ));
-        }
-        let number = number as usize;
-        if let Some((first_line, _, _)) = found.get(&(number / 2)) {
-            return Err(fail(
-                line_no,
-                None,
-                CtlErrorKind::DuplicateNetwork {
-                    number,
-                    first_line: *first_line,
-                },
-            ));
-        }
+        let number = check_network_number(number, digits, oscillators, &found, line_no, &fail)?;
         let expr: String = code.chars().skip(expr_col).collect();
         let p = Pending {
             number,
@@ -436,6 +346,127 @@ pub fn parse_ctl(
         tail,
         origin: origin.to_string(),
     })
+}
+
+/// The networks parsed so far, by oscillator: the line each starts on, its tree, its byte span.
+type Found = BTreeMap<usize, (usize, Tree, std::ops::Range<usize>)>;
+
+/// Makes a [`CtlError`] at a line (and column) of the file being parsed.
+type Fail<'a> = dyn Fn(usize, Option<usize>, CtlErrorKind) -> CtlError + 'a;
+
+/// Parses a collected network expression into `found`, mapping gp-core's line and column
+/// inside the collected text back to the file. Its line counts the pieces; a position past the
+/// last piece (end of input) stays on it.
+fn finish_network(
+    p: Pending,
+    prims: &PrimitiveSet,
+    fail: &Fail<'_>,
+    found: &mut Found,
+) -> Result<(), CtlError> {
+    let tree = parse_with(&p.text, prims, &ParseOptions::default()).map_err(|e| {
+        let piece = p.pieces[(e.line - 1).min(p.pieces.len() - 1)];
+        let kind = match e.kind {
+            ParseErrorKind::UnknownVariable { name, hint } => CtlErrorKind::UnknownTerminal {
+                number: p.number,
+                name,
+                hint,
+            },
+            ParseErrorKind::UnclosedParen {
+                open_line,
+                open_column,
+            } => {
+                let open = p.pieces[(open_line - 1).min(p.pieces.len() - 1)];
+                CtlErrorKind::MalformedExpression {
+                    number: p.number,
+                    reason: format!(
+                        "expected ')' but found the end of the expression (to close the '(' at line {}, column {})",
+                        open.line,
+                        open.column0 + open_column
+                    ),
+                }
+            }
+            other => CtlErrorKind::MalformedExpression {
+                number: p.number,
+                reason: other.to_string(),
+            },
+        };
+        fail(piece.line, Some(piece.column0 + e.column), kind)
+    })?;
+    found.insert(p.number / 2, (p.line, tree, p.span));
+    Ok(())
+}
+
+/// The TOML tail that starts at line index `i` (this line and every line after it) and its
+/// line number. A network line in the tail is a network misplaced, not a TOML key (no table of
+/// the tail has keys named like networks).
+fn tail_from(src: &str, i: usize, fail: &Fail<'_>) -> Result<(String, usize), CtlError> {
+    let line_no = i + 1;
+    let start = src.split('\n').take(i).map(|l| l.len() + 1).sum::<usize>();
+    for (j, later) in src.split('\n').enumerate().skip(i + 1) {
+        let later = later.split('#').next().unwrap_or("");
+        if let Some((_, digits, _)) = parse_header(later) {
+            return Err(fail(
+                j + 1,
+                None,
+                CtlErrorKind::NetworkAfterTail {
+                    number: digits,
+                    tail_line: line_no,
+                },
+            ));
+        }
+    }
+    Ok((src[start.min(src.len())..].to_string(), line_no))
+}
+
+/// A network header's number, checked: no leading zero, in range (first: a huge number,
+/// saturated, is out of range whatever its parity), even, not seen before.
+fn check_network_number(
+    number: u64,
+    digits: String,
+    oscillators: usize,
+    found: &Found,
+    line_no: usize,
+    fail: &Fail<'_>,
+) -> Result<usize, CtlError> {
+    if digits.len() > 1 && digits.starts_with('0') {
+        return Err(fail(
+            line_no,
+            None,
+            CtlErrorKind::LeadingZero { number: digits },
+        ));
+    }
+    if number >= 2 * oscillators as u64 {
+        return Err(fail(
+            line_no,
+            None,
+            CtlErrorKind::NetworkOutOfRange {
+                number: digits,
+                oscillators,
+            },
+        ));
+    }
+    if number % 2 == 1 {
+        return Err(fail(
+            line_no,
+            None,
+            CtlErrorKind::OddNetwork {
+                number: digits,
+                oscillators,
+            },
+        ));
+    }
+    let number = number as usize;
+    if let Some((first_line, _, _)) = found.get(&(number / 2)) {
+        return Err(fail(
+            line_no,
+            None,
+            CtlErrorKind::DuplicateNetwork {
+                number,
+                first_line: *first_line,
+            },
+        ));
+    }
+    Ok(number)
 }
 
 /// `fN =` at the start of a line: the number `N`, its digits as written, and the character
