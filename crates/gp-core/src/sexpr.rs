@@ -320,15 +320,7 @@ pub fn parse_with(
     prims: &PrimitiveSet,
     opts: &ParseOptions,
 ) -> Result<Tree, ParseError> {
-    let err = |offset: usize, kind: ParseErrorKind| {
-        let (line, column) = line_col(src, offset);
-        ParseError {
-            offset,
-            line,
-            column,
-            kind,
-        }
-    };
+    let err = |offset: usize, kind: ParseErrorKind| error_at(src, offset, kind);
     let vars: HashMap<&str, u16> = prims
         .var_names
         .iter()
@@ -384,61 +376,7 @@ pub fn parse_with(
                     Some(t) => (Some(t.0), t.1),
                     None => (None, src.len()),
                 };
-                // A function symbol wins over a variable of the same name here: after '(' only
-                // a function can stand.
-                let name = match ftok {
-                    Some(Tok::Atom(a))
-                        if Func::from_symbol(a).is_some()
-                            || !(looks_numeric(a) || vars.contains_key(a)) =>
-                    {
-                        a
-                    }
-                    None => {
-                        let (open_line, open_column) = line_col(src, at);
-                        return Err(err(
-                            fat,
-                            ParseErrorKind::UnclosedParen {
-                                open_line,
-                                open_column,
-                            },
-                        ));
-                    }
-                    other => {
-                        return Err(err(
-                            fat,
-                            ParseErrorKind::NotAFunction {
-                                found: describe(other, prims),
-                            },
-                        ))
-                    }
-                };
-                let func = match Func::from_symbol(name) {
-                    Some(f) if allowed.contains(&f) => f,
-                    Some(_) => {
-                        let allowed = allowed
-                            .iter()
-                            .map(|f| f.symbol())
-                            .collect::<Vec<_>>()
-                            .join(" ");
-                        return Err(err(
-                            fat,
-                            ParseErrorKind::FunctionNotInSet {
-                                name: shown(name),
-                                allowed,
-                            },
-                        ));
-                    }
-                    None => {
-                        let hint = nearest(name, allowed.iter().map(|f| f.symbol()));
-                        return Err(err(
-                            fat,
-                            ParseErrorKind::UnknownFunction {
-                                name: shown(name),
-                                hint,
-                            },
-                        ));
-                    }
-                };
+                let (func, name) = function_after_open(src, at, ftok, fat, prims, &vars, allowed)?;
                 check_limits(&kinds)?;
                 kinds.push(NodeKind::Func(func));
                 frames.push(Frame {
@@ -506,6 +444,84 @@ pub fn parse_with(
     }
     // The loop only ends after one complete prefix expression, so this cannot fail.
     Ok(Tree::from_prefix(&kinds).expect("the parser emits one complete prefix expression"))
+}
+
+/// A [`ParseError`] at byte `offset` of `src`, with its line and column.
+fn error_at(src: &str, offset: usize, kind: ParseErrorKind) -> ParseError {
+    let (line, column) = line_col(src, offset);
+    ParseError {
+        offset,
+        line,
+        column,
+        kind,
+    }
+}
+
+/// The function named by the token `ftok` (at byte `fat`) after the '(' at byte `at`, and its
+/// name as written: it must be a function symbol of `allowed`. A function symbol wins over a
+/// variable of the same name here: after '(' only a function can stand.
+fn function_after_open<'s>(
+    src: &str,
+    at: usize,
+    ftok: Option<Tok<'s>>,
+    fat: usize,
+    prims: &PrimitiveSet,
+    vars: &HashMap<&str, u16>,
+    allowed: &[Func],
+) -> Result<(Func, &'s str), ParseError> {
+    let err = |offset: usize, kind: ParseErrorKind| error_at(src, offset, kind);
+    let name = match ftok {
+        Some(Tok::Atom(a))
+            if Func::from_symbol(a).is_some() || !(looks_numeric(a) || vars.contains_key(a)) =>
+        {
+            a
+        }
+        None => {
+            let (open_line, open_column) = line_col(src, at);
+            return Err(err(
+                fat,
+                ParseErrorKind::UnclosedParen {
+                    open_line,
+                    open_column,
+                },
+            ));
+        }
+        other => {
+            return Err(err(
+                fat,
+                ParseErrorKind::NotAFunction {
+                    found: describe(other, prims),
+                },
+            ))
+        }
+    };
+    match Func::from_symbol(name) {
+        Some(f) if allowed.contains(&f) => Ok((f, name)),
+        Some(_) => {
+            let allowed = allowed
+                .iter()
+                .map(|f| f.symbol())
+                .collect::<Vec<_>>()
+                .join(" ");
+            Err(err(
+                fat,
+                ParseErrorKind::FunctionNotInSet {
+                    name: shown(name),
+                    allowed,
+                },
+            ))
+        }
+        None => {
+            let hint = nearest(name, allowed.iter().map(|f| f.symbol()));
+            Err(err(
+                fat,
+                ParseErrorKind::UnknownFunction {
+                    name: shown(name),
+                    hint,
+                },
+            ))
+        }
+    }
 }
 
 /// Classify an atom in leaf position.
