@@ -37,10 +37,11 @@ RUNS=(
   # The 3D runs with a balance aid that fades as the horizon grows (problem.horizon.assist).
   "scratch-3d-aid|configs/scratch-3d-aid.toml|1 2 3 4 5|"
   # The survival factor (walk.objective.survival = 1): a fallen walk's step and distance credit
-  # scaled by the fraction of the horizon it survived. 3D at the full budget; planar, on the
-  # seeds that stalled, at half (compared with the plain runs' stats at 50 000 walks).
+  # scaled by the fraction of the horizon it survived. 3D at the full budget; planar at half,
+  # compared with the plain runs' stats at 50 000 walks (scripts/at_budget.py); seeds 3-5
+  # first, where the plain runs stalled.
   "scratch-3d-survival|configs/scratch-3d.toml|1 2 3 4 5|walk.objective.survival=1.0"
-  "scratch-planar-survival|configs/scratch-planar.toml|3 4 5 6|gp.max_evaluations=50000 walk.objective.survival=1.0"
+  "scratch-planar-survival|configs/scratch-planar.toml|3 4 5 1 2 6|gp.max_evaluations=50000 walk.objective.survival=1.0"
   "scratchoff-all-on|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000"
   "scratchoff-symmetric|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 problem.symmetric=false"
   "scratchoff-adaptive|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 gp.adaptive_terminals.rate=1e-9"
