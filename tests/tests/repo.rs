@@ -108,10 +108,16 @@ fn no_code_is_compiled_only_without_mpi() {
         rust_files(&root.join(member), &mut files);
     }
     assert!(files.len() > 50, "found only {} source files", files.len());
-    let pattern = ["not(feature", " = \"mpi\")"].concat();
+    // Compared with the whitespace taken out, so forms written without spaces or over lines
+    // count too (the pattern is split so that this file does not match itself).
+    let pattern = ["not(feature", "=\"mpi\")"].concat();
     let offenders: Vec<_> = files
         .iter()
-        .filter(|f| std::fs::read_to_string(f).unwrap().contains(&pattern))
+        .filter(|f| {
+            let text = std::fs::read_to_string(f).unwrap();
+            let squeezed: String = text.chars().filter(|c| !c.is_whitespace()).collect();
+            squeezed.contains(&pattern)
+        })
         .map(|f| f.display().to_string())
         .collect();
     assert!(
