@@ -281,7 +281,7 @@ pub fn parse_ctl(
         }
         saw_content = true;
         if trimmed.starts_with('[') {
-            params = Some(tail_from(src, i, &fail)?);
+            params = Some(tail_from(src, i, line_start, &fail)?);
             break;
         }
         let Some((number, digits, expr_col)) = header else {
@@ -396,12 +396,16 @@ fn finish_network(
     Ok(())
 }
 
-/// The TOML tail that starts at line index `i` (this line and every line after it) and its
-/// line number. A network line in the tail is a network misplaced, not a TOML key (no table of
-/// the tail has keys named like networks).
-fn tail_from(src: &str, i: usize, fail: &Fail<'_>) -> Result<(String, usize), CtlError> {
+/// The TOML tail that starts at line index `i`, byte `start` (this line and every line after
+/// it), and its line number. A network line in the tail is a network misplaced, not a TOML key
+/// (no table of the tail has keys named like networks).
+fn tail_from(
+    src: &str,
+    i: usize,
+    start: usize,
+    fail: &Fail<'_>,
+) -> Result<(String, usize), CtlError> {
     let line_no = i + 1;
-    let start = src.split('\n').take(i).map(|l| l.len() + 1).sum::<usize>();
     for (j, later) in src.split('\n').enumerate().skip(i + 1) {
         let later = later.split('#').next().unwrap_or("");
         if let Some((_, digits, _)) = parse_header(later) {
