@@ -42,6 +42,11 @@ RUNS=(
   # first, where the plain runs stalled.
   "scratch-3d-survival|configs/scratch-3d.toml|1 2 3 4 5|walk.objective.survival=1.0"
   "scratch-planar-survival|configs/scratch-planar.toml|3 4 5 1 2 6|gp.max_evaluations=50000 walk.objective.survival=1.0"
+  # Lexicase over objectives (gp.selection.over): parents chosen over the fitness, time
+  # survived, forward steps and distance in a random order each pick, so walkers that survive
+  # the horizon and walkers that step far before falling both stay parents. Planar at half the
+  # budget against the plain runs at 50 000 walks (scripts/at_budget.py).
+  "scratch-planar-lexobj|configs/scratch-planar.toml|3 4 5 1 2|gp.max_evaluations=50000 gp.selection={method=\"lexicase\",over=[\"fitness\",\"time\",\"forward_steps\",\"distance\"]}"
   "scratchoff-all-on|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000"
   "scratchoff-symmetric|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 problem.symmetric=false"
   "scratchoff-adaptive|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 gp.adaptive_terminals.rate=1e-9"

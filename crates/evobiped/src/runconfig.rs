@@ -537,10 +537,21 @@ impl RunConfig {
                 .validate()
                 .map_err(|e| anyhow!("invalid configuration: `problem.cases[{i}]`: `walk.{e}`"))?;
         }
-        if matches!(self.gp.selection, gp_core::Selection::Lexicase { .. })
-            && self.problem.cases.is_empty()
-        {
-            bail!("invalid configuration: `gp.selection` lexicase needs fitness cases: give `[[problem.cases]]` (e.g. other start speeds)");
+        if let gp_core::Selection::Lexicase { over, .. } = &self.gp.selection {
+            if over.is_empty() && self.problem.cases.is_empty() {
+                bail!("invalid configuration: `gp.selection` lexicase needs fitness cases (give `[[problem.cases]]`, e.g. other start speeds) or objectives (`over = [\"time\", \"forward_steps\", ...]`)");
+            }
+            use biped_sim::walk::score::EVERY_WALK;
+            if let Some(name) = over.iter().find(|n| {
+                n.as_str() != gp_core::select::FITNESS_OBJECTIVE
+                    && !EVERY_WALK.contains(&n.as_str())
+            }) {
+                bail!(
+                    "invalid configuration: `gp.selection.over`: unknown objective `{name}` (known: {}, {})",
+                    gp_core::select::FITNESS_OBJECTIVE,
+                    EVERY_WALK.join(", ")
+                );
+            }
         }
         if self.run.jobs_per_worker < 1 {
             bail!("invalid configuration: `run.jobs_per_worker` must be >= 1");
@@ -767,6 +778,26 @@ mod tests {
     fn scratch_options_that_cannot_work_are_named() {
         let e = err("[gp]\nselection = { method = \"lexicase\" }\n", &[]);
         assert!(e.contains("lexicase needs fitness cases"), "{e}");
+        let e = err(
+            "[gp]\nselection = { method = \"lexicase\", over = [\"time\", \"stepz\"] }\n",
+            &[],
+        );
+        assert!(
+            e.contains("gp.selection.over") && e.contains("`stepz`"),
+            "{e}"
+        );
+        let e = err(
+            "[gp]\nselection = { method = \"lexicase\", over = [\"time\", \"time\"] }\n",
+            &[],
+        );
+        assert!(e.contains("selection.over") && e.contains("twice"), "{e}");
+        let ok = parse(
+            "[gp]\nselection = { method = \"lexicase\", over = [\"fitness\", \"time\", \"forward_steps\"] }\n",
+            &[],
+        )
+        .unwrap();
+        assert_eq!(parse(&ok.to_toml(), &[]).unwrap(), ok);
+        assert!(ok.to_toml().contains("forward_steps"));
         let e = err(
             "[problem]\nsymmetric = true\nfixed_from = \"r.ctl\"\nevolve = [\"f0\"]\n",
             &[],

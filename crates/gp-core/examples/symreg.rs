@@ -309,6 +309,7 @@ fn run(args: &Args) -> Result<String, String> {
         SelectionArg::Proportionate => Selection::Proportionate,
         SelectionArg::Lexicase => Selection::Lexicase {
             epsilon: args.epsilon,
+            over: Vec::new(),
         },
     };
     let config = with_overrides(

@@ -243,9 +243,20 @@ impl GpConfig {
                 check_prob("selection.proportion", proportion)?;
             }
             Selection::Proportionate => {}
-            Selection::Lexicase { epsilon } => {
+            Selection::Lexicase { epsilon, ref over } => {
                 if epsilon.is_some_and(|e| !(e.is_finite() && e >= 0.0)) {
                     return err("selection.epsilon", "must be a finite number >= 0 when set");
+                }
+                for (i, name) in over.iter().enumerate() {
+                    if name.is_empty() {
+                        return err("selection.over", "an objective name is empty");
+                    }
+                    if over[..i].contains(name) {
+                        return err(
+                            "selection.over",
+                            format!("objective `{name}` is named twice"),
+                        );
+                    }
                 }
             }
         }

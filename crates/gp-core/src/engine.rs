@@ -32,7 +32,7 @@ use crate::memetic::{self, TuningReport};
 use crate::ops::{crossover, mutate};
 use crate::primitives::PrimitiveSet;
 use crate::rng::{stream, Purpose};
-use crate::select::{rank_key, rank_order, Selector};
+use crate::select::{objective_cases, rank_key, rank_order, Selection, Selector};
 use crate::stats::GenerationStats;
 use crate::tree::Tree;
 use rand::Rng;
@@ -649,12 +649,22 @@ impl Engine {
         let generation = self.state.generation + 1;
         let frozen: Vec<bool> = self.state.frozen.iter().map(Option::is_some).collect();
         let fitness: Vec<f64> = self.state.evaluations.iter().map(|e| e.fitness).collect();
-        let cases: Vec<&[f64]> = self
-            .state
-            .evaluations
-            .iter()
-            .map(|e| e.cases.as_slice())
-            .collect();
+        // Lexicase selects over the fitness cases, or over the named objectives (`over`).
+        let objectives = match &self.config.selection {
+            Selection::Lexicase { over, .. } if !over.is_empty() => {
+                objective_cases(over, &self.state.evaluations)
+            }
+            _ => Vec::new(),
+        };
+        let cases: Vec<&[f64]> = if objectives.is_empty() {
+            self.state
+                .evaluations
+                .iter()
+                .map(|e| e.cases.as_slice())
+                .collect()
+        } else {
+            objectives.iter().map(Vec::as_slice).collect()
+        };
         let offspring = breed_with_cases(
             &self.config,
             &self.prims,

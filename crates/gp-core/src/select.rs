@@ -36,6 +36,15 @@
 //! Prepared once per generation: individuals with bit-identical case values form one class
 //! (filtered as one, the pick uniform over the members left), and each case's survivors when
 //! it comes first; the picks are those of the plain algorithm, draw for draw.
+//!
+//! **Lexicase over objectives** (`over`, [`objective_cases`]): the "cases" are named measures
+//! of one evaluation (for the walker: time survived, forward steps, distance, the fitness)
+//! rather than evaluations on several cases. A random order of the objectives then picks the
+//! best at one objective among those near the best at another, so parents come from every
+//! corner of the population's Pareto front (La Cava, Helmuth, Spector and Moore, Evol.
+//! Comput. 27(3), 2019, show lexicase selects only Pareto-front members over its cases): a
+//! walker that survives the horizon standing and one that steps far before falling both stay
+//! parents, where one weighted sum keeps only the higher of the two.
 
 use crate::rng::GpRng;
 use rand::Rng;
@@ -73,11 +82,16 @@ pub enum Selection {
     },
     /// Fitness-proportionate (roulette wheel) over adjusted fitness.
     Proportionate,
-    /// Epsilon-lexicase over the fitness cases (module doc).
+    /// Epsilon-lexicase over the fitness cases, or over named objectives (module doc).
     Lexicase {
         /// Tolerance on every case, >= 0; `None` = per case the median absolute deviation.
         #[serde(default)]
         epsilon: Option<f64>,
+        /// Objectives to select over instead of the fitness cases: names of
+        /// [`crate::Evaluation::scores`] (higher is better), `fitness` for the fitness itself.
+        /// Empty (the default) = the fitness cases. A NaN fitness, or a missing score, ranks last.
+        #[serde(default, skip_serializing_if = "Vec::is_empty")]
+        over: Vec<String>,
     },
 }
 
@@ -113,6 +127,32 @@ pub fn rank_key(f: f64) -> f64 {
     } else {
         f
     }
+}
+
+/// The objective name [`Selection::Lexicase`]'s `over` uses for the fitness itself.
+pub const FITNESS_OBJECTIVE: &str = "fitness";
+
+/// Each evaluation's values of the objectives `over` ([`Selection::Lexicase`]), in order:
+/// [`FITNESS_OBJECTIVE`] is the fitness, any other name that score. A NaN fitness (a diverged or
+/// failed evaluation) makes every objective NaN, and a missing score is NaN, so such an
+/// evaluation ranks last on every objective, as it does on the fitness.
+pub fn objective_cases(over: &[String], evaluations: &[crate::Evaluation]) -> Vec<Vec<f64>> {
+    evaluations
+        .iter()
+        .map(|e| {
+            over.iter()
+                .map(|name| {
+                    if e.fitness.is_nan() {
+                        f64::NAN
+                    } else if name == FITNESS_OBJECTIVE {
+                        e.fitness
+                    } else {
+                        e.scores.get(name).copied().unwrap_or(f64::NAN)
+                    }
+                })
+                .collect()
+        })
+        .collect()
 }
 
 /// Adjusted (non-negative, finite) fitness of every individual.
@@ -216,7 +256,7 @@ impl Selector {
         let n = fitness.len();
         assert!(n > 0, "selection from an empty population");
         let method = match *selection {
-            Selection::Lexicase { epsilon } => {
+            Selection::Lexicase { epsilon, .. } => {
                 let c = cases.first().map_or(0, |v| v.len());
                 let columns: Vec<Vec<f64>> =
                     if c > 0 && cases.len() == n && cases.iter().all(|v| v.len() == c) {
@@ -498,7 +538,10 @@ mod tests {
         );
         assert_eq!(frequencies(&greedy, 5, 2000, 3)[4], 0);
         let lex = Selector::with_cases(
-            &Selection::Lexicase { epsilon: Some(0.0) },
+            &Selection::Lexicase {
+                epsilon: Some(0.0),
+                over: Vec::new(),
+            },
             Adjust::ShiftMin,
             &fitness,
             &refs,
@@ -509,7 +552,10 @@ mod tests {
         // With epsilon 1.5 on every case, 1 ties 0 on case 0 and then wins nothing on case 1
         // (0 and 1 tie there too), so 0 and 1 share the case-0-first picks.
         let wide = Selector::with_cases(
-            &Selection::Lexicase { epsilon: Some(1.5) },
+            &Selection::Lexicase {
+                epsilon: Some(1.5),
+                over: Vec::new(),
+            },
             Adjust::ShiftMin,
             &fitness,
             &refs,
@@ -518,17 +564,63 @@ mod tests {
         assert!(counts[1] > 300 && counts[4] > 800, "{counts:?}");
         // The automatic epsilon (median absolute deviation: 1 on case 0, 0.5 on case 1) and the
         // same draws give the same picks (pure function of the random stream).
-        let auto = Selection::Lexicase { epsilon: None };
+        let auto = Selection::Lexicase {
+            epsilon: None,
+            over: Vec::new(),
+        };
         let a = Selector::with_cases(&auto, Adjust::ShiftMin, &fitness, &refs);
         assert_eq!(frequencies(&a, 5, 500, 9), frequencies(&a, 5, 500, 9));
         // Without cases, lexicase over the fitness alone is the best (a uniform pick among
         // ties).
         let alone = Selector::new(
-            &Selection::Lexicase { epsilon: Some(0.0) },
+            &Selection::Lexicase {
+                epsilon: Some(0.0),
+                over: Vec::new(),
+            },
             Adjust::ShiftMin,
             &fitness,
         );
         assert_eq!(frequencies(&alone, 5, 100, 1)[0], 100);
+    }
+
+    /// Lexicase over objectives: a NaN fitness ranks last on every objective and a missing
+    /// score on its own; over two objectives only the two corners of the front are picked
+    /// (the compromise with the best weighted sum, and the dominated one, never), where the
+    /// fitness alone picks the compromise only.
+    #[test]
+    fn lexicase_over_objectives_picks_the_corners_of_the_front() {
+        use crate::Evaluation;
+        let ev = |f: f64, a: f64, b: f64| Evaluation::new(f).with_score("a", a).with_score("b", b);
+        let evals = vec![
+            ev(10.0, 10.0, 0.0),
+            ev(10.0, 0.0, 10.0),
+            ev(12.0, 6.0, 6.0),
+            ev(2.0, 1.0, 1.0),
+            ev(f64::NAN, 99.0, 99.0),
+            Evaluation::new(1.0).with_score("a", 0.5),
+        ];
+        let over = vec![
+            "a".to_string(),
+            "b".to_string(),
+            FITNESS_OBJECTIVE.to_string(),
+        ];
+        let rows = objective_cases(&over, &evals);
+        assert_eq!(rows[0], vec![10.0, 0.0, 10.0]);
+        assert!(rows[4].iter().all(|x| x.is_nan()), "{:?}", rows[4]);
+        assert!(rows[5][1].is_nan() && rows[5][0] == 0.5);
+        let fitness: Vec<f64> = evals.iter().map(|e| e.fitness).collect();
+        let two = objective_cases(&over[..2], &evals);
+        let refs: Vec<&[f64]> = two.iter().map(Vec::as_slice).collect();
+        let selection = Selection::Lexicase {
+            epsilon: Some(0.0),
+            over: over[..2].to_vec(),
+        };
+        let lex = Selector::with_cases(&selection, Adjust::ShiftMin, &fitness, &refs);
+        let counts = frequencies(&lex, 6, 2000, 5);
+        assert_eq!(counts[0] + counts[1], 2000, "{counts:?}");
+        assert!(counts[0] > 800 && counts[1] > 800, "{counts:?}");
+        let alone = Selector::new(&selection, Adjust::ShiftMin, &fitness);
+        assert_eq!(frequencies(&alone, 6, 100, 5)[2], 100);
     }
 
     /// Lexicase as first written (every pick filters the whole population from the first
@@ -582,7 +674,10 @@ mod tests {
             let fitness: Vec<f64> = rows.iter().map(|r| r[0]).collect();
             for eps in [None, Some(0.0), Some(0.3)] {
                 let sel = Selector::with_cases(
-                    &Selection::Lexicase { epsilon: eps },
+                    &Selection::Lexicase {
+                        epsilon: eps,
+                        over: Vec::new(),
+                    },
                     Adjust::ShiftMin,
                     &fitness,
                     &refs,

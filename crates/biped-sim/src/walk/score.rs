@@ -37,3 +37,20 @@ pub const DIVERGED: &str = "diverged";
 /// The fraction of the balance aid the walk had (0-1]; only reported when it had some (a
 /// fading aid, `[problem.horizon] assist`): such a walk is not an unaided one.
 pub const AIDED: &str = "aided";
+
+/// The scores reported for every walk (`time_to_fall` and `aided` only for some), which an
+/// objective such as `gp.selection.over` may name.
+pub const EVERY_WALK: [&str; 12] = [
+    DISTANCE,
+    STEPS,
+    FORWARD_STEPS,
+    TIME,
+    FELL,
+    SPEED,
+    CADENCE,
+    STRIDE_LENGTH,
+    STRIDE_PERIOD,
+    STEP_WIDTH,
+    ENERGY,
+    DIVERGED,
+];

@@ -249,7 +249,10 @@ fn run_cases(
 #[test]
 fn lexicase_over_cases_counts_every_case_and_is_reproducible() {
     let cfg = GpConfig {
-        selection: Selection::Lexicase { epsilon: None },
+        selection: Selection::Lexicase {
+            epsilon: None,
+            over: Vec::new(),
+        },
         memetic: Some(gp_core::memetic::MemeticConfig {
             groups: 1,
             generations: 1,
@@ -385,6 +388,48 @@ fn a_new_horizon_evaluates_copies_again() {
     assert!(reused(&e) >= 2);
 }
 
+/// Lexicase over named objectives (`over`): the objectives reach selection (over tree size
+/// alone the trees grow far beyond those of selection over the fitness alone), and a run with
+/// them is the same on 2 threads and resumed from a checkpoint (the objective list round trips
+/// through the checkpoint's configuration).
+#[test]
+fn lexicase_over_objectives_selects_on_them_and_is_reproducible() {
+    let with = |over: &[&str]| GpConfig {
+        selection: Selection::Lexicase {
+            epsilon: None,
+            over: over.iter().map(|s| s.to_string()).collect(),
+        },
+        ..config()
+    };
+    let size = run_to_end(with(&["size"]), 4);
+    let fit = run_to_end(with(&["fitness"]), 4);
+    let last = |e: &Engine| -> f64 {
+        let p = &e.state().history.last().unwrap().positions;
+        p.iter().map(|p| p.mean_size).sum::<f64>() / p.len() as f64
+    };
+    assert!(
+        last(&size) > 2.0 * last(&fit),
+        "mean size {} over size, {} over fitness",
+        last(&size),
+        last(&fit)
+    );
+    let cfg = with(&["fitness", "size"]);
+    let job = |b: &gp_core::Batch<'_>, i: usize| toy(b.groups[i]);
+    let run = |threads: usize, cut: Option<u64>| {
+        let pool = Arc::new(
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap(),
+        );
+        run_cases(&cfg, 9, 1, RayonEvaluator::per_job(job, Some(pool)), cut)
+    };
+    let one = run(1, None);
+    assert_same(&one, &run(2, None));
+    assert_same(&one, &run(2, Some(3)));
+    assert_same(&one, &run_to_end(cfg.clone(), 9));
+}
+
 #[test]
 fn every_selection_method_runs_deterministically() {
     let methods = [
@@ -394,7 +439,14 @@ fn every_selection_method_runs_deterministically() {
         },
         Selection::Tournament { size: 4 },
         Selection::Proportionate,
-        Selection::Lexicase { epsilon: None },
+        Selection::Lexicase {
+            epsilon: None,
+            over: Vec::new(),
+        },
+        Selection::Lexicase {
+            epsilon: None,
+            over: vec!["fitness".into(), "size".into()],
+        },
     ];
     for selection in methods {
         let c = GpConfig {
