@@ -537,6 +537,9 @@ impl RunConfig {
                 .validate()
                 .map_err(|e| anyhow!("invalid configuration: `problem.cases[{i}]`: `walk.{e}`"))?;
         }
+        if self.gp.case_top.is_some() && self.problem.cases.is_empty() {
+            bail!("invalid configuration: `gp.case_top` checks the best groups on the other fitness cases: give `[[problem.cases]]` (e.g. `cases = [{{ dt = 0.00025 }}]`)");
+        }
         if let gp_core::Selection::Lexicase { over, .. } = &self.gp.selection {
             if over.is_empty() && self.problem.cases.is_empty() {
                 bail!("invalid configuration: `gp.selection` lexicase needs fitness cases (give `[[problem.cases]]`, e.g. other start speeds) or objectives (`over = [\"time\", \"forward_steps\", ...]`)");
@@ -791,6 +794,18 @@ mod tests {
             &[],
         );
         assert!(e.contains("selection.over") && e.contains("twice"), "{e}");
+        let e = err("[gp]\ncase_fitness = \"min\"\ncase_top = 5\n", &[]);
+        assert!(
+            e.contains("gp.case_top") && e.contains("problem.cases"),
+            "{e}"
+        );
+        let ok = parse(
+            "[problem]\ncases = [{ dt = 0.00025 }]\n[gp]\ncase_fitness = \"min\"\ncase_top = 5\n",
+            &[],
+        )
+        .unwrap();
+        assert_eq!(ok.gp.case_top, Some(5));
+        assert_eq!(parse(&ok.to_toml(), &[]).unwrap(), ok);
         let ok = parse(
             "[gp]\nselection = { method = \"lexicase\", over = [\"fitness\", \"time\", \"forward_steps\"] }\n",
             &[],

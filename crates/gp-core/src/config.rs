@@ -78,6 +78,14 @@ pub struct GpConfig {
     /// statistics and the stop rule). Default `first` (case 0's).
     #[serde(skip_serializing_if = "CaseFitness::is_first")]
     pub case_fitness: CaseFitness,
+    /// With several fitness cases and `case_fitness = "min"`: only the `case_top` best groups
+    /// of each generation (by their evaluation so far) walk the cases after the first, until the
+    /// `case_top` best are all checked on every case ([`crate::Engine`]'s check of the best):
+    /// robustness is asked of the candidates for best and for elite, at a few walks per
+    /// generation, instead of every case of every group. Memetic tuning candidates walk every
+    /// case. `None` (default) = every group walks every case.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub case_top: Option<usize>,
 }
 
 /// How a group's evaluation is made from its fitness cases' ([`GpConfig::case_fitness`]).
@@ -122,6 +130,7 @@ impl Default for GpConfig {
             fitness_target: None,
             max_evaluations: None,
             case_fitness: CaseFitness::First,
+            case_top: None,
             stop_on_success: true,
             reuse_copied_evaluations: true,
             memetic: None,
@@ -226,6 +235,23 @@ impl GpConfig {
         }
         if self.fitness_target.is_some_and(|t| !t.is_finite()) {
             return err("fitness_target", "must be a finite number when set");
+        }
+        if let Some(k) = self.case_top {
+            if k < 1 {
+                return err("case_top", "must be >= 1 when set");
+            }
+            if self.case_fitness != CaseFitness::Min {
+                return err(
+                    "case_top",
+                    "needs case_fitness = \"min\" (with `first` the other cases only feed lexicase)",
+                );
+            }
+            if matches!(&self.selection, Selection::Lexicase { over, .. } if over.is_empty()) {
+                return err(
+                    "case_top",
+                    "lexicase over the fitness cases needs every group on every case",
+                );
+            }
         }
         match self.selection {
             Selection::Tournament { size } => {

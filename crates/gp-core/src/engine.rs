@@ -115,6 +115,9 @@ struct CaseEvaluator<'e> {
     inner: &'e mut dyn Evaluator,
     cases: usize,
     fitness: CaseFitness,
+    /// Walk case 0 only (`GpConfig::case_top`: the best are checked on the others afterwards,
+    /// [`Engine::check_top`]); the evaluations then have no [`Evaluation::cases`].
+    first_only: bool,
 }
 
 /// The case of `chunk` whose evaluation is the group's ([`CaseFitness`]).
@@ -138,8 +141,8 @@ fn pick_case(chunk: &[Evaluation], how: CaseFitness) -> usize {
 impl Evaluator for CaseEvaluator<'_> {
     fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Vec<Evaluation>, EvalError> {
         let c = self.cases;
-        if c == 1 {
-            // One case: the inner evaluator as it is (no `Evaluation::cases`).
+        if c == 1 || self.first_only {
+            // One case (or case 0 first): the inner evaluator as it is (no `Evaluation::cases`).
             return self.inner.evaluate(batch);
         }
         let jobs = batch.groups.len() * c;
@@ -175,6 +178,15 @@ impl Evaluator for CaseEvaluator<'_> {
             })
             .collect())
     }
+}
+
+/// The walks of [`Engine::check_top`].
+#[derive(Clone, Copy, Debug, Default)]
+struct Checked {
+    /// Case walks made.
+    walks: usize,
+    /// Of them, with a non-finite fitness.
+    nonfinite: usize,
 }
 
 /// Why a batch could not be evaluated at all (a single group's failure should instead be
@@ -636,8 +648,17 @@ impl Engine {
         let mut evaluations = self.evaluate(evaluator, 0, &population, &indices)?;
         let nonfinite = count_nonfinite(&evaluations);
         let tuning = self.tune(evaluator, 0, &mut population, &mut evaluations)?;
+        let checked = self.check_top(evaluator, 0, &population, &mut evaluations)?;
         self.state.init_duplicates = duplicates;
-        self.commit(0, population, evaluations, n, nonfinite, tuning);
+        let walks = self.walks_of(n) + checked.walks;
+        self.commit(
+            0,
+            population,
+            evaluations,
+            walks,
+            nonfinite + checked.nonfinite,
+            tuning,
+        );
         Ok(self.state.history.last().expect("just recorded"))
     }
 
@@ -706,12 +727,14 @@ impl Engine {
             .map(|e| e.expect("every group is evaluated or reused"))
             .collect();
         let tuning = self.tune(evaluator, generation, &mut population, &mut evaluations)?;
+        let checked = self.check_top(evaluator, generation, &population, &mut evaluations)?;
+        let walks = self.walks_of(todo.len()) + checked.walks;
         self.commit(
             generation,
             population,
             evaluations,
-            todo.len(),
-            nonfinite,
+            walks,
+            nonfinite + checked.nonfinite,
             tuning,
         );
         Ok(self.state.history.last().expect("just recorded"))
@@ -840,7 +863,9 @@ impl Engine {
             horizon: self.state.horizon,
             cases: &[],
         };
-        let out = self.with_cases(evaluator).evaluate(&batch)?;
+        let mut cases = self.with_cases(evaluator);
+        cases.first_only = self.checks_top().is_some();
+        let out = cases.evaluate(&batch)?;
         if out.len() != indices.len() {
             return Err(EngineError::WrongCount {
                 expected: indices.len(),
@@ -888,6 +913,89 @@ impl Engine {
             inner: evaluator,
             cases: self.state.cases,
             fitness: self.config.case_fitness,
+            first_only: false,
+        }
+    }
+
+    /// Whether a generation's groups walk case 0 only, the best being checked on the other
+    /// cases afterwards ([`GpConfig::case_top`], [`Engine::check_top`]).
+    fn checks_top(&self) -> Option<usize> {
+        self.config.case_top.filter(|_| self.state.cases > 1)
+    }
+
+    /// Walks of `groups` evaluated groups of a generation: every case of each, or with
+    /// [`GpConfig::case_top`] case 0 only.
+    fn walks_of(&self, groups: usize) -> usize {
+        if self.checks_top().is_some() {
+            groups
+        } else {
+            groups * self.state.cases
+        }
+    }
+
+    /// [`GpConfig::case_top`]: walk the other cases of every one of the `k` best groups (by
+    /// their evaluation so far) not yet walked on them, make each such group's evaluation the
+    /// one [`GpConfig::case_fitness`] picks, and repeat until the `k` best are all checked (a
+    /// checked group can only lose, so others move up). A group walked on every case has every
+    /// case's fitness in [`Evaluation::cases`]; one walked on case 0 only has none.
+    fn check_top(
+        &self,
+        evaluator: &mut dyn Evaluator,
+        generation: u64,
+        population: &[Group],
+        evaluations: &mut [Evaluation],
+    ) -> Result<Checked, EngineError> {
+        let mut checked = Checked::default();
+        let Some(k) = self.checks_top() else {
+            return Ok(checked);
+        };
+        let c = self.state.cases;
+        loop {
+            let fitness: Vec<f64> = evaluations.iter().map(|e| e.fitness).collect();
+            let todo: Vec<usize> = rank_order(&fitness)
+                .into_iter()
+                .take(k)
+                .map(|i| i as usize)
+                .filter(|&i| evaluations[i].cases.len() != c)
+                .collect();
+            if todo.is_empty() {
+                return Ok(checked);
+            }
+            let mut groups = Vec::with_capacity(todo.len() * (c - 1));
+            let mut indices = Vec::with_capacity(groups.capacity());
+            let mut cases = Vec::with_capacity(groups.capacity());
+            for &i in &todo {
+                for case in 1..c {
+                    groups.push(&population[i]);
+                    indices.push(i);
+                    cases.push(case as u32);
+                }
+            }
+            let batch = Batch {
+                seed: self.state.seed,
+                generation,
+                indices: &indices,
+                groups: &groups,
+                horizon: self.state.horizon,
+                cases: &cases,
+            };
+            let out = evaluator.evaluate(&batch)?;
+            if out.len() != groups.len() {
+                return Err(EngineError::WrongCount {
+                    expected: groups.len(),
+                    got: out.len(),
+                });
+            }
+            checked.walks += out.len();
+            checked.nonfinite += count_nonfinite(&out);
+            for (&i, rest) in todo.iter().zip(out.chunks(c - 1)) {
+                let mut chunk = Vec::with_capacity(c);
+                chunk.push(evaluations[i].clone());
+                chunk.extend_from_slice(rest);
+                let mut e = chunk[pick_case(&chunk, self.config.case_fitness)].clone();
+                e.cases = chunk.iter().map(|x| x.fitness).collect();
+                evaluations[i] = e;
+            }
         }
     }
 
@@ -897,6 +1005,8 @@ impl Engine {
         self.state.horizon = horizon;
     }
 
+    /// Record generation `generation`; `evaluated` counts its walks outside tuning (every
+    /// case walked is one, [`Engine::walks_of`]).
     fn commit(
         &mut self,
         generation: u64,
@@ -906,8 +1016,6 @@ impl Engine {
         nonfinite: usize,
         tuning: TuningReport,
     ) {
-        // Every case of a group is a walk.
-        let evaluated = evaluated * self.state.cases;
         let mut stats = GenerationStats::compute(generation, &population, &evaluations, evaluated);
         stats.tuning_evaluated = tuning.evaluated;
         stats.tuning_improved = tuning.improved;

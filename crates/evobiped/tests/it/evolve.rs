@@ -196,16 +196,16 @@ fn scratch_mechanisms_are_independent_of_threads() {
 
 /// `gp.case_fitness = "min"` over a second time step (`problem.cases = [{ dt }]`): the best
 /// group's fitness is the lower of its walks at 0.25 ms (case 0) and 0.5 ms (case 1), as
-/// `simulate` replays them from `best.ctl`; and a horizon with `min_speed` out of reach never
-/// grows.
+/// `simulate` replays them from `best.ctl`, both when every group walks both and with
+/// `gp.case_top` (only the best walk case 1, for fewer walks); and a horizon with `min_speed`
+/// out of reach never grows.
 #[test]
 fn min_over_time_steps_scores_the_worse_walk_and_min_speed_holds_the_horizon() {
     let dir = scratch("evolve-min-dt");
-    let out = dir.join("run");
-    evolve_local(
-        &smoke_scratch(),
-        &out,
-        &[
+    let mut total = Vec::new();
+    for top in [None, Some("gp.case_top=3")] {
+        let out = dir.join(if top.is_some() { "top" } else { "every" });
+        let mut args = vec![
             "--set",
             "walk.dt=0.00025",
             "--set",
@@ -218,41 +218,51 @@ fn min_over_time_steps_scores_the_worse_walk_and_min_speed_holds_the_horizon() {
             "gp.selection={ method = \"tournament\", size = 3 }",
             "--threads",
             "1",
-        ],
-    );
-    let mut best = f64::NEG_INFINITY;
-    let mut walks = 0;
-    for l in read(&out.join("stats.jsonl")).lines() {
-        let l: serde_json::Value = serde_json::from_str(l).unwrap();
-        assert_eq!(l["horizon_s"].as_f64().unwrap(), 0.3, "{l}");
-        let e = l["evaluated"].as_u64().unwrap();
-        assert!(e % 2 == 0 && e > 0, "two cases, two walks per group: {l}");
-        walks += e + l["tuning_evaluated"].as_u64().unwrap();
-        best = best.max(l["best_fitness"].as_f64().unwrap());
+        ];
+        if let Some(t) = top {
+            args.extend(["--set", t]);
+        }
+        evolve_local(&smoke_scratch(), &out, &args);
+        let mut best = f64::NEG_INFINITY;
+        let mut walks = 0;
+        for l in read(&out.join("stats.jsonl")).lines() {
+            let l: serde_json::Value = serde_json::from_str(l).unwrap();
+            assert_eq!(l["horizon_s"].as_f64().unwrap(), 0.3, "{l}");
+            let e = l["evaluated"].as_u64().unwrap();
+            if top.is_none() {
+                assert!(e % 2 == 0 && e > 0, "two cases, two walks per group: {l}");
+            }
+            walks += e + l["tuning_evaluated"].as_u64().unwrap();
+            best = best.max(l["best_fitness"].as_f64().unwrap());
+        }
+        total.push(walks);
+        let ctl = out.join("best.ctl");
+        let fitness = |dt: &str| {
+            let o = common::evobiped(&[
+                "simulate",
+                "--body",
+                "planar",
+                "--json",
+                "--seconds",
+                "0.3",
+                "--dt",
+                dt,
+                "--controller",
+                ctl.to_str().unwrap(),
+            ]);
+            ok(&o);
+            let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+            v["fitness"].as_f64().unwrap()
+        };
+        let (coarse, fine) = (fitness("0.0005"), fitness("0.00025"));
+        // Here the worse walk is case 1's, so the best is not what case 0 alone would give.
+        assert!(coarse < fine, "{top:?}: coarse {coarse}, fine {fine}");
+        assert_eq!(
+            best, coarse,
+            "{top:?}: the best group's fitness is its worse case's"
+        );
     }
-    assert_eq!(walks % 2, 0);
-    let ctl = out.join("best.ctl");
-    let fitness = |dt: &str| {
-        let o = common::evobiped(&[
-            "simulate",
-            "--body",
-            "planar",
-            "--json",
-            "--seconds",
-            "0.3",
-            "--dt",
-            dt,
-            "--controller",
-            ctl.to_str().unwrap(),
-        ]);
-        ok(&o);
-        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-        v["fitness"].as_f64().unwrap()
-    };
-    let (coarse, fine) = (fitness("0.0005"), fitness("0.00025"));
-    // Here the worse walk is case 1's, so the best is not what case 0 alone would give.
-    assert!(coarse < fine, "coarse {coarse}, fine {fine}");
-    assert_eq!(best, coarse, "the best group's fitness is its worse case's");
+    assert!(total[1] < total[0], "walks: {total:?}");
 }
 
 /// `[problem.horizon] assist`: every generation's best walked with the aid at the fraction its

@@ -363,6 +363,92 @@ fn min_case_fitness_takes_the_worst_case() {
     assert_same(&one, &run(Some(2)));
 }
 
+/// `case_top`: only the best groups walk the other cases, until the `case_top` best are all
+/// checked (their evaluation the worst case's, every case's fitness in `cases`); the others
+/// walked case 0 only (no `cases`). Every walk is counted, fewer than with every group on
+/// every case, and the run is the same on 2 threads and resumed.
+#[test]
+fn case_top_checks_only_the_best_on_every_case() {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let k = 5;
+    let cfg = GpConfig {
+        selection: Selection::Tournament { size: 3 },
+        case_fitness: gp_core::CaseFitness::Min,
+        case_top: Some(k),
+        elitism: 2,
+        ..config()
+    };
+    // Case 1 costs 3 more for groups whose second tree has an odd size ("fragile" ones).
+    let walks = AtomicUsize::new(0);
+    let job = |b: &gp_core::Batch<'_>, i: usize| {
+        walks.fetch_add(1, Ordering::Relaxed);
+        let g = b.groups[i];
+        let base = -(g.trees[0].len() as f64);
+        let f = match b.case(i) {
+            0 => base,
+            _ if g.trees[1].len() % 2 == 1 => base - 3.0,
+            _ => base,
+        };
+        Evaluation::new(f)
+    };
+    let run = |threads: usize, cut: Option<u64>| {
+        let pool = Arc::new(
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap(),
+        );
+        run_cases(&cfg, 6, 2, RayonEvaluator::per_job(&job, Some(pool)), cut)
+    };
+    let one = run(1, None);
+    let counted = walks.swap(0, Ordering::Relaxed) as u64;
+    let s = one.state();
+    assert_eq!(s.evaluations_done, counted, "every walk is counted");
+    let fitness: Vec<f64> = s.evaluations.iter().map(|e| e.fitness).collect();
+    let order = gp_core::select::rank_order(&fitness);
+    for (r, &i) in order.iter().enumerate() {
+        let e = &s.evaluations[i as usize];
+        if r < k {
+            assert_eq!(e.cases.len(), 2, "rank {r} is checked");
+            assert_eq!(e.fitness, e.cases[0].min(e.cases[1]));
+        } else {
+            assert!(e.cases.is_empty() || e.cases.len() == 2);
+        }
+    }
+    assert!(s.evaluations.iter().any(|e| e.cases.is_empty()));
+    let best = s.best.as_ref().unwrap();
+    assert_eq!(best.evaluation.cases.len(), 2, "the best so far is checked");
+    let every = GpConfig {
+        case_top: None,
+        ..cfg.clone()
+    };
+    run_cases(&every, 6, 2, RayonEvaluator::per_job(&job, None), None);
+    let all = walks.swap(0, Ordering::Relaxed) as u64;
+    assert!(
+        counted * 3 < all * 2,
+        "{counted} walks checking the best, {all} walking all"
+    );
+    assert_same(&one, &run(2, None));
+    walks.store(0, Ordering::Relaxed);
+    assert_same(&one, &run(2, Some(3)));
+    // Bad settings are named.
+    for bad in [
+        GpConfig {
+            case_top: Some(0),
+            ..cfg.clone()
+        },
+        GpConfig {
+            case_fitness: gp_core::CaseFitness::First,
+            ..cfg.clone()
+        },
+    ] {
+        let e = Engine::new(bad, prims(), 1)
+            .err()
+            .expect("an invalid config");
+        assert!(e.to_string().contains("case_top"), "{e}");
+    }
+}
+
 /// After the horizon changes, copied groups (elites, reproduction) are evaluated again at the
 /// new horizon instead of keeping an evaluation made at the old one; at an unchanged horizon
 /// they are reused.
