@@ -442,9 +442,9 @@ fn case_top_checks_only_the_best_on_every_case() {
             ..cfg.clone()
         },
     ] {
-        let e = Engine::new(bad, prims(), 1)
-            .err()
-            .expect("an invalid config");
+        let Err(e) = Engine::new(bad, prims(), 1) else {
+            panic!("an invalid config");
+        };
         assert!(e.to_string().contains("case_top"), "{e}");
     }
 }
