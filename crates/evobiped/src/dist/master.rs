@@ -157,26 +157,8 @@ impl Evaluator for MpiEvaluator<'_> {
             let _ = rest.set(order[wave..].iter().map(encode_job).collect());
             while pending > 0 {
                 let t = Instant::now();
-                let (bytes, source) = receive_any(world);
+                let (source, slot, outcome) = receive_outcome(world, batch.generation, &results);
                 waiting += t.elapsed();
-                let msg = Message::parse(&bytes)
-                    .and_then(|m| m.expect(Kind::Outcome))
-                    .unwrap_or_else(|e| {
-                        protocol_failure(world, format!("from rank {source}: {e}"))
-                    });
-                let slot = msg.job as usize;
-                let outcome: Outcome = msg.payload().unwrap_or_else(|e| {
-                    protocol_failure(world, format!("from rank {source}: {e}"))
-                });
-                if slot >= n || results[slot].is_some() || outcome.generation != batch.generation {
-                    protocol_failure(
-                        world,
-                        format!(
-                            "rank {source} answered job {slot} of generation {} (expected a pending job of generation {})",
-                            outcome.generation, batch.generation
-                        ),
-                    );
-                }
                 if let Some(f) = &outcome.failure {
                     tracing::warn!(
                         "generation {} group {}: simulation panicked on rank {source} ({f}); scored as failed",
@@ -217,6 +199,34 @@ impl Evaluator for MpiEvaluator<'_> {
             .map(|r| r.expect("every job answered"))
             .collect())
     }
+}
+
+/// The next worker's answer: its rank, the job's slot and the outcome. Anything but the
+/// outcome of a pending job (`results[slot]` still empty) of `generation` is a protocol
+/// failure, which aborts the run.
+fn receive_outcome(
+    world: &SimpleCommunicator,
+    generation: u64,
+    results: &[Option<Evaluation>],
+) -> (i32, usize, Outcome) {
+    let (bytes, source) = receive_any(world);
+    let msg = Message::parse(&bytes)
+        .and_then(|m| m.expect(Kind::Outcome))
+        .unwrap_or_else(|e| protocol_failure(world, format!("from rank {source}: {e}")));
+    let slot = msg.job as usize;
+    let outcome: Outcome = msg
+        .payload()
+        .unwrap_or_else(|e| protocol_failure(world, format!("from rank {source}: {e}")));
+    if results.get(slot).is_none_or(Option::is_some) || outcome.generation != generation {
+        protocol_failure(
+            world,
+            format!(
+                "rank {source} answered job {slot} of generation {} (expected a pending job of generation {generation})",
+                outcome.generation
+            ),
+        );
+    }
+    (source, slot, outcome)
 }
 
 impl RunEvaluator for MpiEvaluator<'_> {
