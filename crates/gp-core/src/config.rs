@@ -82,8 +82,10 @@ pub struct GpConfig {
     /// of each generation (by their evaluation so far) walk the cases after the first, until the
     /// `case_top` best are all checked on every case ([`crate::Engine`]'s check of the best):
     /// robustness is asked of the candidates for best and for elite, at a few walks per
-    /// generation, instead of every case of every group. Memetic tuning candidates walk every
-    /// case. `None` (default) = every group walks every case.
+    /// generation, instead of every case of every group. A memetic tuning candidate walks the
+    /// cases its group was walked on (every case for a checked group, case 0 for another), so
+    /// it is compared with its group on equal terms. `None` (default) = every group walks every
+    /// case.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub case_top: Option<usize>,
 }

@@ -111,13 +111,27 @@ impl Batch<'_> {
 /// jobs of one batch (group-major, [`Batch::cases`] saying which case), so every case walk is
 /// an ordinary job of the inner evaluator (a thread pool's, an MPI worker's); the group's
 /// evaluation is the one `fitness` picks ([`CaseFitness`]) with [`Evaluation::cases`] filled.
+/// With [`GpConfig::case_top`] some groups walk case 0 only ([`CaseWalks`]); `walks` counts
+/// every job the inner evaluator ran.
 struct CaseEvaluator<'e> {
     inner: &'e mut dyn Evaluator,
     cases: usize,
     fitness: CaseFitness,
-    /// Walk case 0 only (`GpConfig::case_top`: the best are checked on the others afterwards,
-    /// [`Engine::check_top`]); the evaluations then have no [`Evaluation::cases`].
-    first_only: bool,
+    which: CaseWalks<'e>,
+    walks: usize,
+}
+
+/// Which groups of a batch a [`CaseEvaluator`] walks on every case; the others walk case 0
+/// only and their evaluations have no [`Evaluation::cases`].
+#[derive(Clone, Copy)]
+enum CaseWalks<'a> {
+    /// Every group.
+    All,
+    /// None ([`GpConfig::case_top`]: the best are checked afterwards, [`Engine::check_top`]).
+    FirstOnly,
+    /// The groups whose population index is flagged: memetic candidates of a group checked on
+    /// every case walk every case, so a candidate is compared with its group on equal terms.
+    Checked(&'a [bool]),
 }
 
 /// The case of `chunk` whose evaluation is the group's ([`CaseFitness`]).
@@ -138,19 +152,43 @@ fn pick_case(chunk: &[Evaluation], how: CaseFitness) -> usize {
     }
 }
 
+/// The group's evaluation from its case evaluations `chunk` (case 0 first): the case `how`
+/// picks, with every case's fitness in [`Evaluation::cases`].
+fn from_cases(chunk: &[Evaluation], how: CaseFitness) -> Evaluation {
+    let mut e = chunk[pick_case(chunk, how)].clone();
+    e.cases = chunk.iter().map(|x| x.fitness).collect();
+    e
+}
+
 impl Evaluator for CaseEvaluator<'_> {
     fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Vec<Evaluation>, EvalError> {
         let c = self.cases;
-        if c == 1 || self.first_only {
-            // One case (or case 0 first): the inner evaluator as it is (no `Evaluation::cases`).
+        let n = batch.groups.len();
+        let which = self.which;
+        let counts: Vec<usize> = (0..n)
+            .map(|j| match which {
+                CaseWalks::All => c,
+                CaseWalks::FirstOnly => 1,
+                CaseWalks::Checked(flags) => {
+                    if flags.get(batch.indices[j]).copied().unwrap_or(false) {
+                        c
+                    } else {
+                        1
+                    }
+                }
+            })
+            .collect();
+        let jobs: usize = counts.iter().sum();
+        if jobs == n {
+            // Case 0 only: the inner evaluator as it is (no `Evaluation::cases`).
+            self.walks += n;
             return self.inner.evaluate(batch);
         }
-        let jobs = batch.groups.len() * c;
         let mut groups = Vec::with_capacity(jobs);
         let mut indices = Vec::with_capacity(jobs);
         let mut cases = Vec::with_capacity(jobs);
-        for (g, &i) in batch.groups.iter().zip(batch.indices) {
-            for case in 0..c {
+        for ((g, &i), &k) in batch.groups.iter().zip(batch.indices).zip(&counts) {
+            for case in 0..k {
                 groups.push(*g);
                 indices.push(i);
                 cases.push(case as u32);
@@ -169,12 +207,18 @@ impl Evaluator for CaseEvaluator<'_> {
                 out.len()
             )));
         }
-        Ok(out
-            .chunks(c)
-            .map(|chunk| {
-                let mut e = chunk[pick_case(chunk, self.fitness)].clone();
-                e.cases = chunk.iter().map(|x| x.fitness).collect();
-                e
+        self.walks += jobs;
+        let mut rest = out.as_slice();
+        Ok(counts
+            .iter()
+            .map(|&k| {
+                let (chunk, tail) = rest.split_at(k);
+                rest = tail;
+                if k == 1 {
+                    chunk[0].clone()
+                } else {
+                    from_cases(chunk, self.fitness)
+                }
             })
             .collect())
     }
@@ -863,9 +907,12 @@ impl Engine {
             horizon: self.state.horizon,
             cases: &[],
         };
-        let mut cases = self.with_cases(evaluator);
-        cases.first_only = self.checks_top().is_some();
-        let out = cases.evaluate(&batch)?;
+        let which = if self.checks_top().is_some() {
+            CaseWalks::FirstOnly
+        } else {
+            CaseWalks::All
+        };
+        let out = self.with_cases(evaluator, which).evaluate(&batch)?;
         if out.len() != indices.len() {
             return Err(EngineError::WrongCount {
                 expected: indices.len(),
@@ -894,26 +941,36 @@ impl Engine {
             generation,
             horizon: self.state.horizon,
         };
-        let mut report = memetic::tune(
-            cfg,
-            &ctx,
-            population,
-            evaluations,
-            &mut self.with_cases(evaluator),
-        )?;
+        // With `case_top`, a candidate walks the cases its group was walked on.
+        let checked: Vec<bool> = evaluations
+            .iter()
+            .map(|e| e.cases.len() == self.state.cases)
+            .collect();
+        let which = if self.checks_top().is_some() {
+            CaseWalks::Checked(&checked)
+        } else {
+            CaseWalks::All
+        };
+        let mut cases = self.with_cases(evaluator, which);
+        let mut report = memetic::tune(cfg, &ctx, population, evaluations, &mut cases)?;
         // Every case of a candidate is a walk.
-        report.evaluated *= self.state.cases;
+        report.evaluated = cases.walks;
         Ok(report)
     }
 
     /// `evaluator` over the run's fitness cases ([`CaseEvaluator`]; with one case, `evaluator`
     /// itself).
-    fn with_cases<'e>(&self, evaluator: &'e mut dyn Evaluator) -> CaseEvaluator<'e> {
+    fn with_cases<'e>(
+        &self,
+        evaluator: &'e mut dyn Evaluator,
+        which: CaseWalks<'e>,
+    ) -> CaseEvaluator<'e> {
         CaseEvaluator {
             inner: evaluator,
             cases: self.state.cases,
             fitness: self.config.case_fitness,
-            first_only: false,
+            which,
+            walks: 0,
         }
     }
 
@@ -992,9 +1049,7 @@ impl Engine {
                 let mut chunk = Vec::with_capacity(c);
                 chunk.push(evaluations[i].clone());
                 chunk.extend_from_slice(rest);
-                let mut e = chunk[pick_case(&chunk, self.config.case_fitness)].clone();
-                e.cases = chunk.iter().map(|x| x.fitness).collect();
-                evaluations[i] = e;
+                evaluations[i] = from_cases(&chunk, self.config.case_fitness);
             }
         }
     }

@@ -376,6 +376,13 @@ fn case_top_checks_only_the_best_on_every_case() {
         case_fitness: gp_core::CaseFitness::Min,
         case_top: Some(k),
         elitism: 2,
+        memetic: Some(gp_core::memetic::MemeticConfig {
+            groups: 1,
+            generations: 1,
+            population: 2,
+            explore: 2,
+            ..Default::default()
+        }),
         ..config()
     };
     // Case 1 costs 3 more for groups whose second tree has an odd size ("fragile" ones).
@@ -404,6 +411,10 @@ fn case_top_checks_only_the_best_on_every_case() {
     let counted = walks.swap(0, Ordering::Relaxed) as u64;
     let s = one.state();
     assert_eq!(s.evaluations_done, counted, "every walk is counted");
+    assert!(
+        s.history.iter().any(|g| g.tuning_evaluated > 0),
+        "tuning ran"
+    );
     let fitness: Vec<f64> = s.evaluations.iter().map(|e| e.fitness).collect();
     let order = gp_core::select::rank_order(&fitness);
     for (r, &i) in order.iter().enumerate() {
