@@ -73,6 +73,16 @@ fn assert_same(a: &Engine, b: &Engine) {
     assert_eq!(sa.evaluations_done, sb.evaluations_done);
 }
 
+/// A rayon pool of `threads` threads.
+fn pool(threads: usize) -> Arc<rayon::ThreadPool> {
+    Arc::new(
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap(),
+    )
+}
+
 fn run_to_end(config: GpConfig, seed: u64) -> Engine {
     let mut e = Engine::new(config, prims(), seed).unwrap();
     let t = e.run(&mut SerialEvaluator(toy)).unwrap();
@@ -143,12 +153,7 @@ fn resume_from_checkpoint_equals_uninterrupted_run() {
 #[test]
 fn thread_count_does_not_change_the_run() {
     let run = |threads| {
-        let pool = Arc::new(
-            rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .unwrap(),
-        );
+        let pool = pool(threads);
         let mut e = Engine::new(config(), prims(), 13).unwrap();
         e.run(&mut RayonEvaluator::with_pool(toy, pool)).unwrap();
         e
@@ -201,12 +206,7 @@ fn adaptive_terminal_weights_are_logged_checkpointed_and_thread_independent() {
     resumed.run(&mut ev).unwrap();
     assert_same(&full, &resumed);
     assert_eq!(weights(&full), weights(&resumed));
-    let pool = Arc::new(
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(2)
-            .build()
-            .unwrap(),
-    );
+    let pool = pool(2);
     let mut two = Engine::new(cfg, prims(), 21).unwrap();
     two.run(&mut RayonEvaluator::with_pool(toy, pool)).unwrap();
     assert_same(&full, &two);
@@ -275,12 +275,7 @@ fn lexicase_over_cases_counts_every_case_and_is_reproducible() {
         Evaluation::new(-err).with_score("case", f64::from(b.case(i)))
     };
     let run = |threads: usize, cut: Option<u64>| {
-        let pool = Arc::new(
-            rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .unwrap(),
-        );
+        let pool = pool(threads);
         run_cases(&cfg, 17, 3, RayonEvaluator::per_job(job, Some(pool)), cut)
     };
     let one = run(1, None);
@@ -399,12 +394,7 @@ fn case_top_checks_only_the_best_on_every_case() {
         Evaluation::new(f)
     };
     let run = |threads: usize, cut: Option<u64>| {
-        let pool = Arc::new(
-            rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .unwrap(),
-        );
+        let pool = pool(threads);
         run_cases(&cfg, 6, 2, RayonEvaluator::per_job(&job, Some(pool)), cut)
     };
     let one = run(1, None);
@@ -513,12 +503,7 @@ fn lexicase_over_objectives_selects_on_them_and_is_reproducible() {
     let cfg = with(&["fitness", "size"]);
     let job = |b: &gp_core::Batch<'_>, i: usize| toy(b.groups[i]);
     let run = |threads: usize, cut: Option<u64>| {
-        let pool = Arc::new(
-            rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .unwrap(),
-        );
+        let pool = pool(threads);
         run_cases(&cfg, 9, 1, RayonEvaluator::per_job(job, Some(pool)), cut)
     };
     let one = run(1, None);
