@@ -4,7 +4,9 @@
 //! DIR/run.json         marker: format, build version, config hash, what the run depends on
 //!                      (`depends`: build, git commit, hashes of config.toml, fixed.ctl, the
 //!                      body, muscle and neural models; written once; `--resume` checks it),
-//!                      and the milestones when a run ends (`result`)
+//!                      the milestones when a run ends (`result`) and the stop limits a
+//!                      `--resume` changed (`limits`, [`StopLimits`]; config.toml keeps
+//!                      the run's start values)
 //! DIR/config.toml      the resolved configuration (written once; `--resume` reads it)
 //! DIR/fixed.ctl        copy of `problem.fixed_from`, if the run has fixed networks (written once)
 //! DIR/checkpoint.bin   gp-core checkpoint of the last finished generation
@@ -30,6 +32,46 @@ use biped_sim::walk::score;
 use gp_core::{Checkpoint, GenerationStats};
 use std::io::Write;
 use std::path::{Path, PathBuf};
+
+/// The stop limits of a run that `--resume` changed (`evobiped evolve --resume DIR
+/// --max-evaluations N --generations G`), recorded in `run.json` and applied over
+/// config.toml's on every later resume. They decide only when the run stops, so the run is
+/// the one an uninterrupted run with these limits makes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StopLimits {
+    /// `gp.generations`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub generations: Option<u64>,
+    /// `gp.max_evaluations`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_evaluations: Option<u64>,
+}
+
+impl StopLimits {
+    /// `self` with the limits `later` sets replacing these.
+    pub fn then(self, later: StopLimits) -> StopLimits {
+        StopLimits {
+            generations: later.generations.or(self.generations),
+            max_evaluations: later.max_evaluations.or(self.max_evaluations),
+        }
+    }
+
+    /// `gp` with these limits.
+    pub fn apply(&self, gp: &mut gp_core::GpConfig) {
+        if let Some(g) = self.generations {
+            gp.generations = g;
+        }
+        if let Some(m) = self.max_evaluations {
+            gp.max_evaluations = Some(m);
+        }
+    }
+
+    /// True if no limit is set.
+    pub fn is_empty(&self) -> bool {
+        *self == StopLimits::default()
+    }
+}
 
 /// Value of `format` in `run.json`.
 pub const RUN_FORMAT: &str = "evobiped-run";
@@ -293,13 +335,45 @@ impl RunDir {
     /// Record a finished run's milestones in `run.json` (key `result`, replaced on every
     /// finish, so a resumed run that goes further updates it); the marker's other keys stay.
     pub fn write_result(&self, result: serde_json::Value) -> Result<()> {
+        self.edit_marker(|v| v["result"] = result)
+    }
+
+    /// The stop limits recorded by earlier `--resume`s (`limits` in `run.json`; none if the
+    /// run kept those of its config.toml).
+    pub fn stop_limits(&self) -> Result<StopLimits> {
+        let p = self.path.join("run.json");
+        let v = self.read_marker()?;
+        match v.get("limits") {
+            None => Ok(StopLimits::default()),
+            Some(l) => serde_json::from_value(l.clone())
+                .with_context(|| format!("{}: invalid run marker (`limits`)", p.display())),
+        }
+    }
+
+    /// Record the run's new stop limits in `run.json` and drop its `result` (the run is going
+    /// on; its end writes a new one).
+    pub fn write_stop_limits(&self, limits: &StopLimits) -> Result<()> {
+        let limits = serde_json::to_value(limits).expect("plain numbers");
+        self.edit_marker(|v| {
+            v["limits"] = limits;
+            if let Some(m) = v.as_object_mut() {
+                m.remove("result");
+            }
+        })
+    }
+
+    fn read_marker(&self) -> Result<serde_json::Value> {
         let p = self.path.join("run.json");
         let text =
             std::fs::read_to_string(&p).with_context(|| format!("{}: cannot read", p.display()))?;
-        let mut v: serde_json::Value = serde_json::from_str(&text)
-            .with_context(|| format!("{}: invalid run marker", p.display()))?;
-        v["result"] = result;
-        write_atomic(&p, format!("{v:#}\n").as_bytes())
+        serde_json::from_str(&text).with_context(|| format!("{}: invalid run marker", p.display()))
+    }
+
+    /// Rewrite `run.json` (atomically) with `edit` applied.
+    fn edit_marker(&self, edit: impl FnOnce(&mut serde_json::Value)) -> Result<()> {
+        let mut v = self.read_marker()?;
+        edit(&mut v);
+        write_atomic(&self.path.join("run.json"), format!("{v:#}\n").as_bytes())
     }
 
     /// Remove the temporary files a killed writer left in the folder (`.checkpoint.bin.tmp<pid>`

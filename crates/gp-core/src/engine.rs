@@ -784,6 +784,25 @@ impl Engine {
         Ok(self.state.history.last().expect("just recorded"))
     }
 
+    /// Change the stop limits (`GpConfig::generations`, `GpConfig::max_evaluations`). They
+    /// decide only when a run stops, never what a generation does, so a run continued with
+    /// other limits is the run that had them from the start. Refused (state unchanged) if the
+    /// limits are invalid.
+    pub fn set_stop_limits(
+        &mut self,
+        generations: u64,
+        max_evaluations: Option<u64>,
+    ) -> Result<(), EngineError> {
+        let config = GpConfig {
+            generations,
+            max_evaluations,
+            ..self.config.clone()
+        };
+        config.validate()?;
+        self.config = config;
+        Ok(())
+    }
+
     /// Why the run should stop now, if it should.
     pub fn termination(&self) -> Option<Termination> {
         if !self.is_initialised() {

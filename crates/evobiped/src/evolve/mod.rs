@@ -59,6 +59,15 @@ pub struct EvolveArgs {
     /// Continue the run in DIR from its last checkpoint (its own configuration is used).
     #[arg(long, value_name = "DIR")]
     pub resume: Option<PathBuf>,
+    /// With --resume: the run's new walk budget (`gp.max_evaluations`), e.g. to continue a
+    /// finished run; above the walks it has spent. Recorded in its run.json; the run equals
+    /// one started with this budget.
+    #[arg(long, value_name = "WALKS", requires = "resume", value_parser = clap::value_parser!(u64).range(1..))]
+    pub max_evaluations: Option<u64>,
+    /// With --resume: the run's new generation limit (`gp.generations`), above the
+    /// generations it has made. Recorded in its run.json; the run equals one started with it.
+    #[arg(long, value_name = "N", requires = "resume")]
+    pub generations: Option<u64>,
     /// Evaluation threads in local mode (1 to 1024); default: all cores. Does not change
     /// results.
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..=MAX_THREADS))]
@@ -98,8 +107,18 @@ pub const FIXED_CTL: &str = "fixed.ctl";
 /// Resolve the configuration, open or create the run folder and build the engine. Nothing is
 /// written on an error.
 pub fn prepare(args: &EvolveArgs) -> Result<Session> {
+    // clap waives `requires = "resume"` when a flag that conflicts with --resume is given.
+    if args.resume.is_none() && (args.generations.is_some() || args.max_evaluations.is_some()) {
+        bail!("--generations and --max-evaluations change the limits of a run continued with --resume DIR; for a new run use --set gp.generations=N or --set gp.max_evaluations=N");
+    }
     match &args.resume {
-        Some(dir) => resume::resume(dir),
+        Some(dir) => resume::resume(
+            dir,
+            crate::rundir::StopLimits {
+                generations: args.generations,
+                max_evaluations: args.max_evaluations,
+            },
+        ),
         None => start(args),
     }
 }

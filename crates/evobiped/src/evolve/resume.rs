@@ -3,13 +3,15 @@
 //! finished). Every refusal names the file and leaves the folder as it is.
 
 use super::*;
+use crate::rundir::StopLimits;
 use gp_core::checkpoint::Checkpoint;
 
-/// Reopen the run in `dir` (module doc).
-pub(super) fn resume(dir: &Path) -> Result<Session> {
+/// Reopen the run in `dir` (module doc), with the stop limits `limits` sets (`--generations`,
+/// `--max-evaluations`) in place of the run's.
+pub(super) fn resume(dir: &Path, limits: StopLimits) -> Result<Session> {
     let (rd, text, recorded, config_hash) = RunDir::open(dir)?;
     let origin = rd.path.join("config.toml").display().to_string();
-    let config = RunConfig::parse(&text, &origin, &[], &rd.path)?;
+    let mut config = RunConfig::parse(&text, &origin, &[], &rd.path)?;
     let resolves_same = config.to_toml() == text;
     if !resolves_same {
         tracing::warn!(
@@ -42,8 +44,12 @@ pub(super) fn resume(dir: &Path) -> Result<Session> {
         );
     }
     let run_tag = recorded.tag();
+    // The limits of earlier resumes, then this one's.
+    let before = rd.stop_limits()?;
+    let limits = before.then(limits);
+    limits.apply(&mut config.gp);
     rd.clean_temporaries()?;
-    let engine = match rd.load_checkpoint()? {
+    let mut engine = match rd.load_checkpoint()? {
         Some(ck) => {
             check_checkpoint(&ck, &rd, &config, &problem, run_tag, &origin)?;
             Engine::from_checkpoint(ck).with_context(|| {
@@ -64,6 +70,17 @@ pub(super) fn resume(dir: &Path) -> Result<Session> {
             fresh_engine(&config, fixed.as_ref(), &problem)?
         }
     };
+    if limits != before {
+        check_new_limits(&engine, &limits, &rd)?;
+    }
+    // Also when unchanged: a checkpoint saved before an earlier resume changed the limits
+    // has the old ones.
+    engine
+        .set_stop_limits(config.gp.generations, config.gp.max_evaluations)
+        .map_err(|e| anyhow!("invalid stop limits: {e}"))?;
+    if limits != before {
+        rd.write_stop_limits(&limits)?;
+    }
     Ok(Session {
         config,
         dir: rd,
@@ -76,8 +93,48 @@ pub(super) fn resume(dir: &Path) -> Result<Session> {
     })
 }
 
+/// Refuse stop limits the run has already passed: it would stop at once, having gone further
+/// than a run with those limits.
+fn check_new_limits(engine: &Engine, limits: &StopLimits, rd: &RunDir) -> Result<()> {
+    let s = engine.state();
+    let marker = rd.path.join("run.json");
+    if let Some(m) = limits.max_evaluations {
+        if engine.is_initialised() && s.evaluations_done >= m {
+            bail!(
+                "--max-evaluations {m}: {} has already spent {} walks; give a larger budget",
+                rd.path.display(),
+                s.evaluations_done
+            );
+        }
+    }
+    if let Some(g) = limits.generations {
+        if engine.is_initialised() && s.generation >= g {
+            bail!(
+                "--generations {g}: {} has already made generation {}; give a larger limit",
+                rd.path.display(),
+                s.generation
+            );
+        }
+    }
+    tracing::info!(
+        "{}: stop limits now {}{} (recorded in {})",
+        rd.path.display(),
+        limits
+            .max_evaluations
+            .map(|m| format!("walk budget {m} "))
+            .unwrap_or_default(),
+        limits
+            .generations
+            .map(|g| format!("generations {g}"))
+            .unwrap_or_default(),
+        marker.display()
+    );
+    Ok(())
+}
+
 /// Refuse a checkpoint that does not belong to this run: another run's tag, other `[gp]`
-/// settings, seed, primitive sets or number of fitness cases.
+/// settings (the stop limits aside: a resume may change them), seed, primitive sets or number
+/// of fitness cases.
 fn check_checkpoint(
     ck: &Checkpoint,
     rd: &RunDir,
@@ -94,7 +151,12 @@ fn check_checkpoint(
             ck.run_tag
         );
     }
-    if ck.config != config.gp {
+    let same_limits = |gp: &gp_core::GpConfig| gp_core::GpConfig {
+        generations: config.gp.generations,
+        max_evaluations: config.gp.max_evaluations,
+        ..gp.clone()
+    };
+    if same_limits(&ck.config) != config.gp {
         bail!(
             "{}: the checkpoint's [gp] settings differ from {origin}; refusing to resume",
             p.display()

@@ -93,6 +93,10 @@ fn an_edited_config_or_marker_is_refused() {
     let old = m.replace("\"version\": 2", "\"version\": 1");
     std::fs::write(&marker, old).unwrap();
     resume_refused(&a, &["run.json", "version 1", "version 2"]);
+    let mut bad: serde_json::Value = serde_json::from_str(&m).unwrap();
+    bad["limits"] = serde_json::json!({ "generations": "many" });
+    std::fs::write(&marker, bad.to_string()).unwrap();
+    resume_refused(&a, &["run.json", "`limits`"]);
     std::fs::write(&marker, &m).unwrap();
     ok(&evobiped(&["evolve", "--resume", a.to_str().unwrap()]));
 }

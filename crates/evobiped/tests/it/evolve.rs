@@ -435,6 +435,111 @@ fn check_resume_after_sigkill(name: &str, cfg: &str, sets: &[&str]) {
     );
 }
 
+/// `--resume DIR --generations N` / `--max-evaluations N` continue a finished run as if it had
+/// had those limits from the start (the same stats.jsonl and best.ctl as such a run), in steps,
+/// recorded in run.json for later resumes; limits the run has passed are refused, changing
+/// nothing, and the flags need `--resume`.
+#[test]
+fn resume_with_larger_limits_equals_a_run_started_with_them() {
+    let dir = scratch("evolve-extend");
+    let cfg = smoke();
+    let base = [
+        "--set",
+        "gp.population_size=12",
+        "--set",
+        "walk.seconds=1.0",
+    ];
+    let run = |out: &std::path::Path, more: &[&str]| {
+        let mut args = vec!["--config", cfg.as_str(), "--out", out.to_str().unwrap()];
+        args.extend(base);
+        args.extend(more);
+        ok(&evolve(&args));
+    };
+    let whole = dir.join("whole");
+    run(
+        &whole,
+        &[
+            "--set",
+            "gp.generations=6",
+            "--set",
+            "gp.max_evaluations=1000000",
+        ],
+    );
+    let part = dir.join("part");
+    run(&part, &["--set", "gp.generations=2"]);
+    let marker =
+        || -> serde_json::Value { serde_json::from_str(&read(&part.join("run.json"))).unwrap() };
+    assert!(marker().get("result").is_some());
+    let files = |d: &std::path::Path| -> Vec<String> {
+        ["stats.jsonl", "best.ctl", "run.json", "config.toml"]
+            .iter()
+            .map(|f| read(&d.join(f)))
+            .collect()
+    };
+    // Limits the run has passed are refused and leave the folder as it is.
+    let before = files(&part);
+    let e = fails(&evolve(&[
+        "--resume",
+        part.to_str().unwrap(),
+        "--generations",
+        "2",
+    ]));
+    assert!(
+        e.contains("--generations 2") && e.contains("generation 2"),
+        "{e}"
+    );
+    let e = fails(&evolve(&[
+        "--resume",
+        part.to_str().unwrap(),
+        "--max-evaluations",
+        "5",
+    ]));
+    assert!(
+        e.contains("--max-evaluations 5") && e.contains("walks"),
+        "{e}"
+    );
+    assert_eq!(files(&part), before);
+    let e = fails(&evolve(&["--config", &cfg, "--generations", "9"]));
+    assert!(e.contains("--resume"), "{e}");
+    // Two steps: 2 -> 4 generations, then 4 -> 6 and a walk budget (that does not bind):
+    // then the run has the limits `whole` started with (best.ctl's run hash is that of the
+    // configuration with its limits).
+    ok(&evolve(&[
+        "--resume",
+        part.to_str().unwrap(),
+        "--generations",
+        "4",
+    ]));
+    assert_eq!(marker()["limits"]["generations"], 4);
+    let stats = read(&part.join("stats.jsonl"));
+    assert_eq!(stats.lines().count(), 5);
+    assert!(read(&whole.join("stats.jsonl")).starts_with(&stats));
+    ok(&evolve(&[
+        "--resume",
+        part.to_str().unwrap(),
+        "--generations",
+        "6",
+        "--max-evaluations",
+        "1000000",
+    ]));
+    let m = marker();
+    assert_eq!(m["limits"]["generations"], 6);
+    assert_eq!(m["limits"]["max_evaluations"], 1_000_000);
+    assert!(m.get("result").is_some(), "the end writes a new result");
+    assert_eq!(
+        read(&part.join("stats.jsonl")),
+        read(&whole.join("stats.jsonl"))
+    );
+    assert_eq!(read(&part.join("best.ctl")), read(&whole.join("best.ctl")));
+    // config.toml keeps the start values; a plain resume keeps the recorded limits.
+    assert!(read(&part.join("config.toml")).contains("generations = 2"));
+    ok(&evolve(&["--resume", part.to_str().unwrap()]));
+    assert_eq!(
+        read(&part.join("stats.jsonl")),
+        read(&whole.join("stats.jsonl"))
+    );
+}
+
 #[test]
 fn damaged_or_foreign_checkpoints_are_refused_and_left_alone() {
     let dir = scratch("evolve-damaged");
