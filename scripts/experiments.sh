@@ -47,6 +47,10 @@ RUNS=(
   # the horizon and walkers that step far before falling both stay parents. Planar at half the
   # budget against the plain runs at 50 000 walks (scripts/at_budget.py).
   "scratch-planar-lexobj|configs/scratch-planar.toml|3 4 5 1 2|gp.max_evaluations=50000 gp.selection={method=\"lexicase\",over=[\"fitness\",\"time\",\"forward_steps\",\"distance\"]}"
+  # Robustness asked of the best only (gp.case_top): the 5 best groups of each generation
+  # also walk at 0.25 ms and with RK4 and score their worst walk (issue 14: a gait must not
+  # depend on the integrator's error), at a few walks per generation.
+  "scratch-planar-robust|configs/scratch-planar.toml|1 2 3 4 5|problem.cases=[{dt=0.00025},{integrator=\"rk4\"}] gp.case_fitness=\"min\" gp.case_top=5"
   "scratchoff-all-on|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000"
   "scratchoff-symmetric|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 problem.symmetric=false"
   "scratchoff-adaptive|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 gp.adaptive_terminals.rate=1e-9"
