@@ -544,16 +544,19 @@ impl RunConfig {
             if over.is_empty() && self.problem.cases.is_empty() {
                 bail!("invalid configuration: `gp.selection` lexicase needs fitness cases (give `[[problem.cases]]`, e.g. other start speeds) or objectives (`over = [\"time\", \"forward_steps\", ...]`)");
             }
-            use biped_sim::walk::score::EVERY_WALK;
-            if let Some(name) = over.iter().find(|n| {
-                n.as_str() != gp_core::select::FITNESS_OBJECTIVE
-                    && !EVERY_WALK.contains(&n.as_str())
-            }) {
-                bail!(
-                    "invalid configuration: `gp.selection.over`: unknown objective `{name}` (known: {}, {})",
-                    gp_core::select::FITNESS_OBJECTIVE,
-                    EVERY_WALK.join(", ")
-                );
+            use biped_sim::walk::score::{EVERY_WALK, LOWER_IS_BETTER};
+            use gp_core::select::{objective_name, FITNESS_OBJECTIVE};
+            for name in over {
+                let (base, lower) = objective_name(name);
+                if base != FITNESS_OBJECTIVE && !EVERY_WALK.contains(&base) {
+                    bail!(
+                        "invalid configuration: `gp.selection.over`: unknown objective `{name}` (known: {FITNESS_OBJECTIVE}, {}; `-name` where lower is better)",
+                        EVERY_WALK.join(", ")
+                    );
+                }
+                if !lower && LOWER_IS_BETTER.contains(&base) {
+                    bail!("invalid configuration: `gp.selection.over`: objectives are maximised and lower `{base}` is better: write `-{base}`");
+                }
             }
         }
         if self.run.jobs_per_worker < 1 {
@@ -794,6 +797,19 @@ mod tests {
             &[],
         );
         assert!(e.contains("selection.over") && e.contains("twice"), "{e}");
+        let e = err(
+            "[gp]\nselection = { method = \"lexicase\", over = [\"time\", \"energy\"] }\n",
+            &[],
+        );
+        assert!(
+            e.contains("gp.selection.over") && e.contains("`-energy`"),
+            "{e}"
+        );
+        parse(
+            "[gp]\nselection = { method = \"lexicase\", over = [\"time\", \"-energy\"] }\n",
+            &[],
+        )
+        .unwrap();
         let e = err("[gp]\ncase_fitness = \"min\"\ncase_top = 5\n", &[]);
         assert!(
             e.contains("gp.case_top") && e.contains("problem.cases"),

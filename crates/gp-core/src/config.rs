@@ -82,7 +82,8 @@ pub struct GpConfig {
     /// of each generation (by their evaluation so far) walk the cases after the first, until the
     /// `case_top` best are all checked on every case ([`crate::Engine`]'s check of the best):
     /// robustness is asked of the candidates for best and for elite, at a few walks per
-    /// generation, instead of every case of every group. A memetic tuning candidate walks the
+    /// generation, instead of every case of every group. The check runs before memetic tuning
+    /// (the tuned best is a checked group) and again after it. A memetic tuning candidate walks the
     /// cases its group was walked on (every case for a checked group, case 0 for another), so
     /// it is compared with its group on equal terms. `None` (default) = every group walks every
     /// case.
@@ -246,6 +247,15 @@ impl GpConfig {
                 return err(
                     "case_top",
                     "needs case_fitness = \"min\" (with `first` the other cases only feed lexicase)",
+                );
+            }
+            if k < self.elitism {
+                return err(
+                    "case_top",
+                    format!(
+                        "must be >= elitism ({}), so that every elite is checked on every case",
+                        self.elitism
+                    ),
                 );
             }
             if matches!(&self.selection, Selection::Lexicase { over, .. } if over.is_empty()) {

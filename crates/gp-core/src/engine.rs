@@ -691,8 +691,8 @@ impl Engine {
         let mut population = population;
         let mut evaluations = self.evaluate(evaluator, 0, &population, &indices)?;
         let nonfinite = count_nonfinite(&evaluations);
-        let tuning = self.tune(evaluator, 0, &mut population, &mut evaluations)?;
-        let checked = self.check_top(evaluator, 0, &population, &mut evaluations)?;
+        let (tuning, checked) =
+            self.tune_and_check(evaluator, 0, &mut population, &mut evaluations)?;
         self.state.init_duplicates = duplicates;
         let walks = self.walks_of(n) + checked.walks;
         self.commit(
@@ -770,8 +770,8 @@ impl Engine {
             .into_iter()
             .map(|e| e.expect("every group is evaluated or reused"))
             .collect();
-        let tuning = self.tune(evaluator, generation, &mut population, &mut evaluations)?;
-        let checked = self.check_top(evaluator, generation, &population, &mut evaluations)?;
+        let (tuning, checked) =
+            self.tune_and_check(evaluator, generation, &mut population, &mut evaluations)?;
         let walks = self.walks_of(todo.len()) + checked.walks;
         self.commit(
             generation,
@@ -808,7 +808,11 @@ impl Engine {
         if !self.is_initialised() {
             return None;
         }
-        if self.config.stop_on_success && self.state.evaluations.iter().any(|e| e.success) {
+        // With `case_top`, only a group checked on every case can end the run by success.
+        let counts = |e: &Evaluation| {
+            e.success && (self.checks_top().is_none() || e.cases.len() == self.state.cases)
+        };
+        if self.config.stop_on_success && self.state.evaluations.iter().any(counts) {
             return Some(Termination::Success);
         }
         if let (Some(target), Some(best)) = (self.config.fitness_target, &self.state.best) {
@@ -939,6 +943,24 @@ impl Engine {
             });
         }
         Ok(out)
+    }
+
+    /// The best checked on every case ([`GpConfig::case_top`]), so that tuning works on the
+    /// checked best and its candidates walk every case; memetic tuning; and the best checked
+    /// again (a tuned group may have moved up).
+    fn tune_and_check(
+        &self,
+        evaluator: &mut dyn Evaluator,
+        generation: u64,
+        population: &mut [Group],
+        evaluations: &mut [Evaluation],
+    ) -> Result<(TuningReport, Checked), EngineError> {
+        let mut checked = self.check_top(evaluator, generation, population, evaluations)?;
+        let tuning = self.tune(evaluator, generation, population, evaluations)?;
+        let again = self.check_top(evaluator, generation, population, evaluations)?;
+        checked.walks += again.walks;
+        checked.nonfinite += again.nonfinite;
+        Ok((tuning, checked))
     }
 
     /// Memetic tuning of this generation, if configured (`GpConfig::memetic`).

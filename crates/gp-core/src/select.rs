@@ -88,8 +88,9 @@ pub enum Selection {
         #[serde(default)]
         epsilon: Option<f64>,
         /// Objectives to select over instead of the fitness cases: names of
-        /// [`crate::Evaluation::scores`] (higher is better), `fitness` for the fitness itself.
-        /// Empty (the default) = the fitness cases. A NaN fitness, or a missing score, ranks last.
+        /// [`crate::Evaluation::scores`] (higher is better; `-name` for a score where lower is
+        /// better), `fitness` for the fitness itself. Empty (the default) = the fitness cases.
+        /// A NaN fitness, or a missing score, ranks last.
         #[serde(default, skip_serializing_if = "Vec::is_empty")]
         over: Vec<String>,
     },
@@ -132,22 +133,38 @@ pub fn rank_key(f: f64) -> f64 {
 /// The objective name [`Selection::Lexicase`]'s `over` uses for the fitness itself.
 pub const FITNESS_OBJECTIVE: &str = "fitness";
 
-/// Each evaluation's values of the objectives `over` ([`Selection::Lexicase`]), in order:
-/// [`FITNESS_OBJECTIVE`] is the fitness, any other name that score. A NaN fitness (a diverged or
-/// failed evaluation) makes every objective NaN, and a missing score is NaN, so such an
-/// evaluation ranks last on every objective, as it does on the fitness.
+/// An objective name of [`Selection::Lexicase`]'s `over`: the score (or
+/// [`FITNESS_OBJECTIVE`]) it reads and whether lower is better (a leading `-`).
+pub fn objective_name(name: &str) -> (&str, bool) {
+    match name.strip_prefix('-') {
+        Some(base) => (base, true),
+        None => (name, false),
+    }
+}
+
+/// Each evaluation's values of the objectives `over` ([`Selection::Lexicase`]), in order, as
+/// higher-is-better values: [`FITNESS_OBJECTIVE`] is the fitness, any other name that score,
+/// negated for a `-name`. A NaN fitness (a diverged or failed evaluation) makes every objective
+/// NaN, and a missing score is NaN, so such an evaluation ranks last on every objective, as it
+/// does on the fitness.
 pub fn objective_cases(over: &[String], evaluations: &[crate::Evaluation]) -> Vec<Vec<f64>> {
     evaluations
         .iter()
         .map(|e| {
             over.iter()
                 .map(|name| {
-                    if e.fitness.is_nan() {
+                    let (base, lower) = objective_name(name);
+                    let v = if e.fitness.is_nan() {
                         f64::NAN
-                    } else if name == FITNESS_OBJECTIVE {
+                    } else if base == FITNESS_OBJECTIVE {
                         e.fitness
                     } else {
-                        e.scores.get(name).copied().unwrap_or(f64::NAN)
+                        e.scores.get(base).copied().unwrap_or(f64::NAN)
+                    };
+                    if lower {
+                        -v
+                    } else {
+                        v
                     }
                 })
                 .collect()
@@ -606,6 +623,8 @@ mod tests {
         ];
         let rows = objective_cases(&over, &evals);
         assert_eq!(rows[0], vec![10.0, 0.0, 10.0]);
+        let lower = objective_cases(&["-a".to_string()], &evals);
+        assert_eq!(lower[0], vec![-10.0], "`-a`: lower is better");
         assert!(rows[4].iter().all(|x| x.is_nan()), "{:?}", rows[4]);
         assert!(rows[5][1].is_nan() && rows[5][0] == 0.5);
         let fitness: Vec<f64> = evals.iter().map(|e| e.fitness).collect();

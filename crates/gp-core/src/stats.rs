@@ -30,7 +30,9 @@ pub struct PositionStats {
 pub struct GenerationStats {
     /// Generation number (0 = the initial population).
     pub generation: u64,
-    /// Groups evaluated this generation (copies may reuse their parent's evaluation).
+    /// Evaluations (walks) made for this generation's groups outside tuning: one per group
+    /// evaluated and fitness case walked, the best's extra cases with `GpConfig::case_top`
+    /// included (copies may reuse their parent's evaluation and then count none).
     pub evaluated: usize,
     /// Best fitness in this generation.
     pub best_fitness: f64,
@@ -56,7 +58,8 @@ pub struct GenerationStats {
     /// Groups that tuning replaced by a better copy this generation.
     pub tuning_improved: usize,
     /// Evaluations this generation (tuning included) whose fitness was not finite (failed or
-    /// diverged).
+    /// diverged): per group as its cases' fitness picks it, and per walk for the extra cases
+    /// `GpConfig::case_top` walks.
     pub nonfinite: usize,
     /// Every evaluation of the run so far, this generation's and tuning's included.
     pub evaluations_total: u64,

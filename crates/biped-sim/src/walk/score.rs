@@ -54,3 +54,6 @@ pub const EVERY_WALK: [&str; 12] = [
     ENERGY,
     DIVERGED,
 ];
+
+/// Of [`EVERY_WALK`], the scores where lower is better (an objective names them `-fell`, ...).
+pub const LOWER_IS_BETTER: [&str; 3] = [FELL, DIVERGED, ENERGY];

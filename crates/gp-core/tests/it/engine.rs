@@ -375,7 +375,7 @@ fn case_top_checks_only_the_best_on_every_case() {
             groups: 1,
             generations: 1,
             population: 2,
-            explore: 2,
+            explore: 10,
             ..Default::default()
         }),
         ..config()
@@ -412,8 +412,6 @@ fn case_top_checks_only_the_best_on_every_case() {
         if r < k {
             assert_eq!(e.cases.len(), 2, "rank {r} is checked");
             assert_eq!(e.fitness, e.cases[0].min(e.cases[1]));
-        } else {
-            assert!(e.cases.is_empty() || e.cases.len() == 2);
         }
     }
     assert!(s.evaluations.iter().any(|e| e.cases.is_empty()));
@@ -423,11 +421,22 @@ fn case_top_checks_only_the_best_on_every_case() {
         case_top: None,
         ..cfg.clone()
     };
-    run_cases(&every, 6, 2, RayonEvaluator::per_job(&job, None), None);
+    let e = run_cases(&every, 6, 2, RayonEvaluator::per_job(&job, None), None);
     let all = walks.swap(0, Ordering::Relaxed) as u64;
     assert!(
         counted * 3 < all * 2,
         "{counted} walks checking the best, {all} walking all"
+    );
+    // Generation 0 tunes as many candidates in both runs (the same memetic settings); walking
+    // every case, each is 2 walks. With case_top the best group's (checked) walk 2 and the
+    // explore groups' (most of them unchecked) 1.
+    let tuned = |e: &Engine| e.state().history[0].tuning_evaluated;
+    let candidates = tuned(&e) / 2;
+    assert!(
+        candidates < tuned(&one) && tuned(&one) < tuned(&e),
+        "{candidates} candidates: {} tuning walks with case_top, {} walking all",
+        tuned(&one),
+        tuned(&e)
     );
     assert_same(&one, &run(2, None));
     walks.store(0, Ordering::Relaxed);
@@ -440,6 +449,10 @@ fn case_top_checks_only_the_best_on_every_case() {
         },
         GpConfig {
             case_fitness: gp_core::CaseFitness::First,
+            ..cfg.clone()
+        },
+        GpConfig {
+            elitism: k + 1,
             ..cfg.clone()
         },
     ] {
