@@ -99,6 +99,9 @@ pub struct Session {
     pub fixed: Option<controller::Controller>,
     /// The run's tag ([`Depends::tag`]), stored in every checkpoint it writes.
     pub run_tag: u64,
+    /// Stop limits a `--resume` changed, recorded in `run.json` when the run goes on
+    /// ([`drive`]), so a run that fails to start (an MPI worker refusing it) keeps its marker.
+    pub new_limits: Option<crate::rundir::StopLimits>,
 }
 
 /// Name of the copy of `problem.fixed_from` kept in the run folder.
@@ -175,6 +178,7 @@ fn start(args: &EvolveArgs) -> Result<Session> {
         fixed_ctl,
         fixed,
         run_tag: depends.tag(),
+        new_limits: None,
     })
 }
 
@@ -221,6 +225,9 @@ fn drive_generations(
     evaluator: &mut dyn RunEvaluator,
     writer: &mut writer::Writer,
 ) -> Result<Termination> {
+    if let Some(limits) = session.new_limits.take() {
+        session.dir.write_stop_limits(&limits)?;
+    }
     let progress = Progress::new(
         session.config.gp.generations,
         session.engine.state().generation,

@@ -70,17 +70,22 @@ pub(super) fn resume(dir: &Path, limits: StopLimits) -> Result<Session> {
             fresh_engine(&config, fixed.as_ref(), &problem)?
         }
     };
-    if limits != before {
-        check_new_limits(&engine, &limits, &rd)?;
-    }
     // Also when unchanged: a checkpoint saved before an earlier resume changed the limits
     // has the old ones.
     engine
         .set_stop_limits(config.gp.generations, config.gp.max_evaluations)
-        .map_err(|e| anyhow!("invalid stop limits: {e}"))?;
-    if limits != before {
-        rd.write_stop_limits(&limits)?;
-    }
+        .map_err(|e| {
+            anyhow!(
+                "{}: invalid stop limits (`limits` there, then --generations/--max-evaluations): {e}",
+                rd.path.join("run.json").display()
+            )
+        })?;
+    let new_limits = if limits != before {
+        check_new_limits(&engine, &config, &before, &limits, &rd)?;
+        Some(limits)
+    } else {
+        None
+    };
     Ok(Session {
         config,
         dir: rd,
@@ -90,46 +95,65 @@ pub(super) fn resume(dir: &Path, limits: StopLimits) -> Result<Session> {
         fixed_ctl,
         fixed,
         run_tag,
+        new_limits,
     })
 }
 
-/// Refuse stop limits the run has already passed: it would stop at once, having gone further
-/// than a run with those limits.
-fn check_new_limits(engine: &Engine, limits: &StopLimits, rd: &RunDir) -> Result<()> {
+/// Refuse new stop limits under which the run would stop at once: it has already gone as far
+/// (or ended by success), so it is not the run those limits make. The error names where each
+/// binding limit comes from: the flag, an earlier resume (`run.json`'s `limits`) or config.toml.
+fn check_new_limits(
+    engine: &Engine,
+    config: &RunConfig,
+    before: &StopLimits,
+    limits: &StopLimits,
+    rd: &RunDir,
+) -> Result<()> {
     let s = engine.state();
-    let marker = rd.path.join("run.json");
-    if let Some(m) = limits.max_evaluations {
-        if engine.is_initialised() && s.evaluations_done >= m {
-            bail!(
-                "--max-evaluations {m}: {} has already spent {} walks; give a larger budget",
-                rd.path.display(),
-                s.evaluations_done
-            );
+    let source = |flag: &str, now: Option<u64>, recorded: Option<u64>| {
+        if now != recorded {
+            flag.to_string()
+        } else if recorded.is_some() {
+            format!("`limits` in {}", rd.path.join("run.json").display())
+        } else {
+            rd.path.join("config.toml").display().to_string()
         }
-    }
-    if let Some(g) = limits.generations {
-        if engine.is_initialised() && s.generation >= g {
-            bail!(
-                "--generations {g}: {} has already made generation {}; give a larger limit",
+    };
+    let why = match engine.termination() {
+        None => {
+            tracing::info!(
+                "{}: continuing to generation {} or {} walks",
                 rd.path.display(),
-                s.generation
+                config.gp.generations,
+                config
+                    .gp
+                    .max_evaluations
+                    .map_or("unlimited".to_string(), |m| m.to_string())
             );
+            return Ok(());
         }
-    }
-    tracing::info!(
-        "{}: stop limits now {}{} (recorded in {})",
-        rd.path.display(),
-        limits
-            .max_evaluations
-            .map(|m| format!("walk budget {m} "))
-            .unwrap_or_default(),
-        limits
-            .generations
-            .map(|g| format!("generations {g}"))
-            .unwrap_or_default(),
-        marker.display()
-    );
-    Ok(())
+        Some(Termination::GenerationLimit) => format!(
+            "it has made generation {} and its generation limit is {} (from {})",
+            s.generation,
+            config.gp.generations,
+            source("--generations", limits.generations, before.generations)
+        ),
+        Some(Termination::EvaluationLimit) => format!(
+            "it has spent {} walks and its walk budget is {} (from {})",
+            s.evaluations_done,
+            config.gp.max_evaluations.unwrap_or(0),
+            source(
+                "--max-evaluations",
+                limits.max_evaluations,
+                before.max_evaluations
+            )
+        ),
+        Some(t) => format!("it ended by {t:?}, which no stop limit changes"),
+    };
+    bail!(
+        "{}: with these limits the run would stop at once: {why}; give larger limits (--generations N, --max-evaluations N)",
+        rd.path.display()
+    )
 }
 
 /// Refuse a checkpoint that does not belong to this run: another run's tag, other `[gp]`

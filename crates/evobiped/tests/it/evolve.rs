@@ -437,8 +437,9 @@ fn check_resume_after_sigkill(name: &str, cfg: &str, sets: &[&str]) {
 
 /// `--resume DIR --generations N` / `--max-evaluations N` continue a finished run as if it had
 /// had those limits from the start (the same stats.jsonl and best.ctl as such a run), in steps,
-/// recorded in run.json for later resumes; limits the run has passed are refused, changing
-/// nothing, and the flags need `--resume`.
+/// recorded in run.json for later resumes (a continuation killed part-way and resumed plainly
+/// goes on to the recorded limit); limits under which the run would stop at once are refused,
+/// naming where the binding limit comes from, and change nothing; the flags need `--resume`.
 #[test]
 fn resume_with_larger_limits_equals_a_run_started_with_them() {
     let dir = scratch("evolve-extend");
@@ -449,24 +450,29 @@ fn resume_with_larger_limits_equals_a_run_started_with_them() {
         "--set",
         "walk.seconds=1.0",
     ];
-    let run = |out: &std::path::Path, more: &[&str]| {
-        let mut args = vec!["--config", cfg.as_str(), "--out", out.to_str().unwrap()];
-        args.extend(base);
-        args.extend(more);
-        ok(&evolve(&args));
+    let args_for = |out: &std::path::Path, more: &[&'static str]| -> Vec<String> {
+        let mut args: Vec<String> = vec!["--config".into(), cfg.clone(), "--out".into()];
+        args.push(out.to_str().unwrap().into());
+        args.extend(base.iter().chain(more).map(|s| s.to_string()));
+        args
     };
+    let run = |out: &std::path::Path, more: &[&'static str]| {
+        let args = args_for(out, more);
+        ok(&evolve(
+            &args.iter().map(String::as_str).collect::<Vec<_>>(),
+        ));
+    };
+    let final_limits = [
+        "--set",
+        "gp.generations=30",
+        "--set",
+        "gp.max_evaluations=1000000",
+    ];
     let whole = dir.join("whole");
-    run(
-        &whole,
-        &[
-            "--set",
-            "gp.generations=6",
-            "--set",
-            "gp.max_evaluations=1000000",
-        ],
-    );
+    run(&whole, &final_limits);
     let part = dir.join("part");
     run(&part, &["--set", "gp.generations=2"]);
+    let p = part.to_str().unwrap();
     let marker =
         || -> serde_json::Value { serde_json::from_str(&read(&part.join("run.json"))).unwrap() };
     assert!(marker().get("result").is_some());
@@ -476,68 +482,96 @@ fn resume_with_larger_limits_equals_a_run_started_with_them() {
             .map(|f| read(&d.join(f)))
             .collect()
     };
-    // Limits the run has passed are refused and leave the folder as it is.
+    // Limits under which the run would stop at once are refused and leave the folder as it is.
     let before = files(&part);
-    let e = fails(&evolve(&[
-        "--resume",
-        part.to_str().unwrap(),
-        "--generations",
-        "2",
-    ]));
+    let e = fails(&evolve(&["--resume", p, "--generations", "2"]));
     assert!(
-        e.contains("--generations 2") && e.contains("generation 2"),
+        e.contains("stop at once") && e.contains("generation 2") && e.contains("--generations"),
+        "{e}"
+    );
+    let e = fails(&evolve(&["--resume", p, "--max-evaluations", "5"]));
+    assert!(
+        e.contains("generation limit is 2") && e.contains("config.toml"),
         "{e}"
     );
     let e = fails(&evolve(&[
         "--resume",
-        part.to_str().unwrap(),
+        p,
+        "--generations",
+        "10",
         "--max-evaluations",
         "5",
     ]));
     assert!(
-        e.contains("--max-evaluations 5") && e.contains("walks"),
+        e.contains("walk budget is 5") && e.contains("from --max-evaluations"),
         "{e}"
     );
     assert_eq!(files(&part), before);
     let e = fails(&evolve(&["--config", &cfg, "--generations", "9"]));
     assert!(e.contains("--resume"), "{e}");
-    // Two steps: 2 -> 4 generations, then 4 -> 6 and a walk budget (that does not bind):
-    // then the run has the limits `whole` started with (best.ctl's run hash is that of the
-    // configuration with its limits).
-    ok(&evolve(&[
+    // A run that stopped on config.toml's walk budget, given only more generations.
+    let budget = dir.join("budget");
+    run(&budget, &["--set", "gp.max_evaluations=30"]);
+    let e = fails(&evolve(&[
         "--resume",
-        part.to_str().unwrap(),
+        budget.to_str().unwrap(),
         "--generations",
-        "4",
+        "50",
     ]));
+    assert!(
+        e.contains("walk budget is 30") && e.contains("config.toml"),
+        "{e}"
+    );
+    // Step 1: 2 -> 4 generations.
+    ok(&evolve(&["--resume", p, "--generations", "4"]));
     assert_eq!(marker()["limits"]["generations"], 4);
     let stats = read(&part.join("stats.jsonl"));
     assert_eq!(stats.lines().count(), 5);
     assert!(read(&whole.join("stats.jsonl")).starts_with(&stats));
-    ok(&evolve(&[
-        "--resume",
-        part.to_str().unwrap(),
-        "--generations",
-        "6",
-        "--max-evaluations",
-        "1000000",
-    ]));
+    // Step 2: to `whole`'s limits, killed part-way (SIGKILL) and resumed with no flags: the
+    // recorded limits carry it to the end (best.ctl's run hash is that of the configuration
+    // with its limits, so it equals whole's).
+    let mut child = Command::new(BIN)
+        .args([
+            "evolve",
+            "--resume",
+            p,
+            "--generations",
+            "30",
+            "--max-evaluations",
+            "1000000",
+        ])
+        .env("EVOBIPED_LOG", "warn")
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let start = Instant::now();
+    while read(&part.join("stats.jsonl")).lines().count() < 8 {
+        assert!(start.elapsed() < Duration::from_secs(60), "no progress");
+        std::thread::sleep(Duration::from_millis(2));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    let partial = read(&part.join("stats.jsonl")).lines().count();
+    assert!(
+        partial < 31,
+        "the continuation finished before it was killed"
+    );
     let m = marker();
-    assert_eq!(m["limits"]["generations"], 6);
-    assert_eq!(m["limits"]["max_evaluations"], 1_000_000);
-    assert!(m.get("result").is_some(), "the end writes a new result");
+    assert_eq!(m["limits"]["generations"], 30);
+    assert!(m.get("result").is_none(), "a run going on has no result");
+    ok(&evolve(&["--resume", p]));
+    assert!(
+        marker().get("result").is_some(),
+        "the end writes a new result"
+    );
     assert_eq!(
         read(&part.join("stats.jsonl")),
         read(&whole.join("stats.jsonl"))
     );
     assert_eq!(read(&part.join("best.ctl")), read(&whole.join("best.ctl")));
-    // config.toml keeps the start values; a plain resume keeps the recorded limits.
     assert!(read(&part.join("config.toml")).contains("generations = 2"));
-    ok(&evolve(&["--resume", part.to_str().unwrap()]));
-    assert_eq!(
-        read(&part.join("stats.jsonl")),
-        read(&whole.join("stats.jsonl"))
-    );
 }
 
 #[test]
