@@ -45,8 +45,9 @@ RUNS=(
   # Lexicase over objectives (gp.selection.over): parents chosen over the fitness, time
   # survived, forward steps and distance in a random order each pick, so walkers that survive
   # the horizon and walkers that step far before falling both stay parents. Planar at half the
-  # budget against the plain runs at 50 000 walks (scripts/at_budget.py).
-  "scratch-planar-lexobj|configs/scratch-planar.toml|3 4 5 1 2|gp.max_evaluations=50000 gp.selection={method=\"lexicase\",over=[\"fitness\",\"time\",\"forward_steps\",\"distance\"]}"
+  # budget against the plain runs at 50 000 walks (scripts/at_budget.py), seeds 3-5 (where
+  # the plain runs stalled): it lost diversity and ended below them on all three.
+  "scratch-planar-lexobj|configs/scratch-planar.toml|3 4 5|gp.max_evaluations=50000 gp.selection={method=\"lexicase\",over=[\"fitness\",\"time\",\"forward_steps\",\"distance\"]}"
   # Robustness asked of the best only (gp.case_top): the 5 best groups of each generation
   # also walk at 0.25 ms and with RK4 and score their worst walk (issue 14: a gait must not
   # depend on the integrator's error), at a few walks per generation.
