@@ -7,7 +7,9 @@
 //! same level keeps its parentheses (`a - (b - c)`, and also `a + (b + c)`, because
 //! floating-point addition is not associative and the printed formula should say which sum the
 //! tree computes). Protected division prints as `/`. A negative constant that does not open the
-//! formula or a parenthesised group is wrapped, `x*(-3.2)`. Constants print with at most 6
+//! formula or a parenthesised group is wrapped, `x*(-3.2)`. A difference from zero, `0 - x`
+//! (how a mirrored lateral term is written, [`crate`]'s users' symmetric groups), prints as the
+//! negation `-x`, which it equals but for the sign of a zero result. Constants print with at most 6
 //! significant digits by default: this is for people, not for storage (use
 //! [`crate::sexpr`] for exact text).
 //!
@@ -113,6 +115,20 @@ pub fn to_infix_with(tree: &Tree, prims: &PrimitiveSet, opts: &InfixOptions) -> 
                 out.push('(');
                 tasks.push(Task::Text(")"));
                 tasks.push(Task::Node(i + 1));
+            }
+            NodeKind::Func(Func::Sub) if matches!(nodes[i + 1].kind, NodeKind::Const(c) if c == 0.0) =>
+            {
+                // `0 - x` as `-x` (wrapped by its parent like any difference).
+                let right = i + 2;
+                let wrap = precedence(nodes[right].kind) <= precedence(nodes[i].kind);
+                out.push('-');
+                if wrap {
+                    tasks.push(Task::Text(")"));
+                }
+                tasks.push(Task::Node(right));
+                if wrap {
+                    tasks.push(Task::Text("("));
+                }
             }
             NodeKind::Func(f) => {
                 let p = precedence(nodes[i].kind);
@@ -382,6 +398,21 @@ mod tests {
         check_infix("(+ x (* -2.5 y))", "x + (-2.5)*y");
         check_infix("(* x (* -2.5 y))", "x*(-2.5*y)");
         check_infix("(H -0.0)", "H(-0)");
+    }
+
+    /// `0 - x` (a mirrored lateral term) prints as `-x`, parenthesised as a difference would be.
+    #[test]
+    fn a_difference_from_zero_prints_as_a_negation() {
+        check_infix("(- 0.0 x)", "-x");
+        check_infix("(- -0.0 x)", "-x");
+        check_infix("(- 0.0 (+ x y))", "-(x + y)");
+        check_infix("(- 0.0 (* x y))", "-x*y");
+        check_infix("(* x (- 0.0 y))", "x*(-y)");
+        check_infix("(+ (- 0.0 x) y)", "-x + y");
+        check_infix("(- x (- 0.0 y))", "x - (-y)");
+        check_infix("(H (- 0.0 x))", "H(-x)");
+        check_infix("(- 0.0 -3.0)", "-(-3)");
+        check_infix("(- 1.0 x)", "1 - x");
     }
 
     #[test]
