@@ -114,8 +114,20 @@ fn readme_commands_run() {
         &TINY,
     ]
     .concat());
-    // --resume continues (here: nothing left to do, the generation limit is reached).
+    // --resume continues (here: nothing left to do, the generation limit is reached); with a
+    // larger limit it goes on (the README's --generations / --max-evaluations).
     run(&["evolve", "--resume", &waist]);
+    run(&[
+        "evolve",
+        "--resume",
+        &waist,
+        "--generations",
+        "2",
+        "--max-evaluations",
+        "50000",
+    ]);
+    let stats = std::fs::read_to_string(dir.join("waist3").join("stats.jsonl")).unwrap();
+    assert_eq!(stats.lines().count(), 3, "generations 0-2");
     let page = d("waist3.html");
     run(&["report", &waist, "--out", &page]);
     assert!(std::fs::read_to_string(&page)
