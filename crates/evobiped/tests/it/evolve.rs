@@ -373,6 +373,34 @@ fn resume_with_search_mechanisms_equals_an_uninterrupted_run() {
     check_resume_after_sigkill("evolve-resume-search", &smoke_search(), &sets);
 }
 
+/// Run `evobiped args` and kill it (SIGKILL) as soon as `dir`'s stats.jsonl has `lines` lines;
+/// the lines it has then.
+fn run_and_kill(args: &[&str], dir: &std::path::Path, lines: usize) -> usize {
+    let count = || {
+        std::fs::read_to_string(dir.join("stats.jsonl"))
+            .map(|s| s.lines().count())
+            .unwrap_or(0)
+    };
+    let mut child = Command::new(BIN)
+        .args(args)
+        .env("EVOBIPED_LOG", "warn")
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let start = Instant::now();
+    while count() < lines {
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "run made no progress"
+        );
+        std::thread::sleep(Duration::from_millis(2));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    count()
+}
+
 /// A run of `cfg` with `sets`, and the same run killed (SIGKILL) after two generations and
 /// resumed, end with the same bits.
 fn check_resume_after_sigkill(name: &str, cfg: &str, sets: &[&str]) {
@@ -394,31 +422,8 @@ fn check_resume_after_sigkill(name: &str, cfg: &str, sets: &[&str]) {
         cut.to_str().unwrap(),
     ];
     args.extend(sets);
-    let mut child = Command::new(BIN)
-        .args(&args)
-        .env("EVOBIPED_LOG", "warn")
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
-    // Kill it (SIGKILL) as soon as two generations are saved: it is then inside the next one.
-    let start = Instant::now();
-    loop {
-        let done = std::fs::read_to_string(cut.join("stats.jsonl"))
-            .map(|s| s.lines().count())
-            .unwrap_or(0);
-        if done >= 2 {
-            break;
-        }
-        assert!(
-            start.elapsed() < Duration::from_secs(60),
-            "run made no progress"
-        );
-        std::thread::sleep(Duration::from_millis(2));
-    }
-    child.kill().unwrap();
-    child.wait().unwrap();
-    let partial = read(&cut.join("stats.jsonl")).lines().count();
+    // Killed as soon as two generations are saved: it is then inside the next one.
+    let partial = run_and_kill(&args, &cut, 2);
     assert!(partial < total, "the run finished before it was killed");
     // A new run into the same folder is refused; --resume continues it.
     let again = evolve(&["--config", &cfg, "--out", cut.to_str().unwrap()]);
@@ -531,29 +536,16 @@ fn resume_with_larger_limits_equals_a_run_started_with_them() {
     // Step 2: to `whole`'s limits, killed part-way (SIGKILL) and resumed with no flags: the
     // recorded limits carry it to the end (best.ctl's run hash is that of the configuration
     // with its limits, so it equals whole's).
-    let mut child = Command::new(BIN)
-        .args([
-            "evolve",
-            "--resume",
-            p,
-            "--generations",
-            "30",
-            "--max-evaluations",
-            "1000000",
-        ])
-        .env("EVOBIPED_LOG", "warn")
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
-    let start = Instant::now();
-    while read(&part.join("stats.jsonl")).lines().count() < 8 {
-        assert!(start.elapsed() < Duration::from_secs(60), "no progress");
-        std::thread::sleep(Duration::from_millis(2));
-    }
-    child.kill().unwrap();
-    child.wait().unwrap();
-    let partial = read(&part.join("stats.jsonl")).lines().count();
+    let args = [
+        "evolve",
+        "--resume",
+        p,
+        "--generations",
+        "30",
+        "--max-evaluations",
+        "1000000",
+    ];
+    let partial = run_and_kill(&args, &part, 8);
     assert!(
         partial < 31,
         "the continuation finished before it was killed"
