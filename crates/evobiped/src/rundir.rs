@@ -66,11 +66,6 @@ impl StopLimits {
             gp.max_evaluations = Some(m);
         }
     }
-
-    /// True if no limit is set.
-    pub fn is_empty(&self) -> bool {
-        *self == StopLimits::default()
-    }
 }
 
 /// Value of `format` in `run.json`.

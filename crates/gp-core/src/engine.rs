@@ -184,20 +184,18 @@ impl Evaluator for CaseEvaluator<'_> {
             self.walks += n;
             return self.inner.evaluate(batch);
         }
-        let mut groups = Vec::with_capacity(jobs);
-        let mut indices = Vec::with_capacity(jobs);
-        let mut cases = Vec::with_capacity(jobs);
-        for ((g, &i), &k) in batch.groups.iter().zip(batch.indices).zip(&counts) {
-            for case in 0..k {
-                groups.push(*g);
-                indices.push(i);
-                cases.push(case as u32);
-            }
-        }
+        let jobs_of = CaseJobs::new(
+            batch
+                .groups
+                .iter()
+                .zip(batch.indices)
+                .zip(&counts)
+                .map(|((g, &i), &k)| (*g, i, 0..k)),
+        );
         let expanded = Batch {
-            groups: &groups,
-            indices: &indices,
-            cases: &cases,
+            groups: &jobs_of.groups,
+            indices: &jobs_of.indices,
+            cases: &jobs_of.cases,
             ..*batch
         };
         let out = self.inner.evaluate(&expanded)?;
@@ -221,6 +219,32 @@ impl Evaluator for CaseEvaluator<'_> {
                 }
             })
             .collect())
+    }
+}
+
+/// One job per (group, case): the parallel vectors of a [`Batch`] over fitness cases, group-major,
+/// from each group, its population index and the cases it walks.
+struct CaseJobs<'a> {
+    groups: Vec<&'a Group>,
+    indices: Vec<usize>,
+    cases: Vec<u32>,
+}
+
+impl<'a> CaseJobs<'a> {
+    fn new(items: impl IntoIterator<Item = (&'a Group, usize, std::ops::Range<usize>)>) -> Self {
+        let mut jobs = CaseJobs {
+            groups: Vec::new(),
+            indices: Vec::new(),
+            cases: Vec::new(),
+        };
+        for (g, i, range) in items {
+            for case in range {
+                jobs.groups.push(g);
+                jobs.indices.push(i);
+                jobs.cases.push(case as u32);
+            }
+        }
+        jobs
     }
 }
 
@@ -1059,28 +1083,19 @@ impl Engine {
             if todo.is_empty() {
                 return Ok(checked);
             }
-            let mut groups = Vec::with_capacity(todo.len() * (c - 1));
-            let mut indices = Vec::with_capacity(groups.capacity());
-            let mut cases = Vec::with_capacity(groups.capacity());
-            for &i in &todo {
-                for case in 1..c {
-                    groups.push(&population[i]);
-                    indices.push(i);
-                    cases.push(case as u32);
-                }
-            }
+            let jobs = CaseJobs::new(todo.iter().map(|&i| (&population[i], i, 1..c)));
             let batch = Batch {
                 seed: self.state.seed,
                 generation,
-                indices: &indices,
-                groups: &groups,
+                indices: &jobs.indices,
+                groups: &jobs.groups,
                 horizon: self.state.horizon,
-                cases: &cases,
+                cases: &jobs.cases,
             };
             let out = evaluator.evaluate(&batch)?;
-            if out.len() != groups.len() {
+            if out.len() != jobs.groups.len() {
                 return Err(EngineError::WrongCount {
-                    expected: groups.len(),
+                    expected: jobs.groups.len(),
                     got: out.len(),
                 });
             }
