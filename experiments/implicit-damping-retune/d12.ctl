@@ -1,6 +1,6 @@
 # evobiped controller v1
-# tuned by `evobiped tune` from d10-s9.ctl (structure kept; 22 numbers tuned: Const leaves and tail initial.lateral_speed, neural.oscillators.8.u0, neural.oscillators.9.u0+neural.oscillators.10.u0, neural.oscillators.8.beta, neural.oscillators.9.beta+neural.oscillators.10.beta, neural.oscillators.8.w, neural.oscillators.9.w+neural.oscillators.10.w; ties 1:4,2:5,3:6,7:11,9:10)
-# body 3d, seed 12, 60 generations x 32 candidates, sigma 0.03, 25 s walks, 1921 evaluations, 304.4 s wall
+# tuned by `evobiped tune` from experiments/implicit-damping-retune/d10-s9.ctl (structure kept; 22 numbers tuned: Const leaves and tail initial.lateral_speed, neural.oscillators.8.u0, neural.oscillators.9.u0+neural.oscillators.10.u0, neural.oscillators.8.beta, neural.oscillators.9.beta+neural.oscillators.10.beta, neural.oscillators.8.w, neural.oscillators.9.w+neural.oscillators.10.w; ties 1:4,2:5,3:6,7:11,9:10)
+# body 3d, seed 12, 60 generations x 32 candidates, sigma 0.03, 25 s walks, 1921 evaluations, 137.6 s wall
 # tuning fitness: start 5664.309, best 7727.233 (objective: walk fitness + 100 per s survived - 200 per s and m/s outside [0.8, 1.4] m/s - 1500 per s and s of stride period off 1 s)
 # energy penalty 0 per J of positive muscle work
 # best walk (25 s): 33.60 m, 49 steps in 25.00 s (time_limit: time limit reached), 1.344 m/s, stride period 1.000 s

@@ -356,46 +356,50 @@ mod tests {
         assert_eq!(at(3, 0.0), None);
     }
 
-    /// Bad pushes are errors naming the key; an unknown segment names the segments there are.
+    /// Bad pushes are errors naming the key.
     #[test]
     fn bad_pushes_are_errors_naming_the_key() {
-        let check = |p: Push, key: &str| {
+        fn ph(heel_strike: u32, phase: f64) -> Option<PhaseStart> {
+            Some(PhaseStart { heel_strike, phase })
+        }
+        // Each case edits a good push (started at 1 s, or by phase where `start_s` is None).
+        type Edit = fn(&mut Push);
+        let cases: [(Edit, &str); 11] = [
+            (|q| q.direction = [0.0; 3], "direction"),
+            (|q| q.direction = [f64::NAN, 0.0, 1.0], "direction"),
+            (|q| q.magnitude_n = -1.0, "magnitude_n"),
+            (|q| q.duration_s = 0.0, "duration_s"),
+            (|q| q.start_s = Some(-1.0), "start_s"),
+            (|q| q.start_s = None, "start_s"),
+            (|q| q.start = ph(2, 0.0), "start_s"),
+            (
+                |q| (q.start_s, q.start) = (None, ph(0, 0.0)),
+                "start.heel_strike",
+            ),
+            (
+                |q| (q.start_s, q.start) = (None, ph(1, 0.5)),
+                "start.heel_strike",
+            ),
+            (|q| (q.start_s, q.start) = (None, ph(2, 1.0)), "start.phase"),
+            (|q| q.segment = "tail".into(), "segment"),
+        ];
+        for (edit, key) in cases {
+            let mut p = push_at(1.0);
+            edit(&mut p);
             let cfg = WalkConfig {
                 pushes: vec![push_at(1.0), p],
                 ..WalkConfig::default()
             };
             let e = cfg.validate_for(&BodyModel::default_3d()).unwrap_err();
             assert_eq!(e.field, format!("pushes[1].{key}"), "{e}");
-        };
+        }
+    }
+
+    /// Pushes whose end overflows the walk's clock, an unknown segment (the error names the
+    /// segments there are) and an unknown key in TOML are errors too.
+    #[test]
+    fn huge_times_unknown_segments_and_keys_are_errors() {
         let p = push_at(1.0);
-        check(
-            Push {
-                direction: [0.0; 3],
-                ..p.clone()
-            },
-            "direction",
-        );
-        check(
-            Push {
-                direction: [f64::NAN, 0.0, 1.0],
-                ..p.clone()
-            },
-            "direction",
-        );
-        check(
-            Push {
-                magnitude_n: -1.0,
-                ..p.clone()
-            },
-            "magnitude_n",
-        );
-        check(
-            Push {
-                duration_s: 0.0,
-                ..p.clone()
-            },
-            "duration_s",
-        );
         for huge in [
             Push {
                 duration_s: 1e300,
@@ -417,60 +421,6 @@ mod tests {
                 "{e}"
             );
         }
-        check(
-            Push {
-                start_s: Some(-1.0),
-                ..p.clone()
-            },
-            "start_s",
-        );
-        check(
-            Push {
-                start_s: None,
-                ..p.clone()
-            },
-            "start_s",
-        );
-        let ph = |heel_strike, phase| Some(PhaseStart { heel_strike, phase });
-        check(
-            Push {
-                start: ph(2, 0.0),
-                ..p.clone()
-            },
-            "start_s",
-        );
-        let by_phase = Push {
-            start_s: None,
-            ..p.clone()
-        };
-        check(
-            Push {
-                start: ph(0, 0.0),
-                ..by_phase.clone()
-            },
-            "start.heel_strike",
-        );
-        check(
-            Push {
-                start: ph(1, 0.5),
-                ..by_phase.clone()
-            },
-            "start.heel_strike",
-        );
-        check(
-            Push {
-                start: ph(2, 1.0),
-                ..by_phase.clone()
-            },
-            "start.phase",
-        );
-        check(
-            Push {
-                segment: "tail".into(),
-                ..p.clone()
-            },
-            "segment",
-        );
         let e = WalkConfig {
             pushes: vec![Push {
                 segment: "tail".into(),

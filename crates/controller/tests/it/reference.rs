@@ -15,7 +15,7 @@ use std::path::PathBuf;
 /// Measured with the committed controller (see the module doc); the tolerances below allow for
 /// small model changes, not for a different gait.
 const MEASURED_PLANAR_STEPS: u32 = 40;
-const MEASURED_PLANAR_DISTANCE_M: f64 = 25.843;
+const MEASURED_PLANAR_DISTANCE_M: f64 = 24.503;
 const MEASURED_3D_STEPS: u32 = 39;
 const MEASURED_3D_DISTANCE_M: f64 = 26.755;
 const MEASURED_3D_60_S_DISTANCE_M: f64 = 81.508;

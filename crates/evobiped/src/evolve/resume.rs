@@ -49,27 +49,7 @@ pub(super) fn resume(dir: &Path, limits: StopLimits) -> Result<Session> {
     let limits = before.then(limits);
     limits.apply(&mut config.gp);
     rd.clean_temporaries()?;
-    let mut engine = match rd.load_checkpoint()? {
-        Some(ck) => {
-            check_checkpoint(&ck, &rd, &config, &problem, run_tag, &origin)?;
-            Engine::from_checkpoint(ck).with_context(|| {
-                format!("{}: cannot restore the run", rd.checkpoint_path().display())
-            })?
-        }
-        None => {
-            // No generation finished (killed during generation 0) is a fresh start; a run
-            // that has statistics but no checkpoint lost it.
-            for f in ["stats.jsonl", "best.ctl"] {
-                if rd.path.join(f).exists() {
-                    bail!(
-                        "{}: missing, but the run has finished generations ({f} exists); cannot resume. Start afresh with `evobiped evolve --config {origin} --out NEW_DIR`",
-                        rd.checkpoint_path().display()
-                    );
-                }
-            }
-            fresh_engine(&config, fixed.as_ref(), &problem)?
-        }
-    };
+    let mut engine = restore_engine(&rd, &config, fixed.as_ref(), &problem, run_tag, &origin)?;
     // Also when unchanged: a checkpoint saved before an earlier resume changed the limits
     // has the old ones.
     engine
@@ -97,6 +77,39 @@ pub(super) fn resume(dir: &Path, limits: StopLimits) -> Result<Session> {
         run_tag,
         new_limits,
     })
+}
+
+/// The engine of the run in `rd`: restored from its checkpoint (checked against the
+/// configuration and this build), or a fresh one if generation 0 never finished.
+fn restore_engine(
+    rd: &RunDir,
+    config: &RunConfig,
+    fixed: Option<&controller::Controller>,
+    problem: &WalkProblem,
+    run_tag: u64,
+    origin: &str,
+) -> Result<Engine> {
+    match rd.load_checkpoint()? {
+        Some(ck) => {
+            check_checkpoint(&ck, rd, config, problem, run_tag, origin)?;
+            Engine::from_checkpoint(ck).with_context(|| {
+                format!("{}: cannot restore the run", rd.checkpoint_path().display())
+            })
+        }
+        None => {
+            // No generation finished (killed during generation 0) is a fresh start; a run
+            // that has statistics but no checkpoint lost it.
+            for f in ["stats.jsonl", "best.ctl"] {
+                if rd.path.join(f).exists() {
+                    bail!(
+                        "{}: missing, but the run has finished generations ({f} exists); cannot resume. Start afresh with `evobiped evolve --config {origin} --out NEW_DIR`",
+                        rd.checkpoint_path().display()
+                    );
+                }
+            }
+            fresh_engine(config, fixed, problem)
+        }
+    }
 }
 
 /// Refuse new stop limits under which the run would stop at once: it has already gone as far

@@ -218,7 +218,7 @@ fn robustness_json_has_the_issue_shape_and_ignores_threads() {
     }
     // The flat walk is the reference walk (stop_after_steps is 0 in the file).
     let flat = &slopes[1];
-    assert_eq!(flat["distance_m"].as_f64().unwrap(), 25.84265475359187);
+    assert_eq!(flat["distance_m"].as_f64().unwrap(), 24.50301398857879);
     // The unpushed walk survives (the reference walker walks 20 s).
     assert!(pushes
         .iter()

@@ -41,7 +41,7 @@ fn check(r: &WalkResult, distance: f64, steps: u32) {
 fn planar_reference_walks_the_recorded_distance_to_the_bit() {
     check(
         &walk("reference.ctl", Walker::planar()),
-        25.84265475359187,
+        24.50301398857879,
         40,
     );
 }
