@@ -64,8 +64,10 @@ log "cargo test (no MPI)"
 cargo test --workspace --locked
 
 # The `mpi` feature changes only the evobiped crate (its MPI binaries, `dist`'s MPI code and
-# tests/mpi.rs); every other test ran above with identical code, so only those run again.
-log "cargo test --features mpi (evobiped: library and the MPI tests)"
-cargo test -p evobiped --locked --features mpi --lib --test mpi
+# tests/mpi.rs); every other test ran above with identical code, so only the MPI tests run
+# again. (The library's unit tests are not rebuilt with the feature: none lives in the MPI-only
+# modules `dist::master` and `dist::worker`, so they would run the same code a second time.)
+log "cargo test --features mpi (evobiped: the MPI tests)"
+cargo test -p evobiped --locked --features mpi --test mpi
 
 log "all checks and tests passed"

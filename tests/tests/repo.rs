@@ -125,3 +125,48 @@ fn no_code_is_compiled_only_without_mpi() {
         "code compiled only without MPI escapes scripts/test.sh's clippy run: {offenders:?}"
     );
 }
+
+/// No unit test lives in code compiled only with the `mpi` feature (`#[cfg(feature = "mpi")]`
+/// modules: `dist::master`, `dist::worker`), so `scripts/test.sh` runs the library's unit tests
+/// once, without the feature, and only `tests/mpi.rs` with it.
+#[test]
+fn no_unit_test_is_compiled_only_with_mpi() {
+    let root = workspace_root();
+    let gated = ["cfg(feature", "=\"mpi\")]pubmod"].concat();
+    let dist = root.join("crates/evobiped/src/dist");
+    let mod_rs: String = std::fs::read_to_string(dist.join("mod.rs"))
+        .unwrap()
+        .chars()
+        .filter(|c| !c.is_whitespace())
+        .collect();
+    // The MPI-only modules, as `mod.rs` declares them.
+    let modules: Vec<&str> = mod_rs
+        .split(&gated)
+        .skip(1)
+        .map(|rest| rest.split(';').next().unwrap())
+        .collect();
+    assert_eq!(
+        modules,
+        ["master", "worker"],
+        "dist/mod.rs's MPI-only modules"
+    );
+    let test_attr = ["#[cfg(", "test)]"].concat();
+    for m in modules {
+        let mut files = Vec::new();
+        let dir = dist.join(m);
+        if dir.is_dir() {
+            rust_files(&dir, &mut files);
+        }
+        files.push(dist.join(format!("{m}.rs")));
+        for f in files.iter().filter(|f| f.exists()) {
+            let text = std::fs::read_to_string(f).unwrap();
+            assert!(
+                !text.contains(&test_attr) && !text.contains("#[test]"),
+                "{}: a unit test in an MPI-only module runs in no CI phase (scripts/test.sh runs \
+                 the library's unit tests without the feature); move it or add `--lib` to the \
+                 MPI phase",
+                f.display()
+            );
+        }
+    }
+}
