@@ -58,6 +58,8 @@ RUNS=(
   "scratchoff-exclude-constant|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 problem.exclude_constant_sensors=false"
   "scratchoff-memetic|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 gp.memetic.groups=0 gp.memetic.explore=0 gp.memetic.explore_first=0"
   "scratchoff-lexicase-on|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 gp.selection={method=\"lexicase\"} problem.cases=[{forward_speed=0.8},{forward_speed=1.2}]"
+  # The paper's selection (greedy over-selection, configs/paper.toml) in place of tournament.
+  "scratchoff-overselect|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 gp.selection={method=\"overselect_koza\",proportion=0.8}"
 )
 
 one() {
