@@ -1,7 +1,7 @@
 # evobiped controller v1
 # body: planar
 # best of evobiped evolve: seed 3, generation 84, fitness 431.9268192238134, steps 4, distance 2.0550519778234246 m
-# run hash a94cfa69989a1943
+# run hash a163d15e23649577
 # scored over the run's horizon then, 4 s ([walk] seconds below); `evobiped simulate --seconds 20` walks the full time
 # symmetric run: the partner networks are the evolved ones mirrored (controller::mirror)
 #
