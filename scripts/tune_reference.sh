@@ -40,8 +40,6 @@ if [ "$check" = 1 ]; then
   tmp=$(mktemp -d)
   trap 'rm -rf "$tmp"' EXIT
   dir="$tmp"
-  out_planar="$tmp/reference.ctl"
-  out_3d="$tmp/reference-3d.ctl"
 fi
 mkdir -p "$dir"
 
@@ -63,12 +61,10 @@ $bin tune --controller "$start/d10-s9.ctl" --out "$dir/d12.ctl" --body 3d \
   --period-penalty 1500 --survival 100 --population 32 --seconds 25 --generations 60 \
   --sigma 0.03 --seed 12 --keep 1 --log "$dir/d12.jsonl"
 
-cp "$dir/p5.ctl" "$out_planar"
-cp "$dir/d12.ctl" "$out_3d"
 if [ "$check" = 1 ]; then
+  # Every line but the comments (the input's path, the wall time) must be the committed one.
   same=1
-  for pair in "configs/reference.ctl $out_planar" "configs/reference-3d.ctl $out_3d"; do
-    set -- $pair
+  compare() { # committed, regenerated
     if diff <(grep -v '^#' "$1") <(grep -v '^#' "$2") >"$tmp/diff"; then
       echo "$1: regenerated bit for bit (every line but the comments)"
     else
@@ -76,9 +72,13 @@ if [ "$check" = 1 ]; then
       cat "$tmp/diff"
       same=0
     fi
-  done
+  }
+  compare configs/reference.ctl "$dir/p5.ctl"
+  compare configs/reference-3d.ctl "$dir/d12.ctl"
   [ "$same" = 1 ]
 else
+  cp "$dir/p5.ctl" "$out_planar"
+  cp "$dir/d12.ctl" "$out_3d"
   echo "$out_planar <- $dir/p5.ctl (planar)"
   echo "$out_3d <- $dir/d12.ctl (3D)"
 fi
