@@ -8,6 +8,8 @@
 #
 #   bash scripts/experiments.sh            # everything
 #   bash scripts/experiments.sh waist-only # only the runs whose name starts with this
+#   bash scripts/experiments.sh "=scratch-3d scratchoff-o"  # several, in this order; "=NAME"
+#                                          # is that run alone (not scratch-3d-aid, ...)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release -p evobiped >/dev/null
@@ -16,7 +18,7 @@ B=target/experiments/evobiped
 mkdir -p target/experiments
 cp target/release/evobiped "$B.new" && mv "$B.new" "$B"
 JOBS=${JOBS:-2}
-FILTER=${1:-}
+FILTERS=${1:-}
 
 # name | config | seeds | extra --set overrides (the mechanism switched off)
 RUNS=(
@@ -83,14 +85,27 @@ one() {
   tail -n 1 "$out.log"
 }
 
-pids=()
-for r in "${RUNS[@]}"; do
-  IFS='|' read -r name cfg seeds sets <<<"$r"
-  case "$name" in "$FILTER"*) ;; *) continue ;; esac
-  for seed in $seeds; do
-    one "$name" "$cfg" "$seed" "$sets" &
-    pids+=($!)
-    while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do sleep 1; done
+# Does run NAME match filter F: "=NAME" exactly, anything else as a prefix ("" matches all).
+matches() {
+  case "$2" in
+    =*) [ "$1" = "${2#=}" ] ;;
+    *) case "$1" in "$2"*) return 0 ;; *) return 1 ;; esac ;;
+  esac
+}
+
+read -ra filters <<<"$FILTERS"
+[ ${#filters[@]} -gt 0 ] || filters=("")
+declare -A started=()  # a run two filters match starts once
+for filter in "${filters[@]}"; do
+  for r in "${RUNS[@]}"; do
+    IFS='|' read -r name cfg seeds sets <<<"$r"
+    matches "$name" "$filter" || continue
+    for seed in $seeds; do
+      [ -z "${started[$name/$seed]:-}" ] || continue
+      started[$name/$seed]=1
+      one "$name" "$cfg" "$seed" "$sets" &
+      while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do sleep 1; done
+    done
   done
 done
 wait
