@@ -60,6 +60,10 @@ export RUSTFLAGS="${RUSTFLAGS:-} -D warnings"
 log "cargo clippy (all targets, the mpi feature on, warnings are errors)"
 cargo clippy --workspace --all-targets --locked --features evobiped/mpi -- -D warnings
 
+# The default build has the `jit` feature (Cranelift); the build without it must stay clean too.
+log "cargo clippy without default features (no jit)"
+cargo clippy -p evobiped --all-targets --locked --no-default-features -- -D warnings
+
 log "cargo test (no MPI)"
 cargo test --workspace --locked
 

@@ -29,6 +29,9 @@ use biped_sim::walk::{simulate, Feedback, FeedbackError, WalkConfig, Walker};
 use controller::{TapeFeedback, WalkProblem};
 use gp_core::init::TreeBuilder;
 use gp_core::sexpr::{parse_with, to_sexpr, ParseOptions};
+#[cfg(feature = "jit")]
+use gp_core::tape::Kernel;
+use gp_core::tape::{GroupTape, TapeScratch};
 use gp_core::{Checkpoint, Group, PrimitiveSet, Tree};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -54,8 +57,16 @@ pub struct WalkBench {
     /// Function nodes of the padded group's tape.
     pub feedback_nodes_1000: usize,
     /// Feedback evaluation of the padded group per function node, on sensor vectors recorded
-    /// along the walk, nanoseconds.
+    /// along the walk, nanoseconds, with the kernel a long walk ends on (`feedback_kernel`).
     pub feedback_ns_per_node: f64,
+    /// The same with the batched kernel, which every walk starts on.
+    pub feedback_ns_per_node_batched: f64,
+    /// `"native"` when this build compiles long walks' feedback to native code (feature
+    /// `jit`), else `"batched"`.
+    pub feedback_kernel: &'static str,
+    /// Compiling the padded group to native code, microseconds (absent without `jit`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub native_compile_us_1000_nodes: Option<f64>,
     /// Steps of one reference walk (the walks repeat until the `--steps` count is reached).
     pub walk_steps: usize,
     /// Distance of the reference walk, m (a check: `simulate` gives the same).
@@ -142,48 +153,67 @@ impl Feedback for Recording<'_> {
 pub fn bench_walks(steps: usize) -> Result<WalkBench> {
     let (walker, cfg, ctl) = reference_walker()?;
     let padded = padded_networks(&walker, &ctl.networks, PADDED_NODES)?;
-    let mut plain_fb = TapeFeedback::new(&ctl.networks);
-    let mut padded_fb = TapeFeedback::new(&padded);
-    let reference = simulate(&walker, &cfg, &mut plain_fb, None);
+    let reference = simulate(&walker, &cfg, &mut TapeFeedback::new(&ctl.networks), None);
     let walk_steps = (reference.time / cfg.dt).round() as usize;
+    let mut padded_fb = TapeFeedback::new(&padded);
     let mut rec = Recording {
         inner: &mut padded_fb,
-        every: (walk_steps / 1000).max(1),
+        every: (walk_steps / 64).max(1),
         calls: 0,
         kept: Vec::new(),
     };
     let padded_walk = simulate(&walker, &cfg, &mut rec, None);
     let vectors = rec.kept;
-    let time_walks = |fb: &mut TapeFeedback| {
+    // Each walk with a fresh feedback, as evolution walks them: compiled, and switched to
+    // native code part way when the build has `jit`, both costs included.
+    let time_walks = |networks: &[Tree]| {
         let mut n = 0usize;
         let t0 = Instant::now();
         while n < steps.max(1) {
-            let r = simulate(&walker, &cfg, fb, None);
+            let r = simulate(&walker, &cfg, &mut TapeFeedback::new(networks), None);
             n += (r.time / cfg.dt).round() as usize;
         }
         t0.elapsed().as_secs_f64() * 1e6 / n.max(1) as f64
     };
-    let (mut us_plain, mut us_padded, mut ns_call) = (f64::INFINITY, f64::INFINITY, f64::INFINITY);
+    let batched = GroupTape::compile(&padded);
+    #[cfg(feature = "jit")]
+    let (native, kernel) = (GroupTape::compile_with(&padded, Kernel::Native), "native");
+    #[cfg(not(feature = "jit"))]
+    let (native, kernel) = (batched.clone(), "batched");
+    let mut scratch = TapeScratch::for_tape(&batched);
     let mut out = vec![0.0; padded.len()];
-    for _ in 0..REPS {
-        us_plain = us_plain.min(time_walks(&mut plain_fb));
-        us_padded = us_padded.min(time_walks(&mut padded_fb));
+    let mut ns_per_call = |tape: &GroupTape| -> Result<f64> {
         let calls = (steps / vectors.len().max(1)).max(1);
         let t0 = Instant::now();
         for _ in 0..calls {
             for v in &vectors {
-                padded_fb.feedback(std::hint::black_box(v), &mut out)?;
+                tape.eval(std::hint::black_box(v), &mut out, &mut scratch)?;
             }
         }
-        let n = calls * vectors.len();
-        ns_call = ns_call.min(t0.elapsed().as_secs_f64() * 1e9 / n.max(1) as f64);
+        Ok(t0.elapsed().as_secs_f64() * 1e9 / (calls * vectors.len()).max(1) as f64)
+    };
+    let mut best = [f64::INFINITY; 5];
+    for _ in 0..REPS {
+        best[0] = best[0].min(time_walks(&ctl.networks));
+        best[1] = best[1].min(time_walks(&padded));
+        best[2] = best[2].min(ns_per_call(&native)?);
+        best[3] = best[3].min(ns_per_call(&batched)?);
+        #[cfg(feature = "jit")]
+        {
+            let t0 = Instant::now();
+            std::hint::black_box(GroupTape::compile_with(&padded, Kernel::Native));
+            best[4] = best[4].min(t0.elapsed().as_secs_f64() * 1e6);
+        }
     }
-    let nodes = padded_fb.tape().len();
+    let nodes = batched.len().max(1) as f64;
     Ok(WalkBench {
-        walk_us_per_step: us_plain,
-        walk_us_per_step_1000_nodes: us_padded,
-        feedback_nodes_1000: nodes,
-        feedback_ns_per_node: ns_call / nodes.max(1) as f64,
+        walk_us_per_step: best[0],
+        walk_us_per_step_1000_nodes: best[1],
+        feedback_nodes_1000: batched.len(),
+        feedback_ns_per_node: best[2] / nodes,
+        feedback_ns_per_node_batched: best[3] / nodes,
+        feedback_kernel: kernel,
+        native_compile_us_1000_nodes: best[4].is_finite().then_some(best[4]),
         walk_steps,
         walk_distance: reference.distance,
         walk_distance_1000_nodes: padded_walk.distance,

@@ -300,14 +300,20 @@ fn bench(args: BenchArgs) -> Result<()> {
         if let Some(w) = &walk {
             text.push_str(&format!(
                 "reference-3d walk ({} steps, {:.3} m)\n  whole walking step: {:.3} us\n  \
-                 with a {}-node group: {:.3} us\n  feedback: {:.3} ns per node\n",
+                 with a {}-node group: {:.3} us\n  feedback: {:.3} ns per node ({}; batched \
+                 {:.3})\n",
                 w.walk_steps,
                 w.walk_distance,
                 w.walk_us_per_step,
                 w.feedback_nodes_1000,
                 w.walk_us_per_step_1000_nodes,
-                w.feedback_ns_per_node
+                w.feedback_ns_per_node,
+                w.feedback_kernel,
+                w.feedback_ns_per_node_batched
             ));
+            if let Some(us) = w.native_compile_us_1000_nodes {
+                text.push_str(&format!("  native compile of that group: {us:.0} us\n"));
+            }
         }
         emit(&text)?;
     }

@@ -5,7 +5,8 @@
 //! 3000 nodes in all. Criterion's throughput is in nodes per second; ns per node is its inverse.
 //! The inputs rotate through 64 random vectors so the predictor cannot learn one outcome of
 //! every `H` and `K`. `compile_batched` measures compiling the group (its throughput figure is
-//! nodes compiled per second). Run: `cargo bench -p gp-core --bench group_eval`.
+//! nodes compiled per second). Run: `cargo bench -p gp-core --bench group_eval`; with
+//! `--features jit` also the native kernel and its compile time (`native`, `compile_native`).
 
 // `criterion_group!` generates undocumented public functions.
 #![allow(missing_docs)]
@@ -66,10 +67,14 @@ fn bench_group_eval(c: &mut Criterion) {
         bench.throughput(Throughput::Elements(nodes as u64));
         let mut out = vec![0.0; TREES];
         let mut step = 0usize;
-        for (name, kernel) in [
+        #[allow(unused_mut)]
+        let mut kernels = vec![
             ("sequential", Kernel::Sequential),
             ("batched", Kernel::Batched),
-        ] {
+        ];
+        #[cfg(feature = "jit")]
+        kernels.push(("native", Kernel::Native));
+        for (name, kernel) in kernels {
             let tape = GroupTape::compile_with(&trees, kernel);
             let mut scratch = TapeScratch::for_tape(&tape);
             eprintln!(
@@ -90,6 +95,10 @@ fn bench_group_eval(c: &mut Criterion) {
         // Compilation cost (per individual, amortised over 10^4-10^5 steps).
         bench.bench_function(BenchmarkId::new("compile_batched", nodes), |b| {
             b.iter(|| GroupTape::compile_with(black_box(&trees), Kernel::Batched))
+        });
+        #[cfg(feature = "jit")]
+        bench.bench_function(BenchmarkId::new("compile_native", nodes), |b| {
+            b.iter(|| GroupTape::compile_with(black_box(&trees), Kernel::Native))
         });
         bench.bench_function(BenchmarkId::new("tree_eval", nodes), |b| {
             b.iter(|| {

@@ -10,6 +10,8 @@
 
 pub mod cases;
 pub mod infix;
+#[cfg(feature = "jit")]
+pub mod jit;
 pub mod primitives;
 pub mod sexpr;
 pub mod tape;

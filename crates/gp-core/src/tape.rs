@@ -168,7 +168,7 @@ struct Instr {
 
 /// Where an operand comes from.
 #[derive(Clone, Copy, Debug)]
-enum Operand {
+pub(crate) enum Operand {
     Slot(u8),
     Input(u16),
     Const(f64),
@@ -245,12 +245,12 @@ fn unary_instr(f: Func, dst: u8, x: Operand) -> Instr {
     }
 }
 
-/// Per-node facts the code generator needs.
-struct Analysis {
+/// Per-node facts the code generators need.
+pub(crate) struct Analysis {
     /// The node as a fused operand (a leaf or a folded constant subtree), if it is one.
-    operand: Vec<Option<Operand>>,
+    pub(crate) operand: Vec<Option<Operand>>,
     /// Slots needed to compute the node into a slot (0 for operands).
-    need: Vec<usize>,
+    pub(crate) need: Vec<usize>,
 }
 
 fn analyse(tree: &Tree) -> Analysis {
@@ -315,6 +315,16 @@ pub enum Kernel {
     /// every group size measured (24 to 3000 nodes), hence the default.
     #[default]
     Batched,
+    /// Native machine code compiled with Cranelift (cargo feature `jit`, module
+    /// [`crate::jit`]): intermediate values in registers, no dispatch, no memory traffic but
+    /// the leaves' loads. About 2.5x faster per call than `Batched` on 1 000-node groups, but
+    /// compiling costs about 3.5 us per node, so it pays only for long walks
+    /// ([`crate::jit::NATIVE_AFTER_CALLS`]). The same values as the other kernels, except that
+    /// a NaN result may carry another NaN's payload (module doc of [`crate::jit`]). Where the
+    /// host is not supported, [`GroupTape::compile_with`] falls back to `Batched` (see
+    /// [`GroupTape::kernel`]).
+    #[cfg(feature = "jit")]
+    Native,
 }
 
 /// A group of trees compiled for evaluation against one input vector; see the module doc.
@@ -334,6 +344,9 @@ pub struct GroupTape {
 enum Code {
     Sequential(Sequential),
     Batched(Batched),
+    /// Shared: the code is immutable, so clones of the tape share one copy.
+    #[cfg(feature = "jit")]
+    Native(std::sync::Arc<crate::jit::NativeCode>),
 }
 
 impl GroupTape {
@@ -362,6 +375,11 @@ impl GroupTape {
         let code = match kernel {
             Kernel::Batched => Code::Batched(Batched::compile(&trees, &analyses, num_inputs)),
             Kernel::Sequential => Code::Sequential(Sequential::compile(&trees, &analyses)),
+            #[cfg(feature = "jit")]
+            Kernel::Native => match crate::jit::compile(&trees, &analyses) {
+                Ok(native) => Code::Native(std::sync::Arc::new(native)),
+                Err(_) => Code::Batched(Batched::compile(&trees, &analyses, num_inputs)),
+            },
         };
         GroupTape {
             num_inputs,
@@ -398,6 +416,8 @@ impl GroupTape {
         match &self.code {
             Code::Sequential(s) => run_sequential(&s.code, inputs, out, &mut scratch.slots),
             Code::Batched(b) => b.run(&inputs[..self.num_inputs], out, &mut scratch.mem),
+            #[cfg(feature = "jit")]
+            Code::Native(n) => n.run(inputs, out),
         }
         Ok(())
     }
@@ -427,6 +447,8 @@ impl GroupTape {
         match self.code {
             Code::Sequential(_) => Kernel::Sequential,
             Code::Batched(_) => Kernel::Batched,
+            #[cfg(feature = "jit")]
+            Code::Native(_) => Kernel::Native,
         }
     }
 
@@ -436,6 +458,8 @@ impl GroupTape {
         match &self.code {
             Code::Sequential(s) => s.slots,
             Code::Batched(b) => b.mem_len,
+            #[cfg(feature = "jit")]
+            Code::Native(_) => 0,
         }
     }
 }

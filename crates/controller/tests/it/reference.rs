@@ -281,3 +281,70 @@ fn constant_sensors_read_zero_in_the_reference_walks() {
         assert!(count >= 10, "{name}: {count}");
     }
 }
+
+/// The feedback of the batched kernel alone, never switching to native code.
+#[cfg(feature = "jit")]
+struct BatchedOnly {
+    tape: gp_core::tape::GroupTape,
+    scratch: gp_core::tape::TapeScratch,
+}
+
+#[cfg(feature = "jit")]
+impl biped_sim::Feedback for BatchedOnly {
+    fn feedback(
+        &mut self,
+        sensors: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), biped_sim::walk::FeedbackError> {
+        self.tape
+            .eval(sensors, out, &mut self.scratch)
+            .map_err(|e| biped_sim::walk::FeedbackError(e.to_string()))
+    }
+
+    fn sensors_read(&self) -> usize {
+        self.tape.num_inputs()
+    }
+}
+
+/// With the `jit` feature, a 20 s walk switches its feedback to native code after
+/// `NATIVE_AFTER_CALLS` steps, and walks exactly as the batched kernel alone does: every
+/// number of the result the same bits.
+#[cfg(feature = "jit")]
+#[test]
+fn a_long_walk_switches_to_native_code_and_walks_the_same() {
+    let base = Walker::default_3d();
+    let ctl = load("reference-3d.ctl", &base);
+    let over = Overrides {
+        seconds: Some(20.0),
+        stop_after_steps: Some(0),
+        ..Overrides::default()
+    };
+    let (walker, params) =
+        resolve(&base, ctl.tail.as_ref(), &over).unwrap_or_else(|e| panic!("{e}"));
+    let mut native = TapeFeedback::new(&ctl.networks);
+    assert_eq!(native.tape().kernel(), gp_core::tape::Kernel::Batched);
+    let a = simulate(&walker, &params.walk, &mut native, None);
+    assert_eq!(native.tape().kernel(), gp_core::tape::Kernel::Native);
+    let tape = gp_core::tape::GroupTape::compile(&ctl.networks);
+    let scratch = gp_core::tape::TapeScratch::for_tape(&tape);
+    let b = simulate(
+        &walker,
+        &params.walk,
+        &mut BatchedOnly { tape, scratch },
+        None,
+    );
+    assert!(a.time > 10.0, "the walk lasts past the switch: {}", a.time);
+    let bits = |r: &WalkResult| {
+        [
+            r.distance,
+            r.forward_steps,
+            r.fitness,
+            r.time,
+            r.speed,
+            r.stride_period,
+        ]
+        .map(f64::to_bits)
+    };
+    assert_eq!(bits(&a), bits(&b));
+    assert_eq!((a.steps, a.fell, a.diverged), (b.steps, b.fell, b.diverged));
+}

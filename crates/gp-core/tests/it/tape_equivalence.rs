@@ -15,13 +15,38 @@ fn same(a: f64, b: f64) -> bool {
     a.to_bits() == b.to_bits()
 }
 
+/// [`same`], except that the native kernel may return another NaN where the interpreter returns
+/// a NaN: Cranelift, like any compiler, may swap the operands of `+` and `*` (to take one from
+/// memory), and which of two NaN operands' payloads an x86 instruction returns depends on their
+/// order. Nothing downstream reads a NaN's payload (every comparison, `H` and `K` treat all
+/// NaNs alike, and a walk ends on the first NaN whatever its bits), so no walk can differ.
+fn same_for(kernel: Kernel, a: f64, b: f64) -> bool {
+    #[cfg(feature = "jit")]
+    if kernel == Kernel::Native && a.is_nan() && b.is_nan() {
+        return true;
+    }
+    let _ = kernel;
+    same(a, b)
+}
+
 fn check_group(rng: &mut ChaCha8Rng, trees: &[Tree], num_vars: usize, calls: usize) -> usize {
     let refs: Vec<&Tree> = trees.iter().collect();
-    let tapes = [
+    #[allow(unused_mut)]
+    let mut tapes = vec![
         GroupTape::compile_with(trees, Kernel::Sequential),
         GroupTape::compile_with(&refs, Kernel::Batched),
         GroupTape::compile(trees),
     ];
+    #[cfg(feature = "jit")]
+    {
+        let native = GroupTape::compile_with(trees, Kernel::Native);
+        assert_eq!(
+            native.kernel(),
+            Kernel::Native,
+            "this host compiles natively"
+        );
+        tapes.push(native);
+    }
     // One scratch for all tapes, as a worker thread would use it.
     let mut scratch = TapeScratch::new();
     let mut out = vec![0.0; trees.len()];
@@ -34,7 +59,10 @@ fn check_group(rng: &mut ChaCha8Rng, trees: &[Tree], num_vars: usize, calls: usi
                 let want = t.eval(&inputs);
                 let got = out[k];
                 let kernel = tape.kernel();
-                assert!(same(got, want), "{kernel:?} tree {k}: {got:?} vs {want:?}");
+                assert!(
+                    same_for(kernel, got, want),
+                    "{kernel:?} tree {k}: {got:?} vs {want:?}"
+                );
                 nans += usize::from(want.is_nan());
             }
         }
