@@ -11,7 +11,8 @@
 # issues change both; 40 generations need stop_on_success off and generations = 40), and
 # generation 0 of configs/paper.toml (3D). `make` runs `evobiped evolve` (deterministic:
 # the same build gives the same populations) and saves each last checkpoint's population as
-# text with `evobiped bench --save-population`. Set LIMIT=N to time only the first N groups.
+# text with `evobiped bench --save-population`. Set LIMIT=N to time only the first N groups,
+# REPS=N for N alternations (default 2).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 P=crates/evobiped/benches/populations
@@ -37,7 +38,7 @@ BINS=("$@")
 [ ${#BINS[@]} -eq 0 ] && BINS=(target/release/evobiped)
 LIMIT_ARG=()
 [ -n "${LIMIT:-}" ] && LIMIT_ARG=(--limit "$LIMIT")
-for rep in 1 2; do
+for rep in $(seq ${REPS:-2}); do
     for bin in "${BINS[@]}"; do
         for pop in quick-gen0 quick-gen40 paper-gen0; do
             echo "$bin $rep $("$bin" bench --json --reps 1 "${LIMIT_ARG[@]}" --population $P/$pop)"

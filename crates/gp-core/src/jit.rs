@@ -176,6 +176,8 @@ pub(crate) fn compile(trees: &[&Tree], analyses: &[Analysis]) -> Result<NativeCo
         let inputs = b.block_params(block)[0];
         let out = b.block_params(block)[1];
         let consts = b.block_params(block)[2];
+        let zero = b.func.dfg.constants.insert(vec![0u8; 16].into());
+        let zero = b.ins().vconst(types::F64X2, zero);
         let mut em = Emitter {
             sin: module.declare_func_in_func(sin_id, b.func),
             cos: module.declare_func_in_func(cos_id, b.func),
@@ -183,6 +185,7 @@ pub(crate) fn compile(trees: &[&Tree], analyses: &[Analysis]) -> Result<NativeCo
             inputs,
             consts,
             table: &mut table,
+            zero,
             values: Vec::new(),
             stack: Vec::new(),
         };
@@ -250,6 +253,8 @@ struct Emitter<'a> {
     /// The constant table's address and contents.
     consts: Value,
     table: &'a mut ConstTable,
+    /// A zero vector, made once at the entry (one register-clearing instruction).
+    zero: Value,
     sin: FuncRef,
     cos: FuncRef,
     /// The value of each node of the current tree, once emitted.
@@ -258,20 +263,26 @@ struct Emitter<'a> {
 }
 
 impl Emitter<'_> {
-    /// An operand's value: a load of the input or an immediate.
+    /// Flags of the inputs' and constants' loads: in bounds, aligned, and of memory that does not
+    /// change during the call (the code writes only `out`, which borrows no input), so that the
+    /// instruction selector may fold any of them into the operation that reads it.
+    fn readonly() -> MemFlags {
+        MemFlags::trusted().with_readonly()
+    }
+
+    /// An operand's value: a load of the input or of the constant.
     fn operand(&mut self, o: Operand) -> Value {
         match o {
-            Operand::Input(v) => self.b.ins().load(
-                types::F64,
-                MemFlags::trusted(),
-                self.inputs,
-                i32::from(v) * 8,
-            ),
+            Operand::Input(v) => {
+                self.b
+                    .ins()
+                    .load(types::F64, Self::readonly(), self.inputs, i32::from(v) * 8)
+            }
             Operand::Const(c) => {
                 let at = self.table.intern(c);
                 self.b
                     .ins()
-                    .load(types::F64, MemFlags::trusted(), self.consts, at)
+                    .load(types::F64, Self::readonly(), self.consts, at)
             }
             Operand::Slot(_) => unreachable!("the analysis never marks a slot"),
         }
@@ -362,7 +373,7 @@ impl Emitter<'_> {
         let at = self.table.intern(c);
         self.b
             .ins()
-            .load(types::F64X2, MemFlags::trusted(), self.consts, at)
+            .load(types::F64X2, Self::readonly(), self.consts, at)
     }
 
     /// All ones in lane 0 where `x cc 0` holds (false for NaN, as in Rust), else all zeros:
@@ -371,10 +382,7 @@ impl Emitter<'_> {
     /// input changes sign).
     fn mask(&mut self, cc: FloatCC, x: Value) -> Value {
         let xv = self.b.ins().scalar_to_vector(types::F64X2, x);
-        // A zero vector is one register-clearing instruction, no load.
-        let zero = self.b.func.dfg.constants.insert(vec![0u8; 16].into());
-        let zero = self.b.ins().vconst(types::F64X2, zero);
-        let m = self.b.ins().fcmp(cc, xv, zero);
+        let m = self.b.ins().fcmp(cc, xv, self.zero);
         let flags = MemFlags::new().with_endianness(Endianness::Little);
         self.b.ins().bitcast(types::F64X2, flags, m)
     }
