@@ -23,9 +23,10 @@
 //! group_eval`, `evobiped bench`): Cranelift's optimiser (`opt_level = "speed"`) merged every
 //! use of a constant or of an input into one value live across the whole function, which the
 //! register allocator then spilled to the stack and reloaded at each use (1 000 spill moves in
-//! the 1 000-node group), and it compiled 60 % slower; without it (`"none"`), and with the
-//! zero of the comparisons a register-clearing instruction instead of a constant, the 1 000-node
-//! group runs at 2.8 instructions per node and no spills.
+//! the 1 000-node group), and it compiled 60 % slower. Without it (`"none"`), with constants
+//! loaded from a table at each use and one zero vector for every comparison, the 1 000-node
+//! group of `evobiped bench` runs at about 2.5 instructions per node, with no spills: 0.26 ns per
+//! node against the batched kernel's 0.72 on this 2.45 GHz machine.
 //!
 //! **Cost:** compiling takes far longer than for the other kernels (about 3.5 us per function
 //! node against 30 ns; `evobiped bench` reports it), so it pays only for walks long enough to

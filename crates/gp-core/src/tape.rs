@@ -317,7 +317,7 @@ pub enum Kernel {
     Batched,
     /// Native machine code compiled with Cranelift (cargo feature `jit`, module
     /// [`crate::jit`]): intermediate values in registers, no dispatch, no memory traffic but
-    /// the leaves' loads. About 2.5x faster per call than `Batched` on 1 000-node groups, but
+    /// the leaves' loads. About 2.8x faster per call than `Batched` on 1 000-node groups, but
     /// compiling costs about 3.5 us per node, so it pays only for long walks
     /// ([`crate::jit::NATIVE_AFTER_CALLS`]). The same values as the other kernels, except that
     /// a NaN result may carry another NaN's payload (module doc of [`crate::jit`]). Where the
