@@ -62,6 +62,11 @@ RUNS=(
   "scratchoff-lexicase-on|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 gp.selection={method=\"lexicase\"} problem.cases=[{forward_speed=0.8},{forward_speed=1.2}]"
   # The paper's selection (greedy over-selection, configs/paper.toml) in place of tournament.
   "scratchoff-overselect|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 gp.selection={method=\"overselect_koza\",proportion=0.8}"
+  # The trunk's world orientation r5 (the paper's r_5) out of the terminal set.
+  "scratchoff-trunk-terminals|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 problem.trunk_terminals=false"
+  # Weaker selection pressure: tournaments of 4 instead of 7 (every stronger or narrower
+  # selection measured, over-selection and lexicase, did worse than 7).
+  "scratch-planar-t4|configs/scratch-planar.toml|1 2 3 4 5|gp.max_evaluations=50000 gp.selection={method=\"tournament\",size=4}"
 )
 
 one() {
