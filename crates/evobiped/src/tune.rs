@@ -66,6 +66,11 @@ pub struct TuneArgs {
     /// two walks (a 3D controller that must keep walking in the planar body too).
     #[arg(long)]
     also_planar: bool,
+    /// Also walk every candidate with these integrators and time steps and score the worst of
+    /// its walks, so that the gait cannot depend on one discretisation's error (issue 14):
+    /// `INTEGRATOR:DT`, e.g. `euler:0.00025,rk4:0.0005`.
+    #[arg(long, value_delimiter = ',', value_name = "INTEGRATOR:DT,...")]
+    also_step: Vec<String>,
     /// Keep the constants with these values fixed (e.g. `1` for the gates `(- 1 s_r)` of a
     /// hand-designed network, so that tuning cannot turn a swing gate into an offset).
     #[arg(long, value_delimiter = ',', value_name = "V,...")]
@@ -150,13 +155,20 @@ pub fn run(args: TuneArgs) -> Result<()> {
         .build()
         .context("building the thread pool")?;
     let planar = planar_variant(&args, &base)?;
+    let steps = parse_also_step(&args.also_step, cfg)?;
     // The candidate's fitness, and its walk in the tuned body.
     let score = |c: &controller::tune::Candidate| -> (f64, Option<biped_sim::WalkResult>) {
         let (own, walk) = tune::evaluate_robust(&base, &objective, c, &variants);
-        let fitness = match &planar {
+        let mut fitness = match &planar {
             Some(p) => own.min(tune::evaluate(p, &objective, c).0),
             None => own,
         };
+        for &(integrator, dt) in &steps {
+            let mut other = c.clone();
+            other.params.walk.integrator = integrator;
+            other.params.walk.dt = dt;
+            fitness = fitness.min(tune::evaluate(&base, &objective, &other).0);
+        }
         (fitness, walk)
     };
     let eval = |ys: &[Vec<f64>]| -> Vec<f64> {
@@ -216,6 +228,34 @@ fn tuned_params(
         .validate()
         .map_err(|e| anyhow::anyhow!("--assist or --seconds: {e}"))?;
     Ok(params)
+}
+
+/// The `--also-step` pairs, each checked as a walk setting of `cfg` (a time step the walk
+/// accepts).
+fn parse_also_step(
+    specs: &[String],
+    cfg: &biped_sim::walk::WalkConfig,
+) -> Result<Vec<(biped_sim::Integrator, f64)>> {
+    specs
+        .iter()
+        .map(|spec| {
+            let bad = |why: String| anyhow::anyhow!("--also-step `{spec}`: {why}");
+            let (name, dt) = spec
+                .split_once(':')
+                .ok_or_else(|| bad("expected INTEGRATOR:DT, e.g. rk4:0.0005".into()))?;
+            let integrator = <biped_sim::Integrator as clap::ValueEnum>::from_str(name.trim(), false)
+                .map_err(|_| bad(format!("`{name}` is not an integrator (euler or rk4)")))?;
+            let dt: f64 = dt
+                .trim()
+                .parse()
+                .map_err(|_| bad(format!("`{dt}` is not a number")))?;
+            let mut walk = cfg.clone();
+            walk.integrator = integrator;
+            walk.dt = dt;
+            walk.validate().map_err(|e| bad(e.to_string()))?;
+            Ok((integrator, dt))
+        })
+        .collect()
 }
 
 /// With `--also-planar` every candidate also walks in the planar variant of the body, and
@@ -488,6 +528,12 @@ fn header_options(t: &Tuned<'_>) -> Vec<String> {
     if t.args.also_planar {
         header
             .push("each candidate also walked in the planar body; fitness = the worse walk".into());
+    }
+    if !t.args.also_step.is_empty() {
+        header.push(format!(
+            "each candidate also walked with {}; fitness = the worst walk",
+            t.args.also_step.join(", ")
+        ));
     }
     if t.variants > 0 {
         header.push(format!(

@@ -127,6 +127,10 @@ fn bad_tune_arguments_are_errors_and_write_nothing() {
         vec!["--vary", "initial.sideways=0.1"],
         vec!["--vary", "initial.lateral_speed"],
         vec!["--vary", "initial.lateral_speed=x"],
+        vec!["--also-step", "rk4"],
+        vec!["--also-step", "verlet:0.0005"],
+        vec!["--also-step", "euler:0"],
+        vec!["--also-step", "euler:x"],
     ] {
         let mut args = tune_args(&out);
         args.extend(
@@ -143,8 +147,23 @@ fn bad_tune_arguments_are_errors_and_write_nothing() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// The start fitness a tune reports (`tuning fitness: start X, ...` in the header).
+fn start_fitness(t: &str) -> f64 {
+    t.lines()
+        .find(|l| l.contains("tuning fitness: start"))
+        .unwrap()
+        .split_whitespace()
+        .nth(4)
+        .unwrap()
+        .trim_end_matches(',')
+        .parse()
+        .unwrap()
+}
+
 /// `--vary` walks each candidate from the varied starts too: the header says so, and the run
-/// scores differently from the same run without it (the mean over three starts).
+/// scores differently from the same run without it (the mean over three starts). `--also-step`
+/// walks it with another integrator and time step too and scores the worst walk: with a
+/// 5 ms step, at which the walker falls sooner, the start scores lower.
 #[test]
 fn tune_vary_scores_the_mean_over_varied_starts() {
     let dir = scratch("tune-vary");
@@ -192,5 +211,38 @@ fn tune_vary_scores_the_mean_over_varied_starts() {
     );
     assert!(!plain.contains("robust:"));
     assert_ne!(fitness(&plain), fitness(&varied));
+
+    let out = dir.join("steps.ctl");
+    let mut args = tune_args(&out);
+    args.extend(
+        [
+            "--body",
+            "planar",
+            "--seconds",
+            "1",
+            "--generations",
+            "1",
+            "--population",
+            "4",
+            "--networks",
+            "0",
+            "--also-step",
+            "euler:0.005",
+        ]
+        .map(String::from),
+    );
+    let o = run_tune(&args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let stepped = std::fs::read_to_string(&out).unwrap();
+    assert!(
+        stepped.contains("each candidate also walked with euler:0.005; fitness = the worst walk"),
+        "{stepped}"
+    );
+    assert!(
+        start_fitness(&stepped) < start_fitness(&plain),
+        "{} vs {}",
+        start_fitness(&stepped),
+        start_fitness(&plain)
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
