@@ -167,8 +167,9 @@ fn start_fitness(t: &str) -> f64 {
 #[test]
 fn tune_vary_scores_the_mean_over_varied_starts() {
     let dir = scratch("tune-vary");
-    let run = |vary: bool| {
-        let out = dir.join(format!("v{vary}.ctl"));
+    // A one-generation planar tune of network 0 with `extra` options; the controller written.
+    let run = |name: &str, extra: &[&str]| {
+        let out = dir.join(format!("{name}.ctl"));
         let mut args = tune_args(&out);
         args.extend(
             [
@@ -185,55 +186,24 @@ fn tune_vary_scores_the_mean_over_varied_starts() {
                 "--threads",
                 "2",
             ]
-            .map(String::from),
+            .iter()
+            .chain(extra)
+            .map(|a| a.to_string()),
         );
-        if vary {
-            args.extend(["--vary", "initial.forward_speed=-0.5:0.5"].map(String::from));
-        }
         let o = run_tune(&args);
         assert!(o.status.success(), "{}", stderr(&o));
         std::fs::read_to_string(&out).unwrap()
     };
-    let (plain, varied) = (run(false), run(true));
-    let fitness = |t: &str| {
-        t.lines()
-            .find(|l| l.contains("tuning fitness: start"))
-            .unwrap()
-            .split_whitespace()
-            .nth(4)
-            .unwrap()
-            .trim_end_matches(',')
-            .to_string()
-    };
+    let plain = run("plain", &[]);
+    let varied = run("varied", &["--vary", "initial.forward_speed=-0.5:0.5"]);
     assert!(
         varied.contains("robust: each candidate also walked from 2 varied starts"),
         "{varied}"
     );
     assert!(!plain.contains("robust:"));
-    assert_ne!(fitness(&plain), fitness(&varied));
+    assert_ne!(start_fitness(&plain), start_fitness(&varied));
 
-    let out = dir.join("steps.ctl");
-    let mut args = tune_args(&out);
-    args.extend(
-        [
-            "--body",
-            "planar",
-            "--seconds",
-            "1",
-            "--generations",
-            "1",
-            "--population",
-            "4",
-            "--networks",
-            "0",
-            "--also-step",
-            "euler:0.005",
-        ]
-        .map(String::from),
-    );
-    let o = run_tune(&args);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let stepped = std::fs::read_to_string(&out).unwrap();
+    let stepped = run("stepped", &["--also-step", "euler:0.005"]);
     assert!(
         stepped.contains("each candidate also walked with euler:0.005; fitness = the worst walk"),
         "{stepped}"
