@@ -133,8 +133,31 @@ fn err(e: impl fmt::Display) -> JitError {
 /// both costs (`native_compile_us_1000_nodes`, `feedback_ns_per_node_batched`).
 pub const NATIVE_AFTER_CALLS: usize = 4000;
 
-/// Compile `trees` (with their analyses) into native code.
-pub(crate) fn compile(trees: &[&Tree], analyses: &[Analysis]) -> Result<NativeCode, JitError> {
+/// Largest group compiled natively, in function nodes after folding (about 0.4 s of compiling);
+/// larger groups stay on the batched kernel.
+pub const MAX_NATIVE_NODES: usize = 100_000;
+
+/// Compile `trees` (with their analyses, `func_nodes` function nodes in all) into native code.
+/// Never panics: a group over [`MAX_NATIVE_NODES`], an error of Cranelift, or a panic inside it
+/// (an implementation limit the code generator may hit) is a [`JitError`], and the caller stays
+/// on the batched kernel, which gives the same values.
+pub(crate) fn compile(
+    trees: &[&Tree],
+    analyses: &[Analysis],
+    func_nodes: usize,
+) -> Result<NativeCode, JitError> {
+    if func_nodes > MAX_NATIVE_NODES {
+        return Err(JitError(format!(
+            "{func_nodes} function nodes, more than the {MAX_NATIVE_NODES} compiled natively"
+        )));
+    }
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        compile_unchecked(trees, analyses)
+    }))
+    .unwrap_or_else(|_| Err(JitError("the code generator panicked".into())))
+}
+
+fn compile_unchecked(trees: &[&Tree], analyses: &[Analysis]) -> Result<NativeCode, JitError> {
     let mut flags = settings::builder();
     // No optimiser: module doc, "code quality versus compile time".
     flags.set("opt_level", "none").map_err(err)?;

@@ -181,3 +181,27 @@ proptest::proptest! {
         check_group(&mut rng, &trees, 20, 4);
     }
 }
+
+/// A group over `jit::MAX_NATIVE_NODES` function nodes stays on the batched kernel (and
+/// evaluates as it does), one under it compiles natively; both give the interpreter's values.
+#[cfg(feature = "jit")]
+#[test]
+fn native_kernel_keeps_to_its_size_limit() {
+    let mut rng = ChaCha8Rng::seed_from_u64(3);
+    let g = Gen::paper(121);
+    // About half of a tree's nodes are leaves: three such trees hold about 1.5 times the limit.
+    let big: Vec<Tree> = (0..3)
+        .map(|_| random_tree_of_size(&mut rng, &g, gp_core::jit::MAX_NATIVE_NODES))
+        .collect();
+    let tape = GroupTape::compile_with(&big, Kernel::Native);
+    assert!(
+        tape.len() > gp_core::jit::MAX_NATIVE_NODES,
+        "{}",
+        tape.len()
+    );
+    assert_eq!(tape.kernel(), Kernel::Batched);
+    let small = vec![random_tree_of_size(&mut rng, &g, 20_001)];
+    let tape = GroupTape::compile_with(&small, Kernel::Native);
+    assert_eq!(tape.kernel(), Kernel::Native);
+    check_group(&mut rng, &small, 121, 5);
+}
