@@ -10,13 +10,17 @@
 #   bash scripts/experiments.sh waist-only # only the runs whose name starts with this
 #   bash scripts/experiments.sh "=scratch-3d scratchoff-o"  # several, in this order; "=NAME"
 #                                          # is that run alone (not scratch-3d-aid, ...)
+#   bash scripts/experiments.sh "=scratchoff-adaptive:3,4"  # ":SEEDS": only these seeds
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cargo build --release -p evobiped >/dev/null
-# A copy, so that rebuilding the project while the experiments run cannot touch their binary.
-B=target/experiments/evobiped
-mkdir -p target/experiments
-cp target/release/evobiped "$B.new" && mv "$B.new" "$B"
+# A copy, so that rebuilding the project while the experiments run cannot touch their binary;
+# EXPERIMENTS_BIN=PATH uses that binary as it is (no build; a driver calling this per run).
+B=${EXPERIMENTS_BIN:-target/experiments/evobiped}
+if [ -z "${EXPERIMENTS_BIN:-}" ]; then
+  cargo build --release -p evobiped >/dev/null
+  mkdir -p target/experiments
+  cp target/release/evobiped "$B.new" && mv "$B.new" "$B"
+fi
 JOBS=${JOBS:-2}
 FILTERS=${1:-}
 
@@ -101,11 +105,15 @@ matches() {
 read -ra filters <<<"$FILTERS"
 [ ${#filters[@]} -gt 0 ] || filters=("")
 declare -A started=()  # a run two filters match starts once
-for filter in "${filters[@]}"; do
+for spec in "${filters[@]}"; do
+  filter=${spec%%:*}
+  only=""
+  [ "$filter" = "$spec" ] || only=",${spec#*:},"
   for r in "${RUNS[@]}"; do
     IFS='|' read -r name cfg seeds sets <<<"$r"
     matches "$name" "$filter" || continue
     for seed in $seeds; do
+      [ -z "$only" ] || [[ "$only" == *",$seed,"* ]] || continue
       [ -z "${started[$name/$seed]:-}" ] || continue
       started[$name/$seed]=1
       one "$name" "$cfg" "$seed" "$sets" &
@@ -114,5 +122,8 @@ for filter in "${filters[@]}"; do
   done
 done
 wait
-python3 scripts/experiments_table.py
-python3 scripts/scratch_table.py
+# TABLES=0 leaves the tables alone (a driver that calls this once per run writes them at its end).
+if [ "${TABLES:-1}" != 0 ]; then
+  python3 scripts/experiments_table.py
+  python3 scripts/scratch_table.py
+fi
