@@ -35,9 +35,9 @@
 //! **Safety.** This is the one module of the workspace with `unsafe` code, in two places: the
 //! call of the compiled function, and the `Send`/`Sync` claim of the code object. The function
 //! reads `inputs[0..num_inputs]` and the constant table, which the code object owns, and writes
-//! `out[0..num_outputs]`; [`GroupTape::eval`] checks both lengths before every call. The code memory is written once, made read-only and
-//! executable by `finalize_definitions`, never changed afterwards and freed only on drop, so
-//! sharing it between threads is sound.
+//! `out[0..num_outputs]`; [`NativeCode::run`] checks both lengths before every call. The code
+//! memory is written once, made read-only and executable by `finalize_definitions`, never
+//! changed afterwards and freed only on drop, so sharing it between threads is sound.
 #![allow(unsafe_code)]
 
 use crate::primitives::Func;
@@ -80,6 +80,10 @@ pub(crate) struct NativeCode {
     module: Option<JITModule>,
     /// Bytes of machine code.
     pub(crate) code_bytes: usize,
+    /// The input vector's length at least (the largest variable index read, plus one).
+    num_inputs: usize,
+    /// The number of trees: outputs written.
+    num_outputs: usize,
 }
 
 // SAFETY: the module doc's last paragraph: the code memory is immutable once finalized and the
@@ -105,11 +109,13 @@ impl Drop for NativeCode {
 }
 
 impl NativeCode {
-    /// Run the code. The caller guarantees `inputs.len() >= num_inputs` and `out.len() ==
-    /// num_outputs` of the tape it was compiled from ([`GroupTape::eval`] checks both).
+    /// Run the code: tree `k`'s value to `out[k]`. Panics if `inputs` is shorter than the trees
+    /// need or `out` has not one entry per tree ([`GroupTape::eval`] checks both first and
+    /// returns an error instead, so this never panics there).
     pub(crate) fn run(&self, inputs: &[f64], out: &mut [f64]) {
-        // SAFETY: the function reads only `inputs[..num_inputs]` and writes only
-        // `out[..num_outputs]`, both in bounds by the caller's guarantee.
+        assert!(inputs.len() >= self.num_inputs && out.len() == self.num_outputs);
+        // SAFETY: the function reads only `inputs[..num_inputs]` and the constant table and
+        // writes only `out[..num_outputs]`, all in bounds by the check above.
         unsafe { (self.entry)(inputs.as_ptr(), out.as_mut_ptr(), self.consts.as_ptr()) }
     }
 }
@@ -117,7 +123,7 @@ impl NativeCode {
 /// Why native compilation failed (the host is not supported, or Cranelift refused the code).
 #[derive(Debug, thiserror::Error)]
 #[error("native compilation of a feedback group failed: {0}")]
-pub struct JitError(String);
+pub(crate) struct JitError(String);
 
 fn err(e: impl fmt::Display) -> JitError {
     JitError(e.to_string())
@@ -137,7 +143,8 @@ pub const NATIVE_AFTER_CALLS: usize = 4000;
 /// larger groups stay on the batched kernel.
 pub const MAX_NATIVE_NODES: usize = 100_000;
 
-/// Compile `trees` (with their analyses, `func_nodes` function nodes in all) into native code.
+/// Compile `trees` (with their analyses, `func_nodes` function nodes in all, reading inputs
+/// below `num_inputs`) into native code.
 /// Never panics: a group over [`MAX_NATIVE_NODES`], an error of Cranelift, or a panic inside it
 /// (an implementation limit the code generator may hit) is a [`JitError`], and the caller stays
 /// on the batched kernel, which gives the same values.
@@ -145,6 +152,7 @@ pub(crate) fn compile(
     trees: &[&Tree],
     analyses: &[Analysis],
     func_nodes: usize,
+    num_inputs: usize,
 ) -> Result<NativeCode, JitError> {
     if func_nodes > MAX_NATIVE_NODES {
         return Err(JitError(format!(
@@ -152,12 +160,16 @@ pub(crate) fn compile(
         )));
     }
     std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-        compile_unchecked(trees, analyses)
+        compile_unchecked(trees, analyses, num_inputs)
     }))
     .unwrap_or_else(|_| Err(JitError("the code generator panicked".into())))
 }
 
-fn compile_unchecked(trees: &[&Tree], analyses: &[Analysis]) -> Result<NativeCode, JitError> {
+fn compile_unchecked(
+    trees: &[&Tree],
+    analyses: &[Analysis],
+    num_inputs: usize,
+) -> Result<NativeCode, JitError> {
     let mut flags = settings::builder();
     // No optimiser: module doc, "code quality versus compile time".
     flags.set("opt_level", "none").map_err(err)?;
@@ -240,6 +252,8 @@ fn compile_unchecked(trees: &[&Tree], analyses: &[Analysis]) -> Result<NativeCod
         consts: table.pairs,
         module: Some(module),
         code_bytes,
+        num_inputs,
+        num_outputs: trees.len(),
     })
 }
 

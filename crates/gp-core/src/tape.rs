@@ -376,10 +376,12 @@ impl GroupTape {
             Kernel::Batched => Code::Batched(Batched::compile(&trees, &analyses, num_inputs)),
             Kernel::Sequential => Code::Sequential(Sequential::compile(&trees, &analyses)),
             #[cfg(feature = "jit")]
-            Kernel::Native => match crate::jit::compile(&trees, &analyses, func_nodes) {
-                Ok(native) => Code::Native(std::sync::Arc::new(native)),
-                Err(_) => Code::Batched(Batched::compile(&trees, &analyses, num_inputs)),
-            },
+            Kernel::Native => {
+                match crate::jit::compile(&trees, &analyses, func_nodes, num_inputs) {
+                    Ok(native) => Code::Native(std::sync::Arc::new(native)),
+                    Err(_) => Code::Batched(Batched::compile(&trees, &analyses, num_inputs)),
+                }
+            }
         };
         GroupTape {
             num_inputs,
