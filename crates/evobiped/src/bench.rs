@@ -148,8 +148,10 @@ impl Feedback for Recording<'_> {
 }
 
 /// Times walks of the reference walker (module doc) until at least `steps` steps ran, plain
-/// and padded to [`PADDED_NODES`] interleaved, best of 5; then the padded group's feedback
-/// alone on 1 000 sensor vectors recorded along the walk.
+/// and padded to [`PADDED_NODES`] interleaved, best of 5, each walk with a fresh feedback; then
+/// the padded group's feedback alone, with the kernel a long walk ends on and with the batched
+/// one, on 64 sensor vectors recorded along the walk (few enough to stay in cache, as the
+/// walk's one sensor vector does), and its native compile time.
 pub fn bench_walks(steps: usize) -> Result<WalkBench> {
     let (walker, cfg, ctl) = reference_walker()?;
     let padded = padded_networks(&walker, &ctl.networks, PADDED_NODES)?;
