@@ -243,8 +243,9 @@ fn parse_also_step(
             let (name, dt) = spec
                 .split_once(':')
                 .ok_or_else(|| bad("expected INTEGRATOR:DT, e.g. rk4:0.0005".into()))?;
-            let integrator = <biped_sim::Integrator as clap::ValueEnum>::from_str(name.trim(), false)
-                .map_err(|_| bad(format!("`{name}` is not an integrator (euler or rk4)")))?;
+            let integrator =
+                <biped_sim::Integrator as clap::ValueEnum>::from_str(name.trim(), false)
+                    .map_err(|_| bad(format!("`{name}` is not an integrator (euler or rk4)")))?;
             let dt: f64 = dt
                 .trim()
                 .parse()
