@@ -41,6 +41,9 @@
 //! 3.6-4.3, `Tree::eval` 2.7-4.5 / 2.8-3.7 / 2.7-3.7 / 4.4-5.4. Compiling costs about 30 ns per
 //! node (0.1 ms for 3000 nodes), less than a hundred evaluations.
 //!
+//! `Kernel::Native` (cargo feature `jit`, module `jit`): the group as native code compiled by
+//! Cranelift, the same values as these two kernels except a NaN's payload, which nothing reads.
+//!
 //! Inputs are bounds-checked per read (safe code only); their length is checked once per call,
 //! so a short input vector is an error, never a panic.
 
