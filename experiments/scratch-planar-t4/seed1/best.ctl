@@ -1,6 +1,6 @@
 # evobiped controller v1
 # body: planar
-# best of evobiped evolve: seed 1, generation 27, fitness 346.9532942674537, steps 4, distance 1.8202967555452816 m
+# best of evobiped evolve: seed 1, generation 126, fitness 548.1689323496745, steps 5, distance 2.885999931702714 m
 # run hash 023e90e79b72b163
 # scored over the run's horizon then, 4 s ([walk] seconds below); `evobiped simulate --seconds 20` walks the full time
 # symmetric run: the partner networks are the evolved ones mirrored (controller::mirror)
@@ -8,41 +8,41 @@
 # Networks: fN = lil-gp s-expression (exact); the comment above each is its simplified
 # infix formula, for reading only.
 
-# f0 = K(r1y)
-f0 = (+ (K r1y) 0.0)
+# f0 = 0
+f0 = (* (K 0.0) (K 0.0))
 
-# f2 = 1 + (-(n17 - dr9y))
-f2 = (+ (H (- -2.0 -2.0)) (- (* -2.0 0.0) (- n17 dr9y)))
+# f2 = 0.5*(-0.5*dr12y - 1)
+f2 = (+ (* 0.5 (- (- (* -0.5 dr12y) (H (H n20))) (* n20 (- (* 8.0 (- (* (* -2.0 0.0) ay_r) (* 0.0 (H n20)))) (* (* (H (H (* -0.5 dr12y))) 0.0) (* (* (K (* -0.5 dr12y)) 0.0) ay_r)))))) 0.0)
 
-# f4 = -0.695391*dr11y + 1 + n1*r13y
-f4 = (+ (+ (+ (* -0.6953909290078417 dr11y) (H 0.3843479910691363)) (- (* n1 r13y) (* 1.5320492105825014 0.0))) 0.0)
+# f4 = n1*r13y
+f4 = (- (* n1 r13y) (* (* 0.0 (- (* n1 (* (* n1 r13y) 0.0)) (- (* 0.0 0.0) (* (- (* n1 r13y) (* (* n1 r13y) (* 0.0 (* n1 r13y)))) (* 1.5320492105825014 0.0))))) 1.5320492105825014))
 
-# f6 = H(r13y)
-f6 = (H r13y)
+# f6 = 0.5*(s_l + (r13y + s_l*(s_l*r13y)) + (s_l + s_l*(s_l*r13y + s_l*s_l) + s_l + (s_l*(s_l*r13y) + s_l*(s_l*r13y)*s_l)))
+f6 = (+ (* 0.5 (+ (+ s_l (+ r13y (* s_l (* s_l r13y)))) (+ (+ (+ (+ s_l (* s_l (+ (* s_l r13y) (* s_l s_l)))) s_l) 0.0) (+ (+ (* s_l (* s_l r13y)) (* (* s_l (* s_l r13y)) s_l)) 0.0)))) 0.0)
 
-# f8 = 1 + (-(n16 - dr13y))
-f8 = (+ (H (- -2.0 -2.0)) (- (* -2.0 0.0) (- n16 dr13y)))
+# f8 = 0.5*(-0.5*dr8y - 1)
+f8 = (+ (* 0.5 (- (- (* -0.5 dr8y) (H (H n18))) (* n18 (- (* 8.0 (- (* (* -2.0 0.0) ay_l) (* 0.0 (H n18)))) (* (* (H (H (* -0.5 dr8y))) 0.0) (* (* (K (* -0.5 dr8y)) 0.0) ay_l)))))) 0.0)
 
-# f10 = -0.695391*dr7y + 1 + n1*r9y
-f10 = (+ (+ (+ (* -0.6953909290078417 dr7y) (H 0.3843479910691363)) (- (* n1 r9y) (* 1.5320492105825014 0.0))) 0.0)
+# f10 = n1*r9y
+f10 = (- (* n1 r9y) (* (* 0.0 (- (* n1 (* (* n1 r9y) 0.0)) (- (* 0.0 0.0) (* (- (* n1 r9y) (* (* n1 r9y) (* 0.0 (* n1 r9y)))) (* 1.5320492105825014 0.0))))) 1.5320492105825014))
 
-# f12 = H(r9y)
-f12 = (H r9y)
+# f12 = 0.5*(s_r + (r9y + s_r*(s_r*r9y)) + (s_r + s_r*(s_r*r9y + s_r*s_r) + s_r + (s_r*(s_r*r9y) + s_r*(s_r*r9y)*s_r)))
+f12 = (+ (* 0.5 (+ (+ s_r (+ r9y (* s_r (* s_r r9y)))) (+ (+ (+ (+ s_r (* s_r (+ (* s_r r9y) (* s_r s_r)))) s_r) 0.0) (+ (+ (* s_r (* s_r r9y)) (* (* s_r (* s_r r9y)) s_r)) 0.0)))) 0.0)
 
-# f14 = K(n18)
-f14 = (K (K (K (K n18))))
+# f14 = K(n18) + n18
+f14 = (+ (K n18) n18)
 
-# f16 = 4*(dr5y + gz*dr5y)
-f16 = (- (* 4.0 (+ dr5y (+ (* gz dr5y) 0.0))) (K (H -0.6616102088685907)))
+# f16 = H(gz)
+f16 = (H (+ gz 0.0))
 
-# f18 = 4*(n16*n18*(H(n6)*0.5))
-f18 = (* 4.0 (* (* n16 n18) (* (H n6) 0.5)))
+# f18 = 0.5*(n6*n16*(n18*n18*n16))
+f18 = (+ (* 0.5 (* (* n6 n16) (* (* n18 n18) n16))) 0.0)
 
-# f20 = 4*(n17*n20*(H(n12)*0.5))
-f20 = (* 4.0 (* (* n17 n20) (* (H n12) 0.5)))
+# f20 = 0.5*(n12*n17*(n20*n20*n17))
+f20 = (+ (* 0.5 (* (* n12 n17) (* (* n20 n20) n17))) 0.0)
 
-# f22 = K(n20)
-f22 = (K (K (K (K n20))))
+# f22 = K(n20) + n20
+f22 = (+ (K n20) n20)
 
 [walk]
 seconds = 4.0
