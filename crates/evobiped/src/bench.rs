@@ -194,28 +194,32 @@ pub fn bench_walks(steps: usize) -> Result<WalkBench> {
         }
         Ok(t0.elapsed().as_secs_f64() * 1e9 / (calls * vectors.len()).max(1) as f64)
     };
-    let mut best = [f64::INFINITY; 5];
+    let inf = f64::INFINITY;
+    let (mut us_plain, mut us_padded, mut ns_native, mut ns_batched) = (inf, inf, inf, inf);
+    #[cfg_attr(not(feature = "jit"), allow(unused_mut))]
+    let mut us_compile: Option<f64> = None;
     for _ in 0..REPS {
-        best[0] = best[0].min(time_walks(&ctl.networks));
-        best[1] = best[1].min(time_walks(&padded));
-        best[2] = best[2].min(ns_per_call(&native)?);
-        best[3] = best[3].min(ns_per_call(&batched)?);
+        us_plain = us_plain.min(time_walks(&ctl.networks));
+        us_padded = us_padded.min(time_walks(&padded));
+        ns_native = ns_native.min(ns_per_call(&native)?);
+        ns_batched = ns_batched.min(ns_per_call(&batched)?);
         #[cfg(feature = "jit")]
         {
             let t0 = Instant::now();
             std::hint::black_box(GroupTape::compile_with(&padded, Kernel::Native));
-            best[4] = best[4].min(t0.elapsed().as_secs_f64() * 1e6);
+            let us = t0.elapsed().as_secs_f64() * 1e6;
+            us_compile = Some(us_compile.map_or(us, |b| b.min(us)));
         }
     }
     let nodes = batched.len().max(1) as f64;
     Ok(WalkBench {
-        walk_us_per_step: best[0],
-        walk_us_per_step_1000_nodes: best[1],
+        walk_us_per_step: us_plain,
+        walk_us_per_step_1000_nodes: us_padded,
         feedback_nodes_1000: batched.len(),
-        feedback_ns_per_node: best[2] / nodes,
-        feedback_ns_per_node_batched: best[3] / nodes,
+        feedback_ns_per_node: ns_native / nodes,
+        feedback_ns_per_node_batched: ns_batched / nodes,
         feedback_kernel: kernel,
-        native_compile_us_1000_nodes: best[4].is_finite().then_some(best[4]),
+        native_compile_us_1000_nodes: us_compile,
         walk_steps,
         walk_distance: reference.distance,
         walk_distance_1000_nodes: padded_walk.distance,

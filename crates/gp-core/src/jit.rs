@@ -245,7 +245,7 @@ fn compile_unchecked(
     module.finalize_definitions().map_err(err)?;
     let raw = module.get_finalized_function(id);
     // SAFETY: `raw` is the finalized code of a function with signature
-    // `(ptr, ptr) -> ()` in the platform's default calling convention, which is `Entry`'s.
+    // `(ptr, ptr, ptr) -> ()` in the platform's default calling convention, which is `Entry`'s.
     let entry: Entry = unsafe { std::mem::transmute::<*const u8, Entry>(raw) };
     Ok(NativeCode {
         entry,
@@ -265,16 +265,12 @@ struct ConstTable {
 }
 
 impl ConstTable {
-    fn intern_index(&mut self, c: f64) -> usize {
-        *self.index.entry(c.to_bits()).or_insert_with(|| {
+    /// Byte offset of `c`'s entry, added if new.
+    fn intern(&mut self, c: f64) -> i32 {
+        let k = *self.index.entry(c.to_bits()).or_insert_with(|| {
             self.pairs.push(Pair([c, c]));
             self.pairs.len() - 1
-        })
-    }
-
-    /// Byte offset of `c`'s entry.
-    fn intern(&mut self, c: f64) -> i32 {
-        let k = self.intern_index(c);
+        });
         i32::try_from(k * std::mem::size_of::<Pair>()).expect("fewer than 2^27 constants")
     }
 }

@@ -45,6 +45,22 @@ fn walk_with(
     dt: Option<f64>,
     integrator: Option<Integrator>,
 ) -> WalkResult {
+    walk_with_feedback(name, base, seconds, dt, integrator, |ctl| {
+        TapeFeedback::new(&ctl.networks)
+    })
+    .0
+}
+
+/// [`walk_with`] with the feedback `make` builds from the controller; the walk and the feedback
+/// after it.
+fn walk_with_feedback<F: biped_sim::Feedback>(
+    name: &str,
+    base: Walker,
+    seconds: f64,
+    dt: Option<f64>,
+    integrator: Option<Integrator>,
+    make: impl FnOnce(&Controller) -> F,
+) -> (WalkResult, F) {
     let ctl = load(name, &base);
     let over = Overrides {
         seconds: Some(seconds),
@@ -55,12 +71,9 @@ fn walk_with(
     };
     let (walker, params) =
         resolve(&base, ctl.tail.as_ref(), &over).unwrap_or_else(|e| panic!("{e}"));
-    simulate(
-        &walker,
-        &params.walk,
-        &mut TapeFeedback::new(&ctl.networks),
-        None,
-    )
+    let mut feedback = make(&ctl);
+    let r = simulate(&walker, &params.walk, &mut feedback, None);
+    (r, feedback)
 }
 
 #[test]
@@ -312,27 +325,18 @@ impl biped_sim::Feedback for BatchedOnly {
 #[cfg(feature = "jit")]
 #[test]
 fn a_long_walk_switches_to_native_code_and_walks_the_same() {
-    let base = Walker::default_3d();
-    let ctl = load("reference-3d.ctl", &base);
-    let over = Overrides {
-        seconds: Some(20.0),
-        stop_after_steps: Some(0),
-        ..Overrides::default()
-    };
-    let (walker, params) =
-        resolve(&base, ctl.tail.as_ref(), &over).unwrap_or_else(|e| panic!("{e}"));
-    let mut native = TapeFeedback::new(&ctl.networks);
-    assert_eq!(native.tape().kernel(), gp_core::tape::Kernel::Batched);
-    let a = simulate(&walker, &params.walk, &mut native, None);
+    let name = "reference-3d.ctl";
+    let (a, native) = walk_with_feedback(name, Walker::default_3d(), 20.0, None, None, |ctl| {
+        let fb = TapeFeedback::new(&ctl.networks);
+        assert_eq!(fb.tape().kernel(), gp_core::tape::Kernel::Batched);
+        fb
+    });
     assert_eq!(native.tape().kernel(), gp_core::tape::Kernel::Native);
-    let tape = gp_core::tape::GroupTape::compile(&ctl.networks);
-    let scratch = gp_core::tape::TapeScratch::for_tape(&tape);
-    let b = simulate(
-        &walker,
-        &params.walk,
-        &mut BatchedOnly { tape, scratch },
-        None,
-    );
+    let (b, _) = walk_with_feedback(name, Walker::default_3d(), 20.0, None, None, |ctl| {
+        let tape = gp_core::tape::GroupTape::compile(&ctl.networks);
+        let scratch = gp_core::tape::TapeScratch::for_tape(&tape);
+        BatchedOnly { tape, scratch }
+    });
     assert!(a.time > 10.0, "the walk lasts past the switch: {}", a.time);
     let bits = |r: &WalkResult| {
         [
