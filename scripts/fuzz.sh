@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Fuzz every parser (fuzz/: .ctl, s-expression, run config, body model, forward state,
 # checkpoint) for N mutated inputs each (default 10000, about 3 minutes) after its committed corpus, on stable
-# Rust (bolero under `cargo test`), and print the inputs per target. Not part of CI: `cargo test`
-# runs the same targets for 250 inputs each. Extra arguments go to the test binary
-# (e.g. a target name: `scripts/fuzz.sh 20000 ctl`).
+# Rust (bolero under `cargo test`), and print the inputs per target. The mutants are bolero's
+# random draws (FUZZ_RANDOM=1), new on every run, and a failure is shrunk. Not part of CI:
+# `cargo test` runs the same targets for 250 mutants each of a fixed seeded stream (FUZZ_SEED,
+# default 0), the same inputs every time. Set FUZZ_SEED=S to run stream S here instead of random
+# draws. Extra arguments go to the test binary (e.g. a target name: `scripts/fuzz.sh 20000 ctl`).
 #
 # A failure leaves the input in target/fuzz/<target>/ (crash-<hash> for a panic, last-input for
 # an abort or a hang). FUZZ_TIMEOUT_S bounds one input (default 60 s); BOLERO_RANDOM_SEED=S
@@ -18,7 +20,8 @@ log="$(mktemp)"
 trap 'rm -f "$log"' EXIT
 start=$(date +%s)
 set +e
-FUZZ_INPUTS="$n" nice -n 19 cargo test -p evobiped-fuzz --test fuzz --locked -- \
+if [ -n "${FUZZ_SEED:-}" ]; then random=(); else random=(FUZZ_RANDOM=1); fi
+env "${random[@]}" FUZZ_INPUTS="$n" nice -n 19 cargo test -p evobiped-fuzz --test fuzz --locked -- \
   --nocapture --test-threads 2 "$@" 2>&1 | tee "$log"
 status=${PIPESTATUS[0]}
 set -e

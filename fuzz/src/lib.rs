@@ -9,8 +9,10 @@
 //! files), then `N` mutants drawn by bolero: a [`Mutation`] picks a corpus file and applies a
 //! few [`Edit`]s (tokens and interesting numbers of the format, random bytes, deletions,
 //! copies, splices from other corpus files, repeats for depth and length, truncation). Under
-//! `cargo test` bolero draws mutations at random (stable Rust, no coverage feedback); the same
-//! tests run coverage-guided with `cargo bolero test` where a nightly toolchain exists.
+//! `cargo test` the mutants come from a seeded stream ([`Harness::run_seeded`], `FUZZ_SEED`,
+//! default 0), so CI runs the same inputs every time; with `FUZZ_RANDOM=1` bolero draws them at
+//! random (stable Rust, no coverage feedback) and shrinks a failure, as `scripts/fuzz.sh` does.
+//! The same tests run coverage-guided with `cargo bolero test` where a nightly toolchain exists.
 //!
 //! Every corpus file must be accepted as it is. The checkpoints come from tiny runs, so a new
 //! checkpoint format needs them made again: `smoke-pop2.bin` is `checkpoint.bin` of `evobiped
@@ -483,6 +485,34 @@ impl Harness {
         true
     }
 
+    /// Run the mutants of the seeded stream: mutant `i` is drawn from a ChaCha8 generator
+    /// seeded with `FUZZ_SEED` (default 0) and `i`, so `cargo test` (and CI) runs the same
+    /// inputs every time, and a failure names the mutant that replays it.
+    pub fn run_seeded(&self) {
+        use bolero::generator::bolero_generator::driver::{Options, Rng};
+        use bolero::TypeGenerator as _;
+        use rand_chacha::rand_core::SeedableRng as _;
+        let seed = env_number("FUZZ_SEED", 0);
+        let options = Options::default();
+        for i in 0..self.inputs() as u64 {
+            let rng = rand_chacha::ChaCha8Rng::seed_from_u64(
+                seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) ^ i,
+            );
+            let Some(m) = Mutation::generate(&mut Rng::new(rng, &options)) else {
+                continue;
+            };
+            let result = catch_unwind(AssertUnwindSafe(|| self.run_mutation(&m)));
+            if let Err(panic) = result {
+                eprintln!(
+                    "fuzz {}: mutant {i} of FUZZ_SEED={seed} failed (FUZZ_INPUTS={} FUZZ_SEED={seed} runs it again): {m:?}",
+                    self.name,
+                    i + 1
+                );
+                resume_unwind(panic)
+            }
+        }
+    }
+
     /// Run one mutant.
     pub fn run_mutation(&self, m: &Mutation) {
         self.mutant_runs.fetch_add(1, Ordering::Relaxed);
@@ -517,10 +547,14 @@ macro_rules! fuzz_test {
                 return;
             }
             h.run_corpus();
-            bolero::check!()
-                .with_iterations(h.inputs())
-                .with_type::<$crate::Mutation>()
-                .for_each(|m| h.run_mutation(m));
+            if std::env::var_os("FUZZ_RANDOM").is_some() {
+                bolero::check!()
+                    .with_iterations(h.inputs())
+                    .with_type::<$crate::Mutation>()
+                    .for_each(|m| h.run_mutation(m));
+            } else {
+                h.run_seeded();
+            }
             println!("{}", h.report());
         }
     };

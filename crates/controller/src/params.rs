@@ -18,6 +18,7 @@
 //! `evolve` resolves the fixed controller once with the run's `[walk]` in place of the file's.
 
 use crate::ctl::{CtlError, CtlErrorKind};
+use biped_sim::model::cut;
 use biped_sim::walk::Assist;
 use biped_sim::{InitialPosture, Musculature, NeuralModel, WalkConfig, Walker};
 use serde::de::DeserializeOwned;
@@ -61,6 +62,10 @@ pub struct Tail {
     edited: bool,
 }
 
+/// Longest parameter message, characters: toml's messages echo the key as written (and list
+/// the expected ones), so a key of any length must not make a message of that length.
+const MESSAGE_CHARS: usize = 600;
+
 impl Tail {
     /// Parse `text`, the tail of the file `origin` starting at file line `first_line`.
     pub fn parse(text: &str, origin: &str, first_line: usize) -> Result<Tail, CtlError> {
@@ -72,7 +77,7 @@ impl Tail {
             origin: origin.to_string(),
             line: e.span().map_or(first_line, |s| line_of(s.start)),
             column: None,
-            kind: CtlErrorKind::BadParameter(e.message().trim().to_string()),
+            kind: CtlErrorKind::BadParameter(cut(e.message().trim(), MESSAGE_CHARS)),
         };
         let set: toml::Table = toml::from_str(text).map_err(toml_fail)?;
         toml::from_str::<TypedTail>(text).map_err(toml_fail)?;
@@ -175,7 +180,7 @@ impl Tail {
                 .or_else(|| self.line_of(table))
                 .unwrap_or(self.first_line),
             column: None,
-            kind: CtlErrorKind::BadParameter(msg),
+            kind: CtlErrorKind::BadParameter(cut(&msg, MESSAGE_CHARS)),
         }
     }
 }
@@ -436,7 +441,7 @@ fn merged<T: Serialize + DeserializeOwned>(base: &T, overrides: &toml::Value) ->
     merge(&mut value, overrides);
     value
         .try_into()
-        .map_err(|e: toml::de::Error| e.message().to_string())
+        .map_err(|e: toml::de::Error| cut(e.message().trim(), MESSAGE_CHARS))
 }
 
 fn merge(base: &mut toml::Value, over: &toml::Value) {

@@ -20,6 +20,7 @@ use crate::plot::{esc, Line, LinePlot, PALETTE};
 use crate::simulate::{file_name, load_walker_and_controller, walk_summary};
 use crate::viewer::{self, Viewer, ViewerRecorder};
 use anyhow::{bail, Context, Result};
+use biped_sim::model::cut;
 use biped_sim::{BodyKind, Recorder};
 use clap::Args;
 use serde_json::Value;
@@ -296,13 +297,16 @@ fn run_plots(rows: &Rows) -> Vec<LinePlot> {
 fn run_body(config: &Path) -> Result<BodyKind> {
     let text = std::fs::read_to_string(config).with_context(|| format!("{}", config.display()))?;
     let v: toml::Value = toml::from_str(&text)
-        .map_err(|e| anyhow::anyhow!("{}: {}", config.display(), e.message()))?;
+        .map_err(|e| anyhow::anyhow!("{}: {}", config.display(), cut(e.message().trim(), 300)))?;
     match v.get("problem").and_then(|p| p.get("body")) {
         None => Ok(BodyKind::default()),
-        Some(b) => b
-            .clone()
-            .try_into::<BodyKind>()
-            .map_err(|e| anyhow::anyhow!("{}: problem.body: {}", config.display(), e.message())),
+        Some(b) => b.clone().try_into::<BodyKind>().map_err(|e| {
+            anyhow::anyhow!(
+                "{}: problem.body: {}",
+                config.display(),
+                cut(e.message().trim(), 300)
+            )
+        }),
     }
 }
 

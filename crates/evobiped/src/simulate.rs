@@ -156,7 +156,13 @@ pub fn parse_push(spec: &str) -> Result<biped_sim::walk::Push> {
     }
     toml::from_str::<One>(&format!("push = {{ {inner} }}"))
         .map(|one| one.push)
-        .map_err(|e| anyhow::anyhow!("--push {spec:?}: {}", e.message()))
+        .map_err(|e| {
+            anyhow::anyhow!(
+                "--push {:?}: {}",
+                biped_sim::model::cut(spec, 80),
+                biped_sim::model::cut(e.message().trim(), 300)
+            )
+        })
 }
 
 /// All recorders behind the simulator's single recorder slot.

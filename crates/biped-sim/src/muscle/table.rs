@@ -57,8 +57,9 @@ struct MuscleFile {
 /// The muscles of `src` (the muscle file's format) in index order: the leg rows for the right
 /// side, then for the left, then the central rows. Errors name the muscle.
 pub(super) fn parse(src: &str) -> Result<Vec<Muscle>, MuscleError> {
-    let file: MuscleFile =
-        toml::from_str(src).map_err(|e| MuscleError::new("muscles file", e.message().trim()))?;
+    let file: MuscleFile = toml::from_str(src).map_err(|e| {
+        MuscleError::new("muscles file", crate::model::cut(e.message().trim(), 300))
+    })?;
     let mut muscles = Vec::with_capacity(2 * file.leg.len() + file.central.len());
     for s in ["r", "l"] {
         for row in &file.leg {

@@ -73,6 +73,27 @@ fn unknown_keys_and_tables_name_their_line() {
     );
 }
 
+/// A key of any length gives a short message (the fuzz target's promise, found by it in CI):
+/// toml echoes the key, so the message is cut.
+#[test]
+fn a_very_long_unknown_key_gives_a_short_message() {
+    for tail in [
+        format!("[walk]\n{} = 1.0\n", "oscillato".repeat(30_000)),
+        format!("[{}]\nx = 1\n", "n".repeat(100_000)),
+    ] {
+        let err = apply(&tail).expect_err("expected an error");
+        let msg = err.to_string();
+        assert!(msg.starts_with("t.ctl:"), "{}", &msg[..200]);
+        assert!(msg.contains("unknown field"), "{}", &msg[..200]);
+        assert!(
+            msg.chars().count() < 1000,
+            "{} characters",
+            msg.chars().count()
+        );
+        assert!(msg.contains("..."), "{msg}");
+    }
+}
+
 #[test]
 fn wrong_types_syntax_and_invalid_values_name_their_line() {
     check_err("[walk]\nseconds = \"long\"\n", 16, "invalid type");
