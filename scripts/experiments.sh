@@ -71,6 +71,10 @@ RUNS=(
   # Weaker selection pressure: tournaments of 4 instead of 7 (every stronger or narrower
   # selection measured, over-selection and lexicase, did worse than 7).
   "scratch-planar-t4|configs/scratch-planar.toml|1 2 3 4 5|gp.max_evaluations=50000 gp.selection={method=\"tournament\",size=4}"
+  # The island model (gp.islands): 4 islands of 75 that select and keep elites apart, the 2
+  # best of each copied to the next island along a ring every 10 generations, so a lineage
+  # stuck on a gait that cannot last (the 4 s / 8 s stalls) does not take the others with it.
+  "scratch-planar-islands|configs/scratch-planar.toml|1 2 3 4 5|gp.islands={count=4,every=10,migrants=2}"
 )
 
 one() {

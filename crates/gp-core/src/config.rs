@@ -6,6 +6,7 @@
 
 use crate::adaptive::AdaptiveTerminals;
 use crate::init::RampSpec;
+use crate::islands::Islands;
 use crate::memetic::MemeticConfig;
 use crate::ops::{Limits, MutationSpec};
 use crate::select::{Adjust, Selection};
@@ -89,6 +90,11 @@ pub struct GpConfig {
     /// case.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub case_top: Option<usize>,
+    /// The island model ([`crate::islands`]): sub-populations that select and keep elites
+    /// apart (`elitism` is then per island) and pass a few groups along a ring. `None`
+    /// (default) = one population.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub islands: Option<Islands>,
 }
 
 /// How a group's evaluation is made from its fitness cases' ([`GpConfig::case_fitness`]).
@@ -134,6 +140,7 @@ impl Default for GpConfig {
             max_evaluations: None,
             case_fitness: CaseFitness::First,
             case_top: None,
+            islands: None,
             stop_on_success: true,
             reuse_copied_evaluations: true,
             memetic: None,
@@ -233,6 +240,11 @@ impl GpConfig {
         if self.elitism >= self.population_size {
             return err("elitism", "must be smaller than population_size");
         }
+        if let Some(is) = &self.islands {
+            if let Err((field, problem)) = is.validate(self.population_size, self.elitism) {
+                return err(field, problem);
+            }
+        }
         if self.max_evaluations == Some(0) {
             return err("max_evaluations", "must be >= 1 when set");
         }
@@ -249,12 +261,13 @@ impl GpConfig {
                     "needs case_fitness = \"min\" (with `first` the other cases only feed lexicase)",
                 );
             }
-            if k < self.elitism {
+            let elites = self.elitism * self.islands.as_ref().map_or(1, |is| is.count);
+            if k < elites {
                 return err(
                     "case_top",
                     format!(
-                        "must be >= elitism ({}), so that every elite is checked on every case",
-                        self.elitism
+                        "must be >= the number of elites ({elites}: elitism, times the islands \
+                         with islands), so that every elite is checked on every case"
                     ),
                 );
             }

@@ -31,7 +31,7 @@ use crate::init::{check_primitive_set, PrimitiveSetError, TreeBuilder, UniqueTre
 use crate::memetic::{self, TuningReport};
 use crate::ops::{crossover, mutate};
 use crate::primitives::PrimitiveSet;
-use crate::rng::{stream, Purpose};
+use crate::rng::{stream, GpRng, Purpose};
 use crate::select::{objective_cases, rank_key, rank_order, Selection, Selector};
 use crate::stats::GenerationStats;
 use crate::tree::Tree;
@@ -439,7 +439,8 @@ pub struct Offspring {
 /// Breed generation `generation` from `parents` with fitness `fitness`: elitism, then
 /// operations chosen by `crossover_prob` / `reproduction_prob` / `mutation_prob` until the
 /// population is full (the second child of the last crossover is dropped if there is no room).
-/// `frozen[k]` positions are copied unchanged.
+/// `frozen[k]` positions are copied unchanged. With `islands` ([`crate::islands`]) each island
+/// does this in its own slots from its own members, after its elites and any migrants.
 ///
 /// Preconditions (kept by [`Engine`], which is the normal caller): `parents` is non-empty,
 /// `fitness` has one entry per parent, and `prims` and `frozen` one entry per position.
@@ -487,73 +488,108 @@ pub fn breed_with_cases(
         .iter()
         .map(|p| TreeBuilder::new(p, config.grow_function_prob))
         .collect();
-    let selector = Selector::with_cases(&config.selection, config.adjust, fitness, cases);
+    // One island (the whole population) unless the island model is on ([`crate::islands`]).
+    let islands = config
+        .islands
+        .as_ref()
+        .map_or_else(|| std::iter::once(0..n).collect(), |is| is.ranges(n));
+    let migrate = config
+        .islands
+        .as_ref()
+        .filter(|is| is.migrates_at(generation))
+        .map(|is| is.migrants);
     let mut out = Vec::with_capacity(n);
-    for &i in rank_order(fitness).iter().take(config.elitism.min(n)) {
-        out.push(Offspring {
-            group: parents[i as usize].clone(),
-            copy_of: Some(i as usize),
-        });
-    }
     let mut op = 0u64;
-    while out.len() < n {
-        let rng = &mut stream(seed, generation, op, Purpose::BREED);
-        op += 1;
-        let u: f64 = rng.random();
-        if u < config.crossover_prob {
-            let ia = selector.pick(rng);
-            let ib = selector.pick(rng);
-            let (a, b) = (&parents[ia], &parents[ib]);
-            let mut t1 = Vec::with_capacity(a.len());
-            let mut t2 = Vec::with_capacity(a.len());
-            let (mut all_a, mut all_b) = (true, true);
-            for ((ta, tb), &fixed) in a.trees.iter().zip(&b.trees).zip(frozen) {
-                if fixed {
-                    t1.push(ta.clone());
-                    t2.push(tb.clone());
-                    continue;
+    for (k, range) in islands.iter().enumerate() {
+        let (start, size) = (range.start, range.len());
+        let end = out.len() + size;
+        let island_cases = if cases.is_empty() {
+            cases
+        } else {
+            &cases[range.clone()]
+        };
+        let island_fitness = &fitness[range.clone()];
+        let selector = Selector::with_cases(
+            &config.selection,
+            config.adjust,
+            island_fitness,
+            island_cases,
+        );
+        let copy = |i: usize| Offspring {
+            group: parents[i].clone(),
+            copy_of: Some(i),
+        };
+        for &i in rank_order(island_fitness)
+            .iter()
+            .take(config.elitism.min(size))
+        {
+            out.push(copy(start + i as usize));
+        }
+        if let Some(migrants) = migrate {
+            // The ring: island k receives the best of island k - 1.
+            let from = &islands[(k + islands.len() - 1) % islands.len()];
+            for &i in rank_order(&fitness[from.clone()]).iter().take(migrants) {
+                if out.len() < end {
+                    out.push(copy(from.start + i as usize));
                 }
-                let (c1, c2, pts) = crossover(rng, ta, tb, config.internal_point_prob, &limits);
-                all_a &= pts.a_copied;
-                all_b &= pts.b_copied;
-                t1.push(c1);
-                t2.push(c2);
             }
-            out.push(Offspring {
-                group: Group::new(t1),
-                copy_of: all_a.then_some(ia),
-            });
-            if out.len() < n {
+        }
+        let pick = |rng: &mut GpRng| start + selector.pick(rng);
+        while out.len() < end {
+            let rng = &mut stream(seed, generation, op, Purpose::BREED);
+            op += 1;
+            let u: f64 = rng.random();
+            if u < config.crossover_prob {
+                let ia = pick(rng);
+                let ib = pick(rng);
+                let (a, b) = (&parents[ia], &parents[ib]);
+                let mut t1 = Vec::with_capacity(a.len());
+                let mut t2 = Vec::with_capacity(a.len());
+                let (mut all_a, mut all_b) = (true, true);
+                for ((ta, tb), &fixed) in a.trees.iter().zip(&b.trees).zip(frozen) {
+                    if fixed {
+                        t1.push(ta.clone());
+                        t2.push(tb.clone());
+                        continue;
+                    }
+                    let (c1, c2, pts) = crossover(rng, ta, tb, config.internal_point_prob, &limits);
+                    all_a &= pts.a_copied;
+                    all_b &= pts.b_copied;
+                    t1.push(c1);
+                    t2.push(c2);
+                }
                 out.push(Offspring {
-                    group: Group::new(t2),
-                    copy_of: all_b.then_some(ib),
+                    group: Group::new(t1),
+                    copy_of: all_a.then_some(ia),
+                });
+                if out.len() < end {
+                    out.push(Offspring {
+                        group: Group::new(t2),
+                        copy_of: all_b.then_some(ib),
+                    });
+                }
+            } else if u < config.crossover_prob + config.reproduction_prob {
+                out.push(copy(pick(rng)));
+            } else {
+                let ia = pick(rng);
+                let a = &parents[ia];
+                let trees = a
+                    .trees
+                    .iter()
+                    .enumerate()
+                    .map(|(k, t)| {
+                        if frozen[k] {
+                            t.clone()
+                        } else {
+                            mutate(rng, t, &builders[k], &mspec, &limits).0
+                        }
+                    })
+                    .collect();
+                out.push(Offspring {
+                    group: Group::new(trees),
+                    copy_of: None,
                 });
             }
-        } else if u < config.crossover_prob + config.reproduction_prob {
-            let ia = selector.pick(rng);
-            out.push(Offspring {
-                group: parents[ia].clone(),
-                copy_of: Some(ia),
-            });
-        } else {
-            let ia = selector.pick(rng);
-            let a = &parents[ia];
-            let trees = a
-                .trees
-                .iter()
-                .enumerate()
-                .map(|(k, t)| {
-                    if frozen[k] {
-                        t.clone()
-                    } else {
-                        mutate(rng, t, &builders[k], &mspec, &limits).0
-                    }
-                })
-                .collect();
-            out.push(Offspring {
-                group: Group::new(trees),
-                copy_of: None,
-            });
         }
     }
     out

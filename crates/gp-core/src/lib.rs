@@ -26,6 +26,7 @@ pub mod config;
 pub mod engine;
 pub mod group;
 pub mod init;
+pub mod islands;
 pub mod memetic;
 pub mod ops;
 pub mod rng;

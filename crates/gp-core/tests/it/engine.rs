@@ -998,3 +998,153 @@ fn checkpoint_save_follows_a_symbolic_link_and_keeps_it() {
     assert_eq!(leftovers.len(), 1, "no temporary file left");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// The island model's breeding rules: an island's offspring come from its own members only,
+/// each island keeps its own elites, and in a migration generation island `i` holds copies of
+/// the best `migrants` of island `i - 1` right after its elites (and none otherwise).
+#[test]
+fn islands_breed_apart_and_migrate_along_a_ring() {
+    use gp_core::engine::breed;
+    use gp_core::islands::Islands;
+    use gp_core::sexpr::parse;
+    let names: Vec<String> = (0..4).map(|i| format!("x{i}")).collect();
+    let ps = PrimitiveSet::new(names, vec![Func::Add, Func::Mul], None);
+    // Island i (slots 10i..10i+10) reads only x_i; fitness rises with the slot within it.
+    let shapes = [
+        "{v}",
+        "(+ {v} {v})",
+        "(* {v} (+ {v} {v}))",
+        "(+ (* {v} {v}) {v})",
+    ];
+    let mut parents = Vec::new();
+    let mut fitness = Vec::new();
+    for island in 0..4 {
+        for j in 0..10 {
+            let v = format!("x{island}");
+            let text = shapes[j % shapes.len()].replace("{v}", &v);
+            let t = parse(&text, &ps).unwrap();
+            parents.push(Group::new(vec![t.clone(), t]));
+            fitness.push((island * 100 + j) as f64);
+        }
+    }
+    let cfg = GpConfig {
+        population_size: 40,
+        max_depth: 8,
+        elitism: 1,
+        crossover_prob: 0.9,
+        reproduction_prob: 0.1,
+        mutation_prob: 0.0,
+        selection: Selection::Tournament { size: 3 },
+        islands: Some(Islands {
+            count: 4,
+            every: 5,
+            migrants: 2,
+        }),
+        ..GpConfig::default()
+    };
+    cfg.validate().unwrap();
+    let reads = |g: &Group| -> Vec<usize> {
+        let mut v: Vec<usize> = g
+            .trees
+            .iter()
+            .flat_map(|t| t.nodes().iter())
+            .filter_map(|n| match n.kind {
+                gp_core::NodeKind::Var(i) => Some(i as usize),
+                _ => None,
+            })
+            .collect();
+        v.sort_unstable();
+        v.dedup();
+        v
+    };
+    let prims = [ps.clone(), ps];
+    for generation in [4u64, 5] {
+        let out = breed(
+            &cfg,
+            &prims,
+            &[false, false],
+            &parents,
+            &fitness,
+            77,
+            generation,
+        );
+        assert_eq!(out.len(), 40);
+        for island in 0..4 {
+            let slots = &out[10 * island..10 * island + 10];
+            // The elite: the island's best, slot 9.
+            assert_eq!(slots[0].copy_of, Some(10 * island + 9));
+            let from = (island + 3) % 4;
+            let migrants = if generation == 5 { 2 } else { 0 };
+            for (j, o) in slots.iter().enumerate() {
+                if j >= 1 && j < 1 + migrants {
+                    // The best two of the island before it, best first.
+                    assert_eq!(o.copy_of, Some(10 * from + 10 - j), "gen {generation}");
+                    assert_eq!(reads(&o.group), vec![from]);
+                } else {
+                    assert_eq!(reads(&o.group), vec![island], "gen {generation} slot {j}");
+                    if let Some(p) = o.copy_of {
+                        assert_eq!(p / 10, island);
+                    }
+                }
+            }
+        }
+    }
+    // Without islands the same parents mix across the whole population.
+    let one = GpConfig {
+        islands: None,
+        ..cfg.clone()
+    };
+    let out = breed(&one, &prims, &[false, false], &parents, &fitness, 77, 4);
+    assert!(out.iter().any(|o| reads(&o.group).len() > 1));
+}
+
+/// A run with islands is the same run on 1 and 2 threads, resumed from a checkpoint, and it is
+/// a different run from the same seed without them.
+#[test]
+fn island_runs_are_reproducible_resumable_and_thread_independent() {
+    let cfg = GpConfig {
+        elitism: 1,
+        islands: Some(gp_core::islands::Islands {
+            count: 3,
+            every: 2,
+            migrants: 2,
+        }),
+        ..config()
+    };
+    let full = run_to_end(cfg.clone(), 21);
+    let mut two = Engine::new(cfg.clone(), prims(), 21).unwrap();
+    two.run(&mut RayonEvaluator::with_pool(toy, pool(2)))
+        .unwrap();
+    assert_same(&full, &two);
+    let dir = std::env::temp_dir().join(format!("gp-core-islands-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("run.ckpt");
+    let mut first = Engine::new(cfg.clone(), prims(), 21).unwrap();
+    let mut ev = SerialEvaluator(toy);
+    first.init(&mut ev).unwrap();
+    for _ in 0..3 {
+        first.step(&mut ev).unwrap();
+    }
+    first.checkpoint().save(&path).unwrap();
+    let mut resumed = Engine::from_checkpoint(Checkpoint::load(&path).unwrap()).unwrap();
+    assert_eq!(resumed.config().islands, cfg.islands);
+    resumed.run(&mut ev).unwrap();
+    assert_same(&full, &resumed);
+    std::fs::remove_dir_all(&dir).unwrap();
+    let plain = run_to_end(
+        GpConfig {
+            islands: None,
+            ..cfg
+        },
+        21,
+    );
+    assert_eq!(
+        plain.state().history[0].to_json_line(),
+        full.state().history[0].to_json_line(),
+        "generation 0 is drawn as without islands"
+    );
+    assert_ne!(
+        plain.state().history[8].to_json_line(),
+        full.state().history[8].to_json_line()
+    );
+}
