@@ -75,6 +75,10 @@ RUNS=(
   # best of each copied to the next island along a ring every 10 generations, so a lineage
   # stuck on a gait that cannot last (the 4 s / 8 s stalls) does not take the others with it.
   "scratch-planar-islands|configs/scratch-planar.toml|1 2 3 4 5|gp.islands={count=4,every=10,migrants=2}"
+  # More memetic tuning, the mechanism whose absence costs most after symmetry: CMA-ES on the
+  # 2 best groups instead of 1, and the gain sweep on 8 random groups per generation instead
+  # of 4 (about 126 tuning walks per generation instead of 63).
+  "scratch-planar-memetic2|configs/scratch-planar.toml|1 2 3 4 5|gp.memetic.groups=2 gp.memetic.explore=8"
 )
 
 one() {
