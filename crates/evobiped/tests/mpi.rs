@@ -64,6 +64,22 @@ fn scratch_mechanisms_under_mpi_equal_local_mode() {
     check_mpi_equals_local("mpi-equal-scratch", &smoke_scratch(), &[]);
 }
 
+/// The island model on the from-scratch mechanisms: breeding stays on the master, so islands
+/// and their migrations give local mode's run under every rank count.
+#[test]
+fn islands_under_mpi_equal_local_mode() {
+    check_mpi_equals_local(
+        "mpi-equal-islands",
+        &smoke_scratch(),
+        &[
+            "--set",
+            "gp.population_size=12",
+            "--set",
+            "gp.islands={count=3,every=1,migrants=1}",
+        ],
+    );
+}
+
 /// `cfg` with `sets` under `mpirun -np 2`, `-np 3` and MPMD gives local mode's files.
 fn check_mpi_equals_local(name: &str, cfg: &str, sets: &[&str]) {
     let dir = scratch(name);
