@@ -79,6 +79,12 @@ RUNS=(
   # 2 best groups instead of 1, and the gain sweep on 8 random groups per generation instead
   # of 4 (about 126 tuning walks per generation instead of 63).
   "scratch-planar-memetic2|configs/scratch-planar.toml|1 2 3 4 5|gp.memetic.groups=2 gp.memetic.explore=8"
+  # Restarts (gp.restart): an attempt whose horizon has not reached 8 s after 50 000 walks
+  # starts again from a new random population (every 20 s walker of 36 earlier planar runs had
+  # reached 8 s by 42 300 walks; none of the runs without it by 45 000 found one). Before the
+  # rule fires the run is the plain one, so seeds 1-3 (8 s at 24 724, 35 276, 44 943 walks)
+  # are scratch-planar's runs.
+  "scratch-planar-restart|configs/scratch-planar.toml|4 5 1 2 3 6 7 8|gp.restart={walks=50000,horizon=8.0}"
 )
 
 one() {

@@ -64,10 +64,11 @@ fn scratch_mechanisms_under_mpi_equal_local_mode() {
     check_mpi_equals_local("mpi-equal-scratch", &smoke_scratch(), &[]);
 }
 
-/// The island model on the from-scratch mechanisms: breeding stays on the master, so islands
-/// and their migrations give local mode's run under every rank count.
+/// The island model and restarts on the from-scratch mechanisms: breeding and restarts stay on
+/// the master, so islands, their migrations and a restart's new population give local mode's
+/// run under every rank count (and the local resume of the finished run changes nothing).
 #[test]
-fn islands_under_mpi_equal_local_mode() {
+fn islands_and_restarts_under_mpi_equal_local_mode() {
     check_mpi_equals_local(
         "mpi-equal-islands",
         &smoke_scratch(),
@@ -76,6 +77,8 @@ fn islands_under_mpi_equal_local_mode() {
             "gp.population_size=12",
             "--set",
             "gp.islands={count=3,every=1,migrants=1}",
+            "--set",
+            "gp.restart={walks=150,horizon=100.0}",
         ],
     );
 }

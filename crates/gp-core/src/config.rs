@@ -95,6 +95,32 @@ pub struct GpConfig {
     /// (default) = one population.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub islands: Option<Islands>,
+    /// Restarts ([`Restart`]): an attempt that has not reached a horizon within a number of
+    /// walks starts again from a new random population. `None` (default) = never.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub restart: Option<Restart>,
+}
+
+/// The restart rule (`gp.restart = { walks, horizon }`, [`crate::Engine::restarts`]): when an
+/// attempt (the run from its start, or from its last restart) has spent `walks` walks and the
+/// horizon its next generation would walk at is still below `horizon`, the next generation is
+/// a new random population instead, walked at the first generation's horizon. The run's best
+/// so far, the adaptive terminal weights and the walk count carry on; the budget
+/// (`max_evaluations`) counts every attempt.
+///
+/// Why: in this project's from-scratch planar runs (36 runs, 7 configurations) every run that
+/// found a 20 s walker had grown the horizon to 8 s within 42 300 walks, and none of the 14 that
+/// had not done so by 45 000 walks found one later; an attempt stuck below the second
+/// horizon is better spent on a new start (the restart strategies of CMA-ES, Auger and
+/// Hansen, CEC 2005, apply the same reasoning to stagnation).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Restart {
+    /// Walks an attempt may spend before it must have reached `horizon` (at least 1).
+    pub walks: u64,
+    /// The horizon (the evaluation horizon, [`crate::Engine::set_horizon`]) an attempt must
+    /// have reached, finite and positive.
+    pub horizon: f64,
 }
 
 /// How a group's evaluation is made from its fitness cases' ([`GpConfig::case_fitness`]).
@@ -141,6 +167,7 @@ impl Default for GpConfig {
             case_fitness: CaseFitness::First,
             case_top: None,
             islands: None,
+            restart: None,
             stop_on_success: true,
             reuse_copied_evaluations: true,
             memetic: None,
@@ -243,6 +270,17 @@ impl GpConfig {
         if let Some(is) = &self.islands {
             if let Err((field, problem)) = is.validate(self.population_size, self.elitism) {
                 return err(field, problem);
+            }
+        }
+        if let Some(r) = &self.restart {
+            if r.walks < 1 {
+                return err("restart.walks", "must be >= 1");
+            }
+            if !(r.horizon.is_finite() && r.horizon > 0.0) {
+                return err(
+                    "restart.horizon",
+                    format!("must be a positive number, got {}", r.horizon),
+                );
             }
         }
         if self.max_evaluations == Some(0) {

@@ -721,6 +721,30 @@ impl Engine {
         if self.is_initialised() {
             return Err(EngineError::AlreadyInitialised);
         }
+        let (mut population, duplicates) = self.draw(0);
+        let n = population.len();
+        let indices: Vec<usize> = (0..n).collect();
+        let mut evaluations = self.evaluate(evaluator, 0, &population, &indices)?;
+        let nonfinite = count_nonfinite(&evaluations);
+        let (tuning, checked) =
+            self.tune_and_check(evaluator, 0, true, &mut population, &mut evaluations)?;
+        self.state.init_duplicates = duplicates;
+        let walks = self.walks_of(n) + checked.walks;
+        self.commit(
+            0,
+            population,
+            evaluations,
+            walks,
+            nonfinite + checked.nonfinite,
+            tuning,
+        );
+        Ok(self.state.history.last().expect("just recorded"))
+    }
+
+    /// A random population, ramped half-and-half, unique trees per position where possible,
+    /// frozen positions copied, drawn from the streams of `generation` (0 for the first; a
+    /// restart draws from its own generation's): the groups and the duplicates accepted.
+    fn draw(&self, generation: u64) -> (Vec<Group>, usize) {
         let n = self.config.population_size;
         let (limits, ramp) = (self.config.limits(), self.config.ramp());
         let seed = self.state.seed;
@@ -735,7 +759,7 @@ impl Engine {
             let mut unique = UniqueTrees::default();
             let column = (0..n)
                 .map(|i| {
-                    let rng = &mut stream(seed, 0, i as u64, Purpose::INIT.at(k));
+                    let rng = &mut stream(seed, generation, i as u64, Purpose::INIT.at(k));
                     unique.ramped_tree(rng, &builder, &ramp, &limits, i)
                 })
                 .collect();
@@ -747,16 +771,66 @@ impl Engine {
         let population: Vec<Group> = (0..n)
             .map(|_| Group::new(columns.iter_mut().filter_map(Iterator::next).collect()))
             .collect();
-        let indices: Vec<usize> = (0..n).collect();
-        let mut population = population;
-        let mut evaluations = self.evaluate(evaluator, 0, &population, &indices)?;
-        let nonfinite = count_nonfinite(&evaluations);
-        let (tuning, checked) =
-            self.tune_and_check(evaluator, 0, &mut population, &mut evaluations)?;
-        self.state.init_duplicates = duplicates;
+        (population, duplicates)
+    }
+
+    /// Restarts so far, and whether the next generation is one ([`GpConfig::restart`]): an
+    /// attempt that has spent `walks` walks and whose next generation would still walk at a
+    /// horizon below `horizon` (or at none) is abandoned. Replayed from the history (a
+    /// generation's "next horizon" is the one the following generation ran at, or the current
+    /// one after the last), so a resumed run restarts exactly where an uninterrupted one does.
+    pub fn restarts(&self) -> (u32, bool) {
+        let Some(rule) = &self.config.restart else {
+            return (0, false);
+        };
+        let history = &self.state.history;
+        let (mut restarts, mut due, mut start, mut before) = (0, false, 0u64, 0u64);
+        for (g, s) in history.iter().enumerate() {
+            if due {
+                restarts += 1;
+                start = before;
+            }
+            let next = history.get(g + 1).map_or(self.state.horizon, |n| n.horizon);
+            due =
+                s.evaluations_total - start >= rule.walks && next.is_none_or(|h| h < rule.horizon);
+            before = s.evaluations_total;
+        }
+        (restarts, due)
+    }
+
+    /// A restart's generation ([`GpConfig::restart`]): a new random population walked at the
+    /// first generation's horizon, with generation 0's memetic exploration; the run's best so
+    /// far, the terminal weights learned so far and the counters carry on. The state is
+    /// unchanged if evaluation fails.
+    fn restart(&mut self, evaluator: &mut dyn Evaluator) -> Result<&GenerationStats, EngineError> {
+        let generation = self.state.generation + 1;
+        let (mut population, _) = self.draw(generation);
+        let n = population.len();
+        let kept = self.state.horizon;
+        self.state.horizon = self.state.history.first().and_then(|s| s.horizon);
+        let walked = (|| {
+            let indices: Vec<usize> = (0..n).collect();
+            let mut evaluations = self.evaluate(evaluator, generation, &population, &indices)?;
+            let nonfinite = count_nonfinite(&evaluations);
+            let (tuning, checked) = self.tune_and_check(
+                evaluator,
+                generation,
+                true,
+                &mut population,
+                &mut evaluations,
+            )?;
+            Ok::<_, EngineError>((evaluations, nonfinite, tuning, checked))
+        })();
+        let (evaluations, nonfinite, tuning, checked) = match walked {
+            Ok(w) => w,
+            Err(e) => {
+                self.state.horizon = kept;
+                return Err(e);
+            }
+        };
         let walks = self.walks_of(n) + checked.walks;
         self.commit(
-            0,
+            generation,
             population,
             evaluations,
             walks,
@@ -770,6 +844,9 @@ impl Engine {
     pub fn step(&mut self, evaluator: &mut dyn Evaluator) -> Result<&GenerationStats, EngineError> {
         if !self.is_initialised() {
             return Err(EngineError::NotInitialised);
+        }
+        if self.restarts().1 {
+            return self.restart(evaluator);
         }
         let generation = self.state.generation + 1;
         let frozen: Vec<bool> = self.state.frozen.iter().map(Option::is_some).collect();
@@ -830,8 +907,13 @@ impl Engine {
             .into_iter()
             .map(|e| e.expect("every group is evaluated or reused"))
             .collect();
-        let (tuning, checked) =
-            self.tune_and_check(evaluator, generation, &mut population, &mut evaluations)?;
+        let (tuning, checked) = self.tune_and_check(
+            evaluator,
+            generation,
+            false,
+            &mut population,
+            &mut evaluations,
+        )?;
         let walks = self.walks_of(todo.len()) + checked.walks;
         self.commit(
             generation,
@@ -1012,22 +1094,25 @@ impl Engine {
         &self,
         evaluator: &mut dyn Evaluator,
         generation: u64,
+        fresh: bool,
         population: &mut [Group],
         evaluations: &mut [Evaluation],
     ) -> Result<(TuningReport, Checked), EngineError> {
         let mut checked = self.check_top(evaluator, generation, population, evaluations)?;
-        let tuning = self.tune(evaluator, generation, population, evaluations)?;
+        let tuning = self.tune(evaluator, generation, fresh, population, evaluations)?;
         let again = self.check_top(evaluator, generation, population, evaluations)?;
         checked.walks += again.walks;
         checked.nonfinite += again.nonfinite;
         Ok((tuning, checked))
     }
 
-    /// Memetic tuning of this generation, if configured (`GpConfig::memetic`).
+    /// Memetic tuning of this generation, if configured (`GpConfig::memetic`); `fresh`: the
+    /// population was just drawn (generation 0 or a restart).
     fn tune(
         &self,
         evaluator: &mut dyn Evaluator,
         generation: u64,
+        fresh: bool,
         population: &mut [Group],
         evaluations: &mut [Evaluation],
     ) -> Result<TuningReport, EngineError> {
@@ -1041,6 +1126,7 @@ impl Engine {
             seed: self.state.seed,
             generation,
             horizon: self.state.horizon,
+            fresh,
         };
         // With `case_top`, a candidate walks the cases its group was walked on.
         let checked: Vec<bool> = evaluations

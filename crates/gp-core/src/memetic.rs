@@ -261,6 +261,9 @@ pub struct Context<'a> {
     pub generation: u64,
     /// The evaluation horizon of the generation ([`Batch::horizon`]).
     pub horizon: Option<f64>,
+    /// The population was just drawn at random (generation 0, or a restart's first
+    /// generation): `explore_first` applies instead of `explore`.
+    pub fresh: bool,
 }
 
 /// Tune the constants of the best groups of `population` (module doc) in place. The population
@@ -273,23 +276,13 @@ pub fn tune(
     evaluator: &mut dyn Evaluator,
 ) -> Result<TuningReport, EvalError> {
     let Context {
-        limits,
         frozen,
         seed,
         generation,
         ..
     } = *ctx;
-    let limits = &limits;
     let mut report = TuningReport::default();
-    let chosen = choose(
-        config,
-        limits,
-        frozen,
-        population,
-        evaluations,
-        seed,
-        generation,
-    );
+    let chosen = choose(config, ctx, population, evaluations);
     let mut searches: Vec<Search> = chosen
         .into_iter()
         .map(|(index, start, cma)| {
@@ -381,13 +374,11 @@ pub fn tune(
 /// distinct groups with something to tune first, then `explore` others drawn at random.
 fn choose(
     config: &MemeticConfig,
-    limits: &Limits,
-    frozen: &[bool],
+    ctx: &Context<'_>,
     population: &[Group],
     evaluations: &[Evaluation],
-    seed: u64,
-    generation: u64,
 ) -> Vec<(usize, Group, bool)> {
+    let (limits, frozen) = (&ctx.limits, ctx.frozen);
     let fitness: Vec<f64> = evaluations.iter().map(|e| e.fitness).collect();
     // Only the chosen groups are wrapped (copied); the rest are only looked at.
     let start = |i: usize| {
@@ -414,9 +405,9 @@ fn choose(
             rest.push(i);
         }
     }
-    let mut rng = stream(seed, generation, 0, MEMETIC.at(1));
-    let explore = match (generation, config.explore_first) {
-        (0, Some(n)) => n,
+    let mut rng = stream(ctx.seed, ctx.generation, 0, MEMETIC.at(1));
+    let explore = match (ctx.fresh, config.explore_first) {
+        (true, Some(n)) => n,
         _ => config.explore,
     };
     for _ in 0..explore.min(rest.len()) {
@@ -511,6 +502,7 @@ mod tests {
             seed,
             generation,
             horizon: None,
+            fresh: generation == 0,
         }
     }
 

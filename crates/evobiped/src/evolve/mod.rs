@@ -245,6 +245,15 @@ fn drive_generations(
         }
         let t0 = Instant::now();
         let before = session.engine.state().evaluations_done;
+        let (restarts, restart) = session.engine.restarts();
+        if restart {
+            tracing::info!(
+                "generation {}: restart {} after {before} walks (the horizon stayed below {} s): a new random population",
+                session.engine.state().generation + 1,
+                restarts + 1,
+                session.config.gp.restart.as_ref().map_or(0.0, |r| r.horizon),
+            );
+        }
         if session.engine.is_initialised() {
             session.engine.step(evaluator)
         } else {

@@ -1148,3 +1148,129 @@ fn island_runs_are_reproducible_resumable_and_thread_independent() {
         full.state().history[8].to_json_line()
     );
 }
+
+/// Restarts (`gp.restart`): an attempt that spent `walks` walks with its next horizon below
+/// `horizon` is replaced by a new random population walked at the first horizon; an attempt
+/// that reached the horizon is kept; the rule is replayed from the history, so a run resumed
+/// just before a restart is the uninterrupted run.
+#[test]
+fn restarts_replace_a_stalled_attempt_and_resume_exactly() {
+    let cfg = GpConfig {
+        elitism: 1,
+        restart: Some(gp_core::Restart {
+            walks: 100,
+            horizon: 2.0,
+        }),
+        ..config()
+    };
+    let mut ev = SerialEvaluator(toy);
+    let start = |cfg: &GpConfig| {
+        let mut e = Engine::new(cfg.clone(), prims(), 31).unwrap();
+        e.set_horizon(Some(1.0));
+        e
+    };
+    // 60 walks in generation 0, up to 60 in each next (copies reuse their evaluation): after
+    // generation 1 (over 100 walks) the attempt is due.
+    let mut e = start(&cfg);
+    e.init(&mut ev).unwrap();
+    assert_eq!(e.restarts(), (0, false));
+    e.step(&mut ev).unwrap();
+    assert_eq!(e.restarts(), (0, true));
+    e.set_horizon(Some(1.5)); // grown, but still below 2 s
+    let dir = std::env::temp_dir().join(format!("gp-core-restart-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("run.ckpt");
+    e.checkpoint().save(&path).unwrap();
+    let bred = {
+        let mut plain = start(&GpConfig {
+            restart: None,
+            ..cfg.clone()
+        });
+        plain.init(&mut ev).unwrap();
+        plain.step(&mut ev).unwrap();
+        plain.set_horizon(Some(1.5));
+        plain.step(&mut ev).unwrap();
+        plain.state().population.clone()
+    };
+    e.step(&mut ev).unwrap();
+    let s = e.state();
+    assert_eq!(s.horizon, Some(1.0), "a restart walks at the first horizon");
+    assert_eq!(s.history[2].horizon, Some(1.0));
+    assert_eq!(
+        s.history[2].evaluated, 60,
+        "every group of a restart is walked"
+    );
+    assert_eq!(e.restarts(), (1, false));
+    // A new population: not the bred one, and the best elite of generation 1 is not carried.
+    assert!(s.population.iter().zip(&bred).any(|(a, b)| !a.bit_eq(b)));
+    assert!(s.best.as_ref().unwrap().generation <= 2);
+    // The next attempt gets its own 100 walks: due again after generation 3.
+    e.step(&mut ev).unwrap();
+    assert_eq!(e.restarts(), (1, true));
+    // Reaching the horizon in time keeps the attempt.
+    e.set_horizon(Some(2.0));
+    assert_eq!(e.restarts(), (1, false));
+    e.set_horizon(Some(1.0));
+    let full = {
+        let mut f = e.clone();
+        f.run(&mut ev).unwrap();
+        f
+    };
+    assert!(full.restarts().0 >= 2);
+    // Resumed from the checkpoint taken just before the first restart: the same run.
+    let mut resumed = Engine::from_checkpoint(Checkpoint::load(&path).unwrap()).unwrap();
+    assert_eq!(resumed.restarts(), (0, true));
+    resumed.step(&mut ev).unwrap();
+    resumed.step(&mut ev).unwrap();
+    resumed.set_horizon(Some(2.0));
+    resumed.set_horizon(Some(1.0));
+    resumed.run(&mut ev).unwrap();
+    assert_same(&full, &resumed);
+    std::fs::remove_dir_all(&dir).unwrap();
+    // A rule that never fires leaves the run as it is without one.
+    let never = GpConfig {
+        restart: Some(gp_core::Restart {
+            walks: u64::MAX,
+            horizon: 2.0,
+        }),
+        ..cfg.clone()
+    };
+    let plain = GpConfig {
+        restart: None,
+        ..cfg.clone()
+    };
+    let (mut a, mut b) = (start(&never), start(&plain));
+    a.run(&mut ev).unwrap();
+    b.run(&mut ev).unwrap();
+    assert_same(&a, &b);
+    // Bad rules name their field.
+    for (r, field) in [
+        (
+            gp_core::Restart {
+                walks: 0,
+                horizon: 2.0,
+            },
+            "restart.walks",
+        ),
+        (
+            gp_core::Restart {
+                walks: 10,
+                horizon: f64::NAN,
+            },
+            "restart.horizon",
+        ),
+        (
+            gp_core::Restart {
+                walks: 10,
+                horizon: 0.0,
+            },
+            "restart.horizon",
+        ),
+    ] {
+        let bad = GpConfig {
+            restart: Some(r),
+            ..config()
+        };
+        assert_eq!(bad.validate().unwrap_err().field, field);
+    }
+}
