@@ -157,7 +157,8 @@ fn walks_until(session: &Session, reached: impl Fn(&GenerationStats) -> bool) ->
 
 /// The run's milestones: `walks_to_8_steps` (the first best walk with at least 8 counted steps
 /// and 4 m forward) and `walks_to_20_s` (the first best walk that lasted 20 s without falling),
-/// each the walks simulated until then, tuning included, or null.
+/// each the walks simulated until then, tuning included, or null; with `gp.restart`, also
+/// `restarts`, the number of restarts.
 pub fn milestones(session: &Session) -> serde_json::Value {
     let best = |s: &GenerationStats, k: &str| s.best_scores.get(k).copied().unwrap_or(f64::NAN);
     // A walk with the fading balance aid (`problem.horizon.assist`) is no milestone.
@@ -171,12 +172,17 @@ pub fn milestones(session: &Session) -> serde_json::Value {
             && best(s, score::FELL) == 0.0
             && best(s, score::DIVERGED) == 0.0
     });
-    serde_json::json!({
+    let mut m = serde_json::json!({
         "generation": session.engine.state().generation,
         "walks_total": session.engine.state().evaluations_done,
         "walks_to_8_steps": eight,
         "walks_to_20_s": twenty,
-    })
+    });
+    // With restarts on (`gp.restart`): how many the run made (other runs' files unchanged).
+    if session.config.gp.restart.is_some() {
+        m["restarts"] = session.engine.restarts().0.into();
+    }
+    m
 }
 
 /// Record the milestones in `run.json` and return the summary line (both binaries call this

@@ -373,6 +373,26 @@ fn resume_with_search_mechanisms_equals_an_uninterrupted_run() {
     check_resume_after_sigkill("evolve-resume-search", &smoke_search(), &sets);
 }
 
+/// Restarts (`gp.restart`) replayed from the history: a run killed and resumed restarts where
+/// the uninterrupted one does, and run.json counts the restarts.
+#[test]
+fn resume_across_restarts_equals_an_uninterrupted_run() {
+    let sets = [
+        "--set",
+        "gp.population_size=12",
+        "--set",
+        "gp.generations=6",
+        "--set",
+        "gp.restart={walks=150,horizon=100.0}",
+    ];
+    check_resume_after_sigkill("evolve-resume-restart", &smoke_scratch(), &sets);
+    let folder = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("evolve-resume-restart");
+    let run: serde_json::Value =
+        serde_json::from_str(&read(&folder.join("whole/run.json"))).unwrap();
+    let restarts = run["result"]["restarts"].as_u64().unwrap();
+    assert!(restarts >= 2, "{run}");
+}
+
 /// Run `evobiped args` and kill it (SIGKILL) as soon as `dir`'s stats.jsonl has `lines` lines;
 /// the lines it has then.
 fn run_and_kill(args: &[&str], dir: &std::path::Path, lines: usize) -> usize {
