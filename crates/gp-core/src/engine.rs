@@ -500,7 +500,7 @@ pub fn breed_with_cases(
         .map(|is| is.migrants);
     let mut out = Vec::with_capacity(n);
     let mut op = 0u64;
-    for (k, range) in islands.iter().enumerate() {
+    for (island, range) in islands.iter().enumerate() {
         let (start, size) = (range.start, range.len());
         let end = out.len() + size;
         let island_cases = if cases.is_empty() {
@@ -526,8 +526,8 @@ pub fn breed_with_cases(
             out.push(copy(start + i as usize));
         }
         if let Some(migrants) = migrate {
-            // The ring: island k receives the best of island k - 1.
-            let from = &islands[(k + islands.len() - 1) % islands.len()];
+            // The ring: island i receives the best of island i - 1.
+            let from = &islands[(island + islands.len() - 1) % islands.len()];
             for &i in rank_order(&fitness[from.clone()]).iter().take(migrants) {
                 if out.len() < end {
                     out.push(copy(from.start + i as usize));
@@ -721,24 +721,41 @@ impl Engine {
         if self.is_initialised() {
             return Err(EngineError::AlreadyInitialised);
         }
-        let (mut population, duplicates) = self.draw(0);
+        let (population, duplicates) = self.draw(0);
+        self.walk_fresh(evaluator, 0, population)?;
+        self.state.init_duplicates = duplicates;
+        Ok(self.state.history.last().expect("just recorded"))
+    }
+
+    /// Evaluate, tune (with the memetic exploration of a fresh population) and commit a newly
+    /// drawn `population` as generation `generation`. The state is unchanged on error.
+    fn walk_fresh(
+        &mut self,
+        evaluator: &mut dyn Evaluator,
+        generation: u64,
+        mut population: Vec<Group>,
+    ) -> Result<(), EngineError> {
         let n = population.len();
         let indices: Vec<usize> = (0..n).collect();
-        let mut evaluations = self.evaluate(evaluator, 0, &population, &indices)?;
+        let mut evaluations = self.evaluate(evaluator, generation, &population, &indices)?;
         let nonfinite = count_nonfinite(&evaluations);
-        let (tuning, checked) =
-            self.tune_and_check(evaluator, 0, true, &mut population, &mut evaluations)?;
-        self.state.init_duplicates = duplicates;
+        let (tuning, checked) = self.tune_and_check(
+            evaluator,
+            generation,
+            true,
+            &mut population,
+            &mut evaluations,
+        )?;
         let walks = self.walks_of(n) + checked.walks;
         self.commit(
-            0,
+            generation,
             population,
             evaluations,
             walks,
             nonfinite + checked.nonfinite,
             tuning,
         );
-        Ok(self.state.history.last().expect("just recorded"))
+        Ok(())
     }
 
     /// A random population, ramped half-and-half, unique trees per position where possible,
@@ -804,39 +821,13 @@ impl Engine {
     /// unchanged if evaluation fails.
     fn restart(&mut self, evaluator: &mut dyn Evaluator) -> Result<&GenerationStats, EngineError> {
         let generation = self.state.generation + 1;
-        let (mut population, _) = self.draw(generation);
-        let n = population.len();
+        let (population, _) = self.draw(generation);
         let kept = self.state.horizon;
         self.state.horizon = self.state.history.first().and_then(|s| s.horizon);
-        let walked = (|| {
-            let indices: Vec<usize> = (0..n).collect();
-            let mut evaluations = self.evaluate(evaluator, generation, &population, &indices)?;
-            let nonfinite = count_nonfinite(&evaluations);
-            let (tuning, checked) = self.tune_and_check(
-                evaluator,
-                generation,
-                true,
-                &mut population,
-                &mut evaluations,
-            )?;
-            Ok::<_, EngineError>((evaluations, nonfinite, tuning, checked))
-        })();
-        let (evaluations, nonfinite, tuning, checked) = match walked {
-            Ok(w) => w,
-            Err(e) => {
-                self.state.horizon = kept;
-                return Err(e);
-            }
-        };
-        let walks = self.walks_of(n) + checked.walks;
-        self.commit(
-            generation,
-            population,
-            evaluations,
-            walks,
-            nonfinite + checked.nonfinite,
-            tuning,
-        );
+        if let Err(e) = self.walk_fresh(evaluator, generation, population) {
+            self.state.horizon = kept;
+            return Err(e);
+        }
         Ok(self.state.history.last().expect("just recorded"))
     }
 
