@@ -733,20 +733,40 @@ impl Engine {
         &mut self,
         evaluator: &mut dyn Evaluator,
         generation: u64,
-        mut population: Vec<Group>,
+        population: Vec<Group>,
     ) -> Result<(), EngineError> {
         let n = population.len();
         let indices: Vec<usize> = (0..n).collect();
-        let mut evaluations = self.evaluate(evaluator, generation, &population, &indices)?;
+        let evaluations = self.evaluate(evaluator, generation, &population, &indices)?;
         let nonfinite = count_nonfinite(&evaluations);
+        self.tune_and_commit(
+            evaluator,
+            (generation, true),
+            population,
+            evaluations,
+            (n, nonfinite),
+        )
+    }
+
+    /// The end of every generation: the check of the best and memetic tuning (`fresh`: with
+    /// the exploration of a newly drawn population), then the commit. `walked`: the groups
+    /// evaluated this generation and how many of those evaluations were not finite.
+    fn tune_and_commit(
+        &mut self,
+        evaluator: &mut dyn Evaluator,
+        (generation, fresh): (u64, bool),
+        mut population: Vec<Group>,
+        mut evaluations: Vec<Evaluation>,
+        (groups, nonfinite): (usize, usize),
+    ) -> Result<(), EngineError> {
         let (tuning, checked) = self.tune_and_check(
             evaluator,
             generation,
-            true,
+            fresh,
             &mut population,
             &mut evaluations,
         )?;
-        let walks = self.walks_of(n) + checked.walks;
+        let walks = self.walks_of(groups) + checked.walks;
         self.commit(
             generation,
             population,
@@ -888,32 +908,23 @@ impl Engine {
                 }
             }
         }
-        let mut population: Vec<Group> = offspring.into_iter().map(|o| o.group).collect();
+        let population: Vec<Group> = offspring.into_iter().map(|o| o.group).collect();
         let fresh = self.evaluate(evaluator, generation, &population, &todo)?;
         let nonfinite = count_nonfinite(&fresh);
         for (&i, e) in todo.iter().zip(fresh) {
             evaluations[i] = Some(e);
         }
-        let mut evaluations: Vec<Evaluation> = evaluations
+        let evaluations: Vec<Evaluation> = evaluations
             .into_iter()
             .map(|e| e.expect("every group is evaluated or reused"))
             .collect();
-        let (tuning, checked) = self.tune_and_check(
+        self.tune_and_commit(
             evaluator,
-            generation,
-            false,
-            &mut population,
-            &mut evaluations,
-        )?;
-        let walks = self.walks_of(todo.len()) + checked.walks;
-        self.commit(
-            generation,
+            (generation, false),
             population,
             evaluations,
-            walks,
-            nonfinite + checked.nonfinite,
-            tuning,
-        );
+            (todo.len(), nonfinite),
+        )?;
         Ok(self.state.history.last().expect("just recorded"))
     }
 
