@@ -537,6 +537,18 @@ impl RunConfig {
                 .validate()
                 .map_err(|e| anyhow!("invalid configuration: `problem.cases[{i}]`: `walk.{e}`"))?;
         }
+        if self.gp.restart.is_some() && self.problem.horizon.is_none() {
+            bail!("invalid configuration: `gp.restart` restarts an attempt whose horizon stays below `horizon`: give `[problem.horizon]` (e.g. `horizon = {{ start = 4.0, step = 4.0 }}`), or every attempt would restart");
+        }
+        if let Some(r) = &self.gp.restart {
+            if r.horizon > self.walk.seconds {
+                bail!(
+                    "invalid configuration: `gp.restart.horizon` ({} s) is longer than the walk (`walk.seconds` = {} s): the horizon never reaches it, so every attempt would restart",
+                    r.horizon,
+                    self.walk.seconds
+                );
+            }
+        }
         if self.gp.case_top.is_some() && self.problem.cases.is_empty() {
             bail!("invalid configuration: `gp.case_top` checks the best groups on the other fitness cases: give `[[problem.cases]]` (e.g. `cases = [{{ dt = 0.00025 }}]`)");
         }
@@ -784,6 +796,16 @@ mod tests {
     fn scratch_options_that_cannot_work_are_named() {
         let e = err("[gp]\nselection = { method = \"lexicase\" }\n", &[]);
         assert!(e.contains("lexicase needs fitness cases"), "{e}");
+        let e = err("[gp]\nrestart = { walks = 1000, horizon = 8.0 }\n", &[]);
+        assert!(
+            e.contains("`gp.restart`") && e.contains("[problem.horizon]"),
+            "{e}"
+        );
+        let e = err(
+            "[problem]\nhorizon = { start = 4.0, step = 4.0 }\n[gp]\nrestart = { walks = 1000, horizon = 30.0 }\n[walk]\nseconds = 20.0\n",
+            &[],
+        );
+        assert!(e.contains("`gp.restart.horizon` (30 s)"), "{e}");
         let e = err(
             "[gp]\nselection = { method = \"lexicase\", over = [\"time\", \"stepz\"] }\n",
             &[],

@@ -78,7 +78,7 @@ fn islands_and_restarts_under_mpi_equal_local_mode() {
             "--set",
             "gp.islands={count=3,every=1,migrants=1}",
             "--set",
-            "gp.restart={walks=150,horizon=100.0}",
+            "gp.restart={walks=150,horizon=1.0}",
         ],
     );
 }

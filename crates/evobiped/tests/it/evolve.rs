@@ -383,7 +383,7 @@ fn resume_across_restarts_equals_an_uninterrupted_run() {
         "--set",
         "gp.generations=6",
         "--set",
-        "gp.restart={walks=150,horizon=100.0}",
+        "gp.restart={walks=150,horizon=1.0}",
     ];
     check_resume_after_sigkill("evolve-resume-restart", &smoke_scratch(), &sets);
     let folder = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("evolve-resume-restart");
