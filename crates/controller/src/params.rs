@@ -441,7 +441,7 @@ fn merged<T: Serialize + DeserializeOwned>(base: &T, overrides: &toml::Value) ->
     merge(&mut value, overrides);
     value
         .try_into()
-        .map_err(|e: toml::de::Error| cut(e.message().trim(), MESSAGE_CHARS))
+        .map_err(|e: toml::de::Error| e.message().trim().to_string())
 }
 
 fn merge(base: &mut toml::Value, over: &toml::Value) {
