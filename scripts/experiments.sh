@@ -85,6 +85,11 @@ RUNS=(
   # rule fires the run is the plain one, so seeds 1-3 (8 s at 24 724, 35 276, 44 943 walks)
   # are scratch-planar's runs.
   "scratch-planar-restart|configs/scratch-planar.toml|4 5 1 2 3 6 7 8|gp.restart={walks=50000,horizon=8.0}"
+  # Restarts keyed to the 12 s horizon: an attempt that has not reached 12 s after 40 000
+  # walks starts again. Of 12 earlier planar runs that found a 20 s walker, 10 had reached
+  # 12 s by 40 000 walks (the other two at 57 400 and 57 500); of the runs that had not, few
+  # found one later. Seeds 1, 2 and 7 reach 12 s before 40 000 walks, so they are the plain runs.
+  "scratch-planar-restart12|configs/scratch-planar.toml|3 4 5 6 8 1 2|gp.restart={walks=40000,horizon=12.0}"
 )
 
 one() {

@@ -6,12 +6,16 @@
 #   scripts/integrators.sh CONTROLLER BODY [SECONDS] [STOP_AFTER_STEPS]
 #       (defaults: 20 s, 0 = walk the whole time)
 # Prints one line per variant: distance, steps, time and why the walk ended.
+# FINE=1 adds Euler at 0.0625 ms and RK4 at 0.125 ms: where the walk has converged in the step
+# (those agree with Euler 0.125 ms and RK4 0.25 ms), that is what the body itself does.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ctl="$1"; body="$2"; seconds="${3:-20}"; stop="${4:-0}"
 cargo build --release -q -p evobiped
 bin=target/release/evobiped
-for v in "euler 0.0005" "euler 0.00025" "euler 0.000125" "rk4 0.0005" "rk4 0.00025"; do
+variants=("euler 0.0005" "euler 0.00025" "euler 0.000125" "rk4 0.0005" "rk4 0.00025")
+[ "${FINE:-0}" = 0 ] || variants+=("euler 0.0000625" "rk4 0.000125")
+for v in "${variants[@]}"; do
   set -- $v
   "$bin" simulate --controller "$ctl" --body "$body" --seconds "$seconds" \
     --stop-after-steps "$stop" --integrator "$1" --dt "$2" --json |
