@@ -24,6 +24,10 @@ fi
 JOBS=${JOBS:-2}
 FILTERS=${1:-}
 
+# The runs on configs/scratch-planar.toml made before it restarted stalled attempts (every
+# scratch-planar* and scratchoff-* run but the restart ones): a rule that never fires is the
+# run without one, walk for walk (tested in gp-core), so these reproduce as they were made.
+NO_RESTART='gp.restart={walks=1000000000,horizon=12.0}'
 # name | config | seeds | extra --set overrides (the mechanism switched off)
 RUNS=(
   "waist-only|configs/waist-only.toml|1 2 3 4 5|"
@@ -38,7 +42,7 @@ RUNS=(
   "off3d-memetic|configs/waist-only-3d.toml|1 2 3|gp.generations=40 gp.memetic.groups=0 gp.memetic.explore=0 gp.memetic.explore_first=0"
   # Issue 16: all twelve networks from scratch (100 000 walks each), then each mechanism off
   # in turn on scratch-planar, 3 seeds at half the budget (scripts/scratch_table.py).
-  "scratch-planar|configs/scratch-planar.toml|1 2 3 4 5|"
+  "scratch-planar|configs/scratch-planar.toml|1 2 3 4 5|$NO_RESTART"
   "scratch-3d|configs/scratch-3d.toml|1 2 3 4 5|"
   # The 3D runs with a balance aid that fades as the horizon grows (problem.horizon.assist).
   "scratch-3d-aid|configs/scratch-3d-aid.toml|1 2 3 4 5|"
@@ -47,38 +51,38 @@ RUNS=(
   # compared with the plain runs' stats at 50 000 walks (scripts/at_budget.py); seeds 3-5
   # first, where the plain runs stalled.
   "scratch-3d-survival|configs/scratch-3d.toml|1 2 3 4 5|walk.objective.survival=1.0"
-  "scratch-planar-survival|configs/scratch-planar.toml|3 4 5 1 2 6|gp.max_evaluations=50000 walk.objective.survival=1.0"
+  "scratch-planar-survival|configs/scratch-planar.toml|3 4 5 1 2 6|gp.max_evaluations=50000 walk.objective.survival=1.0 $NO_RESTART"
   # Lexicase over objectives (gp.selection.over): parents chosen over the fitness, time
   # survived, forward steps and distance in a random order each pick, so walkers that survive
   # the horizon and walkers that step far before falling both stay parents. Planar at half the
   # budget against the plain runs at 50 000 walks (scripts/at_budget.py), seeds 3-5 (where
   # the plain runs stalled): it lost diversity and ended below them on all three.
-  "scratch-planar-lexobj|configs/scratch-planar.toml|3 4 5|gp.max_evaluations=50000 gp.selection={method=\"lexicase\",over=[\"fitness\",\"time\",\"forward_steps\",\"distance\"]}"
+  "scratch-planar-lexobj|configs/scratch-planar.toml|3 4 5|gp.max_evaluations=50000 gp.selection={method=\"lexicase\",over=[\"fitness\",\"time\",\"forward_steps\",\"distance\"]} $NO_RESTART"
   # Robustness asked of the best only (gp.case_top): the 5 best groups of each generation
   # also walk at 0.25 ms and with RK4 and score their worst walk (issue 14: a gait must not
   # depend on the integrator's error), at a few walks per generation.
-  "scratch-planar-robust|configs/scratch-planar.toml|1 2 3 4 5|problem.cases=[{dt=0.00025},{integrator=\"rk4\"}] gp.case_fitness=\"min\" gp.case_top=5"
-  "scratchoff-all-on|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000"
-  "scratchoff-symmetric|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 problem.symmetric=false"
-  "scratchoff-adaptive|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 gp.adaptive_terminals.rate=1e-9"
-  "scratchoff-exclude-constant|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 problem.exclude_constant_sensors=false"
-  "scratchoff-memetic|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 gp.memetic.groups=0 gp.memetic.explore=0 gp.memetic.explore_first=0"
-  "scratchoff-lexicase-on|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 gp.selection={method=\"lexicase\"} problem.cases=[{forward_speed=0.8},{forward_speed=1.2}]"
+  "scratch-planar-robust|configs/scratch-planar.toml|1 2 3 4 5|problem.cases=[{dt=0.00025},{integrator=\"rk4\"}] gp.case_fitness=\"min\" gp.case_top=5 $NO_RESTART"
+  "scratchoff-all-on|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 $NO_RESTART"
+  "scratchoff-symmetric|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 problem.symmetric=false $NO_RESTART"
+  "scratchoff-adaptive|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 gp.adaptive_terminals.rate=1e-9 $NO_RESTART"
+  "scratchoff-exclude-constant|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 problem.exclude_constant_sensors=false $NO_RESTART"
+  "scratchoff-memetic|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 gp.memetic.groups=0 gp.memetic.explore=0 gp.memetic.explore_first=0 $NO_RESTART"
+  "scratchoff-lexicase-on|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 gp.selection={method=\"lexicase\"} problem.cases=[{forward_speed=0.8},{forward_speed=1.2}] $NO_RESTART"
   # The paper's selection (greedy over-selection, configs/paper.toml) in place of tournament.
-  "scratchoff-overselect|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 gp.selection={method=\"overselect_koza\",proportion=0.8}"
+  "scratchoff-overselect|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 gp.selection={method=\"overselect_koza\",proportion=0.8} $NO_RESTART"
   # The trunk's world orientation r5 (the paper's r_5) out of the terminal set.
-  "scratchoff-trunk-terminals|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 problem.trunk_terminals=false"
+  "scratchoff-trunk-terminals|configs/scratch-planar.toml|1 2 3|gp.max_evaluations=50000 problem.trunk_terminals=false $NO_RESTART"
   # Weaker selection pressure: tournaments of 4 instead of 7 (every stronger or narrower
   # selection measured, over-selection and lexicase, did worse than 7).
-  "scratch-planar-t4|configs/scratch-planar.toml|1 2 3 4 5|gp.max_evaluations=50000 gp.selection={method=\"tournament\",size=4}"
+  "scratch-planar-t4|configs/scratch-planar.toml|1 2 3 4 5|gp.max_evaluations=50000 gp.selection={method=\"tournament\",size=4} $NO_RESTART"
   # The island model (gp.islands): 4 islands of 75 that select and keep elites apart, the 2
   # best of each copied to the next island along a ring every 10 generations, so a lineage
   # stuck on a gait that cannot last (the 4 s / 8 s stalls) does not take the others with it.
-  "scratch-planar-islands|configs/scratch-planar.toml|1 2 3 4 5|gp.islands={count=4,every=10,migrants=2}"
+  "scratch-planar-islands|configs/scratch-planar.toml|1 2 3 4 5|gp.islands={count=4,every=10,migrants=2} $NO_RESTART"
   # More memetic tuning, the mechanism whose absence costs most after symmetry: CMA-ES on the
   # 2 best groups instead of 1, and the gain sweep on 8 random groups per generation instead
   # of 4 (about 126 tuning walks per generation instead of 63).
-  "scratch-planar-memetic2|configs/scratch-planar.toml|1 2 3 4 5|gp.memetic.groups=2 gp.memetic.explore=8"
+  "scratch-planar-memetic2|configs/scratch-planar.toml|1 2 3 4 5|gp.memetic.groups=2 gp.memetic.explore=8 $NO_RESTART"
   # Restarts (gp.restart): an attempt whose horizon has not reached 8 s after 50 000 walks
   # starts again from a new random population (every 20 s walker of 36 earlier planar runs had
   # reached 8 s by 42 300 walks; none of the runs without it by 45 000 found one). Before the
@@ -90,6 +94,10 @@ RUNS=(
   # 12 s by 40 000 walks (the other two at 57 400 and 57 500); of the runs that had not, few
   # found one later. Seeds 1, 2 and 7 reach 12 s before 40 000 walks, so they are the plain runs.
   "scratch-planar-restart12|configs/scratch-planar.toml|3 4 5 6 8 1 2|gp.restart={walks=40000,horizon=12.0}"
+  # 3D never reaches the 8 s horizon (its bests fall at 1.7-3.7 s) and gains little after its
+  # first 40 000 walks, so this rule makes three attempts of about 33 000 walks each; the
+  # adaptive terminal weights carry over from one attempt to the next.
+  "scratch-3d-restart|configs/scratch-3d.toml|1 2 3 4 5|gp.restart={walks=33000,horizon=8.0}"
 )
 
 one() {

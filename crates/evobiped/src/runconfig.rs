@@ -778,6 +778,17 @@ mod tests {
         assert!(c.to_toml().contains("case_fitness"));
         let planar = parse(include_str!("../../../configs/scratch-planar.toml"), &[]).unwrap();
         assert_eq!(planar.gp.max_evaluations, Some(100_000));
+        // The planar config restarts an attempt still below 12 s after 40 000 walks; the 3D
+        // one never reaches 8 s, so it has no such rule.
+        assert_eq!(
+            planar.gp.restart,
+            Some(gp_core::Restart {
+                walks: 40_000,
+                horizon: 12.0
+            })
+        );
+        let three_d = parse(include_str!("../../../configs/scratch-3d.toml"), &[]).unwrap();
+        assert_eq!(three_d.gp.restart, None);
         let paper = parse(include_str!("../../../configs/paper.toml"), &[])
             .unwrap()
             .to_toml();
@@ -787,6 +798,7 @@ mod tests {
             "adaptive_terminals",
             "max_evaluations",
             "lexicase",
+            "restart",
         ] {
             assert!(!paper.contains(key), "{key} in {paper}");
         }
