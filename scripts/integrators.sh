@@ -6,8 +6,8 @@
 #   scripts/integrators.sh CONTROLLER BODY [SECONDS] [STOP_AFTER_STEPS]
 #       (defaults: 20 s, 0 = walk the whole time)
 # Prints one line per variant: distance, steps, time and why the walk ended.
-# FINE=1 adds Euler at 0.0625 ms and RK4 at 0.125 ms: where the walk has converged in the step
-# (those agree with Euler 0.125 ms and RK4 0.25 ms), that is what the body itself does.
+# FINE=1 adds Euler at 0.0625 ms and RK4 at 0.125 ms. Where they agree with Euler at 0.125 ms
+# and RK4 at 0.25 ms, the walk has converged in the step and shows what the body itself does.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ctl="$1"; body="$2"; seconds="${3:-20}"; stop="${4:-0}"

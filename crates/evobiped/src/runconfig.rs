@@ -779,7 +779,7 @@ mod tests {
         let planar = parse(include_str!("../../../configs/scratch-planar.toml"), &[]).unwrap();
         assert_eq!(planar.gp.max_evaluations, Some(100_000));
         // The planar config restarts an attempt still below 12 s after 40 000 walks; the 3D
-        // one never reaches 8 s, so it has no such rule.
+        // one has no such rule (restarts did not help there: experiments/scratch-3d-restart).
         assert_eq!(
             planar.gp.restart,
             Some(gp_core::Restart {
