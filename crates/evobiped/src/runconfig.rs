@@ -473,6 +473,12 @@ impl RunConfig {
             cfg.problem.fixed_from = Some(abs);
         }
         cfg.validate().with_context(|| from.clone())?;
+        // A restart horizon beyond the walk means the whole walk: the growing horizon stops at
+        // `walk.seconds`, so a longer one would never be reached and every attempt would
+        // restart (a config's 12 s rule walked with `--set walk.seconds=0.1`, for one).
+        if let Some(r) = &mut cfg.gp.restart {
+            r.horizon = r.horizon.min(cfg.walk.seconds);
+        }
         Ok(cfg)
     }
 
@@ -539,15 +545,6 @@ impl RunConfig {
         }
         if self.gp.restart.is_some() && self.problem.horizon.is_none() {
             bail!("invalid configuration: `gp.restart` restarts an attempt whose horizon stays below `horizon`: give `[problem.horizon]` (e.g. `horizon = {{ start = 4.0, step = 4.0 }}`), or every attempt would restart");
-        }
-        if let Some(r) = &self.gp.restart {
-            if r.horizon > self.walk.seconds {
-                bail!(
-                    "invalid configuration: `gp.restart.horizon` ({} s) is longer than the walk (`walk.seconds` = {} s): the horizon never reaches it, so every attempt would restart",
-                    r.horizon,
-                    self.walk.seconds
-                );
-            }
         }
         if self.gp.case_top.is_some() && self.problem.cases.is_empty() {
             bail!("invalid configuration: `gp.case_top` checks the best groups on the other fitness cases: give `[[problem.cases]]` (e.g. `cases = [{{ dt = 0.00025 }}]`)");
@@ -813,11 +810,13 @@ mod tests {
             e.contains("`gp.restart`") && e.contains("[problem.horizon]"),
             "{e}"
         );
-        let e = err(
-            "[problem]\nhorizon = { start = 4.0, step = 4.0 }\n[gp]\nrestart = { walks = 1000, horizon = 30.0 }\n[walk]\nseconds = 20.0\n",
-            &[],
-        );
-        assert!(e.contains("`gp.restart.horizon` (30 s)"), "{e}");
+        // A restart horizon longer than the walk is the whole walk, as the growing horizon is.
+        let text = "[problem]\nhorizon = { start = 4.0, step = 4.0 }\n[gp]\nrestart = { walks = 1000, horizon = 30.0 }\n[walk]\nseconds = 20.0\n";
+        let c = parse(text, &[]).unwrap();
+        assert_eq!(c.gp.restart.as_ref().map(|r| r.horizon), Some(20.0));
+        let c = parse(text, &["walk.seconds=0.1"]).unwrap();
+        assert_eq!(c.gp.restart.as_ref().map(|r| r.horizon), Some(0.1));
+        assert_eq!(parse(&c.to_toml(), &[]).unwrap(), c);
         let e = err(
             "[gp]\nselection = { method = \"lexicase\", over = [\"time\", \"stepz\"] }\n",
             &[],

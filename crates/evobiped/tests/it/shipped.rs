@@ -44,14 +44,6 @@ fn every_shipped_config_starts() {
     for cfg in names {
         let stem = cfg.file_stem().unwrap().to_string_lossy().into_owned();
         let out = dir.join(&stem);
-        // A restart rule's horizon must fit in the walk (`evolve` refuses one that never can),
-        // so the tiny walk gets a tiny one.
-        let text = std::fs::read_to_string(&cfg).unwrap();
-        let restart: &[&str] = if text.lines().any(|l| l.starts_with("restart =")) {
-            &["--set", "gp.restart.horizon=0.05"]
-        } else {
-            &[]
-        };
         let o = evobiped(
             &[
                 &[
@@ -62,7 +54,6 @@ fn every_shipped_config_starts() {
                     out.to_str().unwrap(),
                 ][..],
                 &TINY,
-                restart,
             ]
             .concat(),
         );
