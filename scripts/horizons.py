@@ -7,8 +7,8 @@ behind a restart rule (`gp.restart = { walks, horizon }`).
     python3 scripts/horizons.py --rule 40000 12      # also: which runs that rule would restart
 
 Reads each run's stats.jsonl (one line per generation). A run "found a 20 s walker" when a
-generation's best walked 20 s without falling at 0.8-1.4 m/s (issue 16's target, as
-scripts/scratch_table.py reads it: a walker that stands for 20 s does not count); its walks
+generation's best walked 20 s without falling at 0.8-1.4 m/s (issue 16's target,
+scripts/target.py, as scripts/scratch_table.py reads it); its walks
 count is the `evaluations_total` of that generation. With --rule W H it prints, of the runs that found a
 20 s walker, how many had reached horizon H by W walks (those the rule leaves alone), and of the
 runs that had not, how many found one later (those the rule would have given up on too soon).
@@ -18,6 +18,8 @@ import glob
 import json
 import os
 import sys
+
+from target import is_target_walk
 
 HORIZONS = (8.0, 12.0, 16.0, 20.0)
 
@@ -50,8 +52,7 @@ def first_reached(path):
                 if h >= target and target not in reached:
                     reached[target] = s["evaluations_total"]
             b = s.get("best_scores", {})
-            if (found is None and b.get("time", 0.0) >= 20.0 - 1e-9 and b.get("fell") == 0.0
-                    and 0.8 <= b.get("speed", 0.0) <= 1.4):
+            if found is None and is_target_walk(b):
                 found = s["evaluations_total"]
             last = s
     if last is None:

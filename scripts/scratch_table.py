@@ -17,6 +17,8 @@ import subprocess
 import sys
 import tomllib
 
+from target import is_target_walk
+
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 EXP = ROOT / "experiments"
 BIN = ROOT / "target" / "release" / "evobiped"
@@ -56,8 +58,7 @@ def row(d):
         g = json.loads(line)
         walks = g.get("walks_total", walks)
         b = g.get("best_scores", {})
-        if (to20walk is None and b.get("time", 0.0) >= 20.0 - 1e-9 and b.get("fell") == 0.0
-                and 0.8 <= b.get("speed", 0.0) <= 1.4):
+        if to20walk is None and is_target_walk(b):
             to20walk = g["walks_total"]
     end = w["end"]
     return {
