@@ -99,6 +99,13 @@ RUNS=(
   # first 40 000 walks, so this rule makes three attempts of about 33 000 walks each; the
   # adaptive terminal weights carry over from one attempt to the next.
   "scratch-3d-restart|configs/scratch-3d.toml|1 2 3 4 5|gp.restart={walks=33000,horizon=8.0}"
+  # Niches (gp.niches, a MAP-Elites grid inside the population): the best group of each cell
+  # over the fraction of the horizon survived (below 1/2, 1/2-3/4, 3/4-1, all of it) x the
+  # speed (m/s: below 0.25, 0.25-0.5, 0.5-0.8, 0.8-1.1, 1.1-1.4, above) is kept and is a
+  # parent in a fifth of the picks, so a walker that stays up at 0.3 m/s is not lost to the
+  # divers that outscore it. On today's config (the 12 s restart rule too), paired with
+  # scratch-planar-restart12 seed for seed.
+  "scratch-planar-niches|configs/scratch-planar.toml|1 2 3 4 5 6 8 9 10 11 12 13 7|gp.niches={x={score=\"time\",edges=[0.5,0.75,0.999],per_horizon=true},y={score=\"speed\",edges=[0.25,0.5,0.8,1.1,1.4]},parents=0.2}"
 )
 
 one() {

@@ -568,6 +568,21 @@ impl RunConfig {
                 }
             }
         }
+        if let Some(nc) = &self.gp.niches {
+            use biped_sim::walk::score::EVERY_WALK;
+            for (field, axis) in [("x", &nc.x), ("y", &nc.y)] {
+                if !EVERY_WALK.contains(&axis.score.as_str()) {
+                    bail!(
+                        "invalid configuration: `gp.niches.{field}.score`: unknown score `{}` (known: {})",
+                        axis.score,
+                        EVERY_WALK.join(", ")
+                    );
+                }
+                if axis.per_horizon && self.problem.horizon.is_none() {
+                    bail!("invalid configuration: `gp.niches.{field}.per_horizon` divides by the horizon: give `[problem.horizon]` (e.g. `horizon = {{ start = 4.0, step = 4.0 }}`), or set it false");
+                }
+            }
+        }
         if self.run.jobs_per_worker < 1 {
             bail!("invalid configuration: `run.jobs_per_worker` must be >= 1");
         }
@@ -843,6 +858,23 @@ mod tests {
             &[],
         )
         .unwrap();
+        // Niches: a grid over two walk scores, names checked, round trip through the file.
+        let grid = "niches = { x = { score = \"time\", edges = [0.5, 0.999], per_horizon = true }, y = { score = \"speed\", edges = [0.25, 0.5, 0.8] }, parents = 0.2 }";
+        let text = format!("[problem]\nhorizon = {{ start = 4.0, step = 4.0 }}\n[gp]\n{grid}\n");
+        let ok = parse(&text, &[]).unwrap();
+        let nc = ok.gp.niches.as_ref().unwrap();
+        assert_eq!(nc.cells(), 12);
+        assert!(nc.x.per_horizon && !nc.y.per_horizon);
+        assert_eq!(parse(&ok.to_toml(), &[]).unwrap(), ok);
+        let e = err(&text.replace("\"speed\"", "\"sped\""), &[]);
+        assert!(
+            e.contains("gp.niches.y.score") && e.contains("`sped`"),
+            "{e}"
+        );
+        let e = err(&format!("[gp]\n{grid}\n"), &[]);
+        assert!(e.contains("gp.niches.x.per_horizon"), "{e}");
+        let e = err(&text.replace("[0.5, 0.999]", "[0.999, 0.5]"), &[]);
+        assert!(e.contains("niches.x.edges"), "{e}");
         let e = err("[gp]\ncase_fitness = \"min\"\ncase_top = 5\n", &[]);
         assert!(
             e.contains("gp.case_top") && e.contains("problem.cases"),

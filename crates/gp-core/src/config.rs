@@ -8,6 +8,7 @@ use crate::adaptive::AdaptiveTerminals;
 use crate::init::RampSpec;
 use crate::islands::Islands;
 use crate::memetic::MemeticConfig;
+use crate::niches::Niches;
 use crate::ops::{Limits, MutationSpec};
 use crate::select::{Adjust, Selection};
 use serde::{Deserialize, Serialize};
@@ -99,6 +100,10 @@ pub struct GpConfig {
     /// walks starts again from a new random population. `None` (default) = never.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub restart: Option<Restart>,
+    /// Niches ([`crate::niches`]): the best group of each cell of a grid over two scores is
+    /// kept and bred from, a MAP-Elites grid inside the population. `None` (default) = off.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub niches: Option<Niches>,
 }
 
 /// The restart rule (`gp.restart = { walks, horizon }`, [`crate::Engine::restarts`]): when an
@@ -168,6 +173,7 @@ impl Default for GpConfig {
             case_top: None,
             islands: None,
             restart: None,
+            niches: None,
             stop_on_success: true,
             reuse_copied_evaluations: true,
             memetic: None,
@@ -270,6 +276,14 @@ impl GpConfig {
         if let Some(is) = &self.islands {
             if let Err((field, problem)) = is.validate(self.population_size, self.elitism) {
                 return err(field, problem);
+            }
+        }
+        if let Some(nc) = &self.niches {
+            if let Err((field, problem)) = nc.validate(self.population_size, self.elitism) {
+                return err(field, problem);
+            }
+            if self.islands.is_some() {
+                return err("niches", "cannot be combined with islands");
             }
         }
         if let Some(r) = &self.restart {

@@ -463,13 +463,17 @@ pub fn breed(
         parents,
         fitness,
         &[],
+        &[],
         seed,
         generation,
     )
 }
 
 /// [`breed`] with each parent's per-case fitness (`cases[i]`, [`Evaluation::cases`]) for
-/// lexicase selection; empty `cases` = one case, the fitness.
+/// lexicase selection (empty `cases` = one case, the fitness), and with niches
+/// ([`GpConfig::niches`]) the parents that are niche elites ([`crate::niches::elites`]):
+/// copied after the elites and drawn as parents with probability `niches.parents`. Empty
+/// `niche_elites` (as always without niches) breeds as without them.
 #[allow(clippy::too_many_arguments)]
 pub fn breed_with_cases(
     config: &GpConfig,
@@ -478,6 +482,7 @@ pub fn breed_with_cases(
     parents: &[Group],
     fitness: &[f64],
     cases: &[&[f64]],
+    niche_elites: &[usize],
     seed: u64,
     generation: u64,
 ) -> Vec<Offspring> {
@@ -519,12 +524,26 @@ pub fn breed_with_cases(
             group: parents[i].clone(),
             copy_of: Some(i),
         };
-        for &i in rank_order(island_fitness)
+        let elites: Vec<usize> = rank_order(island_fitness)
             .iter()
             .take(config.elitism.min(size))
-        {
-            out.push(copy(start + i as usize));
+            .map(|&i| start + i as usize)
+            .collect();
+        for &i in &elites {
+            out.push(copy(i));
         }
+        // Niches (never with islands: one island, the whole population): each cell's best
+        // after the elites, unless it is one.
+        for &i in niche_elites {
+            if !elites.contains(&i) && out.len() < end {
+                out.push(copy(i));
+            }
+        }
+        let niche_parents = config
+            .niches
+            .as_ref()
+            .filter(|_| !niche_elites.is_empty())
+            .map_or(0.0, |nc| nc.parents);
         if let Some(migrants) = migrate {
             // The ring: island i receives the best of island i - 1.
             let from = &islands[(island + islands.len() - 1) % islands.len()];
@@ -534,7 +553,14 @@ pub fn breed_with_cases(
                 }
             }
         }
-        let pick = |rng: &mut GpRng| start + selector.pick(rng);
+        let pick = |rng: &mut GpRng| {
+            // Without niches no extra draw, so such runs breed as before niches existed.
+            if niche_parents > 0.0 && rng.random::<f64>() < niche_parents {
+                niche_elites[rng.random_range(0..niche_elites.len())]
+            } else {
+                start + selector.pick(rng)
+            }
+        };
         while out.len() < end {
             let rng = &mut stream(seed, generation, op, Purpose::BREED);
             op += 1;
@@ -878,6 +904,11 @@ impl Engine {
         } else {
             objectives.iter().map(Vec::as_slice).collect()
         };
+        // Niches: the cells of the parents, walked at the last generation's horizon.
+        let niche_elites = self.config.niches.as_ref().map_or_else(Vec::new, |nc| {
+            let horizon = self.state.history.last().and_then(|s| s.horizon);
+            crate::niches::elites(&fitness, &nc.cell_of(&self.state.evaluations, horizon))
+        });
         let offspring = breed_with_cases(
             &self.config,
             &self.prims,
@@ -885,6 +916,7 @@ impl Engine {
             &self.state.population,
             &fitness,
             &cases,
+            &niche_elites,
             self.state.seed,
             generation,
         );

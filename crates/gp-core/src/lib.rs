@@ -28,6 +28,7 @@ pub mod group;
 pub mod init;
 pub mod islands;
 pub mod memetic;
+pub mod niches;
 pub mod ops;
 pub mod rng;
 pub mod select;

@@ -1274,3 +1274,94 @@ fn restarts_replace_a_stalled_attempt_and_resume_exactly() {
         assert_eq!(bad.validate().unwrap_err().field, field);
     }
 }
+
+/// Niches (`gp.niches`): a grid over the toy's `error` and `size` scores. Each occupied cell's
+/// best is copied into the next generation; the run is the same on 1 and 2 threads and resumed
+/// from a checkpoint, and it differs from the same seed without niches after generation 0.
+#[test]
+fn niche_elites_survive_and_runs_are_reproducible_resumable_and_thread_independent() {
+    use gp_core::niches::{elites, Axis, Niches};
+    let niches = Niches {
+        x: Axis {
+            score: "error".into(),
+            edges: vec![2.0, 4.0, 8.0],
+            per_horizon: false,
+        },
+        y: Axis {
+            score: "size".into(),
+            edges: vec![5.0, 12.0],
+            per_horizon: false,
+        },
+        parents: 0.3,
+    };
+    let cfg = GpConfig {
+        elitism: 1,
+        niches: Some(niches.clone()),
+        ..config()
+    };
+    let mut e = Engine::new(cfg.clone(), prims(), 31).unwrap();
+    let mut ev = SerialEvaluator(toy);
+    e.init(&mut ev).unwrap();
+    for _ in 0..3 {
+        let before = e.state().clone();
+        let fitness: Vec<f64> = before.evaluations.iter().map(|x| x.fitness).collect();
+        let kept = elites(&fitness, &niches.cell_of(&before.evaluations, None));
+        assert!(kept.len() >= 3, "the toy fills several cells: {kept:?}");
+        e.step(&mut ev).unwrap();
+        let after = e.state();
+        for &i in &kept {
+            assert!(
+                after
+                    .population
+                    .iter()
+                    .any(|g| g.bit_eq(&before.population[i])),
+                "niche elite {i} was lost"
+            );
+        }
+    }
+    let full = run_to_end(cfg.clone(), 31);
+    let mut two = Engine::new(cfg.clone(), prims(), 31).unwrap();
+    two.run(&mut RayonEvaluator::with_pool(toy, pool(2)))
+        .unwrap();
+    assert_same(&full, &two);
+    let dir = std::env::temp_dir().join(format!("gp-core-niches-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("run.ckpt");
+    let mut first = Engine::new(cfg.clone(), prims(), 31).unwrap();
+    first.init(&mut ev).unwrap();
+    for _ in 0..3 {
+        first.step(&mut ev).unwrap();
+    }
+    first.checkpoint().save(&path).unwrap();
+    let mut resumed = Engine::from_checkpoint(Checkpoint::load(&path).unwrap()).unwrap();
+    assert_eq!(resumed.config().niches, cfg.niches);
+    resumed.run(&mut ev).unwrap();
+    assert_same(&full, &resumed);
+    std::fs::remove_dir_all(&dir).unwrap();
+    let plain = run_to_end(
+        GpConfig {
+            niches: None,
+            ..cfg.clone()
+        },
+        31,
+    );
+    assert_eq!(
+        plain.state().history[0].to_json_line(),
+        full.state().history[0].to_json_line(),
+        "generation 0 is drawn as without niches"
+    );
+    assert_ne!(
+        plain.state().history[8].to_json_line(),
+        full.state().history[8].to_json_line()
+    );
+    // Niches and islands together are refused, naming the field.
+    let both = GpConfig {
+        islands: Some(gp_core::islands::Islands {
+            count: 2,
+            every: 2,
+            migrants: 1,
+        }),
+        ..cfg
+    };
+    assert_eq!(both.validate().unwrap_err().field, "niches");
+}
