@@ -94,7 +94,7 @@ RUNS=(
   # 12 s by 40 000 walks (the other two at 57 400 and 57 500); of the runs that had not, few
   # found one later. Seeds 1, 2 and 7 reach 12 s before 40 000 walks, so they are the plain runs.
   # This is now configs/scratch-planar.toml's own rule, so the runs take the config as it is.
-  "scratch-planar-restart12|configs/scratch-planar.toml|3 4 5 6 8 1 2 9 10 11 12 13|"
+  "scratch-planar-restart12|configs/scratch-planar.toml|3 4 5 6 8 1 2 9 10 11 12 13 14 15 16 17|"
   # 3D never reaches the 8 s horizon (its bests fall at 1.7-3.7 s) and gains little after its
   # first 40 000 walks, so this rule makes three attempts of about 33 000 walks each; the
   # adaptive terminal weights carry over from one attempt to the next.

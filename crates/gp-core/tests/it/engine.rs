@@ -1098,6 +1098,45 @@ fn islands_breed_apart_and_migrate_along_a_ring() {
     assert!(out.iter().any(|o| reads(&o.group).len() > 1));
 }
 
+/// The run of `cfg` from `seed` to its end, after checking that it is the same run on 2 threads
+/// and resumed from a checkpoint written after generation 3 (in a temporary folder named
+/// after `tag`).
+fn same_on_two_threads_and_resumed(cfg: &GpConfig, seed: u64, tag: &str) -> Engine {
+    let full = run_to_end(cfg.clone(), seed);
+    let mut two = Engine::new(cfg.clone(), prims(), seed).unwrap();
+    two.run(&mut RayonEvaluator::with_pool(toy, pool(2)))
+        .unwrap();
+    assert_same(&full, &two);
+    let dir = std::env::temp_dir().join(format!("gp-core-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("run.ckpt");
+    let mut first = Engine::new(cfg.clone(), prims(), seed).unwrap();
+    let mut ev = SerialEvaluator(toy);
+    first.init(&mut ev).unwrap();
+    for _ in 0..3 {
+        first.step(&mut ev).unwrap();
+    }
+    first.checkpoint().save(&path).unwrap();
+    let mut resumed = Engine::from_checkpoint(Checkpoint::load(&path).unwrap()).unwrap();
+    assert_eq!(resumed.config(), cfg);
+    resumed.run(&mut ev).unwrap();
+    assert_same(&full, &resumed);
+    std::fs::remove_dir_all(&dir).unwrap();
+    full
+}
+
+/// `with` (a run with the option `what`) draws generation 0 as `plain` (the run without it)
+/// does, and ends elsewhere.
+fn same_start_other_end(plain: &Engine, with: &Engine, what: &str) {
+    let line = |e: &Engine, g: usize| e.state().history[g].to_json_line();
+    assert_eq!(
+        line(plain, 0),
+        line(with, 0),
+        "generation 0 is drawn as without {what}"
+    );
+    assert_ne!(line(plain, 8), line(with, 8), "{what} changed nothing");
+}
+
 /// A run with islands is the same run on 1 and 2 threads, resumed from a checkpoint, and it is
 /// a different run from the same seed without them.
 #[test]
@@ -1111,26 +1150,7 @@ fn island_runs_are_reproducible_resumable_and_thread_independent() {
         }),
         ..config()
     };
-    let full = run_to_end(cfg.clone(), 21);
-    let mut two = Engine::new(cfg.clone(), prims(), 21).unwrap();
-    two.run(&mut RayonEvaluator::with_pool(toy, pool(2)))
-        .unwrap();
-    assert_same(&full, &two);
-    let dir = std::env::temp_dir().join(format!("gp-core-islands-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("run.ckpt");
-    let mut first = Engine::new(cfg.clone(), prims(), 21).unwrap();
-    let mut ev = SerialEvaluator(toy);
-    first.init(&mut ev).unwrap();
-    for _ in 0..3 {
-        first.step(&mut ev).unwrap();
-    }
-    first.checkpoint().save(&path).unwrap();
-    let mut resumed = Engine::from_checkpoint(Checkpoint::load(&path).unwrap()).unwrap();
-    assert_eq!(resumed.config().islands, cfg.islands);
-    resumed.run(&mut ev).unwrap();
-    assert_same(&full, &resumed);
-    std::fs::remove_dir_all(&dir).unwrap();
+    let full = same_on_two_threads_and_resumed(&cfg, 21, "islands");
     let plain = run_to_end(
         GpConfig {
             islands: None,
@@ -1138,15 +1158,7 @@ fn island_runs_are_reproducible_resumable_and_thread_independent() {
         },
         21,
     );
-    assert_eq!(
-        plain.state().history[0].to_json_line(),
-        full.state().history[0].to_json_line(),
-        "generation 0 is drawn as without islands"
-    );
-    assert_ne!(
-        plain.state().history[8].to_json_line(),
-        full.state().history[8].to_json_line()
-    );
+    same_start_other_end(&plain, &full, "islands");
 }
 
 /// Restarts (`gp.restart`): an attempt that spent `walks` walks with its next horizon below
@@ -1319,25 +1331,7 @@ fn niche_elites_survive_and_runs_are_reproducible_resumable_and_thread_independe
             );
         }
     }
-    let full = run_to_end(cfg.clone(), 31);
-    let mut two = Engine::new(cfg.clone(), prims(), 31).unwrap();
-    two.run(&mut RayonEvaluator::with_pool(toy, pool(2)))
-        .unwrap();
-    assert_same(&full, &two);
-    let dir = std::env::temp_dir().join(format!("gp-core-niches-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("run.ckpt");
-    let mut first = Engine::new(cfg.clone(), prims(), 31).unwrap();
-    first.init(&mut ev).unwrap();
-    for _ in 0..3 {
-        first.step(&mut ev).unwrap();
-    }
-    first.checkpoint().save(&path).unwrap();
-    let mut resumed = Engine::from_checkpoint(Checkpoint::load(&path).unwrap()).unwrap();
-    assert_eq!(resumed.config().niches, cfg.niches);
-    resumed.run(&mut ev).unwrap();
-    assert_same(&full, &resumed);
-    std::fs::remove_dir_all(&dir).unwrap();
+    let full = same_on_two_threads_and_resumed(&cfg, 31, "niches");
     let plain = run_to_end(
         GpConfig {
             niches: None,
@@ -1345,15 +1339,7 @@ fn niche_elites_survive_and_runs_are_reproducible_resumable_and_thread_independe
         },
         31,
     );
-    assert_eq!(
-        plain.state().history[0].to_json_line(),
-        full.state().history[0].to_json_line(),
-        "generation 0 is drawn as without niches"
-    );
-    assert_ne!(
-        plain.state().history[8].to_json_line(),
-        full.state().history[8].to_json_line()
-    );
+    same_start_other_end(&plain, &full, "niches");
     // Niches and islands together are refused, naming the field.
     let both = GpConfig {
         islands: Some(gp_core::islands::Islands {
