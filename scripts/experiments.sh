@@ -105,10 +105,10 @@ RUNS=(
   # parent in a fifth of the picks, so a walker that stays up at 0.3 m/s is not lost to the
   # divers that outscore it. On today's config (the 12 s restart rule too), paired with
   # scratch-planar-restart12 seed for seed.
-  "scratch-planar-niches|configs/scratch-planar.toml|1 2 3 4 5 6 8 9 10 11 12 13 7|gp.niches={x={score=\"time\",edges=[0.5,0.75,0.999],per_horizon=true},y={score=\"speed\",edges=[0.25,0.5,0.8,1.1,1.4]},parents=0.2}"
+  "scratch-planar-niches|configs/scratch-planar.toml|1 2 3 4 5 6|gp.niches={x={score=\"time\",edges=[0.5,0.75,0.999],per_horizon=true},y={score=\"speed\",edges=[0.25,0.5,0.8,1.1,1.4]},parents=0.2}"
   # The same grid in 3D, where every best falls within 4 s: does keeping the walkers that stay
   # up longest reach 8 steps (target 2) more often than scratch-3d?
-  "scratch-3d-niches|configs/scratch-3d.toml|1 2 3 4 5|gp.niches={x={score=\"time\",edges=[0.5,0.75,0.999],per_horizon=true},y={score=\"speed\",edges=[0.25,0.5,0.8,1.1,1.4]},parents=0.2}"
+  "scratch-3d-niches|configs/scratch-3d.toml|1 2|gp.niches={x={score=\"time\",edges=[0.5,0.75,0.999],per_horizon=true},y={score=\"speed\",edges=[0.25,0.5,0.8,1.1,1.4]},parents=0.2}"
 )
 
 one() {
