@@ -30,6 +30,7 @@
 use crate::engine::Evaluation;
 use crate::select::rank_order;
 use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
 
 /// One axis of the grid.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -146,16 +147,15 @@ impl Niches {
 /// The niche elites of a population with `fitness` and cells `cells`: the best of each
 /// occupied cell, in cell order (module doc).
 pub fn elites(fitness: &[f64], cells: &[Option<u32>]) -> Vec<usize> {
-    let mut best: Vec<(u32, usize)> = Vec::new();
+    // Visited best first, so the first group seen in a cell is its best; a map keeps the
+    // cells in order.
+    let mut best = BTreeMap::new();
     for &i in &rank_order(fitness) {
         if let Some(c) = cells[i as usize] {
-            if !best.iter().any(|&(b, _)| b == c) {
-                best.push((c, i as usize));
-            }
+            best.entry(c).or_insert(i as usize);
         }
     }
-    best.sort_unstable();
-    best.into_iter().map(|(_, i)| i).collect()
+    best.into_values().collect()
 }
 
 #[cfg(test)]
