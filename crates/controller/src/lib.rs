@@ -14,6 +14,8 @@
 //! - [`feedback`]: [`TapeFeedback`], a compiled group of networks as the simulator's
 //!   `Feedback`.
 //! - [`problem`]: [`WalkProblem`], the GP problem (`evaluate(&Group) -> Evaluation`).
+//! - [`evolved`]: walker parameters (start speeds, oscillator constants) evolved as genes of
+//!   each group, next to its networks.
 //! - [`record`]: trajectory outputs as `Recorder`s, [`CsvRecorder`], [`SvgRecorder`] (a
 //!   filmstrip drawn by [`svg`]) and [`MotionRecorder`] (BVH, MuJoCo qpos, positions).
 //! - [`tune`]: CMA-ES over the constants of a fixed-structure controller (`evobiped tune`).
@@ -23,6 +25,7 @@
 
 pub mod ctl;
 pub mod ctl_edit;
+pub mod evolved;
 pub mod feedback;
 pub mod mirror;
 pub mod params;
@@ -32,6 +35,7 @@ pub mod svg;
 pub mod tune;
 
 pub use ctl::{parse_ctl, read_ctl, write_ctl, Controller, CtlError, CtlErrorKind};
+pub use evolved::EvolvedParam;
 pub use feedback::TapeFeedback;
 pub use params::{resolve, tail_toml, Overrides, Params, Tail};
 pub use problem::{HorizonAssist, WalkProblem, WalkProblemError};

@@ -460,6 +460,37 @@ fn merge(base: &mut toml::Value, over: &toml::Value) {
     }
 }
 
+/// The tail of a controller whose walker parameters were evolved (`problem.evolved_params`):
+/// `base`'s tables (a fixed controller's tail, or none), each top-level table a path of
+/// `paths` lies in (`initial`, `neural`) written whole from `params`, and `walk` as the
+/// `[walk]` table. A whole table rather than the changed keys, so the file needs no default
+/// to reproduce the walk.
+pub fn tail_with_params(
+    base: Option<&Tail>,
+    params: &Params,
+    paths: &[String],
+    walk: &WalkConfig,
+) -> String {
+    let mut table = base.map(|t| t.set.clone()).unwrap_or_default();
+    for path in paths {
+        let section = path.split('.').next().unwrap_or("");
+        let value = match section {
+            "initial" => toml::Value::try_from(&params.initial),
+            "neural" => toml::Value::try_from(&params.neural),
+            _ => continue,
+        };
+        table.insert(
+            section.to_string(),
+            value.expect("walker parameters serialise"),
+        );
+    }
+    let written = tail_toml(None, Some(walk)).expect("walk settings serialise");
+    let walk: toml::Table = toml::from_str(&written).expect("a written tail parses");
+    table.remove("walk");
+    table.extend(walk);
+    toml::to_string(&table).expect("a TOML table serialises")
+}
+
 /// Parameters as a controller-file tail: a `[neural]` table (with its `[[neural.oscillators]]`
 /// and sub-tables) and/or a `[walk]` table (with `[walk.fitness]`, `[walk.fall]`,
 /// `[walk.steps]`), so a file written by the GP reproduces its walk without the run's

@@ -7,10 +7,12 @@
 //! random numbers, so the same group gives the same bits on every call, thread and machine
 //! running the same build (tested).
 
+use crate::evolved::{self, EvolvedParam};
 use crate::feedback::TapeFeedback;
 use crate::mirror::{Symmetry, UnknownSensor};
 use biped_sim::{simulate, Recorder, WalkConfig, WalkResult, Walker};
 use gp_core::{Evaluation, Group, PrimitiveSet};
+use std::borrow::Cow;
 
 /// Why a [`WalkProblem`] could not be built.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -39,6 +41,9 @@ pub enum WalkProblemError {
     /// The walk configuration failed its validation.
     #[error("walk configuration: {0}")]
     Config(biped_sim::walk::ConfigError),
+    /// An evolved parameter that cannot be evolved ([`evolved::check`]).
+    #[error("evolved parameter {0}")]
+    EvolvedParam(String),
 }
 
 /// The walking problem: walker, walk configuration and the primitive set of each position.
@@ -54,6 +59,9 @@ pub struct WalkProblem {
     cases: Vec<(Walker, WalkConfig)>,
     /// A balance aid that fades as the horizon grows ([`WalkProblem::with_horizon_assist`]).
     horizon_assist: Option<HorizonAssist>,
+    /// Walker parameters evolved as genes, the group's first positions
+    /// ([`WalkProblem::with_evolved_params`]).
+    genes: Vec<EvolvedParam>,
 }
 
 /// A balance aid for the growing horizon (`[problem.horizon] assist`): a walk at horizon `h`
@@ -140,6 +148,7 @@ impl WalkProblem {
             symmetry: None,
             cases: Vec::new(),
             horizon_assist: None,
+            genes: Vec::new(),
         })
     }
 
@@ -207,23 +216,78 @@ impl WalkProblem {
         1 + self.cases.len()
     }
 
-    /// The primitive set of each group position the GP evolves: one per oscillator, or one per
-    /// evolved position of a symmetric group.
+    /// Evolve walker parameters as genes ([`crate::evolved`]): each is one more group
+    /// position, before the networks' positions, and every walk (on every fitness case) uses
+    /// the walker with the group's values. Checked by [`evolved::check`].
+    pub fn with_evolved_params(
+        mut self,
+        genes: Vec<EvolvedParam>,
+    ) -> Result<WalkProblem, WalkProblemError> {
+        evolved::check(&self.walker, &genes).map_err(WalkProblemError::EvolvedParam)?;
+        self.genes = genes;
+        Ok(self)
+    }
+
+    /// The evolved parameters, in position order.
+    pub fn evolved_params(&self) -> &[EvolvedParam] {
+        &self.genes
+    }
+
+    /// The primitive set of each group position the GP evolves: one per evolved parameter
+    /// ([`evolved::gene_set`]) first, then one per oscillator, or one per evolved position of
+    /// a symmetric group.
     pub fn gp_primitive_sets(&self) -> Vec<PrimitiveSet> {
+        let names = self.prims[0].var_names.clone();
+        let mut out: Vec<PrimitiveSet> = self
+            .genes
+            .iter()
+            .map(|_| evolved::gene_set(names.clone()))
+            .collect();
         match &self.symmetry {
-            Some(s) => s.positions_of(&self.prims),
-            None => self.prims.clone(),
+            Some(s) => out.extend(s.positions_of(&self.prims)),
+            None => out.extend(self.prims.iter().cloned()),
+        }
+        out
+    }
+
+    /// Every oscillator's network of `group`: the group's trees after its genes, or a
+    /// symmetric group's expansion ([`Symmetry::expand`]). What the walk runs and what a
+    /// controller file of the group holds.
+    pub fn networks(&self, group: &Group) -> Vec<gp_core::Tree> {
+        let trees = group.trees.get(self.genes.len()..).unwrap_or(&[]);
+        match &self.symmetry {
+            Some(s) if trees.len() == s.positions() => s.expand(trees),
+            _ => trees.to_vec(),
         }
     }
 
-    /// Every oscillator's network of `group`: the group's trees, or a symmetric group's
-    /// expansion ([`Symmetry::expand`]). What the walk runs and what a controller file of the
-    /// group holds.
-    pub fn networks(&self, group: &Group) -> Vec<gp_core::Tree> {
-        match &self.symmetry {
-            Some(s) if group.len() == s.positions() => s.expand(&group.trees),
-            _ => group.trees.clone(),
+    /// The values of `group`'s evolved parameters ([`EvolvedParam::value`]), in order; empty
+    /// without them.
+    pub fn evolved_values(&self, group: &Group) -> Vec<f64> {
+        let n = self.prims[0].num_vars();
+        self.genes
+            .iter()
+            .zip(&group.trees)
+            .map(|(g, t)| g.value(evolved::gene_constant(t, n)))
+            .collect()
+    }
+
+    /// `walker` as `group` evolves it: its genes' values set (the walker itself without genes).
+    fn walker_for<'a>(&self, walker: &'a Walker, group: &Group) -> Result<Cow<'a, Walker>, String> {
+        if self.genes.is_empty() {
+            return Ok(Cow::Borrowed(walker));
         }
+        evolved::apply(walker, &self.genes, &self.evolved_values(group)).map(Cow::Owned)
+    }
+
+    /// The tail parameters of the walker `group` walks (case 0), its genes' values set: what
+    /// `best.ctl` writes so that the file walks as the run scored it.
+    pub fn params_for(&self, group: &Group) -> crate::params::Params {
+        let mut p = evolved::params_of(&self.walker);
+        // The values were checked against this walker's parameters when the problem was built.
+        evolved::set_all(&mut p, &self.genes, &self.evolved_values(group))
+            .expect("checked gene paths");
+        p
     }
 
     /// The walker.
@@ -282,9 +346,15 @@ impl WalkProblem {
     /// A group that does not fit (not one tree per oscillator, or a tree reading a sensor the
     /// walker lacks) makes the feedback fail on the first step; the simulator ends the walk and
     /// says so in [`WalkResult::end`].
+    ///
+    /// With evolved parameters, a group whose values do not build a walker (never, for genes
+    /// that passed [`evolved::check`]: each range's ends build one) walks the problem's walker.
     pub fn simulate_group(&self, group: &Group, recorder: Option<&mut dyn Recorder>) -> WalkResult {
         let mut fb = TapeFeedback::new(&self.networks(group));
-        simulate(&self.walker, &self.cfg, &mut fb, recorder)
+        let walker = self
+            .walker_for(&self.walker, group)
+            .unwrap_or(Cow::Borrowed(&self.walker));
+        simulate(&walker, &self.cfg, &mut fb, recorder)
     }
 
     /// Evaluate `group`: fitness is the walk's fitness (the paper's `10 x distance + 100 x
@@ -320,8 +390,14 @@ impl WalkProblem {
         } else {
             base
         };
+        // A group whose genes do not build a walker ranks last (not reachable through
+        // `evolved::check`'s ranges, but a fitness, not a panic, if it were).
+        let walker = match self.walker_for(walker, group) {
+            Ok(w) => w,
+            Err(_) => return Evaluation::new(f64::NAN),
+        };
         let r = simulate(
-            walker,
+            &walker,
             cfg,
             &mut TapeFeedback::new(&self.networks(group)),
             None,
@@ -337,6 +413,9 @@ impl WalkProblem {
             if f > 0.0 {
                 e = e.with_score(biped_sim::walk::score::AIDED, f);
             }
+        }
+        for (g, v) in self.genes.iter().zip(self.evolved_values(group)) {
+            e = e.with_score(&g.score_name(), v);
         }
         e
     }

@@ -116,6 +116,37 @@ pub struct ProblemSection {
     /// `walk.seconds`) after every generation whose best walk did not fall. Off by default.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub horizon: Option<HorizonSection>,
+    /// Walker parameters evolved within the run (`controller::evolved`), each a gene of every
+    /// group next to its networks: `evolved_params = [{ path = "initial.lateral_speed", min =
+    /// -0.3, max = 0.3 }, { path = "neural.oscillators.9.w+neural.oscillators.10.w", min =
+    /// 0.5, max = 2.5 }]` (`+` ties numbers to one gene). The paths are the tuner's
+    /// (`initial.*`, `neural.*`); `best.ctl`'s tail writes the values. Default none: the
+    /// walker's parameters are the model's defaults (or `fixed_from`'s tail).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub evolved_params: Vec<EvolvedParamSection>,
+}
+
+/// One `problem.evolved_params` entry: the numbers a gene sets and its range.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EvolvedParamSection {
+    /// Dotted path of a walker parameter, or several joined by `+` (one value for all).
+    pub path: String,
+    /// Smallest value.
+    pub min: f64,
+    /// Largest value.
+    pub max: f64,
+}
+
+impl EvolvedParamSection {
+    /// The gene this entry describes.
+    pub fn gene(&self) -> controller::EvolvedParam {
+        controller::EvolvedParam {
+            paths: self.path.split('+').map(|p| p.trim().to_string()).collect(),
+            min: self.min,
+            max: self.max,
+        }
+    }
 }
 
 /// One `[[problem.cases]]` entry: how this fitness case differs from the configured walk.
@@ -257,6 +288,7 @@ impl Default for ProblemSection {
             exclude_constant_sensors: false,
             cases: Vec::new(),
             horizon: None,
+            evolved_params: Vec::new(),
         }
     }
 }
@@ -542,6 +574,23 @@ impl RunConfig {
             c.walk(&self.walk)
                 .validate()
                 .map_err(|e| anyhow!("invalid configuration: `problem.cases[{i}]`: `walk.{e}`"))?;
+        }
+        if !self.problem.evolved_params.is_empty() {
+            let genes: Vec<_> = self
+                .problem
+                .evolved_params
+                .iter()
+                .map(|e| e.gene())
+                .collect();
+            let walker = biped_sim::walk::Walker::builtin(self.problem.body);
+            controller::evolved::check(&walker, &genes)
+                .map_err(|e| anyhow!("invalid configuration: `problem.evolved_params`: {e}"))?;
+            let speed = genes
+                .iter()
+                .any(|g| g.paths.iter().any(|p| p == "initial.forward_speed"));
+            if speed && self.problem.cases.iter().any(|c| c.forward_speed.is_some()) {
+                bail!("invalid configuration: `problem.evolved_params` evolves `initial.forward_speed`, which `problem.cases` also sets: a case's start speed would be the gene's; drop one");
+            }
         }
         if self.gp.restart.is_some() && self.problem.horizon.is_none() {
             bail!("invalid configuration: `gp.restart` restarts an attempt whose horizon stays below `horizon`: give `[problem.horizon]` (e.g. `horizon = {{ start = 4.0, step = 4.0 }}`), or every attempt would restart");
@@ -875,6 +924,33 @@ mod tests {
         assert!(e.contains("gp.niches.x.per_horizon"), "{e}");
         let e = err(&text.replace("[0.5, 0.999]", "[0.999, 0.5]"), &[]);
         assert!(e.contains("niches.x.edges"), "{e}");
+        // Evolved walker parameters: checked paths and ranges, round trip through the file.
+        let genes = "[problem]\nevolved_params = [{ path = \"initial.lateral_speed\", min = -0.3, max = 0.3 }, { path = \"neural.oscillators.9.w + neural.oscillators.10.w\", min = 0.5, max = 2.5 }]\n";
+        let ok = parse(genes, &[]).unwrap();
+        assert_eq!(
+            ok.problem.evolved_params[1].gene().paths,
+            ["neural.oscillators.9.w", "neural.oscillators.10.w"]
+        );
+        assert_eq!(parse(&ok.to_toml(), &[]).unwrap(), ok);
+        for (bad, says) in [
+            ("initial.lateral_sped", "not a walker parameter"),
+            ("walk.dt", "walk settings"),
+        ] {
+            let e = err(&genes.replace("initial.lateral_speed", bad), &[]);
+            assert!(
+                e.contains("problem.evolved_params") && e.contains(bad) && e.contains(says),
+                "{e}"
+            );
+        }
+        let e = err(&genes.replace("max = 0.3", "max = -0.3"), &[]);
+        assert!(e.contains("min < max"), "{e}");
+        let e = err(&genes.replace("min = 0.5", "mn = 0.5"), &[]);
+        assert!(e.contains("mn"), "{e}");
+        let e = err(
+            "[problem]\ncases = [{ forward_speed = 0.8 }]\nevolved_params = [{ path = \"initial.forward_speed\", min = 0.3, max = 1.5 }]\n",
+            &[],
+        );
+        assert!(e.contains("problem.cases"), "{e}");
         let e = err("[gp]\ncase_fitness = \"min\"\ncase_top = 5\n", &[]);
         assert!(
             e.contains("gp.case_top") && e.contains("problem.cases"),

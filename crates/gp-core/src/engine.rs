@@ -30,7 +30,7 @@ use crate::group::Group;
 use crate::init::{check_primitive_set, PrimitiveSetError, TreeBuilder, UniqueTrees};
 use crate::memetic::{self, TuningReport};
 use crate::ops::{crossover, mutate};
-use crate::primitives::PrimitiveSet;
+use crate::primitives::{Func, PrimitiveSet};
 use crate::rng::{stream, GpRng, Purpose};
 use crate::select::{objective_cases, rank_key, rank_order, Selection, Selector};
 use crate::stats::GenerationStats;
@@ -1154,9 +1154,15 @@ impl Engine {
             return Ok(TuningReport::default());
         };
         let frozen: Vec<bool> = self.state.frozen.iter().map(Option::is_some).collect();
+        let wrap: Vec<bool> = self
+            .prims
+            .iter()
+            .map(|p| p.functions.contains(&Func::Add) && p.functions.contains(&Func::Mul))
+            .collect();
         let ctx = memetic::Context {
             limits: self.config.limits(),
             frozen: &frozen,
+            wrap: &wrap,
             seed: self.state.seed,
             generation,
             horizon: self.state.horizon,

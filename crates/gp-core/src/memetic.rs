@@ -161,11 +161,12 @@ fn is_affine(tree: &Tree) -> bool {
         && matches!(n[n.len() - 1].kind, NodeKind::Const(_))
 }
 
-/// `group` with every evolved tree in affine form (module doc), where the limits allow.
-fn affine(group: &Group, frozen: &[bool], limits: &Limits) -> Group {
+/// `group` with every evolved tree in affine form (module doc), where the limits and the
+/// position's functions ([`Context::wrap`]) allow.
+fn affine(group: &Group, frozen: &[bool], wrap: &[bool], limits: &Limits) -> Group {
     let mut g = group.clone();
     for (k, t) in g.trees.iter_mut().enumerate() {
-        if frozen[k] || is_affine(t) {
+        if frozen[k] || !wrap[k] || is_affine(t) {
             continue;
         }
         if !wrappable(t, limits) {
@@ -191,10 +192,10 @@ fn wrappable(t: &Tree, limits: &Limits) -> bool {
 /// Whether `group` has something to tune: a finite constant in an evolved tree, or (with
 /// `affine`) an evolved tree that [`affine`] can wrap. The same as `slots` of the start group
 /// being non-empty, without building it.
-fn tunable(group: &Group, frozen: &[bool], limits: &Limits, affine: bool) -> bool {
+fn tunable(group: &Group, frozen: &[bool], wrap: &[bool], limits: &Limits, affine: bool) -> bool {
     group.trees.iter().enumerate().any(|(k, t)| {
         !frozen[k]
-            && ((affine && !is_affine(t) && wrappable(t, limits))
+            && ((affine && wrap[k] && !is_affine(t) && wrappable(t, limits))
                 || t.nodes()
                     .iter()
                     .any(|n| matches!(n.kind, NodeKind::Const(c) if c.is_finite())))
@@ -255,6 +256,11 @@ pub struct Context<'a> {
     pub limits: Limits,
     /// `frozen[k]`: position `k` is fixed.
     pub frozen: &'a [bool],
+    /// `wrap[k]`: position `k`'s primitive set has `+` and `*`, the functions of the affine
+    /// wrapper ([`MemeticConfig::affine`]); a position without them (e.g. a set of constants
+    /// only) is never wrapped, so tuning never puts a function in a tree its set does not
+    /// have. Its constants are still tuned.
+    pub wrap: &'a [bool],
     /// Run seed.
     pub seed: u64,
     /// The generation being tuned.
@@ -378,12 +384,12 @@ fn choose(
     population: &[Group],
     evaluations: &[Evaluation],
 ) -> Vec<(usize, Group, bool)> {
-    let (limits, frozen) = (&ctx.limits, ctx.frozen);
+    let (limits, frozen, wrap) = (&ctx.limits, ctx.frozen, ctx.wrap);
     let fitness: Vec<f64> = evaluations.iter().map(|e| e.fitness).collect();
     // Only the chosen groups are wrapped (copied); the rest are only looked at.
     let start = |i: usize| {
         if config.affine {
-            affine(&population[i], frozen, limits)
+            affine(&population[i], frozen, wrap, limits)
         } else {
             population[i].clone()
         }
@@ -396,7 +402,7 @@ fn choose(
         if !rank_key(fitness[i]).is_finite() || !seen.insert(group_hash(&population[i])) {
             continue;
         }
-        if !tunable(&population[i], frozen, limits, config.affine) {
+        if !tunable(&population[i], frozen, wrap, limits, config.affine) {
             continue;
         }
         if out.len() < config.groups {
@@ -499,6 +505,7 @@ mod tests {
         Context {
             limits: *limits,
             frozen,
+            wrap: &[true; 8][..frozen.len()],
             seed,
             generation,
             horizon: None,
@@ -628,6 +635,40 @@ mod tests {
         )
         .unwrap();
         assert_eq!(r2.evaluated, 0);
+    }
+
+    /// A position whose set lacks `+` and `*` (`Context::wrap` false) is never wrapped: a
+    /// constant-only tree stays one leaf, and its constant is still tuned (here toward 2.5).
+    #[test]
+    fn a_position_without_the_wrapper_functions_keeps_its_shape() {
+        let c = |v: f64| Group::new(vec![Tree::leaf(NodeKind::Const(v))]);
+        let mut pop = vec![c(1.0), c(0.5)];
+        let mut evs: Vec<Evaluation> = pop.iter().map(|g| Evaluation::new(score(g))).collect();
+        let cfg = MemeticConfig {
+            groups: 1,
+            generations: 30,
+            population: 6,
+            ..MemeticConfig::default()
+        };
+        let mut ev = SerialEvaluator(|g: &Group| Evaluation::new(score(g)));
+        let mut at = ctx(&lim(), &[false], 1, 0);
+        at.wrap = &[false];
+        let r = tune(&cfg, &at, &mut pop, &mut evs, &mut ev).unwrap();
+        assert_eq!(r.improved, 1);
+        assert_eq!(pop[0].trees[0].len(), 1, "{:?}", pop[0].trees[0]);
+        assert!(evs[0].fitness > -1e-3, "{:?}", evs[0]);
+        // With the wrapper allowed, the same leaf is wrapped (the behaviour above guards).
+        let mut pop2 = vec![c(1.0), c(0.5)];
+        let mut evs2: Vec<Evaluation> = pop2.iter().map(|g| Evaluation::new(score(g))).collect();
+        tune(
+            &cfg,
+            &ctx(&lim(), &[false], 1, 0),
+            &mut pop2,
+            &mut evs2,
+            &mut ev,
+        )
+        .unwrap();
+        assert!(is_affine(&pop2[0].trees[0]), "{:?}", pop2[0].trees[0]);
     }
 
     #[test]

@@ -380,3 +380,62 @@ fn a_horizon_aid_fades_to_none_at_full_length() {
     let e = plain.with_horizon_assist(Some(bad)).unwrap_err();
     assert!(e.to_string().contains("assist"), "{e}");
 }
+
+/// Evolved walker parameters (`WalkProblem::with_evolved_params`): each gene is a group
+/// position before the networks, a one-leaf tree of the constant-only set; the walk uses the
+/// walker with the gene's value (here the start speed: the same networks with another gene
+/// walk differently, and walk exactly as the plain problem on a walker built with that value),
+/// and the evaluation reports the value as a `param:` score.
+#[test]
+fn evolved_parameters_are_genes_before_the_networks() {
+    let w = Walker::default_3d();
+    let prims = WalkProblem::with_trunk_terminals(&w, (-1.0, 1.0));
+    let plain = WalkProblem::new(w.clone(), short(0.4), prims)
+        .unwrap()
+        .with_symmetry()
+        .unwrap();
+    let gene = controller::EvolvedParam {
+        paths: vec!["initial.forward_speed".into()],
+        min: 0.0,
+        max: 2.0,
+    };
+    let genes = plain
+        .clone()
+        .with_evolved_params(vec![gene.clone()])
+        .unwrap();
+    let gp = genes.gp_primitive_sets();
+    assert_eq!(gp.len(), 8);
+    assert!(gp[0].functions.is_empty());
+    assert_eq!(gp[1..], plain.gp_primitive_sets()[..]);
+    let nets = random_group(&plain.gp_primitive_sets(), 4);
+    let with = |x: f64| {
+        let mut trees = vec![Tree::leaf(NodeKind::Const(x))];
+        trees.extend(nets.trees.iter().cloned());
+        Group::new(trees)
+    };
+    assert_eq!(genes.networks(&with(0.5)), plain.networks(&nets));
+    assert_eq!(genes.evolved_values(&with(0.5)), vec![1.5]);
+    let (slow, fast) = (genes.evaluate(&with(-0.8)), genes.evaluate(&with(0.5)));
+    assert_ne!(slow.fitness.to_bits(), fast.fitness.to_bits());
+    assert_eq!(fast.scores["param:initial.forward_speed"], 1.5);
+    // The same walk as the plain problem on the walker started at 1.5 m/s.
+    let mut init = w.initial().clone();
+    init.forward_speed = 1.5;
+    let at = WalkProblem::new(
+        w.clone().with_initial(init).unwrap(),
+        short(0.4),
+        WalkProblem::with_trunk_terminals(&w, (-1.0, 1.0)),
+    )
+    .unwrap()
+    .with_symmetry()
+    .unwrap();
+    assert_eq!(fast.fitness.to_bits(), at.evaluate(&nets).fitness.to_bits());
+    assert_eq!(genes.params_for(&with(0.5)).initial.forward_speed, 1.5);
+    // A gene that cannot be evolved is refused, naming it.
+    let bad = controller::EvolvedParam {
+        paths: vec!["walk.dt".into()],
+        ..gene
+    };
+    let e = plain.with_evolved_params(vec![bad]).unwrap_err();
+    assert!(e.to_string().contains("walk.dt"), "{e}");
+}

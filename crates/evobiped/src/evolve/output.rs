@@ -6,7 +6,8 @@ use super::*;
 /// The best group so far as controller file text (no wall-clock content).
 pub fn best_ctl(session: &Session) -> String {
     let state = session.engine.state();
-    let prims = &session.engine.primitive_sets()[0];
+    // The networks' names (every position shares them, the genes' too).
+    let prims = &session.problem.primitive_sets()[0];
     let Some(best) = &state.best else {
         return String::new();
     };
@@ -50,7 +51,7 @@ pub fn best_ctl(session: &Session) -> String {
         &session.problem.networks(&best.group),
         prims,
         &header,
-        Some(&best_tail(session, horizon)),
+        Some(&best_tail(session, &best.group, horizon)),
     )
 }
 
@@ -64,11 +65,19 @@ fn best_horizon(session: &Session) -> Option<f64> {
 
 /// The parameter tail of `best.ctl`, so the file reproduces its walk without the run's
 /// configuration: the fixed controller's tail (its `[neural]`, `[muscles]`, `[initial]`
-/// tables, which configured the walker) with the run's `[walk]` in place of its own.
-fn best_tail(session: &Session, horizon: Option<f64>) -> String {
+/// tables, which configured the walker) with the run's `[walk]` in place of its own, and the
+/// tables the evolved parameters lie in written with the group's values.
+fn best_tail(session: &Session, group: &gp_core::Group, horizon: Option<f64>) -> String {
     // The walk as the run scored it: cut to the horizon, with the fading aid at its fraction.
     let walk_cfg = session.problem.walk_config_at(horizon);
-    match session.fixed.as_ref().and_then(|c| c.tail.as_ref()) {
+    let fixed_tail = session.fixed.as_ref().and_then(|c| c.tail.as_ref());
+    let genes = session.problem.evolved_params();
+    if !genes.is_empty() {
+        let paths: Vec<String> = genes.iter().flat_map(|g| g.paths.clone()).collect();
+        let params = session.problem.params_for(group);
+        return controller::params::tail_with_params(fixed_tail, &params, &paths, &walk_cfg);
+    }
+    match fixed_tail {
         Some(tail) => tail.with_walk(&walk_cfg),
         None => {
             controller::params::tail_toml(None, Some(&walk_cfg)).expect("walk settings serialize")

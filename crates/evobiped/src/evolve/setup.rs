@@ -104,6 +104,15 @@ pub fn build_problem(
         .and_then(|p| p.with_cases(cases))
         .map(|p| p.with_diverged_last(cfg.problem.diverged_last))
         .and_then(|p| p.with_horizon_assist(cfg.problem.horizon.as_ref().and_then(|h| h.aid())))
+        .and_then(|p| {
+            p.with_evolved_params(
+                cfg.problem
+                    .evolved_params
+                    .iter()
+                    .map(|e| e.gene())
+                    .collect(),
+            )
+        })
         .map_err(|e| anyhow!("cannot build the walking problem: {e}"))?;
     if cfg.problem.symmetric {
         return problem
@@ -138,10 +147,12 @@ fn read_fixed(
     // parse errors keep the controller file's own lines and columns. Its variables are the
     // walker's sensors in order, which are the GP's variables (checked by `WalkProblem::new`),
     // so the tree is used as parsed.
+    // Group positions: the evolved parameters' genes first, then the networks.
+    let genes = problem.evolved_params().len();
     let mut out = Vec::new();
     for (pos, tree) in ctl.networks.iter().enumerate() {
         if !evolved[pos] {
-            out.push((pos, tree.clone()));
+            out.push((genes + pos, tree.clone()));
         }
     }
     Ok(out)

@@ -5,8 +5,9 @@
 use crate::common;
 use crate::common::{
     check_walk_records, configs, evolve_local, fails, ok, read, scratch, simulate_planar_json,
-    smoke, smoke_scratch, smoke_search,
+    smoke, smoke_scratch, smoke_search, write,
 };
+use std::path::Path;
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
@@ -192,6 +193,77 @@ fn scratch_mechanisms_are_independent_of_threads() {
         assert!(top.iter().all(|p| p[0].is_string()));
         assert!(w.windows(2).all(|x| x[0] >= x[1]) && w[0] > 1.0, "{w:?}");
     }
+}
+
+/// Evolved walker parameters (`problem.evolved_params`) on the from-scratch mechanisms: two
+/// genes (the hips' tonic drive, tied, and the waist's inhibition) are group positions before
+/// the 7 symmetric trees; the run is the same on 1 and 2 threads and `simulate` walks best.ctl
+/// to its fitness (the helper); every statistics line reports the best group's values inside
+/// their ranges; best.ctl's tail writes them; and a run killed and resumed equals the
+/// uninterrupted one.
+#[test]
+fn evolved_walker_parameters_are_genes_that_best_ctl_carries() {
+    let cfgdir = scratch("evolve-params-config");
+    let text = read(Path::new(&smoke_scratch())).replace(
+        "[problem]\n",
+        "[problem]\nevolved_params = [{ path = \"neural.oscillators.1.u0+neural.oscillators.4.u0\", min = 3.0, max = 8.0 }, { path = \"neural.oscillators.0.w\", min = 1.5, max = 2.5 }]\n",
+    );
+    assert!(text.contains("evolved_params"));
+    let cfg = write(&cfgdir, "params.toml", &text);
+    let dir = check_run_folder_and_thread_independence("evolve-params", &cfg, 9);
+    for l in read(&dir.join("t1/stats.jsonl")).lines() {
+        let l: serde_json::Value = serde_json::from_str(l).unwrap();
+        let s = &l["best_scores"];
+        let u0 = s["param:neural.oscillators.1.u0+neural.oscillators.4.u0"]
+            .as_f64()
+            .unwrap();
+        let w = s["param:neural.oscillators.0.w"].as_f64().unwrap();
+        assert!((3.0..=8.0).contains(&u0) && (1.5..=2.5).contains(&w), "{l}");
+    }
+    let best = read(&dir.join("t1/best.ctl"));
+    let tail = &best[best.find("[neural]").expect("a [neural] table")..];
+    let tail: toml::Table = toml::from_str(tail).unwrap();
+    let osc = tail["neural"]["oscillators"].as_array().unwrap();
+    let u0 = |k: usize| osc[k]["u0"].as_float().unwrap();
+    // One value for both tied numbers, the other oscillators at the defaults, and the values
+    // those of the generation whose best is the run's best (best.ctl's group).
+    assert_eq!(u0(1), u0(4));
+    assert!((3.0..=8.0).contains(&u0(1)), "{}", u0(1));
+    assert_eq!(
+        osc[2]["u0"].as_float().unwrap(),
+        5.5,
+        "an oscillator no gene sets"
+    );
+    let lines: Vec<serde_json::Value> = read(&dir.join("t1/stats.jsonl"))
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    let top = lines
+        .iter()
+        .map(|l| l["best_fitness"].as_f64().unwrap())
+        .fold(f64::NEG_INFINITY, f64::max);
+    let holder = lines
+        .iter()
+        .find(|l| l["best_fitness"].as_f64().unwrap() == top)
+        .unwrap();
+    let s = &holder["best_scores"];
+    assert_eq!(
+        u0(1),
+        s["param:neural.oscillators.1.u0+neural.oscillators.4.u0"]
+            .as_f64()
+            .unwrap()
+    );
+    assert_eq!(
+        osc[0]["w"].as_float().unwrap(),
+        s["param:neural.oscillators.0.w"].as_f64().unwrap()
+    );
+    let sets = [
+        "--set",
+        "gp.population_size=12",
+        "--set",
+        "gp.generations=6",
+    ];
+    check_resume_after_sigkill("evolve-resume-params", &cfg, &sets);
 }
 
 /// `gp.case_fitness = "min"` over a second time step (`problem.cases = [{ dt }]`): the best
