@@ -195,7 +195,13 @@ impl LinePlot {
         // More than three legend rows go beside the plot, not over the data.
         let labelled: Vec<&Line> = self.lines.iter().filter(|l| !l.label.is_empty()).collect();
         let outside = labelled.len() > 3;
-        let right = if outside { 118.0 } else { RIGHT };
+        // Wide enough for the longest label (about 6.2 px a character, as `header` writes it).
+        let longest = labelled.iter().map(|l| l.label.chars().count()).max();
+        let right = if outside {
+            (32.0 + 6.2 * longest.unwrap_or(0) as f64).clamp(118.0, 220.0)
+        } else {
+            RIGHT
+        };
         let (w, h) = (WIDTH - LEFT - right, HEIGHT - TOP - BOTTOM);
         let px = |v: f64| LEFT + (v - x.0) / (x.1 - x.0) * w;
         let py = |v: f64| TOP + (1.0 - (v - y.0) / (y.1 - y.0)) * h;

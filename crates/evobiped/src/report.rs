@@ -121,7 +121,32 @@ fn plot(name: &str, title: &str, y_label: &str, lines: Vec<Line>) -> LinePlot {
 /// (`problem.symmetric`: one position per central oscillator and per mirror pair, in
 /// `LAYOUT` order, as `controller::mirror::Symmetry`) the network and its mirror's, `f2|f8`;
 /// else `tree k`.
-fn position_name(k: usize, n: usize) -> String {
+fn position_name(k: usize, n: usize, genes: &[String]) -> String {
+    if genes.len() < n {
+        if let Some(g) = genes.get(k) {
+            return format!("param {g}");
+        }
+        return network_name(k - genes.len(), n - genes.len());
+    }
+    network_name(k, n)
+}
+
+/// A gene's name short enough for a plot legend: `initial.forward_speed` -> `forward_speed`,
+/// `neural.oscillators.9.u0+neural.oscillators.10.u0` -> `osc9.u0+osc10.u0`.
+fn short_param(name: &str) -> String {
+    name.split('+')
+        .map(|p| {
+            p.replace("neural.oscillators.", "osc")
+                .replace("neural.connections.", "conn")
+                .replace("neural.sigmoid.", "sigmoid.")
+                .replace("initial.", "")
+        })
+        .collect::<Vec<_>>()
+        .join("+")
+}
+
+/// The name of network position `k` of `n` (12 networks, or 7 of a symmetric run).
+fn network_name(k: usize, n: usize) -> String {
     let layout = &biped_sim::oscillators::LAYOUT;
     let symmetric: Vec<usize> = (0..layout.len())
         .filter(|&i| layout[i].mirror >= i)
@@ -140,8 +165,9 @@ fn position_name(k: usize, n: usize) -> String {
     }
 }
 
-/// The run's plots, those whose fields the rows have.
-fn run_plots(rows: &Rows) -> Vec<LinePlot> {
+/// The run's plots, those whose fields the rows have; `genes` names the evolved walker
+/// parameters, the groups' first positions (`problem.evolved_params`).
+fn run_plots(rows: &Rows, genes: &[String]) -> Vec<LinePlot> {
     let mut out = Vec::new();
     let line = |label: &str, key: &str, c: usize| Line::new(label, rows.key(key), PALETTE[c % 10]);
     out.push(plot(
@@ -172,7 +198,13 @@ fn run_plots(rows: &Rows) -> Vec<LinePlot> {
     };
     if n > 0 {
         let mut sizes: Vec<Line> = (0..n)
-            .map(|k| Line::new(&position_name(k, n), pos(k, "mean_size"), PALETTE[k % 10]))
+            .map(|k| {
+                Line::new(
+                    &position_name(k, n, genes),
+                    pos(k, "mean_size"),
+                    PALETTE[k % 10],
+                )
+            })
             .collect();
         let mut all = line("all trees", "mean_size", 0);
         all.color = "black".into();
@@ -185,7 +217,13 @@ fn run_plots(rows: &Rows) -> Vec<LinePlot> {
             sizes,
         ));
         let mut div: Vec<Line> = (0..n)
-            .map(|k| Line::new(&position_name(k, n), pos(k, "distinct"), PALETTE[k % 10]))
+            .map(|k| {
+                Line::new(
+                    &position_name(k, n, genes),
+                    pos(k, "distinct"),
+                    PALETTE[k % 10],
+                )
+            })
             .collect();
         let mut groups = line("whole groups", "distinct_groups", 0);
         groups.color = "black".into();
@@ -196,6 +234,23 @@ fn run_plots(rows: &Rows) -> Vec<LinePlot> {
             "Diversity: distinct trees per network",
             "distinct fraction [0-1]",
             div,
+        ));
+    }
+    if !genes.is_empty() {
+        let values: Vec<Line> = genes
+            .iter()
+            .enumerate()
+            .map(|(i, g)| {
+                let key = format!("param:{g}");
+                let v = rows.series(|r| r.get("best_scores")?.get(&key)?.as_f64());
+                Line::new(&short_param(g), v, PALETTE[i % 10])
+            })
+            .collect();
+        out.push(plot(
+            "evolved_params",
+            "Evolved walker parameters: the best group's values",
+            "value [units of each parameter]",
+            values,
         ));
     }
     if rows.has("walks_total") || rows.has("evaluated") {
@@ -292,13 +347,28 @@ fn run_plots(rows: &Rows) -> Vec<LinePlot> {
     out
 }
 
-/// The built-in body the run used: `[problem] body` of its `config.toml` (the default 3D body
-/// when the file has no such key).
-fn run_body(config: &Path) -> Result<BodyKind> {
+/// The built-in body the run used, `[problem] body` of its `config.toml` (the default 3D body
+/// when the file has no such key), and the paths of its evolved walker parameters
+/// (`problem.evolved_params`, in position order).
+fn run_setup(config: &Path) -> Result<(BodyKind, Vec<String>)> {
     let text = std::fs::read_to_string(config).with_context(|| format!("{}", config.display()))?;
     let v: toml::Value = toml::from_str(&text)
         .map_err(|e| anyhow::anyhow!("{}: {}", config.display(), cut(e.message().trim(), 300)))?;
-    match v.get("problem").and_then(|p| p.get("body")) {
+    let genes = v
+        .get("problem")
+        .and_then(|p| p.get("evolved_params"))
+        .and_then(toml::Value::as_array)
+        .map(|a| {
+            a.iter()
+                .map(|g| {
+                    // As the run names the gene (`EvolvedParam::name`): paths trimmed, `+`-joined.
+                    let path = g.get("path").and_then(toml::Value::as_str).unwrap_or("?");
+                    path.split('+').map(str::trim).collect::<Vec<_>>().join("+")
+                })
+                .collect()
+        })
+        .unwrap_or_default();
+    let body = match v.get("problem").and_then(|p| p.get("body")) {
         None => Ok(BodyKind::default()),
         Some(b) => b.clone().try_into::<BodyKind>().map_err(|e| {
             anyhow::anyhow!(
@@ -307,7 +377,8 @@ fn run_body(config: &Path) -> Result<BodyKind> {
                 cut(e.message().trim(), 300)
             )
         }),
-    }
+    }?;
+    Ok((body, genes))
 }
 
 /// A recorder slot for the viewer alone.
@@ -375,12 +446,12 @@ pub fn run(args: ReportArgs) -> Result<()> {
 
     let rows = Rows::read(&stats)?;
     let config = dir.join("config.toml");
-    let body = if config.is_file() {
-        run_body(&config)?
+    let (body, genes) = if config.is_file() {
+        run_setup(&config)?
     } else {
-        BodyKind::default()
+        (BodyKind::default(), Vec::new())
     };
-    let plots = run_plots(&rows);
+    let plots = run_plots(&rows, &genes);
 
     // The best controller: its formulas, and its walk for the viewer.
     let (base, body_name, ctl) = load_walker_and_controller(&best, None, body)?;
@@ -549,13 +620,22 @@ mod tests {
 
     #[test]
     fn symmetric_positions_are_named_by_their_networks() {
-        let names: Vec<String> = (0..7).map(|k| position_name(k, 7)).collect();
+        let names: Vec<String> = (0..7).map(|k| position_name(k, 7, &[])).collect();
         assert_eq!(
             names,
             ["f0", "f2|f8", "f4|f10", "f6|f12", "f14|f22", "f16", "f18|f20"]
         );
-        assert_eq!(position_name(3, 12), "f6");
-        assert_eq!(position_name(1, 3), "tree 1");
+        assert_eq!(position_name(3, 12, &[]), "f6");
+        assert_eq!(position_name(1, 3, &[]), "tree 1");
+        // Evolved walker parameters come first, then the networks.
+        let genes = ["initial.lateral_speed".to_string()];
+        assert_eq!(position_name(0, 8, &genes), "param initial.lateral_speed");
+        assert_eq!(position_name(2, 8, &genes), "f2|f8");
+        assert_eq!(
+            short_param("neural.oscillators.9.u0+neural.oscillators.10.u0"),
+            "osc9.u0+osc10.u0"
+        );
+        assert_eq!(short_param("initial.lateral_speed"), "lateral_speed");
     }
 
     #[test]
@@ -564,12 +644,12 @@ mod tests {
             serde_json::json!({"generation":0,"best_fitness":1.0,"median_fitness":0.5,"mean_fitness":0.4,
                 "best_steps":1.0,"best_distance":0.5,"mean_size":9.0}),
         ]);
-        let names: Vec<String> = run_plots(&old).into_iter().map(|p| p.name).collect();
+        let names: Vec<String> = run_plots(&old, &[]).into_iter().map(|p| p.name).collect();
         assert_eq!(names, ["fitness", "steps", "distance"]);
         let new = Rows(vec![serde_json::json!({"generation":0,"best_fitness":1.0,
             "positions":[{"mean_size":3.0,"distinct":1.0}],"walks_total":10,"evaluated":10,
             "horizon_s":4.0,"diverged":0,"terminal_weights_top":[["n7",2.0]]})]);
-        let names: Vec<String> = run_plots(&new).into_iter().map(|p| p.name).collect();
+        let names: Vec<String> = run_plots(&new, &[]).into_iter().map(|p| p.name).collect();
         assert_eq!(
             names,
             [
@@ -584,5 +664,13 @@ mod tests {
                 "terminal_weights"
             ]
         );
+        // A run with evolved walker parameters plots the best group's values.
+        let genes = vec!["initial.lateral_speed".to_string()];
+        let row = serde_json::json!({"generation":0,"best_fitness":1.0,
+            "best_scores":{"param:initial.lateral_speed":-0.2}});
+        let plots = run_plots(&Rows(vec![row]), &genes);
+        let p = plots.iter().find(|p| p.name == "evolved_params").unwrap();
+        assert_eq!(p.lines[0].label, "lateral_speed");
+        assert_eq!(p.lines[0].points, [(0.0, -0.2)]);
     }
 }
