@@ -64,9 +64,11 @@ fn scratch_mechanisms_under_mpi_equal_local_mode() {
     check_mpi_equals_local("mpi-equal-scratch", &smoke_scratch(), &[]);
 }
 
-/// The island model and restarts on the from-scratch mechanisms: breeding and restarts stay on
-/// the master, so islands, their migrations and a restart's new population give local mode's
-/// run under every rank count (and the local resume of the finished run changes nothing).
+/// The island model, restarts and an evolved walker parameter on the from-scratch mechanisms:
+/// breeding and restarts stay on the master, so islands, their migrations and a restart's new
+/// population give local mode's run under every rank count (and the local resume of the
+/// finished run changes nothing); the gene travels as one more tree of each job's group, and
+/// the workers walk the walker it sets.
 #[test]
 fn islands_and_restarts_under_mpi_equal_local_mode() {
     check_mpi_equals_local(
@@ -79,6 +81,8 @@ fn islands_and_restarts_under_mpi_equal_local_mode() {
             "gp.islands={count=3,every=1,migrants=1}",
             "--set",
             "gp.restart={walks=150,horizon=1.0}",
+            "--set",
+            "problem.evolved_params=[{path=\"neural.oscillators.1.u0+neural.oscillators.4.u0\",min=3.0,max=8.0}]",
         ],
     );
 }
