@@ -520,6 +520,21 @@ mod tests {
         }
     }
 
+    /// One group tuned by 30 CMA-ES generations of 6, the other settings the defaults.
+    fn thirty_by_six() -> MemeticConfig {
+        MemeticConfig {
+            groups: 1,
+            generations: 30,
+            population: 6,
+            ..MemeticConfig::default()
+        }
+    }
+
+    /// Each group's evaluation by [`score`].
+    fn scored(pop: &[Group]) -> Vec<Evaluation> {
+        pop.iter().map(|g| Evaluation::new(score(g))).collect()
+    }
+
     fn score(g: &Group) -> f64 {
         let v = g.trees[0].eval(&[1.0]);
         -(v - 2.5).powi(2)
@@ -586,13 +601,8 @@ mod tests {
     fn affine_wrapping_tunes_a_tree_without_constants() {
         let x = Group::new(vec![Tree::leaf(NodeKind::Var(0))]);
         let mut pop = vec![x.clone(), x];
-        let mut evs: Vec<Evaluation> = pop.iter().map(|g| Evaluation::new(score(g))).collect();
-        let cfg = MemeticConfig {
-            groups: 1,
-            generations: 30,
-            population: 6,
-            ..MemeticConfig::default()
-        };
+        let mut evs = scored(&pop);
+        let cfg = thirty_by_six();
         let mut ev = SerialEvaluator(|g: &Group| Evaluation::new(score(g)));
         let r = tune(
             &cfg,
@@ -625,7 +635,7 @@ mod tests {
             max_nodes: None,
         };
         let mut pop2 = vec![Group::new(vec![Tree::leaf(NodeKind::Var(0))]); 2];
-        let mut evs2: Vec<Evaluation> = pop2.iter().map(|g| Evaluation::new(score(g))).collect();
+        let mut evs2 = scored(&pop2);
         let r2 = tune(
             &cfg,
             &ctx(&tight, &[false], 1, 0),
@@ -643,13 +653,8 @@ mod tests {
     fn a_position_without_the_wrapper_functions_keeps_its_shape() {
         let c = |v: f64| Group::new(vec![Tree::leaf(NodeKind::Const(v))]);
         let mut pop = vec![c(1.0), c(0.5)];
-        let mut evs: Vec<Evaluation> = pop.iter().map(|g| Evaluation::new(score(g))).collect();
-        let cfg = MemeticConfig {
-            groups: 1,
-            generations: 30,
-            population: 6,
-            ..MemeticConfig::default()
-        };
+        let mut evs = scored(&pop);
+        let cfg = thirty_by_six();
         let mut ev = SerialEvaluator(|g: &Group| Evaluation::new(score(g)));
         let mut at = ctx(&lim(), &[false], 1, 0);
         at.wrap = &[false];
@@ -659,7 +664,7 @@ mod tests {
         assert!(evs[0].fitness > -1e-3, "{:?}", evs[0]);
         // With the wrapper allowed, the same leaf is wrapped (the behaviour above guards).
         let mut pop2 = vec![c(1.0), c(0.5)];
-        let mut evs2: Vec<Evaluation> = pop2.iter().map(|g| Evaluation::new(score(g))).collect();
+        let mut evs2 = scored(&pop2);
         tune(
             &cfg,
             &ctx(&lim(), &[false], 1, 0),
