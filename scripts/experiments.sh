@@ -109,6 +109,21 @@ RUNS=(
   # The same grid in 3D, where every best falls within 4 s: does keeping the walkers that stay
   # up longest reach 8 steps (target 2) more often than scratch-3d?
   "scratch-3d-niches|configs/scratch-3d.toml|1 2|gp.niches={x={score=\"time\",edges=[0.5,0.75,0.999],per_horizon=true},y={score=\"speed\",edges=[0.25,0.5,0.8,1.1,1.4]},parents=0.2}"
+  # Smaller attempts: half the population (150) and the restart rule at half the walks (12 s
+  # by 20 000), so the same number of generations per attempt and twice the attempts in the
+  # budget. Each attempt of today's config finds a walker about a quarter of the time; does a
+  # half-size attempt keep most of that? Paired with scratch-planar-restart12 seed for seed.
+  "scratch-planar-pop150|configs/scratch-planar.toml|1 2|gp.population_size=150 gp.restart={walks=20000,horizon=12.0}"
+  # Evolved walker parameters (problem.evolved_params), 3D: the start speeds and the lateral
+  # oscillators' inhibition and tonic drive (waist roll; both hip rolls, tied) are genes. The
+  # hand-designed 3D walker needs a sideways start speed and lateral units that do not
+  # oscillate (w below 1 + tau/tau'); the model's defaults (0.3 m/s, no sideways speed, every
+  # oscillator at 1 Hz) give it neither. Paired with scratch-3d seed for seed.
+  "scratch-3d-params|configs/scratch-3d.toml|1 2|problem.evolved_params=[{path=\"initial.forward_speed\",min=0.0,max=1.5},{path=\"initial.lateral_speed\",min=-0.3,max=0.3},{path=\"neural.oscillators.9.w+neural.oscillators.10.w\",min=0.5,max=2.5},{path=\"neural.oscillators.9.u0+neural.oscillators.10.u0\",min=0.0,max=8.0},{path=\"neural.oscillators.8.w\",min=0.5,max=2.5},{path=\"neural.oscillators.8.u0\",min=0.0,max=8.0}]"
+  # Planar, the start speed alone as a gene (0-1.5 m/s): a walker that starts at its own
+  # speed need not find a gait that accelerates from 0.3 m/s. Paired with
+  # scratch-planar-restart12 seed for seed.
+  "scratch-planar-params|configs/scratch-planar.toml|1 2 3 4 5 6|problem.evolved_params=[{path=\"initial.forward_speed\",min=0.0,max=1.5}]"
 )
 
 one() {
