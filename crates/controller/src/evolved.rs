@@ -14,7 +14,12 @@
 //! ```
 //!
 //! so a random gene is uniform over the range and a tuned constant that leaves [-1, 1] stays
-//! at the bound. A gene may set several numbers at once (`paths` joined by `+` in the
+//! at the bound.
+//!
+//! What the team operators do to a one-leaf tree: crossover swaps the whole leaf, so each
+//! child of a crossover takes all its genes from the other parent (its networks' roots from
+//! its own); mutation, which changes every position of a group, draws every gene anew. Fine
+//! changes come from memetic tuning, which moves the genes with the networks' constants. A gene may set several numbers at once (`paths` joined by `+` in the
 //! configuration), e.g. the two hip-roll oscillators of a symmetric run.
 //!
 //! The paper fixes the oscillators' constants a priori and evolves only the networks; its
