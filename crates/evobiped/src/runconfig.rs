@@ -582,9 +582,13 @@ impl RunConfig {
                 .iter()
                 .map(|e| e.gene())
                 .collect();
-            let walker = biped_sim::walk::Walker::builtin(self.problem.body);
-            controller::evolved::check(&walker, &genes)
-                .map_err(|e| anyhow!("invalid configuration: `problem.evolved_params`: {e}"))?;
+            // Against the built-in walker here; with `fixed_from` its tail may add numbers
+            // (connections), so the run checks the genes again on the walker it resolves.
+            if self.problem.fixed_from.is_none() {
+                let walker = biped_sim::walk::Walker::builtin(self.problem.body);
+                controller::evolved::check(&walker, &genes)
+                    .map_err(|e| anyhow!("invalid configuration: `problem.evolved_params`: {e}"))?;
+            }
             let speed = genes
                 .iter()
                 .any(|g| g.paths.iter().any(|p| p == "initial.forward_speed"));

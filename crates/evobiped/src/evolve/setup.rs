@@ -104,16 +104,20 @@ pub fn build_problem(
         .and_then(|p| p.with_cases(cases))
         .map(|p| p.with_diverged_last(cfg.problem.diverged_last))
         .and_then(|p| p.with_horizon_assist(cfg.problem.horizon.as_ref().and_then(|h| h.aid())))
-        .and_then(|p| {
-            p.with_evolved_params(
-                cfg.problem
-                    .evolved_params
-                    .iter()
-                    .map(|e| e.gene())
-                    .collect(),
-            )
-        })
         .map_err(|e| anyhow!("cannot build the walking problem: {e}"))?;
+    // On the walker the run resolved (`fixed_from`'s tail included), named as the key.
+    let genes = cfg
+        .problem
+        .evolved_params
+        .iter()
+        .map(|e| e.gene())
+        .collect();
+    let problem = problem.with_evolved_params(genes).map_err(|e| match e {
+        controller::WalkProblemError::EvolvedParam(m) => {
+            anyhow!("invalid configuration: `problem.evolved_params`: {m}")
+        }
+        e => anyhow!("cannot build the walking problem: {e}"),
+    })?;
     if cfg.problem.symmetric {
         return problem
             .with_symmetry()

@@ -921,6 +921,82 @@ fn one_network_evolves_the_others_come_from_the_controller_file() {
         assert_eq!(p["distinct"].as_f64().unwrap(), 1.0 / 8.0);
     }
     assert!(positions[0]["distinct"].as_f64().unwrap() > 1.0 / 8.0);
+
+    // With an evolved walker parameter on a number the fixed controller's tail adds (a
+    // connection the built-in walker lacks): the gene is position 0, f0 position 1, and the
+    // fixed networks stay fixed; best.ctl's tail keeps the fixed tail's tables with the
+    // gene's value, and `simulate` walks it to the run's fitness.
+    let with_link = format!("{text}\n[[neural.connections]]\nfrom = 2\nto = 8\nweight = -1.0\n");
+    std::fs::write(dir.join("sub/link.ctl"), &with_link).unwrap();
+    let gene_cfg = |path: &str| {
+        format!(
+            "[problem]\nbody = \"planar\"\nfixed_from = \"link.ctl\"\nevolve = [\"f0\"]\n\
+             evolved_params = [{{ path = \"{path}\", min = -2.0, max = 0.0 }}]\n\
+             [gp]\npopulation_size = 8\ngenerations = 2\nmax_depth = 5\ninit_depth_max = 3\n\
+             [walk]\nseconds = 0.3\n"
+        )
+    };
+    std::fs::write(
+        dir.join("sub/gene.toml"),
+        gene_cfg("neural.connections.0.weight"),
+    )
+    .unwrap();
+    let out = dir.join("gene-run");
+    ok(&evolve(&[
+        "--config",
+        dir.join("sub/gene.toml").to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]));
+    let best = parse(&read(&out.join("best.ctl")), "best.ctl");
+    let reference = parse(&with_link, "link.ctl");
+    for k in 1..12 {
+        assert!(
+            best.networks[k].bit_eq(&reference.networks[k]),
+            "f{}",
+            2 * k
+        );
+    }
+    let lines: Vec<serde_json::Value> = read(&out.join("stats.jsonl"))
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines[0]["positions"].as_array().unwrap().len(), 13);
+    let top = lines
+        .iter()
+        .max_by(|a, b| {
+            let f = |l: &serde_json::Value| l["best_fitness"].as_f64().unwrap();
+            f(a).total_cmp(&f(b))
+        })
+        .unwrap();
+    let walked = simulate_planar_json(&out.join("best.ctl"));
+    assert_eq!(walked["fitness"], top["best_fitness"]);
+    let best_text = read(&out.join("best.ctl"));
+    let tail: toml::Table =
+        toml::from_str(&best_text[best_text.find("[initial]").unwrap()..]).unwrap();
+    assert_eq!(
+        tail["neural"]["connections"][0]["weight"].as_float(),
+        top["best_scores"]["param:neural.connections.0.weight"].as_f64()
+    );
+    assert_eq!(tail["initial"]["forward_speed"].as_float(), Some(0.3));
+    // A number neither the walker nor the tail has: named, and no run folder.
+    std::fs::write(
+        dir.join("sub/bad.toml"),
+        gene_cfg("neural.connections.1.weight"),
+    )
+    .unwrap();
+    let bad_out = dir.join("bad-run");
+    let e = fails(&evolve(&[
+        "--config",
+        dir.join("sub/bad.toml").to_str().unwrap(),
+        "--out",
+        bad_out.to_str().unwrap(),
+    ]));
+    assert!(
+        e.contains("problem.evolved_params") && e.contains("neural.connections.1.weight"),
+        "{e}"
+    );
+    assert!(!bad_out.exists());
 }
 
 /// The smoke run's `stats.jsonl` and `best.ctl` are pinned byte for byte in
