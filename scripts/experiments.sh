@@ -123,7 +123,7 @@ RUNS=(
   # Planar, the start speed alone as a gene (0-1.5 m/s): a walker that starts at its own
   # speed need not find a gait that accelerates from 0.3 m/s. Paired with
   # scratch-planar-restart12 seed for seed.
-  "scratch-planar-params|configs/scratch-planar.toml|1 2 3 4 5 6|problem.evolved_params=[{path=\"initial.forward_speed\",min=0.0,max=1.5}]"
+  "scratch-planar-params|configs/scratch-planar.toml|1 2 3 4 5 6 7 8|problem.evolved_params=[{path=\"initial.forward_speed\",min=0.0,max=1.5}]"
 )
 
 one() {
