@@ -117,14 +117,12 @@ fn plot(name: &str, title: &str, y_label: &str, lines: Vec<Line>) -> LinePlot {
     }
 }
 
-/// Position k's name: the network's (`f0`, `f2`, ...) for 12 positions; for a symmetric run
-/// (`problem.symmetric`: one position per central oscillator and per mirror pair, in
-/// `LAYOUT` order, as `controller::mirror::Symmetry`) the network and its mirror's, `f2|f8`;
-/// else `tree k`.
+/// Position k's name of `n`: the evolved walker parameters `genes` come first (`param
+/// forward_speed`, [`short_param`]), then the networks ([`network_name`]).
 fn position_name(k: usize, n: usize, genes: &[String]) -> String {
     if genes.len() < n {
         if let Some(g) = genes.get(k) {
-            return format!("param {g}");
+            return format!("param {}", short_param(g));
         }
         return network_name(k - genes.len(), n - genes.len());
     }
@@ -145,7 +143,10 @@ fn short_param(name: &str) -> String {
         .join("+")
 }
 
-/// The name of network position `k` of `n` (12 networks, or 7 of a symmetric run).
+/// Network position k's name: the network's (`f0`, `f2`, ...) for 12 positions; for a
+/// symmetric run (`problem.symmetric`: one position per central oscillator and per mirror
+/// pair, in `LAYOUT` order, as `controller::mirror::Symmetry`) the network and its mirror's,
+/// `f2|f8`; else `tree k`.
 fn network_name(k: usize, n: usize) -> String {
     let layout = &biped_sim::oscillators::LAYOUT;
     let symmetric: Vec<usize> = (0..layout.len())
@@ -629,7 +630,7 @@ mod tests {
         assert_eq!(position_name(1, 3, &[]), "tree 1");
         // Evolved walker parameters come first, then the networks.
         let genes = ["initial.lateral_speed".to_string()];
-        assert_eq!(position_name(0, 8, &genes), "param initial.lateral_speed");
+        assert_eq!(position_name(0, 8, &genes), "param lateral_speed");
         assert_eq!(position_name(2, 8, &genes), "f2|f8");
         assert_eq!(
             short_param("neural.oscillators.9.u0+neural.oscillators.10.u0"),
