@@ -14,13 +14,13 @@
 //! ```
 //!
 //! so a random gene is uniform over the range and a tuned constant that leaves [-1, 1] stays
-//! at the bound.
+//! at the bound. A gene may set several numbers at once (`paths` joined by `+` in the
+//! configuration), e.g. the two hip-roll oscillators of a symmetric run.
 //!
 //! What the team operators do to a one-leaf tree: crossover swaps the whole leaf, so each
 //! child of a crossover takes all its genes from the other parent (its networks' roots from
 //! its own); mutation, which changes every position of a group, draws every gene anew. Fine
-//! changes come from memetic tuning, which moves the genes with the networks' constants. A gene may set several numbers at once (`paths` joined by `+` in the
-//! configuration), e.g. the two hip-roll oscillators of a symmetric run.
+//! changes come from memetic tuning, which moves the genes with the networks' constants.
 //!
 //! The paper fixes the oscillators' constants a priori and evolves only the networks; its
 //! refs. [1] and [2] tuned such constants with a genetic algorithm. Issue 16 allows the
@@ -130,7 +130,7 @@ pub fn check(walker: &Walker, genes: &[EvolvedParam]) -> Result<(), String> {
                     "`{path}`: the walk settings are the run's ([walk]); evolve the walker's start (`initial.*`) or network (`neural.*`)"
                 ));
             }
-            if probe.clone().number_mut(path).is_none() {
+            if probe.number(path).is_none() {
                 return Err(format!(
                     "`{path}` is not a walker parameter (initial.forward_speed, initial.lateral_speed, neural.oscillators.K.{{tau,tau_prime,beta,u0,w}}, neural.sigmoid.{{gain,range}}, neural.connections.K.weight)"
                 ));
