@@ -82,19 +82,9 @@ pub fn gene_constant(tree: &Tree, num_vars: usize) -> f64 {
     tree.eval(&vec![0.0; num_vars])
 }
 
-/// The walker's tail parameters (network, muscles, start), the walk settings at their defaults.
-pub fn params_of(walker: &Walker) -> Params {
-    Params {
-        neural: walker.neural().clone(),
-        muscles: walker.muscles().clone(),
-        initial: walker.initial().clone(),
-        walk: biped_sim::WalkConfig::default(),
-    }
-}
-
 /// `walker` with each parameter of `genes` set to its value in `values` (same order).
 pub fn apply(walker: &Walker, genes: &[EvolvedParam], values: &[f64]) -> Result<Walker, String> {
-    let mut p = params_of(walker);
+    let mut p = Params::of(walker);
     set_all(&mut p, genes, values)?;
     p.walker(walker).map_err(|e| e.to_string())
 }
@@ -118,7 +108,7 @@ pub fn set_all(params: &mut Params, genes: &[EvolvedParam], values: &[f64]) -> R
 /// constant's range must stay positive). The error names the gene and the problem.
 pub fn check(walker: &Walker, genes: &[EvolvedParam]) -> Result<(), String> {
     let mut seen: Vec<&str> = Vec::new();
-    let probe = params_of(walker);
+    let probe = Params::of(walker);
     for g in genes {
         let name = g.name();
         if g.paths.is_empty() {
@@ -132,7 +122,8 @@ pub fn check(walker: &Walker, genes: &[EvolvedParam]) -> Result<(), String> {
             }
             if probe.number(path).is_none() {
                 return Err(format!(
-                    "`{path}` is not a walker parameter (initial.forward_speed, initial.lateral_speed, neural.oscillators.K.{{tau,tau_prime,beta,u0,w}}, neural.sigmoid.{{gain,range}}, neural.connections.K.weight)"
+                    "`{path}` is not a walker parameter ({})",
+                    crate::params::WALKER_NUMBERS
                 ));
             }
             if seen.contains(&path.as_str()) {

@@ -154,12 +154,7 @@ impl Tail {
     /// The tail with the run's walk settings in place of its own `[walk]` (what `evolve`
     /// writes into `best.ctl`), re-serialised.
     pub fn with_walk(&self, walk: &WalkConfig) -> String {
-        let written = tail_toml(None, Some(walk)).expect("walk settings serialise");
-        let walk: toml::Table = toml::from_str(&written).expect("a written tail parses");
-        let mut table = self.set.clone();
-        table.remove("walk");
-        table.extend(walk);
-        toml::to_string(&table).expect("a TOML table serialises")
+        with_walk_table(self.set.clone(), walk)
     }
 
     /// The file line for an error at a dotted path (`neural.oscillators.3.tau`): the line of
@@ -312,12 +307,7 @@ pub fn resolve(
     tail: Option<&Tail>,
     over: &Overrides,
 ) -> Result<(Walker, Params), CtlError> {
-    let mut params = Params {
-        neural: base.neural().clone(),
-        muscles: base.muscles().clone(),
-        initial: base.initial().clone(),
-        walk: WalkConfig::default(),
-    };
+    let mut params = Params::of(base);
     let mut walker = base.clone();
     if let Some(tail) = tail {
         params = params.with_tail(tail)?;
@@ -358,7 +348,21 @@ fn error_path(msg: &str) -> String {
     head.replace('[', ".").replace(']', "")
 }
 
+/// The walker parameters a dotted path may name ([`Params::number_mut`]), for error messages;
+/// `walk.dt` is the one walk setting besides them.
+pub const WALKER_NUMBERS: &str = "initial.forward_speed, initial.lateral_speed, neural.oscillators.K.{tau,tau_prime,beta,u0,w}, neural.sigmoid.{gain,range}, neural.connections.K.weight";
+
 impl Params {
+    /// `walker`'s parameters (network, muscles, start), the walk settings at their defaults.
+    pub fn of(walker: &Walker) -> Params {
+        Params {
+            neural: walker.neural().clone(),
+            muscles: walker.muscles().clone(),
+            initial: walker.initial().clone(),
+            walk: WalkConfig::default(),
+        }
+    }
+
     /// These parameters with the tail's keys merged in; the walk settings validated.
     pub(crate) fn with_tail(self, tail: &Tail) -> Result<Params, CtlError> {
         fn section<T: Serialize + DeserializeOwned>(
@@ -484,6 +488,11 @@ pub fn tail_with_params(
             value.expect("walker parameters serialise"),
         );
     }
+    with_walk_table(table, walk)
+}
+
+/// `table` (a tail's top-level tables) with `walk` as its `[walk]` table, serialised.
+fn with_walk_table(mut table: toml::Table, walk: &WalkConfig) -> String {
     let written = tail_toml(None, Some(walk)).expect("walk settings serialise");
     let walk: toml::Table = toml::from_str(&written).expect("a written tail parses");
     table.remove("walk");

@@ -272,18 +272,23 @@ impl WalkProblem {
             .collect()
     }
 
-    /// `walker` as `group` evolves it: its genes' values set (the walker itself without genes).
-    fn walker_for<'a>(&self, walker: &'a Walker, group: &Group) -> Result<Cow<'a, Walker>, String> {
+    /// `walker` with the genes' `values` set ([`WalkProblem::evolved_values`]; the walker
+    /// itself without genes).
+    fn walker_with<'a>(
+        &self,
+        walker: &'a Walker,
+        values: &[f64],
+    ) -> Result<Cow<'a, Walker>, String> {
         if self.genes.is_empty() {
             return Ok(Cow::Borrowed(walker));
         }
-        evolved::apply(walker, &self.genes, &self.evolved_values(group)).map(Cow::Owned)
+        evolved::apply(walker, &self.genes, values).map(Cow::Owned)
     }
 
     /// The tail parameters of the walker `group` walks (case 0), its genes' values set: what
     /// `best.ctl` writes so that the file walks as the run scored it.
     pub fn params_for(&self, group: &Group) -> crate::params::Params {
-        let mut p = evolved::params_of(&self.walker);
+        let mut p = crate::params::Params::of(&self.walker);
         // The values were checked against this walker's parameters when the problem was built.
         evolved::set_all(&mut p, &self.genes, &self.evolved_values(group))
             .expect("checked gene paths");
@@ -352,7 +357,7 @@ impl WalkProblem {
     pub fn simulate_group(&self, group: &Group, recorder: Option<&mut dyn Recorder>) -> WalkResult {
         let mut fb = TapeFeedback::new(&self.networks(group));
         let walker = self
-            .walker_for(&self.walker, group)
+            .walker_with(&self.walker, &self.evolved_values(group))
             .unwrap_or(Cow::Borrowed(&self.walker));
         simulate(&walker, &self.cfg, &mut fb, recorder)
     }
@@ -392,7 +397,8 @@ impl WalkProblem {
         };
         // A group whose genes do not build a walker ranks last (not reachable through
         // `evolved::check`'s ranges, but a fitness, not a panic, if it were).
-        let walker = match self.walker_for(walker, group) {
+        let values = self.evolved_values(group);
+        let walker = match self.walker_with(walker, &values) {
             Ok(w) => w,
             Err(_) => return Evaluation::new(f64::NAN),
         };
@@ -414,7 +420,7 @@ impl WalkProblem {
                 e = e.with_score(biped_sim::walk::score::AIDED, f);
             }
         }
-        for (g, v) in self.genes.iter().zip(self.evolved_values(group)) {
+        for (g, &v) in self.genes.iter().zip(&values) {
             e = e.with_score(&g.score_name(), v);
         }
         e

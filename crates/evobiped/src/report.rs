@@ -355,20 +355,23 @@ fn run_setup(config: &Path) -> Result<(BodyKind, Vec<String>)> {
     let text = std::fs::read_to_string(config).with_context(|| format!("{}", config.display()))?;
     let v: toml::Value = toml::from_str(&text)
         .map_err(|e| anyhow::anyhow!("{}: {}", config.display(), cut(e.message().trim(), 300)))?;
-    let genes = v
-        .get("problem")
-        .and_then(|p| p.get("evolved_params"))
-        .and_then(toml::Value::as_array)
-        .map(|a| {
-            a.iter()
-                .map(|g| {
-                    // As the run names the gene (`EvolvedParam::name`): paths trimmed, `+`-joined.
-                    let path = g.get("path").and_then(toml::Value::as_str).unwrap_or("?");
-                    path.split('+').map(str::trim).collect::<Vec<_>>().join("+")
-                })
-                .collect()
-        })
-        .unwrap_or_default();
+    // Each gene as the run names it (`EvolvedParam::name`, the name of its `param:` score).
+    let genes = match v.get("problem").and_then(|p| p.get("evolved_params")) {
+        None => Vec::new(),
+        Some(g) => g
+            .clone()
+            .try_into::<Vec<evobiped::runconfig::EvolvedParamSection>>()
+            .map_err(|e| {
+                anyhow::anyhow!(
+                    "{}: problem.evolved_params: {}",
+                    config.display(),
+                    cut(e.message().trim(), 300)
+                )
+            })?
+            .iter()
+            .map(|e| e.gene().name())
+            .collect(),
+    };
     let body = match v.get("problem").and_then(|p| p.get("body")) {
         None => Ok(BodyKind::default()),
         Some(b) => b.clone().try_into::<BodyKind>().map_err(|e| {

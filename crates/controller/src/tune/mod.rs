@@ -109,8 +109,6 @@ pub enum TailProblem {
     #[error("not a number the file's TOML tail writes (set it first: `evobiped ctl set`)")]
     NotWritten,
     /// Not one of the typed numbers of [`crate::params::Params`].
-    #[error(
-        "not a tunable number (initial.forward_speed, initial.lateral_speed, neural.oscillators.K.{{tau,tau_prime,beta,u0,w}}, neural.sigmoid.{{gain,range}}, neural.connections.K.weight, walk.dt)"
-    )]
+    #[error("not a tunable number ({}, walk.dt)", crate::params::WALKER_NUMBERS)]
     NotTunable,
 }
