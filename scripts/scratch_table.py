@@ -6,7 +6,8 @@ Per run: walks to 8 steps and to 20 s (run.json's result: every walk simulated u
 generation whose best reached it, tuning walks included), the walks spent in all, and the final
 best controller walked again as the issue checks it (`evobiped simulate --seconds 20
 --stop-after-steps 0 --unaided`, so a fading aid the file still carries is off): distance, counted steps, speed, stride period, time survived, why it
-ended, and the time it survives at dt 0.25 ms and with RK4; wall time from timings.jsonl (this 2-core machine, one thread per run, two runs at a
+ended, the time it survives at dt 0.25 ms and with RK4, and the upper torso's mean and largest lean from the
+vertical (posture: people walk at about 0.1 rad); wall time from timings.jsonl (this 2-core machine, one thread per run, two runs at a
 time). Prints Markdown to stdout and writes experiments/scratch-tables.md.
 
     python3 scripts/scratch_table.py [NAME_PREFIX]
@@ -76,6 +77,7 @@ def row(d):
         "end": end.get("detail", end.get("reason")) if isinstance(end, dict) else end,
         "wall": wall,
         "other": other,
+        "lean": (w["trunk_lean_mean"], w["trunk_lean_max"]),
     }
 
 
@@ -94,8 +96,8 @@ def main():
         lines.append(f"### {cfg_dir.name}\n")
         lines.append("| seed | walks to 8 steps and 4 m | walks to 20 s (any speed) | walks to 20 s at 0.8-1.4 m/s | walks spent | distance (m) | steps "
                      "| speed (m/s) | stride period (s) | time survived (s) | end | survived at 0.25 ms / RK4 (s) "
-                     "| wall (min) |")
-        lines.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+                     "| trunk lean mean / max (rad) | wall (min) |")
+        lines.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
         for r in rows:
             spent = fmt(r["walks"], "{}") + ("" if r["finished"] else " (running)")
             lines.append(
@@ -103,7 +105,7 @@ def main():
                 f"| {fmt(r['to20walk'], '{}')} | {spent} "
                 f"| {r['distance']:.2f} | {r['steps']} | {r['speed']:.2f} | {r['stride']:.2f} "
                 f"| {r['time']:.2f} | {r['end']} | {r['other'][0]:.2f} / {r['other'][1]:.2f} "
-                f"| {r['wall'] / 60:.1f} |")
+                f"| {r['lean'][0]:.2f} / {r['lean'][1]:.2f} | {r['wall'] / 60:.1f} |")
         n20 = sum(1 for r in rows if r["time"] >= 20.0 - 1e-9 and 0.8 <= r["speed"] <= 1.4)
         n8 = sum(1 for r in rows if r["steps"] >= 8)
         lines.append(f"\nFinal best walks 20 s at 0.8-1.4 m/s: {n20} of {len(rows)}; "

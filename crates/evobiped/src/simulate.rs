@@ -501,6 +501,13 @@ fn report(origin: &str, body: &str, cfg: &WalkConfig, r: &WalkResult, wall: f64)
         ("stride period", format!("{:.3} s", r.stride_period)),
         ("step width", format!("{:.3} m", r.step_width)),
         (
+            "trunk lean",
+            format!(
+                "{:.3} rad mean, {:.3} rad largest (from the vertical)",
+                r.trunk_lean_mean, r.trunk_lean_max
+            ),
+        ),
+        (
             "energy",
             format!(
                 "{:.1} J (cost of transport {:.3})",

@@ -46,6 +46,9 @@ pub struct WalkData {
     pub(crate) last_good_x: f64,
     /// Time of the fall, s (written by the gait stage).
     pub(crate) fall_time: Option<f64>,
+    /// The upper torso's lean from the vertical over the steps taken (written by the gait
+    /// stage).
+    pub(crate) lean: Lean,
     /// Why the walk ended; `None` while it runs.
     pub(crate) end: Option<EndReason>,
     /// False if the walk never started (an invalid configuration): nothing is recorded.
@@ -104,6 +107,7 @@ impl WalkData {
             x0,
             last_good_x: x0,
             fall_time: None,
+            lean: Lean::default(),
             end: invalid,
             started,
             pushes: if started {
@@ -157,5 +161,39 @@ impl WalkData {
             end = end.max(p.end_step()?);
         }
         Some(end as f64 * cfg.dt)
+    }
+}
+
+/// The upper torso's lean from the vertical, rad, after each body step of a walk: its mean
+/// and its largest value. Posture, not balance: a walker that stoops at 0.9 rad stays within
+/// the default 1 rad tilt rule, but it does not walk like a person.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Lean {
+    sum: f64,
+    max: f64,
+    n: u64,
+}
+
+impl Lean {
+    /// Adds one step's lean.
+    #[inline]
+    pub(crate) fn add(&mut self, tilt: f64) {
+        self.sum += tilt;
+        self.max = self.max.max(tilt);
+        self.n += 1;
+    }
+
+    /// Mean lean, rad (0 before the first step).
+    pub(crate) fn mean(&self) -> f64 {
+        if self.n == 0 {
+            0.0
+        } else {
+            self.sum / self.n as f64
+        }
+    }
+
+    /// Largest lean, rad (0 before the first step).
+    pub(crate) fn max(&self) -> f64 {
+        self.max
     }
 }

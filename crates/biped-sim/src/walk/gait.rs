@@ -89,8 +89,15 @@ impl StepCounter {
         out
     }
 }
+/// The angle of the upper torso's long axis from the vertical, rad (what the tilt rule of
+/// [`FallRules`] reads).
+pub(crate) fn trunk_tilt(walker: &Walker, st: &SimState) -> f64 {
+    st.xrot[walker.trunk()][(2, 2)].clamp(-1.0, 1.0).acos()
+}
+
 /// The first fall rule ([`FallRules`]) the state `st` breaks, described; `None` if it stands.
-pub(crate) fn fallen(walker: &Walker, rules: &FallRules, st: &SimState) -> Option<Fall> {
+/// `tilt` is [`trunk_tilt`] of `st`.
+pub(crate) fn fallen(walker: &Walker, rules: &FallRules, st: &SimState, tilt: f64) -> Option<Fall> {
     // Heights above the ground under the point (a step's level; 0 on flat ground).
     let ground = |x: f64| st.config.step.map_or(0.0, |s| s.height_at(x));
     let z = st.xpos[0].z - ground(st.xpos[0].x);
@@ -100,7 +107,6 @@ pub(crate) fn fallen(walker: &Walker, rules: &FallRules, st: &SimState) -> Optio
             min: rules.min_pelvis_height,
         });
     }
-    let tilt = st.xrot[walker.trunk()][(2, 2)].clamp(-1.0, 1.0).acos();
     if tilt > rules.max_trunk_tilt {
         return Some(Fall::TrunkTilted {
             tilt,

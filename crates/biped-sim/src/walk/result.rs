@@ -161,6 +161,11 @@ pub struct WalkResult {
     pub energy: f64,
     /// `energy / (m g distance)` (0 if distance <= 0), dimensionless.
     pub cost_of_transport: f64,
+    /// Mean angle of the upper torso's long axis from the vertical over the walk's steps, rad
+    /// (the angle the fall rule's `max_trunk_tilt` bounds; people walk at about 0.1).
+    pub trunk_lean_mean: f64,
+    /// Largest such angle, rad.
+    pub trunk_lean_max: f64,
     /// Every heel strike, counted or not.
     pub heel_strikes: Vec<HeelStrike>,
     /// The pushes ([`WalkConfig::pushes`], in order): when each started and its impulse.
@@ -225,6 +230,8 @@ impl WalkData {
             } else {
                 0.0
             },
+            trunk_lean_mean: self.lean.mean(),
+            trunk_lean_max: self.lean.max(),
             heel_strikes: self.strikes.clone(),
             pushes: self
                 .pushes

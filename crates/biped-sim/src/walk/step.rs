@@ -2,7 +2,7 @@
 //! function of (walker, config, data). The order and what each stage reads and writes are in
 //! the [`crate::walk`] module doc.
 
-use super::gait::fallen;
+use super::gait::{fallen, trunk_tilt};
 use super::push;
 use super::{EndReason, Feedback, Frame, Recorder, WalkConfig, WalkData, WalkDivergence, Walker};
 use crate::sim::StepOutcome;
@@ -241,7 +241,9 @@ fn gait(walker: &Walker, cfg: &WalkConfig, data: &mut WalkData) -> StepStatus {
         data.strikes.push(h);
     }
     let confirm = cfg.steps.confirm_time;
-    if let Some(why) = fallen(walker, &cfg.fall, st) {
+    let tilt = trunk_tilt(walker, st);
+    data.lean.add(tilt);
+    if let Some(why) = fallen(walker, &cfg.fall, st, tilt) {
         let now = st.time;
         data.fall_time = Some(now);
         // Strikes just before the fall are part of the collapse, not steps.

@@ -888,3 +888,64 @@ fn r5_is_the_trunk_orientation_and_reading_it_changes_nothing() {
     assert_eq!(r.distance.to_bits(), zero.distance.to_bits());
     assert_eq!(r.time.to_bits(), zero.time.to_bits());
 }
+
+/// Records the upper torso's angle from the vertical at every frame.
+struct LeanTape {
+    interval: f64,
+    leans: Vec<f64>,
+}
+
+impl Recorder for LeanTape {
+    fn interval(&self) -> f64 {
+        self.interval
+    }
+    fn record(&mut self, frame: &Frame<'_>) {
+        let r = frame.state.xrot[frame.walker.trunk()];
+        self.leans.push(r[(2, 2)].clamp(-1.0, 1.0).acos());
+    }
+}
+
+#[test]
+fn trunk_lean_is_the_angle_the_tilt_rule_reads() {
+    for w in [Walker::default_3d(), Walker::planar()] {
+        let name = &w.body().name;
+        let fb: Vec<f64> = (0..12).map(|k| 0.3 * (k as f64 - 5.5)).collect();
+        let mut tape = LeanTape {
+            interval: 0.0005,
+            leans: Vec::new(),
+        };
+        let free = simulate(
+            &w,
+            &WalkConfig::default(),
+            &mut Constant(fb.clone()),
+            Some(&mut tape),
+        );
+        // Frames see the state before each step; the walk's measure sees it after each. They
+        // share every state but the first and the last.
+        let shared = &tape.leans[1..];
+        let frame_max = shared.iter().cloned().fold(0.0, f64::max);
+        let frame_mean = shared.iter().sum::<f64>() / shared.len() as f64;
+        assert!(free.trunk_lean_max >= frame_max, "{name}: {free:?}");
+        assert!(free.trunk_lean_max > 0.0 && free.trunk_lean_mean > 0.0);
+        assert!(free.trunk_lean_mean <= free.trunk_lean_max);
+        let n = shared.len() as f64;
+        assert!(
+            (free.trunk_lean_mean - frame_mean).abs() <= 2.0 * free.trunk_lean_max / n,
+            "{name}: mean {} against the frames' {frame_mean}",
+            free.trunk_lean_mean
+        );
+        // A tilt rule below the walk's largest lean ends it as tilted, and the lean it
+        // reports is the tilt the rule saw at the fall.
+        let mut cfg = WalkConfig::default();
+        cfg.fall.max_trunk_tilt = 0.5 * free.trunk_lean_max;
+        let strict = simulate(&w, &cfg, &mut Constant(fb), None);
+        match &strict.end {
+            EndReason::Fell(walk::Fall::TrunkTilted { tilt, max }) => {
+                assert_eq!(*max, cfg.fall.max_trunk_tilt);
+                assert_eq!(tilt.to_bits(), strict.trunk_lean_max.to_bits(), "{name}");
+            }
+            e => panic!("{name}: {e:?} (lean {})", free.trunk_lean_max),
+        }
+        assert!(strict.time < free.time);
+    }
+}

@@ -48,6 +48,8 @@ fn zero_controller_walks_and_reports_json() {
         "stride_period",
         "step_width",
         "energy",
+        "trunk_lean_mean",
+        "trunk_lean_max",
         "end",
     ] {
         assert!(v.get(key).is_some(), "{key} missing in {v}");
@@ -63,7 +65,14 @@ fn zero_controller_walks_and_reports_json() {
     // The human-readable form names the same measures.
     let o = evobiped(&["simulate", "--controller", &file, "--seconds", "1"]);
     assert!(o.status.success(), "{}", stderr(&o));
-    for word in ["distance", "steps", "fitness", "stride period", "wall time"] {
+    for word in [
+        "distance",
+        "steps",
+        "fitness",
+        "stride period",
+        "trunk lean",
+        "wall time",
+    ] {
         assert!(stdout(&o).contains(word), "{word}: {}", stdout(&o));
     }
 }
