@@ -43,6 +43,13 @@ pub struct FallRules {
     pub min_pelvis_height: f64,
     /// Upper-torso axis more than this from the vertical, rad. Default 1.0 (57 deg).
     pub max_trunk_tilt: f64,
+    /// Pelvic obliquity (the angle of the pelvis's left-right axis from the horizontal, its
+    /// sideways roll whatever its heading and pitch; the sensor `r1x` when the pitch is 0)
+    /// beyond this either way, rad. Default off (infinite; written to files only when set).
+    /// People's pelvis rolls about 0.1 rad in walking; the hand-designed 3D walker's stays
+    /// within 0.21.
+    #[serde(skip_serializing_if = "is_off")]
+    pub max_pelvis_roll: f64,
     /// A segment other than a foot (its origin or distal end) at or below the ground. Default
     /// true.
     pub non_foot_contact: bool,
@@ -53,9 +60,15 @@ impl Default for FallRules {
         FallRules {
             min_pelvis_height: 0.65,
             max_trunk_tilt: 1.0,
+            max_pelvis_roll: f64::INFINITY,
             non_foot_contact: true,
         }
     }
+}
+
+/// True for a bound that is off (infinite), which files leave out.
+fn is_off(v: &f64) -> bool {
+    v.is_infinite()
 }
 
 /// What counts as a step (a heel strike).
@@ -259,10 +272,11 @@ impl WalkConfig {
                 return err(format!("fitness.{n}"), format!("must be finite, got {v}"));
             }
         }
-        if self.fall.min_pelvis_height.is_nan() || self.fall.max_trunk_tilt.is_nan() {
+        let f = &self.fall;
+        if f.min_pelvis_height.is_nan() || f.max_trunk_tilt.is_nan() || f.max_pelvis_roll.is_nan() {
             return err(
                 "fall",
-                "min_pelvis_height and max_trunk_tilt must not be NaN",
+                "min_pelvis_height, max_trunk_tilt and max_pelvis_roll must not be NaN",
             );
         }
         let a = &self.assist;

@@ -113,6 +113,18 @@ pub(crate) fn fallen(walker: &Walker, rules: &FallRules, st: &SimState, tilt: f6
             max: rules.max_trunk_tilt,
         });
     }
+    if rules.max_pelvis_roll.is_finite() {
+        // Pelvic obliquity: the angle of the pelvis's left-right (y) axis from the horizontal,
+        // whatever the heading and pitch (the roll r1x when the pitch is 0; unlike that Euler
+        // angle it does not jump to pi when the pelvis pitches past the vertical).
+        let roll = st.xrot[0][(2, 1)].clamp(-1.0, 1.0).asin();
+        if roll.abs() > rules.max_pelvis_roll {
+            return Some(Fall::PelvisRolled {
+                roll,
+                max: rules.max_pelvis_roll,
+            });
+        }
+    }
     if rules.non_foot_contact {
         for (b, (check, tip)) in walker.tips().iter().enumerate() {
             if *check {

@@ -41,6 +41,14 @@ pub enum Fall {
         /// The rule's `max_trunk_tilt`, rad.
         max: f64,
     },
+    /// The pelvis rolled beyond `max` either way, rad.
+    #[error("pelvis rolled {roll:.3} rad, beyond {max} rad")]
+    PelvisRolled {
+        /// The pelvic obliquity ([`FallRules::max_pelvis_roll`](super::FallRules)), rad.
+        roll: f64,
+        /// The rule's `max_pelvis_roll`, rad.
+        max: f64,
+    },
     /// A segment other than a foot touched the ground.
     #[error("{segment} touched the ground")]
     SegmentOnGround {

@@ -632,6 +632,7 @@ fn each_fall_rule_fires_and_without_them_the_body_sinks_as_a_diverged_result() {
     let off = FallRules {
         min_pelvis_height: f64::NEG_INFINITY,
         max_trunk_tilt: f64::INFINITY,
+        max_pelvis_roll: f64::INFINITY,
         non_foot_contact: false,
     };
     let r = simulate(&w, &WalkConfig::default(), &mut ZeroFeedback, None);
@@ -664,6 +665,50 @@ fn each_fall_rule_fires_and_without_them_the_body_sinks_as_a_diverged_result() {
         "{}",
         r.end
     );
+    // The pelvis-roll rule (off by default) reads the obliquity, either way: the roll r1x
+    // while the pitch is small.
+    let mut tape = Tape {
+        interval: 0.0005,
+        frames: Vec::new(),
+    };
+    let mut sideways = PelvisTape(Vec::new());
+    let cfg = only(FallRules {
+        max_pelvis_roll: 0.05,
+        ..off.clone()
+    });
+    let r = simulate(&w, &cfg, &mut ZeroFeedback, Some(&mut tape));
+    simulate(&w, &cfg, &mut ZeroFeedback, Some(&mut sideways));
+    match &r.end {
+        walk::EndReason::Fell(walk::Fall::PelvisRolled { roll, max }) => {
+            assert_eq!(*max, 0.05);
+            assert!(roll.abs() > 0.05, "{roll}");
+            // The frames before the fall are within the bound; the final frame is the state
+            // that broke the rule, and its roll r1x is the obliquity's sign and about its
+            // size (asin(cos(pitch) sin(roll))).
+            let (last, before) = sideways.0.split_last().unwrap();
+            assert!(before.iter().all(|(_, o, _)| o.abs() <= 0.05));
+            assert_eq!(last.1.to_bits(), roll.to_bits());
+            let (r1x, pitch) = (tape.frames.last().unwrap().1[index(&w, "r1x")], last.2);
+            assert!(
+                ((r1x.sin() * pitch.cos()).asin() - roll).abs() < 1e-12,
+                "{r1x} {pitch}"
+            );
+        }
+        e => panic!("{e}"),
+    }
+    // The planar body has no roll: the rule never fires there.
+    let p = simulate(&Walker::planar(), &cfg, &mut ZeroFeedback, None);
+    assert!(!p.end.detail().contains("rolled"), "{}", p.end);
+    // Files leave the rule out while it is off, and carry it when set.
+    let text = |c: &WalkConfig| toml::to_string(c).unwrap();
+    assert!(!text(&WalkConfig::default()).contains("max_pelvis_roll"));
+    let back: WalkConfig = toml::from_str(&text(&cfg)).unwrap();
+    assert_eq!(back.fall.max_pelvis_roll, 0.05);
+    let nan = only(FallRules {
+        max_pelvis_roll: f64::NAN,
+        ..off.clone()
+    });
+    assert!(nan.validate().is_err());
     // No fall rule: the collapsed body (contact only on the feet) sinks through the ground and
     // the body step reports it; the walk ends as diverged, scored, without a panic.
     let r = simulate(&w, &only(off), &mut ZeroFeedback, None);
@@ -887,6 +932,21 @@ fn r5_is_the_trunk_orientation_and_reading_it_changes_nothing() {
     let zero = simulate(&w, &cfg, &mut ZeroFeedback, None);
     assert_eq!(r.distance.to_bits(), zero.distance.to_bits());
     assert_eq!(r.time.to_bits(), zero.time.to_bits());
+}
+
+/// Records, at every frame, the time, the pelvic obliquity (the angle of the pelvis's y axis
+/// from the horizontal) and the pelvis's Euler pitch.
+struct PelvisTape(Vec<(f64, f64, f64)>);
+
+impl Recorder for PelvisTape {
+    fn interval(&self) -> f64 {
+        0.0005
+    }
+    fn record(&mut self, frame: &Frame<'_>) {
+        let r = frame.state.xrot[0];
+        let pitch = (-r[(2, 0)]).asin();
+        self.0.push((frame.time, r[(2, 1)].asin(), pitch));
+    }
 }
 
 /// Records the upper torso's angle from the vertical at every frame.
