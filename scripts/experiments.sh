@@ -124,6 +124,13 @@ RUNS=(
   # speed need not find a gait that accelerates from 0.3 m/s. Paired with
   # scratch-planar-restart12 seed for seed.
   "scratch-planar-params|configs/scratch-planar.toml|1 2 3 4 5 6 7 8|problem.evolved_params=[{path=\"initial.forward_speed\",min=0.0,max=1.5}]"
+  # Upright: a walk ends as a fall once the upper torso leans more than 0.6 rad (34 deg) from
+  # the vertical, not 1 rad. The evolved 3D bests thrash, the trunk swinging 0.5-0.8 rad in
+  # roll and pitch within 0.3 s before they fall at 1.7-2.8 s; the hand-designed walkers lean at
+  # most 0.39 (3D) and 0.50 rad (planar) in 20 s. Does a search that cannot use the thrash
+  # find balance? Paired with scratch-3d seed for seed. A walker that passes this rule passes
+  # the default one, so the check (default rules) is unchanged.
+  "scratch-3d-upright|configs/scratch-3d.toml|1 2 3 4 5|walk.fall.max_trunk_tilt=0.6"
 )
 
 one() {
