@@ -224,6 +224,24 @@ impl NeuralState {
         s
     }
 
+    /// The start of a walk: [`NeuralState::reset`], then oscillator `k` of `shifted` with
+    /// `u = 0.1 (1 - a)` on its flexor and `0.1 a` on its extensor (at `a = 1` it starts half
+    /// a cycle from the others; [`crate::walk::InitialPosture::alternate`]). At `a = 0` it is
+    /// the standard start, bit for bit.
+    pub fn start(&mut self, shifted: &[usize], a: f64) {
+        self.reset();
+        if a == 0.0 {
+            return;
+        }
+        for &k in shifted {
+            let (f, e) = (2 * k, 2 * k + 1);
+            self.u[f] = 0.1 * (1.0 - a);
+            self.u[e] = 0.1 * a;
+            self.y[f] = self.u[f].max(0.0);
+            self.y[e] = self.u[e].max(0.0);
+        }
+    }
+
     /// The standard start: every flexor slightly excited (`u = 0.1`), extensors at rest, no
     /// fatigue. The asymmetry is what starts an isolated oscillator; a symmetric start would sit
     /// on the unstable equilibrium.

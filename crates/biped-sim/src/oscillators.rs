@@ -81,6 +81,21 @@ pub const LAYOUT: [Oscillator; 12] = [
 /// Number of oscillators.
 pub const NUM_OSCILLATORS: usize = LAYOUT.len();
 
+/// The oscillators that [`crate::walk::InitialPosture::alternate`] starts half a cycle from
+/// their partners: the left leg's sagittal joints, and the right shoulder, whose arm swings
+/// forward with the left leg. The lateral units and the waist keep the standard start.
+pub const ALTERNATE: [&str; 4] = ["hip_l_pitch", "knee_l", "ankle_l_pitch", "shoulder_r_pitch"];
+
+/// The indices in [`LAYOUT`] of [`ALTERNATE`].
+pub fn alternate_indices() -> [usize; 4] {
+    ALTERNATE.map(|name| {
+        LAYOUT
+            .iter()
+            .position(|o| o.name == name)
+            .expect("ALTERNATE names oscillators of LAYOUT")
+    })
+}
+
 /// Number of neurons (two per oscillator).
 pub const NUM_NEURONS: usize = 2 * NUM_OSCILLATORS;
 

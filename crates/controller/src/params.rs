@@ -350,7 +350,7 @@ fn error_path(msg: &str) -> String {
 
 /// The walker parameters a dotted path may name ([`Params::number_mut`]), for error messages;
 /// `walk.dt` is the one walk setting besides them.
-pub const WALKER_NUMBERS: &str = "initial.forward_speed, initial.lateral_speed, neural.oscillators.K.{tau,tau_prime,beta,u0,w}, neural.sigmoid.{gain,range}, neural.connections.K.weight";
+pub const WALKER_NUMBERS: &str = "initial.forward_speed, initial.lateral_speed, initial.alternate, neural.oscillators.K.{tau,tau_prime,beta,u0,w}, neural.sigmoid.{gain,range}, neural.connections.K.weight";
 
 impl Params {
     /// `walker`'s parameters (network, muscles, start), the walk settings at their defaults.
@@ -407,7 +407,7 @@ impl Params {
     }
 
     /// The typed number a dotted path names, for tuning and start variants:
-    /// `initial.forward_speed`, `initial.lateral_speed`, `neural.oscillators.K.{tau,
+    /// `initial.forward_speed`, `initial.lateral_speed`, `initial.alternate`, `neural.oscillators.K.{tau,
     /// tau_prime,beta,u0,w}`, `neural.sigmoid.{gain,range}`, `neural.connections.K.weight`,
     /// and the time step `walk.dt` (for `tune --vary walk.dt=-0.00025`: a gait that must not
     /// depend on the integrator's step).
@@ -417,6 +417,7 @@ impl Params {
         match parts.as_slice() {
             ["initial", "forward_speed"] => Some(&mut self.initial.forward_speed),
             ["initial", "lateral_speed"] => Some(&mut self.initial.lateral_speed),
+            ["initial", "alternate"] => Some(&mut self.initial.alternate),
             ["walk", "dt"] => Some(&mut self.walk.dt),
             ["neural", "oscillators", k, field] => {
                 let o = self.neural.oscillators.get_mut(index(k)?)?;

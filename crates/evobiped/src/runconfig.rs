@@ -948,6 +948,14 @@ mod tests {
         }
         let e = err(&genes.replace("max = 0.3", "max = -0.3"), &[]);
         assert!(e.contains("min < max"), "{e}");
+        // The alternating start is a gene in 0-1; beyond, the walker does not build.
+        let alt = "[problem]\nevolved_params = [{ path = \"initial.alternate\", min = 0.0, max = 1.0 }]\n";
+        parse(alt, &[]).unwrap();
+        let e = err(&alt.replace("max = 1.0", "max = 2.0"), &[]);
+        assert!(
+            e.contains("problem.evolved_params") && e.contains("initial.alternate"),
+            "{e}"
+        );
         let e = err(&genes.replace("min = 0.5", "mn = 0.5"), &[]);
         assert!(e.contains("mn"), "{e}");
         let e = err(

@@ -77,7 +77,11 @@ impl WalkData {
                 ..SimConfig::default()
             },
         );
-        let neurons = NeuralState::new(walker.neural());
+        let mut neurons = NeuralState::new(walker.neural());
+        neurons.start(
+            &crate::oscillators::alternate_indices(),
+            walker.initial().alternate,
+        );
         let muscles = MuscleState::new(walker.muscles(), body);
         let invalid = cfg
             .validate_for(body)

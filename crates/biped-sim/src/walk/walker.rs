@@ -31,6 +31,21 @@ pub struct InitialPosture {
     /// from rest sideways leaves the first stance with the centre of mass falling away from the
     /// stance foot. The planar body has no sideways motion and ignores it.
     pub lateral_speed: f64,
+    /// How far the oscillators of [`crate::oscillators::ALTERNATE`] (the left leg's sagittal
+    /// joints and the right shoulder) start from the standard start, 0-1. At 0, the default,
+    /// every oscillator starts alike (flexor at `u = 0.1`, extensor at rest); with no
+    /// inter-oscillator connections the twelve then run in phase, both legs flexing together.
+    /// At 1 those four start with the extensor excited instead (`u = 0.1` on the extensor),
+    /// half a cycle from their partners: the legs alternate and each arm swings with the other
+    /// leg from the first step. Between, `u = 0.1 (1 - a)` on the flexor and `0.1 a` on the
+    /// extensor. Written to files only when not 0.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub alternate: f64,
+}
+
+/// True for 0, which files leave out.
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
 }
 
 impl Default for InitialPosture {
@@ -45,6 +60,7 @@ impl Default for InitialPosture {
             flat_feet: true,
             forward_speed: 0.3,
             lateral_speed: 0.0,
+            alternate: 0.0,
         }
     }
 }
@@ -71,6 +87,12 @@ pub enum WalkerError {
     InitialSpeed {
         /// `forward_speed` or `lateral_speed`.
         field: &'static str,
+    },
+    /// `initial.alternate` is outside 0-1 (or NaN).
+    #[error("initial.alternate: must be in 0-1, got {value}")]
+    InitialAlternate {
+        /// The value given.
+        value: f64,
     },
     /// A start angle is not finite.
     #[error("initial.angles: `{dof}` must be finite")]
@@ -166,6 +188,11 @@ impl Walker {
             if !v.is_finite() {
                 return Err(WalkerError::InitialSpeed { field });
             }
+        }
+        if !(0.0..=1.0).contains(&initial.alternate) {
+            return Err(WalkerError::InitialAlternate {
+                value: initial.alternate,
+            });
         }
         if let Some((dof, _)) = initial.angles.iter().find(|(_, v)| !v.is_finite()) {
             let dof = dof.clone();

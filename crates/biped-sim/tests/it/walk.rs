@@ -1009,3 +1009,75 @@ fn trunk_lean_is_the_angle_the_tilt_rule_reads() {
         assert!(strict.time < free.time);
     }
 }
+
+/// Records every frame's neuron outputs.
+struct NeuronTape(Vec<Vec<f64>>);
+
+impl Recorder for NeuronTape {
+    fn interval(&self) -> f64 {
+        0.0005
+    }
+    fn record(&mut self, frame: &Frame<'_>) {
+        self.0.push(frame.neurons.to_vec());
+    }
+}
+
+#[test]
+fn an_alternating_start_puts_the_left_leg_and_right_arm_half_a_cycle_out() {
+    use biped_sim::oscillators::{alternate_indices, by_name, ALTERNATE};
+    let neurons = |w: &Walker| {
+        let mut tape = NeuronTape(Vec::new());
+        let cfg = WalkConfig {
+            seconds: 0.3,
+            ..WalkConfig::default()
+        };
+        simulate(w, &cfg, &mut ZeroFeedback, Some(&mut tape));
+        tape.0
+    };
+    let with = |a: f64| {
+        let w = Walker::planar();
+        let initial = InitialPosture {
+            alternate: a,
+            ..w.initial().clone()
+        };
+        w.with_initial(initial)
+    };
+    let (hip_r, hip_l) = (
+        by_name("hip_r_pitch").unwrap(),
+        by_name("hip_l_pitch").unwrap(),
+    );
+    let (sh_r, sh_l) = (
+        by_name("shoulder_r_pitch").unwrap(),
+        by_name("shoulder_l_pitch").unwrap(),
+    );
+    // With zero feedback and no connections every oscillator runs alone, and an oscillator
+    // whose flexor and extensor start swapped runs as its partner with the two swapped: bit
+    // for bit, since the two neurons' equations are the same.
+    let standard = neurons(&with(0.0).unwrap());
+    let alternate = neurons(&with(1.0).unwrap());
+    assert!(standard.len() > 500);
+    for (y0, y1) in standard.iter().zip(&alternate) {
+        // The standard start: the legs in phase.
+        assert_eq!(y0[hip_l.flexor].to_bits(), y0[hip_r.flexor].to_bits());
+        // The alternating start: the left hip is the right one swapped, the right shoulder
+        // the left one swapped; the others are as in the standard start.
+        assert_eq!(y1[hip_l.flexor].to_bits(), y1[hip_r.extensor].to_bits());
+        assert_eq!(y1[hip_l.extensor].to_bits(), y1[hip_r.flexor].to_bits());
+        assert_eq!(y1[sh_r.flexor].to_bits(), y1[sh_l.extensor].to_bits());
+        assert_eq!(y1[hip_r.flexor].to_bits(), y0[hip_r.flexor].to_bits());
+    }
+    // The outputs really differ over time (the oscillators are not at rest).
+    assert!(alternate
+        .iter()
+        .any(|y| (y[hip_l.flexor] - y[hip_r.flexor]).abs() > 0.5));
+    assert_eq!(alternate_indices().len(), ALTERNATE.len());
+    // The default is 0, left out of files; values outside 0-1 do not build a walker.
+    assert_eq!(InitialPosture::default().alternate, 0.0);
+    assert!(!toml::to_string(&InitialPosture::default())
+        .unwrap()
+        .contains("alternate"));
+    for bad in [-0.1, 1.5, f64::NAN] {
+        let e = with(bad).unwrap_err();
+        assert!(e.to_string().contains("initial.alternate"), "{e}");
+    }
+}
