@@ -131,6 +131,23 @@ RUNS=(
   # find balance? Paired with scratch-3d seed for seed. A walker that passes this rule passes
   # the default one, so the check (default rules) is unchanged.
   "scratch-3d-upright|configs/scratch-3d.toml|1 2 3 4 5|walk.fall.max_trunk_tilt=0.6"
+  # The same rule planar, where the 20 s walkers found stoop (trunk lean 0.6-0.76 rad on
+  # average, up to the 1 rad rule): can the search find upright walkers? Paired with
+  # scratch-planar-restart12.
+  "scratch-planar-upright|configs/scratch-planar.toml|1 2|walk.fall.max_trunk_tilt=0.6"
+  # Level: a walk ends as a fall once the pelvis rolls more than 0.35 rad (20 deg) either way
+  # (walk.fall.max_pelvis_roll, off by default). The evolved 3D bests waddle, the pelvis
+  # rolling +-0.5-0.6 rad; the hand-designed 3D walker stays within 0.21 (it walks 20 s
+  # under a 0.3 rule). Paired with scratch-3d; seeds 1-2 were stopped at about 50 000 walks
+  # (at 2 steps each, against 5 and 5); --resume continues them.
+  "scratch-3d-level|configs/scratch-3d.toml|1 2|walk.fall.max_pelvis_roll=0.35"
+  # The alternating neural start as a gene (initial.alternate, 0-1): with the default network
+  # (no inter-oscillator connections) and the standard start (every flexor excited alike)
+  # all twelve oscillators run in phase, both legs flexing together; at 1 the left leg's
+  # sagittal oscillators and the right shoulder's start half a cycle out. The search sets it.
+  # Paired with scratch-3d and scratch-planar-restart12.
+  "scratch-3d-alternate|configs/scratch-3d.toml|1 2|problem.evolved_params=[{path=\"initial.alternate\",min=0.0,max=1.0}]"
+  "scratch-planar-alternate|configs/scratch-planar.toml|1 2|problem.evolved_params=[{path=\"initial.alternate\",min=0.0,max=1.0}]"
 )
 
 one() {
