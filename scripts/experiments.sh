@@ -146,7 +146,7 @@ RUNS=(
   # all twelve oscillators run in phase, both legs flexing together; at 1 the left leg's
   # sagittal oscillators and the right shoulder's start half a cycle out. The search sets it.
   # Paired with scratch-3d and scratch-planar-restart12.
-  "scratch-3d-alternate|configs/scratch-3d.toml|1 2|problem.evolved_params=[{path=\"initial.alternate\",min=0.0,max=1.0}]"
+  "scratch-3d-alternate|configs/scratch-3d.toml|1 2 3 4 5|problem.evolved_params=[{path=\"initial.alternate\",min=0.0,max=1.0}]"
   "scratch-planar-alternate|configs/scratch-planar.toml|1 2|problem.evolved_params=[{path=\"initial.alternate\",min=0.0,max=1.0}]"
 )
 
