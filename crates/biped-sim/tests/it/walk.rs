@@ -33,6 +33,28 @@ impl Feedback for Constant {
     }
 }
 
+/// Records `f` of every frame (one per control step at the default 0.5 ms).
+struct Probe<T, F: FnMut(&Frame<'_>) -> T> {
+    f: F,
+    out: Vec<T>,
+}
+
+impl<T, F: FnMut(&Frame<'_>) -> T> Probe<T, F> {
+    fn new(f: F) -> Self {
+        Probe { f, out: Vec::new() }
+    }
+}
+
+impl<T, F: FnMut(&Frame<'_>) -> T> Recorder for Probe<T, F> {
+    fn interval(&self) -> f64 {
+        0.0005
+    }
+    fn record(&mut self, frame: &Frame<'_>) {
+        let v = (self.f)(frame);
+        self.out.push(v);
+    }
+}
+
 fn index(w: &Walker, name: &str) -> usize {
     w.sensor_names().iter().position(|n| n == name).unwrap()
 }
@@ -671,7 +693,12 @@ fn each_fall_rule_fires_and_without_them_the_body_sinks_as_a_diverged_result() {
         interval: 0.0005,
         frames: Vec::new(),
     };
-    let mut sideways = PelvisTape(Vec::new());
+    // Per frame: the pelvic obliquity (the angle of the pelvis's y axis from the horizontal)
+    // and the pelvis's Euler pitch.
+    let mut sideways = Probe::new(|f: &Frame<'_>| {
+        let r = f.state.xrot[0];
+        (r[(2, 1)].asin(), (-r[(2, 0)]).asin())
+    });
     let cfg = only(FallRules {
         max_pelvis_roll: 0.05,
         ..off.clone()
@@ -685,10 +712,10 @@ fn each_fall_rule_fires_and_without_them_the_body_sinks_as_a_diverged_result() {
             // The frames before the fall are within the bound; the final frame is the state
             // that broke the rule, and its roll r1x is the obliquity's sign and about its
             // size (asin(cos(pitch) sin(roll))).
-            let (last, before) = sideways.0.split_last().unwrap();
-            assert!(before.iter().all(|(_, o, _)| o.abs() <= 0.05));
-            assert_eq!(last.1.to_bits(), roll.to_bits());
-            let (r1x, pitch) = (tape.frames.last().unwrap().1[index(&w, "r1x")], last.2);
+            let (last, before) = sideways.out.split_last().unwrap();
+            assert!(before.iter().all(|(o, _)| o.abs() <= 0.05));
+            assert_eq!(last.0.to_bits(), roll.to_bits());
+            let (r1x, pitch) = (tape.frames.last().unwrap().1[index(&w, "r1x")], last.1);
             assert!(
                 ((r1x.sin() * pitch.cos()).asin() - roll).abs() < 1e-12,
                 "{r1x} {pitch}"
@@ -934,46 +961,15 @@ fn r5_is_the_trunk_orientation_and_reading_it_changes_nothing() {
     assert_eq!(r.time.to_bits(), zero.time.to_bits());
 }
 
-/// Records, at every frame, the time, the pelvic obliquity (the angle of the pelvis's y axis
-/// from the horizontal) and the pelvis's Euler pitch.
-struct PelvisTape(Vec<(f64, f64, f64)>);
-
-impl Recorder for PelvisTape {
-    fn interval(&self) -> f64 {
-        0.0005
-    }
-    fn record(&mut self, frame: &Frame<'_>) {
-        let r = frame.state.xrot[0];
-        let pitch = (-r[(2, 0)]).asin();
-        self.0.push((frame.time, r[(2, 1)].asin(), pitch));
-    }
-}
-
-/// Records the upper torso's angle from the vertical at every frame.
-struct LeanTape {
-    interval: f64,
-    leans: Vec<f64>,
-}
-
-impl Recorder for LeanTape {
-    fn interval(&self) -> f64 {
-        self.interval
-    }
-    fn record(&mut self, frame: &Frame<'_>) {
-        let r = frame.state.xrot[frame.walker.trunk()];
-        self.leans.push(r[(2, 2)].clamp(-1.0, 1.0).acos());
-    }
-}
-
 #[test]
 fn trunk_lean_is_the_angle_the_tilt_rule_reads() {
     for w in [Walker::default_3d(), Walker::planar()] {
         let name = &w.body().name;
         let fb: Vec<f64> = (0..12).map(|k| 0.3 * (k as f64 - 5.5)).collect();
-        let mut tape = LeanTape {
-            interval: 0.0005,
-            leans: Vec::new(),
-        };
+        let mut tape = Probe::new(|f: &Frame<'_>| {
+            let r = f.state.xrot[f.walker.trunk()];
+            r[(2, 2)].clamp(-1.0, 1.0).acos()
+        });
         let free = simulate(
             &w,
             &WalkConfig::default(),
@@ -982,7 +978,7 @@ fn trunk_lean_is_the_angle_the_tilt_rule_reads() {
         );
         // Frames see the state before each step; the walk's measure sees it after each. They
         // share every state but the first and the last.
-        let shared = &tape.leans[1..];
+        let shared = &tape.out[1..];
         let frame_max = shared.iter().cloned().fold(0.0, f64::max);
         let frame_mean = shared.iter().sum::<f64>() / shared.len() as f64;
         assert!(free.trunk_lean_max >= frame_max, "{name}: {free:?}");
@@ -1010,29 +1006,17 @@ fn trunk_lean_is_the_angle_the_tilt_rule_reads() {
     }
 }
 
-/// Records every frame's neuron outputs.
-struct NeuronTape(Vec<Vec<f64>>);
-
-impl Recorder for NeuronTape {
-    fn interval(&self) -> f64 {
-        0.0005
-    }
-    fn record(&mut self, frame: &Frame<'_>) {
-        self.0.push(frame.neurons.to_vec());
-    }
-}
-
 #[test]
 fn an_alternating_start_puts_the_left_leg_and_right_arm_half_a_cycle_out() {
     use biped_sim::oscillators::{alternate_indices, by_name, ALTERNATE};
     let neurons = |w: &Walker| {
-        let mut tape = NeuronTape(Vec::new());
+        let mut tape = Probe::new(|f: &Frame<'_>| f.neurons.to_vec());
         let cfg = WalkConfig {
             seconds: 0.3,
             ..WalkConfig::default()
         };
         simulate(w, &cfg, &mut ZeroFeedback, Some(&mut tape));
-        tape.0
+        tape.out
     };
     let with = |a: f64| {
         let w = Walker::planar();
