@@ -7,7 +7,7 @@ generation whose best reached it, tuning walks included), the walks spent in all
 best controller walked again as the issue checks it (`evobiped simulate --seconds 20
 --stop-after-steps 0 --unaided`, so a fading aid the file still carries is off): distance, counted steps, speed, stride period, time survived, why it
 ended, the time it survives at dt 0.25 ms and with RK4, and the upper torso's mean and largest lean from the
-vertical (posture: people walk at about 0.1 rad); wall time from timings.jsonl (this 2-core machine, one thread per run, two runs at a
+vertical (posture: people walk nearly upright); wall time from timings.jsonl (this 2-core machine, one thread per run, two runs at a
 time). Prints Markdown to stdout and writes experiments/scratch-tables.md.
 
     python3 scripts/scratch_table.py [NAME_PREFIX]

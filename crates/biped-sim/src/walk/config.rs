@@ -46,8 +46,8 @@ pub struct FallRules {
     /// Pelvic obliquity (the angle of the pelvis's left-right axis from the horizontal, its
     /// sideways roll whatever its heading and pitch; the sensor `r1x` when the pitch is 0)
     /// beyond this either way, rad. Default off (infinite; written to files only when set).
-    /// People's pelvis rolls about 0.1 rad in walking; the hand-designed 3D walker's stays
-    /// within 0.21.
+    /// People's pelvis rolls about +-5 degrees (0.09 rad) in walking; the hand-designed 3D
+    /// walker's stays within 0.21.
     #[serde(skip_serializing_if = "is_off")]
     pub max_pelvis_roll: f64,
     /// A segment other than a foot (its origin or distal end) at or below the ground. Default

@@ -170,7 +170,7 @@ pub struct WalkResult {
     /// `energy / (m g distance)` (0 if distance <= 0), dimensionless.
     pub cost_of_transport: f64,
     /// Mean angle of the upper torso's long axis from the vertical over the walk's steps, rad
-    /// (the angle the fall rule's `max_trunk_tilt` bounds; people walk at about 0.1).
+    /// (the angle the fall rule's `max_trunk_tilt` bounds; people walk nearly upright).
     pub trunk_lean_mean: f64,
     /// Largest such angle, rad.
     pub trunk_lean_max: f64,
