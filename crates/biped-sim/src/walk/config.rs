@@ -279,6 +279,18 @@ impl WalkConfig {
                 "min_pelvis_height, max_trunk_tilt and max_pelvis_roll must not be NaN",
             );
         }
+        // A bound at or below 0 would end every walk at its first step.
+        for (n, v) in [
+            ("max_trunk_tilt", f.max_trunk_tilt),
+            ("max_pelvis_roll", f.max_pelvis_roll),
+        ] {
+            if v.is_finite() && v <= 0.0 {
+                return err(
+                    format!("fall.{n}"),
+                    format!("must be positive (or infinite, off), got {v}"),
+                );
+            }
+        }
         let a = &self.assist;
         for (n, v) in [
             ("roll", a.roll),

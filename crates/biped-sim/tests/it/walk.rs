@@ -736,6 +736,15 @@ fn each_fall_rule_fires_and_without_them_the_body_sinks_as_a_diverged_result() {
         ..off.clone()
     });
     assert!(nan.validate().is_err());
+    for bad in [0.0, -0.2] {
+        let e = only(FallRules {
+            max_pelvis_roll: bad,
+            ..off.clone()
+        })
+        .validate()
+        .unwrap_err();
+        assert!(e.to_string().contains("max_pelvis_roll"), "{e}");
+    }
     // No fall rule: the collapsed body (contact only on the feet) sinks through the ground and
     // the body step reports it; the walk ends as diverged, scored, without a panic.
     let r = simulate(&w, &only(off), &mut ZeroFeedback, None);
