@@ -224,15 +224,11 @@ impl NeuralState {
         s
     }
 
-    /// The start of a walk: [`NeuralState::reset`], then oscillator `k` of `shifted` with
-    /// `u = 0.1 (1 - a)` on its flexor and `0.1 a` on its extensor (at `a = 1` it starts half
-    /// a cycle from the others; [`crate::walk::InitialPosture::alternate`]). At `a = 0` it is
-    /// the standard start, bit for bit.
-    pub fn start(&mut self, shifted: &[usize], a: f64) {
-        self.reset();
-        if a == 0.0 {
-            return;
-        }
+    /// Moves oscillator `k` of `shifted` from the standard start ([`NeuralState::reset`]) to
+    /// `u = 0.1 (1 - a)` on its flexor and `0.1 a` on its extensor: at `a = 1` it starts half
+    /// a cycle from the others ([`crate::walk::InitialPosture::alternate`]). Call it on a
+    /// state at the standard start; at `a = 0` it leaves that start as it is.
+    pub fn shift(&mut self, shifted: &[usize], a: f64) {
         for &k in shifted {
             let (f, e) = (2 * k, 2 * k + 1);
             self.u[f] = 0.1 * (1.0 - a);

@@ -407,8 +407,9 @@ impl Params {
     }
 
     /// The typed number a dotted path names, for tuning and start variants:
-    /// `initial.forward_speed`, `initial.lateral_speed`, `initial.alternate`, `neural.oscillators.K.{tau,
-    /// tau_prime,beta,u0,w}`, `neural.sigmoid.{gain,range}`, `neural.connections.K.weight`,
+    /// `initial.forward_speed`, `initial.lateral_speed`, `initial.alternate`,
+    /// `neural.oscillators.K.{tau,tau_prime,beta,u0,w}`, `neural.sigmoid.{gain,range}`,
+    /// `neural.connections.K.weight`,
     /// and the time step `walk.dt` (for `tune --vary walk.dt=-0.00025`: a gait that must not
     /// depend on the integrator's step).
     pub fn number_mut(&mut self, path: &str) -> Option<&mut f64> {

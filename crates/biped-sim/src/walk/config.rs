@@ -48,7 +48,7 @@ pub struct FallRules {
     /// beyond this either way, rad. Default off (infinite; written to files only when set).
     /// People's pelvis rolls about +-5 degrees (0.09 rad) in walking; the hand-designed 3D
     /// walker's stays within 0.21.
-    #[serde(skip_serializing_if = "is_off")]
+    #[serde(skip_serializing_if = "super::is_off")]
     pub max_pelvis_roll: f64,
     /// A segment other than a foot (its origin or distal end) at or below the ground. Default
     /// true.
@@ -64,11 +64,6 @@ impl Default for FallRules {
             non_foot_contact: true,
         }
     }
-}
-
-/// True for a bound that is off (infinite), which files leave out.
-fn is_off(v: &f64) -> bool {
-    v.is_infinite()
 }
 
 /// What counts as a step (a heel strike).

@@ -78,10 +78,10 @@ impl WalkData {
             },
         );
         let mut neurons = NeuralState::new(walker.neural());
-        neurons.start(
-            &crate::oscillators::alternate_indices(),
-            walker.initial().alternate,
-        );
+        let alternate = walker.initial().alternate;
+        if alternate != 0.0 {
+            neurons.shift(&crate::oscillators::alternate_indices(), alternate);
+        }
         let muscles = MuscleState::new(walker.muscles(), body);
         let invalid = cfg
             .validate_for(body)

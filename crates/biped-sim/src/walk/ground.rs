@@ -48,16 +48,12 @@ pub struct Ground {
     pub slope_percent: f64,
     /// Height of a step, cm (positive up, negative down). Default 0 (no step). Within
     /// +-[`MAX_STEP_CM`].
-    #[serde(skip_serializing_if = "is_zero")]
+    #[serde(skip_serializing_if = "super::is_zero")]
     pub step_height_cm: f64,
     /// Where the step is, m ahead of the start (x of its riser). Default 0; at least
     /// [`MIN_STEP_DISTANCE_M`] with a step, 0 without one.
-    #[serde(skip_serializing_if = "is_zero")]
+    #[serde(skip_serializing_if = "super::is_zero")]
     pub step_distance_m: f64,
-}
-
-fn is_zero(x: &f64) -> bool {
-    *x == 0.0
 }
 
 impl Ground {

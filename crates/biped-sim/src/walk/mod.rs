@@ -108,6 +108,16 @@ pub use result::{EndReason, Fall, WalkDivergence, WalkResult};
 pub use step::{record_final, walk_step, walk_step_recorded, StepStatus};
 pub use walker::{InitialPosture, Walker, WalkerError};
 
+/// For `#[serde(skip_serializing_if)]`: a number at its default 0, which files leave out.
+pub(crate) fn is_zero(v: &f64) -> bool {
+    *v == 0.0
+}
+
+/// For `#[serde(skip_serializing_if)]`: a bound that is off (infinite), which files leave out.
+pub(crate) fn is_off(v: &f64) -> bool {
+    v.is_infinite()
+}
+
 /// The oscillator names, in index order ([`crate::oscillators::LAYOUT`]; table in the module
 /// doc).
 pub const OSCILLATORS: [&str; NUM_OSCILLATORS] = {

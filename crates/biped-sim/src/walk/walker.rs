@@ -39,13 +39,8 @@ pub struct InitialPosture {
     /// half a cycle from their partners: the legs alternate and each arm swings with the other
     /// leg from the first step. Between, `u = 0.1 (1 - a)` on the flexor and `0.1 a` on the
     /// extensor. Written to files only when not 0.
-    #[serde(skip_serializing_if = "is_zero")]
+    #[serde(skip_serializing_if = "super::is_zero")]
     pub alternate: f64,
-}
-
-/// True for 0, which files leave out.
-fn is_zero(v: &f64) -> bool {
-    *v == 0.0
 }
 
 impl Default for InitialPosture {
