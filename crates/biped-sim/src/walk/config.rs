@@ -34,14 +34,16 @@ impl Default for FitnessWeights {
     }
 }
 
-/// When the walker has fallen (each rule can be switched off with a non-finite value or false).
+/// When the walker has fallen (each rule can be switched off: the pelvis height with -inf, the
+/// upper bounds with +inf, the contact rule with false).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct FallRules {
     /// Pelvis frame origin (mid-hip) below this height, m. Default 0.65 (about 70 % of the
     /// standing 0.92 m).
     pub min_pelvis_height: f64,
-    /// Upper-torso axis more than this from the vertical, rad. Default 1.0 (57 deg).
+    /// Upper-torso axis more than this from the vertical, rad. Default 1.0 (57 deg); positive
+    /// (infinite: off).
     pub max_trunk_tilt: f64,
     /// Pelvic obliquity (the angle of the pelvis's left-right axis from the horizontal, its
     /// sideways roll whatever its heading and pitch; the sensor `r1x` when the pitch is 0)
@@ -268,18 +270,16 @@ impl WalkConfig {
             }
         }
         let f = &self.fall;
-        if f.min_pelvis_height.is_nan() || f.max_trunk_tilt.is_nan() || f.max_pelvis_roll.is_nan() {
-            return err(
-                "fall",
-                "min_pelvis_height, max_trunk_tilt and max_pelvis_roll must not be NaN",
-            );
+        if f.min_pelvis_height.is_nan() {
+            return err("fall.min_pelvis_height", "must not be NaN");
         }
-        // A bound at or below 0 would end every walk at its first step.
+        // An upper bound must be positive (infinite: off); at or below 0 it would end every
+        // walk at its first step, and NaN would switch the rule off unseen.
         for (n, v) in [
             ("max_trunk_tilt", f.max_trunk_tilt),
             ("max_pelvis_roll", f.max_pelvis_roll),
         ] {
-            if v.is_finite() && v <= 0.0 {
+            if v.is_nan() || v <= 0.0 {
                 return err(
                     format!("fall.{n}"),
                     format!("must be positive (or infinite, off), got {v}"),

@@ -731,20 +731,36 @@ fn each_fall_rule_fires_and_without_them_the_body_sinks_as_a_diverged_result() {
     assert!(!text(&WalkConfig::default()).contains("max_pelvis_roll"));
     let back: WalkConfig = toml::from_str(&text(&cfg)).unwrap();
     assert_eq!(back.fall.max_pelvis_roll, 0.05);
-    let nan = only(FallRules {
-        max_pelvis_roll: f64::NAN,
-        ..off.clone()
-    });
-    assert!(nan.validate().is_err());
-    for bad in [0.0, -0.2] {
-        let e = only(FallRules {
-            max_pelvis_roll: bad,
-            ..off.clone()
-        })
-        .validate()
-        .unwrap_err();
-        assert!(e.to_string().contains("max_pelvis_roll"), "{e}");
+    // An upper bound at or below 0, -inf or NaN is refused, naming the key; so is a NaN
+    // pelvis height.
+    for bad in [0.0, -0.2, f64::NEG_INFINITY, f64::NAN] {
+        for (key, rules) in [
+            (
+                "max_pelvis_roll",
+                FallRules {
+                    max_pelvis_roll: bad,
+                    ..off.clone()
+                },
+            ),
+            (
+                "max_trunk_tilt",
+                FallRules {
+                    max_trunk_tilt: bad,
+                    ..off.clone()
+                },
+            ),
+        ] {
+            let e = only(rules).validate().unwrap_err();
+            assert!(e.to_string().contains(key), "{e}");
+        }
     }
+    let e = only(FallRules {
+        min_pelvis_height: f64::NAN,
+        ..off.clone()
+    })
+    .validate()
+    .unwrap_err();
+    assert!(e.to_string().contains("min_pelvis_height"), "{e}");
     // No fall rule: the collapsed body (contact only on the feet) sinks through the ground and
     // the body step reports it; the walk ends as diverged, scored, without a panic.
     let r = simulate(&w, &only(off), &mut ZeroFeedback, None);
