@@ -18,7 +18,7 @@
 //! it parsed the same settings.
 
 use anyhow::{anyhow, bail, Context, Result};
-use biped_sim::walk::WalkConfig;
+use biped_sim::walk::{WalkConfig, Walker};
 use gp_core::GpConfig;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -124,6 +124,27 @@ pub struct ProblemSection {
     /// walker's parameters are the model's defaults (or `fixed_from`'s tail).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub evolved_params: Vec<EvolvedParamSection>,
+    /// Inter-oscillator connections of the walker (`[[problem.connections]]`, each `{ from, to,
+    /// weight }`: `weight * y_from` added to neuron `to`'s input; neuron `2k` is oscillator k's
+    /// flexor, `2k + 1` its extensor), replacing the built-in walker's (none) or `fixed_from`'s
+    /// tail's. With an `evolved_params` gene on `neural.connections.K.weight` a connection's
+    /// structure is given and its weight evolved. Default none: the model's defaults.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub connections: Vec<biped_sim::neural::Connection>,
+}
+
+impl ProblemSection {
+    /// `walker` with `connections` in place of its own (unchanged when there are none); a
+    /// neuron out of range or a weight that is not finite is refused, naming the entry.
+    pub fn with_connections(&self, walker: Walker) -> Result<Walker> {
+        if self.connections.is_empty() {
+            return Ok(walker);
+        }
+        let (body, muscles, mut neural, initial) = walker.into_parts();
+        neural.connections = self.connections.clone();
+        Walker::new(body, muscles, neural, initial)
+            .map_err(|e| anyhow!("invalid configuration: `problem.connections`: {e}"))
+    }
 }
 
 /// One `problem.evolved_params` entry: the numbers a gene sets and its range.
@@ -289,6 +310,7 @@ impl Default for ProblemSection {
             cases: Vec::new(),
             horizon: None,
             evolved_params: Vec::new(),
+            connections: Vec::new(),
         }
     }
 }
@@ -575,6 +597,10 @@ impl RunConfig {
                 .validate()
                 .map_err(|e| anyhow!("invalid configuration: `problem.cases[{i}]`: `walk.{e}`"))?;
         }
+        if !self.problem.connections.is_empty() {
+            self.problem
+                .with_connections(Walker::builtin(self.problem.body))?;
+        }
         if !self.problem.evolved_params.is_empty() {
             let genes: Vec<_> = self
                 .problem
@@ -585,7 +611,9 @@ impl RunConfig {
             // Against the built-in walker here; with `fixed_from` its tail may add numbers
             // (connections), so the run checks the genes again on the walker it resolves.
             if self.problem.fixed_from.is_none() {
-                let walker = biped_sim::walk::Walker::builtin(self.problem.body);
+                let walker = self
+                    .problem
+                    .with_connections(Walker::builtin(self.problem.body))?;
                 controller::evolved::check(&walker, &genes)
                     .map_err(|e| anyhow!("invalid configuration: `problem.evolved_params`: {e}"))?;
             }

@@ -69,6 +69,7 @@ pub fn build_problem(
     };
     let (walker, _) = controller::resolve(&base, fixed.and_then(|c| c.tail.as_ref()), &over)
         .with_context(|| "`problem.fixed_from`: its parameter tail".to_string())?;
+    let walker = cfg.problem.with_connections(walker)?;
     let [lo, hi] = cfg.problem.erc_range;
     let mut prims = if cfg.problem.trunk_terminals {
         WalkProblem::with_trunk_terminals(&walker, (lo, hi))

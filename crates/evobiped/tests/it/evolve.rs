@@ -266,6 +266,84 @@ fn evolved_walker_parameters_are_genes_that_best_ctl_carries() {
     check_resume_after_sigkill("evolve-resume-params", &cfg, &sets);
 }
 
+/// Inter-oscillator connections from the run configuration (`problem.connections`) on the
+/// from-scratch mechanisms, one of them evolved: best.ctl's tail carries both connections, the
+/// evolved one at the gene's value of the generation whose best is the run's and the other as
+/// configured, and `simulate` walks best.ctl to the run's fitness; the configured weight
+/// changes the run; a connection to a neuron the walker lacks is refused, naming the key, with no folder.
+#[test]
+fn configured_connections_reach_the_walker_and_best_ctl() {
+    let dir = scratch("evolve-connections");
+    let links = "connections = [{ from = 8, to = 2, weight = -1.0 }, { from = 2, to = 8, weight = -1.5 }]\n";
+    let gene =
+        "evolved_params = [{ path = \"neural.connections.0.weight\", min = -2.0, max = 0.0 }]\n";
+    let base = read(Path::new(&smoke_scratch()));
+    let with = |extra: &str| {
+        let text = base.replace("[problem]\n", &format!("[problem]\n{extra}"));
+        assert!(text.contains(extra));
+        text
+    };
+    let run = |name: &str, text: &str| {
+        let cfg = write(&dir, &format!("{name}.toml"), text);
+        let out = dir.join(name);
+        ok(&evolve(&["--config", &cfg, "--out", out.to_str().unwrap()]));
+        out
+    };
+    let linked = run("linked", &with(&format!("{links}{gene}")));
+    let unlinked = run(
+        "unlinked",
+        &with(&format!("{}{gene}", links.replace("-1.5", "0.0"))),
+    );
+    assert_ne!(
+        read(&linked.join("stats.jsonl")),
+        read(&unlinked.join("stats.jsonl")),
+        "the configured weight changes the walks"
+    );
+    let lines: Vec<serde_json::Value> = read(&linked.join("stats.jsonl"))
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    let top = lines
+        .iter()
+        .max_by(|a, b| {
+            let f = |l: &serde_json::Value| l["best_fitness"].as_f64().unwrap();
+            f(a).total_cmp(&f(b))
+        })
+        .unwrap();
+    let walked = simulate_planar_json(&linked.join("best.ctl"));
+    assert_eq!(walked["fitness"], top["best_fitness"]);
+    let best = read(&linked.join("best.ctl"));
+    let tail: toml::Table = toml::from_str(&best[best.find("[[neural.").unwrap()..]).unwrap();
+    let conns = tail["neural"]["connections"].as_array().unwrap();
+    assert_eq!(conns.len(), 2);
+    let gene_value = top["best_scores"]["param:neural.connections.0.weight"]
+        .as_f64()
+        .unwrap();
+    assert!((-2.0..=0.0).contains(&gene_value), "{gene_value}");
+    assert_eq!(conns[0]["weight"].as_float(), Some(gene_value));
+    assert_eq!(conns[0]["from"].as_integer(), Some(8));
+    assert_eq!(conns[1]["weight"].as_float(), Some(-1.5));
+    assert_eq!(conns[1]["to"].as_integer(), Some(8));
+    // Out of range: named, and no run folder.
+    let cfg = write(
+        &dir,
+        "bad.toml",
+        &with("connections = [{ from = 24, to = 2, weight = -1.0 }]\n"),
+    );
+    let bad_out = dir.join("bad-run");
+    let e = fails(&evolve(&[
+        "--config",
+        &cfg,
+        "--out",
+        bad_out.to_str().unwrap(),
+    ]));
+    assert!(
+        e.contains("bad.toml") && e.contains("problem.connections") && e.contains("below 24"),
+        "{e}"
+    );
+    assert!(!bad_out.exists());
+}
+
 /// `gp.case_fitness = "min"` over a second time step (`problem.cases = [{ dt }]`): the best
 /// group's fitness is the lower of its walks at 0.25 ms (case 0) and 0.5 ms (case 1), as
 /// `simulate` replays them from `best.ctl`, both when every group walks both and with
