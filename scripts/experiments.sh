@@ -28,14 +28,17 @@ FILTERS=${1:-}
 # scratch-planar* and scratchoff-* run but the restart ones): a rule that never fires is the
 # run without one, walk for walk (tested in gp-core), so these reproduce as they were made.
 NO_RESTART='gp.restart={walks=1000000000,horizon=12.0}'
-# name | config | seeds | extra --set overrides (the mechanism switched off)
 # Taga's inter-oscillator connections on this walker's neurons (flexor 2k, extensor 2k + 1 of
 # oscillator k): hip_r <-> hip_l flexors (0, 1) and extensors (2, 3); each hip's extensor onto
 # its knee's and ankle's flexor, its flexor onto their extensors (4-7 right, 8-11 left).
 TAGA='problem.connections=[{from=8,to=2,weight=-1.0},{from=2,to=8,weight=-1.0},{from=9,to=3,weight=-1.0},{from=3,to=9,weight=-1.0},{from=3,to=4,weight=-1.0},{from=2,to=5,weight=-1.0},{from=3,to=6,weight=-1.0},{from=2,to=7,weight=-1.0},{from=9,to=10,weight=-1.0},{from=8,to=11,weight=-1.0},{from=9,to=12,weight=-1.0},{from=8,to=13,weight=-1.0}]'
 COUPLED='problem.evolved_params=[{path="initial.alternate",min=0.0,max=1.0},{path="neural.connections.0.weight+neural.connections.1.weight+neural.connections.2.weight+neural.connections.3.weight",min=-2.0,max=0.0},{path="neural.connections.4.weight+neural.connections.5.weight+neural.connections.8.weight+neural.connections.9.weight",min=-2.0,max=0.0},{path="neural.connections.6.weight+neural.connections.7.weight+neural.connections.10.weight+neural.connections.11.weight",min=-2.0,max=0.0}]'
 LATERAL='problem.evolved_params=[{path="neural.oscillators.9.w+neural.oscillators.10.w",min=0.3,max=2.5},{path="neural.oscillators.9.u0+neural.oscillators.10.u0",min=0.0,max=8.0},{path="neural.oscillators.9.beta+neural.oscillators.10.beta",min=-0.5,max=3.0},{path="neural.oscillators.8.w",min=0.3,max=2.5},{path="neural.oscillators.8.u0",min=0.0,max=8.0},{path="neural.oscillators.8.beta",min=-0.5,max=3.0}]'
+# Both gene sets in one list (one `problem.evolved_params`): the coupling's and the lateral
+# oscillators' constants.
+BOTH="${COUPLED%]},${LATERAL#problem.evolved_params=[}"
 
+# name | config | seeds | extra --set overrides (the mechanism switched off)
 RUNS=(
   "waist-only|configs/waist-only.toml|1 2 3 4 5|"
   "waist-only-3d|configs/waist-only-3d.toml|1 2 3 4 5|"
@@ -164,7 +167,9 @@ RUNS=(
   # hip neurons of the same type inhibit each other, each hip's neurons inhibit its own knee's
   # and ankle's; three genes in [-2, 0] (0 is no connection), mirrored pairs tied, plus the
   # alternating start as in scratch-3d-alternate, the run it is compared with.
-  "scratch-3d-coupled|configs/scratch-3d.toml|1 2 3 4 5|$TAGA COUPLED"
+  "scratch-3d-coupled|configs/scratch-3d.toml|1 2 3 4 5|$TAGA $COUPLED"
+  # Both: Taga's coupling with its weights, the alternating start and the lateral constants.
+  "scratch-3d-both|configs/scratch-3d.toml|1 2 3 4 5|$TAGA $BOTH"
 )
 
 one() {
