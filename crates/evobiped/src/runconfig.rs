@@ -530,8 +530,8 @@ impl RunConfig {
         // A restart horizon beyond the walk means the whole walk: the growing horizon stops at
         // `walk.seconds`, so a longer one would never be reached and every attempt would
         // restart (a config's 12 s rule walked with `--set walk.seconds=0.1`, for one).
-        if let Some(r) = &mut cfg.gp.restart {
-            r.horizon = r.horizon.min(cfg.walk.seconds);
+        if let Some(h) = cfg.gp.restart.as_mut().and_then(|r| r.horizon.as_mut()) {
+            *h = h.min(cfg.walk.seconds);
         }
         Ok(cfg)
     }
@@ -624,7 +624,12 @@ impl RunConfig {
                 bail!("invalid configuration: `problem.evolved_params` evolves `initial.forward_speed`, which `problem.cases` also sets: a case's start speed would be the gene's; drop one");
             }
         }
-        if self.gp.restart.is_some() && self.problem.horizon.is_none() {
+        let restart_horizon = self
+            .gp
+            .restart
+            .as_ref()
+            .is_some_and(|r| r.horizon.is_some());
+        if restart_horizon && self.problem.horizon.is_none() {
             bail!("invalid configuration: `gp.restart` restarts an attempt whose horizon stays below `horizon`: give `[problem.horizon]` (e.g. `horizon = {{ start = 4.0, step = 4.0 }}`), or every attempt would restart");
         }
         if self.gp.case_top.is_some() && self.problem.cases.is_empty() {
@@ -877,7 +882,8 @@ mod tests {
             planar.gp.restart,
             Some(gp_core::Restart {
                 walks: 40_000,
-                horizon: 12.0
+                horizon: Some(12.0),
+                score: None,
             })
         );
         let three_d = parse(include_str!("../../../configs/scratch-3d.toml"), &[]).unwrap();
@@ -909,9 +915,22 @@ mod tests {
         // A restart horizon longer than the walk is the whole walk, as the growing horizon is.
         let text = "[problem]\nhorizon = { start = 4.0, step = 4.0 }\n[gp]\nrestart = { walks = 1000, horizon = 30.0 }\n[walk]\nseconds = 20.0\n";
         let c = parse(text, &[]).unwrap();
-        assert_eq!(c.gp.restart.as_ref().map(|r| r.horizon), Some(20.0));
+        assert_eq!(c.gp.restart.as_ref().and_then(|r| r.horizon), Some(20.0));
         let c = parse(text, &["walk.seconds=0.1"]).unwrap();
-        assert_eq!(c.gp.restart.as_ref().map(|r| r.horizon), Some(0.1));
+        assert_eq!(c.gp.restart.as_ref().and_then(|r| r.horizon), Some(0.1));
+        // A score bar alone needs no growing horizon; a rule with neither bar is named.
+        let c = parse(
+            "[gp]\nrestart = { walks = 1000, score = { name = \"forward_steps\", min = 4.0 } }\n",
+            &[],
+        )
+        .unwrap();
+        let bar = c.gp.restart.clone().unwrap().score.unwrap();
+        assert_eq!((bar.name.as_str(), bar.min), ("forward_steps", 4.0));
+        let e = err("[gp]\nrestart = { walks = 1000 }\n", &[]);
+        assert!(
+            e.contains("restart") && e.contains("`horizon` or `score`"),
+            "{e}"
+        );
         assert_eq!(parse(&c.to_toml(), &[]).unwrap(), c);
         let e = err(
             "[gp]\nselection = { method = \"lexicase\", over = [\"time\", \"stepz\"] }\n",

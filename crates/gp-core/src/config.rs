@@ -106,26 +106,45 @@ pub struct GpConfig {
     pub niches: Option<Niches>,
 }
 
-/// The restart rule (`gp.restart = { walks, horizon }`, [`crate::Engine::restarts`]): when an
-/// attempt (the run from its start, or from its last restart) has spent `walks` walks and the
-/// horizon its next generation would walk at is still below `horizon`, the next generation is
-/// a new random population instead, walked at the first generation's horizon. The run's best
-/// so far, the adaptive terminal weights and the walk count carry on; the budget
-/// (`max_evaluations`) counts every attempt.
+/// The restart rule (`gp.restart = { walks, horizon, score }`, [`crate::Engine::restarts`]):
+/// when an attempt (the run from its start, or from its last restart) has spent `walks` walks
+/// and the horizon its next generation would walk at is still below `horizon`, or the best
+/// `score.name` of its generations' best groups is still below `score.min`, the next generation
+/// is a new random population instead, walked at the first generation's horizon. The run's
+/// best so far, the adaptive terminal weights and the walk count carry on; the budget
+/// (`max_evaluations`) counts every attempt. At least one of `horizon` and `score` is given.
 ///
 /// Why: in this project's from-scratch planar runs (36 runs, 7 configurations) every run that
 /// found a 20 s walker had grown the horizon to 8 s within 42 300 walks, and none of the 14 that
 /// had not done so by 45 000 walks found one later; an attempt stuck below the second
 /// horizon is better spent on a new start (the restart strategies of CMA-ES, Auger and
-/// Hansen, CEC 2005, apply the same reasoning to stagnation).
+/// Hansen, CEC 2005, apply the same reasoning to stagnation). In 3D no best reaches the first
+/// horizon, so the bar there is a score (the best group's forward steps).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Restart {
-    /// Walks an attempt may spend before it must have reached `horizon` (at least 1).
+    /// Walks an attempt may spend before it must have reached `horizon` and `score` (at least
+    /// 1).
     pub walks: u64,
     /// The horizon (the evaluation horizon, [`crate::Engine::set_horizon`]) an attempt must
-    /// have reached, finite and positive.
-    pub horizon: f64,
+    /// have reached, finite and positive; `None`: no horizon bar.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub horizon: Option<f64>,
+    /// The score an attempt's best groups must have reached; `None`: no score bar.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub score: Option<RestartScore>,
+}
+
+/// A restart's score bar ([`Restart::score`]): the largest `name` score
+/// ([`crate::Evaluation::scores`]) of the best groups of an attempt's generations must reach
+/// `min`. A generation whose best lacks the score counts as below.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RestartScore {
+    /// The score's name, e.g. `forward_steps`.
+    pub name: String,
+    /// The bar, finite.
+    pub min: f64,
 }
 
 /// How a group's evaluation is made from its fitness cases' ([`GpConfig::case_fitness`]).
@@ -290,11 +309,31 @@ impl GpConfig {
             if r.walks < 1 {
                 return err("restart.walks", "must be >= 1");
             }
-            if !(r.horizon.is_finite() && r.horizon > 0.0) {
-                return err(
-                    "restart.horizon",
-                    format!("must be a positive number, got {}", r.horizon),
-                );
+            if let Some(h) = r.horizon {
+                if !(h.is_finite() && h > 0.0) {
+                    return err(
+                        "restart.horizon",
+                        format!("must be a positive number, got {h}"),
+                    );
+                }
+            }
+            match &r.score {
+                Some(sc) if sc.name.is_empty() => {
+                    return err("restart.score.name", "must name a score");
+                }
+                Some(sc) if !sc.min.is_finite() => {
+                    return err(
+                        "restart.score.min",
+                        format!("must be a finite number, got {}", sc.min),
+                    );
+                }
+                None if r.horizon.is_none() => {
+                    return err(
+                        "restart",
+                        "needs `horizon` or `score` (the bar an attempt must reach)",
+                    );
+                }
+                _ => {}
             }
         }
         if self.max_evaluations == Some(0) {

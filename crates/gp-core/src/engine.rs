@@ -839,23 +839,32 @@ impl Engine {
 
     /// Restarts so far, and whether the next generation is one ([`GpConfig::restart`]): an
     /// attempt that has spent `walks` walks and whose next generation would still walk at a
-    /// horizon below `horizon` (or at none) is abandoned. Replayed from the history (a
-    /// generation's "next horizon" is the one the following generation ran at, or the current
-    /// one after the last), so a resumed run restarts exactly where an uninterrupted one does.
+    /// horizon below `horizon` (or at none), or whose generations' best groups all scored below
+    /// `score.min`, is abandoned. Replayed from the history (a generation's "next horizon" is
+    /// the one the following generation ran at, or the current one after the last), so a
+    /// resumed run restarts exactly where an uninterrupted one does.
     pub fn restarts(&self) -> (u32, bool) {
         let Some(rule) = &self.config.restart else {
             return (0, false);
         };
         let history = &self.state.history;
         let (mut restarts, mut due, mut start, mut before) = (0, false, 0u64, 0u64);
+        let mut top = f64::NEG_INFINITY;
         for (g, s) in history.iter().enumerate() {
             if due {
                 restarts += 1;
                 start = before;
+                top = f64::NEG_INFINITY;
+            }
+            if let Some(bar) = &rule.score {
+                if let Some(&v) = s.best_scores.get(&bar.name) {
+                    top = top.max(v);
+                }
             }
             let next = history.get(g + 1).map_or(self.state.horizon, |n| n.horizon);
-            due =
-                s.evaluations_total - start >= rule.walks && next.is_none_or(|h| h < rule.horizon);
+            let short = rule.horizon.is_some_and(|bar| next.is_none_or(|h| h < bar));
+            let low = rule.score.as_ref().is_some_and(|bar| top < bar.min); // `max` skips NaN
+            due = s.evaluations_total - start >= rule.walks && (short || low);
             before = s.evaluations_total;
         }
         (restarts, due)

@@ -38,7 +38,7 @@ pub use primitives::{Func, PrimitiveSet, Terminal};
 pub use tree::{Node, NodeKind, Tree, TreeError};
 
 pub use checkpoint::{Checkpoint, CheckpointError};
-pub use config::{CaseFitness, ConfigError, GpConfig, Restart};
+pub use config::{CaseFitness, ConfigError, GpConfig, Restart, RestartScore};
 pub use engine::{
     Batch, Engine, EngineError, EngineState, EvalError, Evaluation, Evaluator, RayonEvaluator,
     SerialEvaluator, Termination,

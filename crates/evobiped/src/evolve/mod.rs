@@ -104,6 +104,19 @@ pub struct Session {
     pub new_limits: Option<crate::rundir::StopLimits>,
 }
 
+/// The bars of a restart rule, for the log: `the horizon stayed below 8 s or the best
+/// forward_steps below 4`.
+fn restart_bar(r: &gp_core::Restart) -> String {
+    let mut bars = Vec::new();
+    if let Some(h) = r.horizon {
+        bars.push(format!("the horizon stayed below {h} s"));
+    }
+    if let Some(s) = &r.score {
+        bars.push(format!("the best {} stayed below {}", s.name, s.min));
+    }
+    bars.join(" or ")
+}
+
 /// Name of the copy of `problem.fixed_from` kept in the run folder.
 pub const FIXED_CTL: &str = "fixed.ctl";
 
@@ -248,10 +261,15 @@ fn drive_generations(
         let (restarts, restart) = session.engine.restarts();
         if restart {
             tracing::info!(
-                "generation {}: restart {} after {before} walks (the horizon stayed below {} s): a new random population",
+                "generation {}: restart {} after {before} walks ({}): a new random population",
                 session.engine.state().generation + 1,
                 restarts + 1,
-                session.config.gp.restart.as_ref().map_or(0.0, |r| r.horizon),
+                session
+                    .config
+                    .gp
+                    .restart
+                    .as_ref()
+                    .map_or(String::new(), restart_bar),
             );
         }
         if session.engine.is_initialised() {

@@ -523,24 +523,36 @@ fn resume_with_search_mechanisms_equals_an_uninterrupted_run() {
     check_resume_after_sigkill("evolve-resume-search", &smoke_search(), &sets);
 }
 
-/// Restarts (`gp.restart`) replayed from the history: a run killed and resumed restarts where
+/// Restarts (`gp.restart`) replayed from the history, by the horizon bar and by a score bar
+/// (the best group's forward steps, out of reach): a run killed and resumed restarts where
 /// the uninterrupted one does, and run.json counts the restarts.
 #[test]
 fn resume_across_restarts_equals_an_uninterrupted_run() {
-    let sets = [
-        "--set",
-        "gp.population_size=12",
-        "--set",
-        "gp.generations=6",
-        "--set",
-        "gp.restart={walks=150,horizon=1.0}",
-    ];
-    check_resume_after_sigkill("evolve-resume-restart", &smoke_scratch(), &sets);
-    let folder = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("evolve-resume-restart");
-    let run: serde_json::Value =
-        serde_json::from_str(&read(&folder.join("whole/run.json"))).unwrap();
-    let restarts = run["result"]["restarts"].as_u64().unwrap();
-    assert!(restarts >= 2, "{run}");
+    for (name, rule) in [
+        (
+            "evolve-resume-restart",
+            "gp.restart={walks=150,horizon=1.0}",
+        ),
+        (
+            "evolve-resume-restart-score",
+            "gp.restart={walks=150,score={name=\"forward_steps\",min=1000.0}}",
+        ),
+    ] {
+        let sets = [
+            "--set",
+            "gp.population_size=12",
+            "--set",
+            "gp.generations=6",
+            "--set",
+            rule,
+        ];
+        check_resume_after_sigkill(name, &smoke_scratch(), &sets);
+        let folder = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+        let run: serde_json::Value =
+            serde_json::from_str(&read(&folder.join("whole/run.json"))).unwrap();
+        let restarts = run["result"]["restarts"].as_u64().unwrap();
+        assert!(restarts >= 2, "{rule}: {run}");
+    }
 }
 
 /// Run `evobiped args` and kill it (SIGKILL) as soon as `dir`'s stats.jsonl has `lines` lines;

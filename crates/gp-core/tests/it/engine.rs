@@ -1171,7 +1171,8 @@ fn restarts_replace_a_stalled_attempt_and_resume_exactly() {
         elitism: 1,
         restart: Some(gp_core::Restart {
             walks: 100,
-            horizon: 2.0,
+            horizon: Some(2.0),
+            score: None,
         }),
         ..config()
     };
@@ -1243,7 +1244,8 @@ fn restarts_replace_a_stalled_attempt_and_resume_exactly() {
     let never = GpConfig {
         restart: Some(gp_core::Restart {
             walks: u64::MAX,
-            horizon: 2.0,
+            horizon: Some(2.0),
+            score: None,
         }),
         ..cfg.clone()
     };
@@ -1260,21 +1262,24 @@ fn restarts_replace_a_stalled_attempt_and_resume_exactly() {
         (
             gp_core::Restart {
                 walks: 0,
-                horizon: 2.0,
+                horizon: Some(2.0),
+                score: None,
             },
             "restart.walks",
         ),
         (
             gp_core::Restart {
                 walks: 10,
-                horizon: f64::NAN,
+                horizon: Some(f64::NAN),
+                score: None,
             },
             "restart.horizon",
         ),
         (
             gp_core::Restart {
                 walks: 10,
-                horizon: 0.0,
+                horizon: Some(0.0),
+                score: None,
             },
             "restart.horizon",
         ),
@@ -1285,6 +1290,103 @@ fn restarts_replace_a_stalled_attempt_and_resume_exactly() {
         };
         assert_eq!(bad.validate().unwrap_err().field, field);
     }
+}
+
+/// A restart's score bar (`gp.restart.score`): with no horizon bar, an attempt whose best
+/// groups never reached `min` of the score is abandoned once it spent `walks` walks, each new
+/// attempt judged on its own generations; a bar every best reaches never fires (the run is
+/// the one without a rule); a score no group reports counts as below; the checkpoint replays
+/// the rule; bad bars name their field.
+#[test]
+fn a_score_bar_restarts_an_attempt_whose_best_stayed_below_it() {
+    let rule = |name: &str, min: f64| GpConfig {
+        elitism: 1,
+        restart: Some(gp_core::Restart {
+            walks: 100,
+            horizon: None,
+            score: Some(gp_core::RestartScore {
+                name: name.to_string(),
+                min,
+            }),
+        }),
+        ..config()
+    };
+    let mut ev = SerialEvaluator(toy);
+    // Below the bar (no group is that large): due after generation 1, as the horizon rule.
+    let mut e = Engine::new(rule("size", 1e9), prims(), 31).unwrap();
+    e.init(&mut ev).unwrap();
+    assert_eq!(e.restarts(), (0, false));
+    e.step(&mut ev).unwrap();
+    assert_eq!(e.restarts(), (0, true));
+    let resumed = Engine::from_checkpoint(e.checkpoint()).unwrap();
+    assert_eq!(resumed.restarts(), (0, true));
+    e.step(&mut ev).unwrap();
+    assert_eq!(e.restarts(), (1, false));
+    assert_eq!(e.state().history[2].evaluated, 60, "a new population");
+    e.step(&mut ev).unwrap();
+    assert_eq!(
+        e.restarts(),
+        (1, true),
+        "the new attempt is judged on its own walks"
+    );
+    // A score no group reports is below any bar.
+    let mut n = Engine::new(rule("no-such-score", -1e9), prims(), 31).unwrap();
+    n.init(&mut ev).unwrap();
+    n.step(&mut ev).unwrap();
+    assert_eq!(n.restarts(), (0, true));
+    // Reached (every group has size >= 1): never fires, the run without a rule.
+    let (mut a, mut b) = (
+        Engine::new(rule("size", 1.0), prims(), 31).unwrap(),
+        Engine::new(
+            GpConfig {
+                restart: None,
+                ..rule("size", 1.0)
+            },
+            prims(),
+            31,
+        )
+        .unwrap(),
+    );
+    a.run(&mut ev).unwrap();
+    b.run(&mut ev).unwrap();
+    assert_eq!(a.restarts().0, 0);
+    assert_same(&a, &b);
+    // Bad bars.
+    let bad = |r: gp_core::Restart| {
+        GpConfig {
+            restart: Some(r),
+            ..config()
+        }
+        .validate()
+        .unwrap_err()
+        .field
+    };
+    let score = |name: &str, min: f64| {
+        Some(gp_core::RestartScore {
+            name: name.to_string(),
+            min,
+        })
+    };
+    let none = gp_core::Restart {
+        walks: 10,
+        horizon: None,
+        score: None,
+    };
+    assert_eq!(bad(none.clone()), "restart");
+    assert_eq!(
+        bad(gp_core::Restart {
+            score: score("size", f64::NAN),
+            ..none.clone()
+        }),
+        "restart.score.min"
+    );
+    assert_eq!(
+        bad(gp_core::Restart {
+            score: score("", 1.0),
+            ..none
+        }),
+        "restart.score.name"
+    );
 }
 
 /// Niches (`gp.niches`): a grid over the toy's `error` and `size` scores. Each occupied cell's
