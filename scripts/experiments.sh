@@ -34,10 +34,10 @@ NO_RESTART='gp.restart={walks=1000000000,horizon=12.0}'
 TAGA='problem.connections=[{from=8,to=2,weight=-1.0},{from=2,to=8,weight=-1.0},{from=9,to=3,weight=-1.0},{from=3,to=9,weight=-1.0},{from=3,to=4,weight=-1.0},{from=2,to=5,weight=-1.0},{from=3,to=6,weight=-1.0},{from=2,to=7,weight=-1.0},{from=9,to=10,weight=-1.0},{from=8,to=11,weight=-1.0},{from=9,to=12,weight=-1.0},{from=8,to=13,weight=-1.0}]'
 COUPLED='problem.evolved_params=[{path="initial.alternate",min=0.0,max=1.0},{path="neural.connections.0.weight+neural.connections.1.weight+neural.connections.2.weight+neural.connections.3.weight",min=-2.0,max=0.0},{path="neural.connections.4.weight+neural.connections.5.weight+neural.connections.8.weight+neural.connections.9.weight",min=-2.0,max=0.0},{path="neural.connections.6.weight+neural.connections.7.weight+neural.connections.10.weight+neural.connections.11.weight",min=-2.0,max=0.0}]'
 LATERAL='problem.evolved_params=[{path="neural.oscillators.9.w+neural.oscillators.10.w",min=0.3,max=2.5},{path="neural.oscillators.9.u0+neural.oscillators.10.u0",min=0.0,max=8.0},{path="neural.oscillators.9.beta+neural.oscillators.10.beta",min=-0.5,max=3.0},{path="neural.oscillators.8.w",min=0.3,max=2.5},{path="neural.oscillators.8.u0",min=0.0,max=8.0},{path="neural.oscillators.8.beta",min=-0.5,max=3.0}]'
-# Restart an attempt whose best group has not made 4 forward steps within 25 000 walks. Over
-# the 28 3D runs of 100 000 walks made before this rule, every run whose final best made 5 or
-# more forward steps had made 4 by 25 000 walks but two (3.4 and 3.7 then), and of the 19 below
-# 4 then, 17 ended below 5.
+# Restart an attempt whose best group has not made 4 forward steps (`forward_steps`, the step
+# credit) within 25 000 walks. In the 28 3D runs of 100 000 walks finished before this rule
+# (scratch-3d*), 8 had made 4 by 25 000 walks, and 6 of them ended at 5 or more (4.8-8.3); of
+# the 20 below 4 then, 19 ended below 5 (lateral seed 1: 3.4 then, 5.9 at the end).
 RESTART4='gp.restart={walks=25000,score={name="forward_steps",min=4.0}}'
 # Both gene sets in one list (one `problem.evolved_params`): the coupling's and the lateral
 # oscillators' constants.
