@@ -172,12 +172,14 @@ RUNS=(
   # hip neurons of the same type inhibit each other, each hip's neurons inhibit its own knee's
   # and ankle's; three genes in [-2, 0] (0 is no connection), mirrored pairs tied, plus the
   # alternating start as in scratch-3d-alternate, the run it is compared with.
-  "scratch-3d-coupled|configs/scratch-3d.toml|1 2 3 4 5|$TAGA $COUPLED"
+  "scratch-3d-coupled|configs/scratch-3d.toml|1 2 3 4 5 6|$TAGA $COUPLED"
   # Both: Taga's coupling with its weights, the alternating start and the lateral constants.
   "scratch-3d-both|configs/scratch-3d.toml|1 2 3 4 5|$TAGA $BOTH"
-  # The coupled runs with the score restart above (a seed whose attempt passes the bar is the
-  # coupled run walk for walk).
-  "scratch-3d-coupled-restart|configs/scratch-3d.toml|2 3 4 5 1|$TAGA $COUPLED $RESTART4"
+  # The coupled runs with the score restart above. Seeds 1 and 4 are not run: their first
+  # attempts pass the bar (5.0 and 4.8 forward steps by 25 000 walks), so the rule never fires
+  # and they are the coupled runs walk for walk (a rule that never fires is the run without
+  # one, tested in gp-core).
+  "scratch-3d-coupled-restart|configs/scratch-3d.toml|2 3 5|$TAGA $COUPLED $RESTART4"
 )
 
 one() {

@@ -234,18 +234,7 @@ fn evolved_walker_parameters_are_genes_that_best_ctl_carries() {
         5.5,
         "an oscillator no gene sets"
     );
-    let lines: Vec<serde_json::Value> = read(&dir.join("t1/stats.jsonl"))
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect();
-    let top = lines
-        .iter()
-        .map(|l| l["best_fitness"].as_f64().unwrap())
-        .fold(f64::NEG_INFINITY, f64::max);
-    let holder = lines
-        .iter()
-        .find(|l| l["best_fitness"].as_f64().unwrap() == top)
-        .unwrap();
+    let (_, holder) = stats_and_best(&dir.join("t1"));
     let s = &holder["best_scores"];
     assert_eq!(
         u0(1),
@@ -264,6 +253,19 @@ fn evolved_walker_parameters_are_genes_that_best_ctl_carries() {
         "gp.generations=6",
     ];
     check_resume_after_sigkill("evolve-resume-params", &cfg, &sets);
+}
+
+/// A run folder's `stats.jsonl` lines, and the first line with the run's best fitness (the
+/// generation whose best group `best.ctl` holds).
+fn stats_and_best(dir: &Path) -> (Vec<serde_json::Value>, serde_json::Value) {
+    let lines: Vec<serde_json::Value> = read(&dir.join("stats.jsonl"))
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    let fitness = |l: &serde_json::Value| l["best_fitness"].as_f64().unwrap();
+    let top = lines.iter().map(fitness).fold(f64::NEG_INFINITY, f64::max);
+    let best = lines.iter().find(|l| fitness(l) == top).unwrap().clone();
+    (lines, best)
 }
 
 /// Inter-oscillator connections from the run configuration (`problem.connections`) on the
@@ -299,17 +301,7 @@ fn configured_connections_reach_the_walker_and_best_ctl() {
         read(&unlinked.join("stats.jsonl")),
         "the configured weight changes the walks"
     );
-    let lines: Vec<serde_json::Value> = read(&linked.join("stats.jsonl"))
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect();
-    let top = lines
-        .iter()
-        .max_by(|a, b| {
-            let f = |l: &serde_json::Value| l["best_fitness"].as_f64().unwrap();
-            f(a).total_cmp(&f(b))
-        })
-        .unwrap();
+    let (_, top) = stats_and_best(&linked);
     let walked = simulate_planar_json(&linked.join("best.ctl"));
     assert_eq!(walked["fitness"], top["best_fitness"]);
     let best = read(&linked.join("best.ctl"));
@@ -993,19 +985,10 @@ fn one_network_evolves_the_others_come_from_the_controller_file() {
         "{best_text}"
     );
     let walked = simulate_planar_json(&out.join("best.ctl"));
-    let stats = read(&out.join("stats.jsonl"));
-    let best_fitness = stats
-        .lines()
-        .map(|l| {
-            serde_json::from_str::<serde_json::Value>(l).unwrap()["best_fitness"]
-                .as_f64()
-                .unwrap()
-        })
-        .fold(f64::NEG_INFINITY, f64::max);
-    assert_eq!(walked["fitness"].as_f64().unwrap(), best_fitness);
+    let (lines, top) = stats_and_best(&out);
+    assert_eq!(walked["fitness"], top["best_fitness"]);
     // Only position 0 varies in the population.
-    let last: serde_json::Value =
-        serde_json::from_str(read(&out.join("stats.jsonl")).lines().last().unwrap()).unwrap();
+    let last = lines.last().unwrap();
     let positions = last["positions"].as_array().unwrap();
     for p in &positions[1..] {
         assert_eq!(p["distinct"].as_f64().unwrap(), 1.0 / 8.0);
@@ -1047,18 +1030,8 @@ fn one_network_evolves_the_others_come_from_the_controller_file() {
             2 * k
         );
     }
-    let lines: Vec<serde_json::Value> = read(&out.join("stats.jsonl"))
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect();
+    let (lines, top) = stats_and_best(&out);
     assert_eq!(lines[0]["positions"].as_array().unwrap().len(), 13);
-    let top = lines
-        .iter()
-        .max_by(|a, b| {
-            let f = |l: &serde_json::Value| l["best_fitness"].as_f64().unwrap();
-            f(a).total_cmp(&f(b))
-        })
-        .unwrap();
     let walked = simulate_planar_json(&out.join("best.ctl"));
     assert_eq!(walked["fitness"], top["best_fitness"]);
     let best_text = read(&out.join("best.ctl"));
