@@ -167,7 +167,7 @@ RUNS=(
   # no start-speed gene (scratch-3d-params had both and spent the speeds on momentum). The
   # hand-designed 3D walker's lateral units do not oscillate (w below 1 + tau/tau'); the
   # default ones do, at full amplitude.
-  "scratch-3d-lateral|configs/scratch-3d.toml|1 2 3 4 5|$LATERAL"
+  "scratch-3d-lateral|configs/scratch-3d.toml|1 2 3 4 5 6|$LATERAL"
   # Taga's coupling (the paper's ref. [10]) as structure, its weights evolved: left and right
   # hip neurons of the same type inhibit each other, each hip's neurons inhibit its own knee's
   # and ankle's; three genes in [-2, 0] (0 is no connection), mirrored pairs tied, plus the
