@@ -597,10 +597,17 @@ impl RunConfig {
                 .validate()
                 .map_err(|e| anyhow!("invalid configuration: `problem.cases[{i}]`: `walk.{e}`"))?;
         }
-        if !self.problem.connections.is_empty() {
-            self.problem
-                .with_connections(Walker::builtin(self.problem.body))?;
-        }
+        // The built-in walker with the configured connections, built once: it checks them, and
+        // the genes below are checked on it.
+        let connected =
+            if self.problem.connections.is_empty() && self.problem.evolved_params.is_empty() {
+                None
+            } else {
+                Some(
+                    self.problem
+                        .with_connections(Walker::builtin(self.problem.body))?,
+                )
+            };
         if !self.problem.evolved_params.is_empty() {
             let genes: Vec<_> = self
                 .problem
@@ -610,11 +617,8 @@ impl RunConfig {
                 .collect();
             // Against the built-in walker here; with `fixed_from` its tail may add numbers
             // (connections), so the run checks the genes again on the walker it resolves.
-            if self.problem.fixed_from.is_none() {
-                let walker = self
-                    .problem
-                    .with_connections(Walker::builtin(self.problem.body))?;
-                controller::evolved::check(&walker, &genes)
+            if let (None, Some(walker)) = (&self.problem.fixed_from, &connected) {
+                controller::evolved::check(walker, &genes)
                     .map_err(|e| anyhow!("invalid configuration: `problem.evolved_params`: {e}"))?;
             }
             let speed = genes
