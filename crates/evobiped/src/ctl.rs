@@ -110,6 +110,15 @@ pub fn run(args: CtlArgs) -> Result<()> {
             format!("{} terms switched on", doc.switch_on(terms, value)?)
         }
     };
+    // The parse above checks the tail's keys and types; `simulate` also checks its values
+    // together (the walk settings, the walker it builds). An edit that passes the one and not
+    // the other (`walk.fall.max_trunk_tilt 0`) is refused here, before anything is written.
+    controller::resolve(
+        &walker,
+        doc.controller().tail.as_ref(),
+        &controller::Overrides::default(),
+    )
+    .with_context(|| format!("ctl {what}: the edited file would not load; nothing written"))?;
     write_atomic(out, doc.text().as_bytes())?;
     eprintln!("ctl {what}: {} <- {origin} ({report})", out.display());
     Ok(())

@@ -1,7 +1,7 @@
 //! End-to-end tests of `evobiped ctl`: the edits `scripts/tune_reference.sh` makes between its
 //! stages reproduce the committed stage files byte for byte (they were made with `sed` before
-//! `ctl` existed), a link is written through, and a bad edit is an error naming the file that
-//! writes nothing.
+//! `ctl` existed), a link is written through, and a bad edit (a bad key, type or value) is an
+//! error naming the file that writes nothing.
 
 use crate::common::{configs, evobiped, scratch, stderr};
 
@@ -88,6 +88,17 @@ fn ctl_writes_through_a_link_and_refuses_bad_edits() {
         ("initial.sideways", "1.0", "sideways"),
         ("walk.seconds", "\"long\"", "invalid type"),
         ("initial.forward_speed", "x y", "not a TOML value"),
+        // Right key and type, a value `simulate` would refuse: refused by the edit too.
+        (
+            "walk.fall.max_trunk_tilt",
+            "0",
+            "max_trunk_tilt: must be positive",
+        ),
+        (
+            "initial.alternate",
+            "2.0",
+            "initial.alternate: must be in 0-1",
+        ),
     ] {
         let o = evobiped(&["ctl", "set", file.to_str().unwrap(), key, value]);
         let err = stderr(&o);
