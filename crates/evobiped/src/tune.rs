@@ -396,6 +396,7 @@ fn assist_arg(values: &[f64]) -> Result<biped_sim::walk::Assist> {
             roll_damping,
             yaw,
             yaw_damping,
+            ..Default::default()
         },
         other => bail!(
             "--assist: expected four numbers ROLL,ROLL_DAMPING,YAW,YAW_DAMPING, got {}",

@@ -3,7 +3,7 @@
 
 use super::ground::Ground;
 use super::push::Push;
-use crate::model::{BodyModel, RootKind};
+use crate::model::{BodyModel, DofKind, RootKind};
 use crate::objective::Objective;
 use crate::state::SimState;
 use serde::{Deserialize, Serialize};
@@ -137,6 +137,14 @@ pub struct WalkConfig {
 /// `r1x`, `r1z`) and `w` its angular velocity in the world. Tuning a 3D controller first with the
 /// aid and then with less of it, down to none, lets the search find lateral balance a step at a
 /// time. Only the 3D (free-root) body has these rotations; the planar body ignores it.
+///
+/// `joints` and `joints_damping` add a spring-damper `-joints * q - joints_damping * qdot` on
+/// every joint hinge the planar body locks (axis not along y: hip abduction and rotation, waist
+/// bending and twist, ankle inversion, shoulder abduction, ...) toward 0, the planar body's
+/// locked angle: at full strength the 3D body moves nearly as the planar one, whose walkers
+/// evolution finds. Its damping joins the joints' damping the body step treats implicitly
+/// (`SimState::dof_damping`), so a large one cannot make the step unstable. Off (0) by default
+/// and left out of files while off.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Assist {
@@ -148,6 +156,12 @@ pub struct Assist {
     pub yaw: f64,
     /// Yaw damping, N m s/rad.
     pub yaw_damping: f64,
+    /// Stiffness on each lateral joint hinge, N m/rad.
+    #[serde(skip_serializing_if = "super::is_zero")]
+    pub joints: f64,
+    /// Damping on each lateral joint hinge, N m s/rad.
+    #[serde(skip_serializing_if = "super::is_zero")]
+    pub joints_damping: f64,
 }
 
 impl Assist {
@@ -163,12 +177,27 @@ impl Assist {
             roll_damping: self.roll_damping * f,
             yaw: self.yaw * f,
             yaw_damping: self.yaw_damping * f,
+            joints: self.joints * f,
+            joints_damping: self.joints_damping * f,
         }
     }
 
+    /// The gains by name, for validation.
+    fn gains(&self) -> [(&'static str, f64); 6] {
+        [
+            ("roll", self.roll),
+            ("roll_damping", self.roll_damping),
+            ("yaw", self.yaw),
+            ("yaw_damping", self.yaw_damping),
+            ("joints", self.joints),
+            ("joints_damping", self.joints_damping),
+        ]
+    }
+
     /// Adds the aid's generalized forces to `tau` (free root only: its angular DOFs 3..6 are in
-    /// the root frame).
-    pub(crate) fn apply(&self, body: &BodyModel, st: &SimState, tau: &mut [f64]) {
+    /// the root frame), and the joint aid's damping to `st.dof_damping` (which the walk has
+    /// just set to the muscles').
+    pub(crate) fn apply(&self, body: &BodyModel, st: &mut SimState, tau: &mut [f64]) {
         if !self.is_on() || body.root != RootKind::Free {
             return;
         }
@@ -182,6 +211,18 @@ impl Assist {
         let local = st.xrot[0].transpose() * world;
         for k in 0..3 {
             tau[3 + k] += local[k];
+        }
+        if self.joints == 0.0 && self.joints_damping == 0.0 {
+            return;
+        }
+        let first = body.nv() - body.dofs.len();
+        for (j, d) in body.dofs.iter().enumerate() {
+            if d.kind != DofKind::Hinge || d.axis.y.abs() > 1.0 - 1e-9 {
+                continue;
+            }
+            let (q, qd) = (st.sensors.joint_angle[j], st.sensors.joint_velocity[j]);
+            tau[first + j] += -self.joints * q - self.joints_damping * qd;
+            st.dof_damping[j] += self.joints_damping;
         }
     }
 }
@@ -286,13 +327,7 @@ impl WalkConfig {
                 );
             }
         }
-        let a = &self.assist;
-        for (n, v) in [
-            ("roll", a.roll),
-            ("roll_damping", a.roll_damping),
-            ("yaw", a.yaw),
-            ("yaw_damping", a.yaw_damping),
-        ] {
+        for (n, v) in self.assist.gains() {
             if !(v.is_finite() && v >= 0.0) {
                 return err(
                     format!("assist.{n}"),

@@ -225,21 +225,22 @@ mod tests {
             roll_damping: 40.0,
             yaw: 100.0,
             yaw_damping: 20.0,
+            ..Assist::default()
         };
         let mut tau = vec![0.0; w.body().nv()];
-        a.apply(w.body(), &st, &mut tau);
+        a.apply(w.body(), &mut st, &mut tau);
         let world = Vector3::new(-400.0 * 0.1 - 40.0 * 0.5, 0.0, -100.0 * -0.2 - 20.0 * 1.0);
         let got = r * Vector3::new(tau[3], tau[4], tau[5]);
         assert!((got - world).norm() < 1e-9, "{got} vs {world}");
         assert!(tau[..3].iter().chain(&tau[6..]).all(|&x| x == 0.0));
         let mut none = vec![0.0; w.body().nv()];
-        Assist::default().apply(w.body(), &st, &mut none);
+        Assist::default().apply(w.body(), &mut st, &mut none);
         assert!(none.iter().all(|&x| x == 0.0));
         let p = Walker::planar();
         let mut sp = SimState::new(p.body());
         p.initial_state(&mut sp);
         let mut tp = vec![0.0; p.body().nv()];
-        a.apply(p.body(), &sp, &mut tp);
+        a.apply(p.body(), &mut sp, &mut tp);
         assert!(tp.iter().all(|&x| x == 0.0));
         let bad = WalkConfig {
             assist: Assist { roll: -1.0, ..a },
@@ -288,8 +289,108 @@ mod tests {
             roll_damping: 200.0,
             yaw: 500.0,
             yaw_damping: 50.0,
+            ..Assist::default()
         });
         assert!(free > 0.05, "{free}");
         assert!(held < 0.5 * free, "{held} vs {free}");
+    }
+    /// The joint aid: the spring-damper on every hinge the planar body locks (and no other
+    /// DOF), its damping in the joints' implicit damping; in a walk it holds those hinges near
+    /// 0, and a very stiff one does not make the step diverge.
+    #[test]
+    fn the_joint_aid_holds_the_hinges_the_planar_body_locks() {
+        let w = Walker::default_3d();
+        let body = w.body();
+        let first = body.nv() - body.dofs.len();
+        let lateral: Vec<usize> = (0..body.dofs.len())
+            .filter(|&j| body.dofs[j].axis.y.abs() < 0.5)
+            .collect();
+        assert_eq!(
+            lateral.len(),
+            body.dofs.len() - (Walker::planar().body().dofs.len() - 3),
+            "the hinges the planar body removes"
+        );
+        let mut st = SimState::new(body);
+        w.initial_state(&mut st);
+        for j in 0..body.dofs.len() {
+            st.sensors.joint_angle[j] = 0.1 + 0.01 * j as f64;
+            st.sensors.joint_velocity[j] = -0.5;
+        }
+        let a = Assist {
+            joints: 300.0,
+            joints_damping: 20.0,
+            ..Assist::default()
+        };
+        let mut tau = vec![0.0; body.nv()];
+        st.dof_damping.iter_mut().for_each(|d| *d = 1.0);
+        a.apply(body, &mut st, &mut tau);
+        for j in 0..body.dofs.len() {
+            let (want, damping) = if lateral.contains(&j) {
+                (-300.0 * (0.1 + 0.01 * j as f64) + 20.0 * 0.5, 21.0)
+            } else {
+                (0.0, 1.0)
+            };
+            assert!(
+                (tau[first + j] - want).abs() < 1e-12,
+                "{j}: {}",
+                tau[first + j]
+            );
+            assert_eq!(st.dof_damping[j], damping, "{j}");
+        }
+        assert!(tau[..first].iter().all(|&x| x == 0.0));
+        let bad = WalkConfig {
+            assist: Assist {
+                joints_damping: f64::NAN,
+                ..a
+            },
+            ..WalkConfig::default()
+        };
+        let msg = bad.validate().unwrap_err().to_string();
+        assert!(msg.contains("assist.joints_damping"), "{msg}");
+
+        // In a walk (zero feedback, pushed sideways at the start): the largest lateral hinge
+        // angle over 1 s.
+        struct MaxLateral(Vec<usize>, f64);
+        impl Recorder for MaxLateral {
+            fn interval(&self) -> f64 {
+                0.0
+            }
+            fn record(&mut self, frame: &Frame<'_>) {
+                for &j in &self.0 {
+                    self.1 = self.1.max(frame.state.sensors.joint_angle[j].abs());
+                }
+            }
+        }
+        let initial = InitialPosture {
+            lateral_speed: 0.5,
+            ..w.initial().clone()
+        };
+        let w = w.with_initial(initial).unwrap();
+        let walk = |assist: Assist| {
+            let cfg = WalkConfig {
+                seconds: 1.0,
+                assist,
+                ..WalkConfig::default()
+            };
+            let mut rec = MaxLateral(lateral.clone(), 0.0);
+            let r = simulate(&w, &cfg, &mut ZeroFeedback, Some(&mut rec));
+            (rec.1, r)
+        };
+        let (free, _) = walk(Assist::default());
+        let (held, r) = walk(Assist {
+            joints: 4000.0,
+            joints_damping: 100.0,
+            ..Assist::default()
+        });
+        assert!(free > 0.1, "{free}");
+        assert!(held < 0.25 * free, "{held} vs {free}");
+        assert!(!matches!(r.end, EndReason::Diverged(_)), "{:?}", r.end);
+        let (stiff, r) = walk(Assist {
+            joints: 1e6,
+            joints_damping: 1e5,
+            ..Assist::default()
+        });
+        assert!(stiff < held, "{stiff} vs {held}");
+        assert!(!matches!(r.end, EndReason::Diverged(_)), "{:?}", r.end);
     }
 }

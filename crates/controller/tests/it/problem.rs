@@ -321,6 +321,8 @@ fn a_horizon_aid_fades_to_none_at_full_length() {
         roll_damping: 40.0,
         yaw: 100.0,
         yaw_damping: 10.0,
+        joints: 300.0,
+        joints_damping: 20.0,
     };
     let fade = HorizonAssist {
         assist: aid,
