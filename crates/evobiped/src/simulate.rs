@@ -560,9 +560,22 @@ fn report(origin: &str, body: &str, cfg: &WalkConfig, r: &WalkResult, wall: f64)
         let a = cfg.assist;
         s.push_str(&format!(
             "{:<15} AIDED walk: the file's [walk] assist holds the pelvis (roll {} N m/rad, {} N m \
-             s/rad; yaw {} N m/rad, {} N m s/rad)\n",
+             s/rad; yaw {} N m/rad, {} N m s/rad)",
             "assist", a.roll, a.roll_damping, a.yaw, a.yaw_damping
         ));
+        if a.joints != 0.0 || a.joints_damping != 0.0 {
+            s.push_str(&format!(
+                ", the lateral hinges ({} N m/rad, {} N m s/rad)",
+                a.joints, a.joints_damping
+            ));
+        }
+        if a.pitch != 0.0 || a.pitch_damping != 0.0 {
+            s.push_str(&format!(
+                ", the trunk's pitch ({} N m/rad, {} N m s/rad)",
+                a.pitch, a.pitch_damping
+            ));
+        }
+        s.push('\n');
     }
     s
 }

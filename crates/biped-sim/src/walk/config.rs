@@ -145,6 +145,12 @@ pub struct WalkConfig {
 /// evolution finds. Its damping joins the joints' damping the body step treats implicitly
 /// (`SimState::dof_damping`), so a large one cannot make the step unstable. Off (0) by default
 /// and left out of files while off.
+///
+/// `pitch` and `pitch_damping` hold the upper torso upright: a torque about the world's
+/// lateral (y) axis on the trunk segment, `-pitch * theta - pitch_damping * w_y`, `theta` the
+/// forward lean of its long axis in the sagittal plane (the tilt the fall rule reads, signed)
+/// and `w_y` its pitch rate: a hand on the shoulders against the forward fall. It acts on both
+/// bodies. Off (0) by default and left out of files while off.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Assist {
@@ -162,6 +168,12 @@ pub struct Assist {
     /// Damping on each lateral joint hinge, N m s/rad.
     #[serde(skip_serializing_if = "super::is_zero")]
     pub joints_damping: f64,
+    /// Trunk pitch stiffness, N m/rad.
+    #[serde(skip_serializing_if = "super::is_zero")]
+    pub pitch: f64,
+    /// Trunk pitch damping, N m s/rad.
+    #[serde(skip_serializing_if = "super::is_zero")]
+    pub pitch_damping: f64,
 }
 
 impl Assist {
@@ -179,11 +191,13 @@ impl Assist {
             yaw_damping: self.yaw_damping * f,
             joints: self.joints * f,
             joints_damping: self.joints_damping * f,
+            pitch: self.pitch * f,
+            pitch_damping: self.pitch_damping * f,
         }
     }
 
     /// The gains by name, for validation.
-    fn gains(&self) -> [(&'static str, f64); 6] {
+    fn gains(&self) -> [(&'static str, f64); 8] {
         [
             ("roll", self.roll),
             ("roll_damping", self.roll_damping),
@@ -191,14 +205,28 @@ impl Assist {
             ("yaw_damping", self.yaw_damping),
             ("joints", self.joints),
             ("joints_damping", self.joints_damping),
+            ("pitch", self.pitch),
+            ("pitch_damping", self.pitch_damping),
         ]
     }
 
-    /// Adds the aid's generalized forces to `tau` (free root only: its angular DOFs 3..6 are in
-    /// the root frame), and the joint aid's damping to `st.dof_damping` (which the walk has
-    /// just set to the muscles').
-    pub(crate) fn apply(&self, body: &BodyModel, st: &mut SimState, tau: &mut [f64]) {
-        if !self.is_on() || body.root != RootKind::Free {
+    /// Adds the aid's generalized forces to `tau` (the pelvis and joint parts on the free root
+    /// only: its angular DOFs 3..6 are in the root frame; the trunk's pitch on both bodies),
+    /// and the joint aid's damping to `st.dof_damping` (which the walk has just set to the
+    /// muscles'). `trunk` is the upper torso's segment.
+    pub(crate) fn apply(&self, body: &BodyModel, trunk: usize, st: &mut SimState, tau: &mut [f64]) {
+        if !self.is_on() {
+            return;
+        }
+        if self.pitch != 0.0 || self.pitch_damping != 0.0 {
+            let r = st.xrot[trunk];
+            let lean = r[(0, 2)].atan2(r[(2, 2)]);
+            let w = st.sensors.segment_angular_velocity[trunk];
+            let torque =
+                nalgebra::Vector3::new(0.0, -self.pitch * lean - self.pitch_damping * w.y, 0.0);
+            crate::external::add_torque(body, st, trunk, &torque, tau);
+        }
+        if body.root != RootKind::Free {
             return;
         }
         let ang = st.segment_angle(0);

@@ -228,19 +228,19 @@ mod tests {
             ..Assist::default()
         };
         let mut tau = vec![0.0; w.body().nv()];
-        a.apply(w.body(), &mut st, &mut tau);
+        a.apply(w.body(), w.trunk(), &mut st, &mut tau);
         let world = Vector3::new(-400.0 * 0.1 - 40.0 * 0.5, 0.0, -100.0 * -0.2 - 20.0 * 1.0);
         let got = r * Vector3::new(tau[3], tau[4], tau[5]);
         assert!((got - world).norm() < 1e-9, "{got} vs {world}");
         assert!(tau[..3].iter().chain(&tau[6..]).all(|&x| x == 0.0));
         let mut none = vec![0.0; w.body().nv()];
-        Assist::default().apply(w.body(), &mut st, &mut none);
+        Assist::default().apply(w.body(), w.trunk(), &mut st, &mut none);
         assert!(none.iter().all(|&x| x == 0.0));
         let p = Walker::planar();
         let mut sp = SimState::new(p.body());
         p.initial_state(&mut sp);
         let mut tp = vec![0.0; p.body().nv()];
-        a.apply(p.body(), &mut sp, &mut tp);
+        a.apply(p.body(), p.trunk(), &mut sp, &mut tp);
         assert!(tp.iter().all(|&x| x == 0.0));
         let bad = WalkConfig {
             assist: Assist { roll: -1.0, ..a },
@@ -323,7 +323,7 @@ mod tests {
         };
         let mut tau = vec![0.0; body.nv()];
         st.dof_damping.iter_mut().for_each(|d| *d = 1.0);
-        a.apply(body, &mut st, &mut tau);
+        a.apply(body, w.trunk(), &mut st, &mut tau);
         for j in 0..body.dofs.len() {
             let (want, damping) = if lateral.contains(&j) {
                 (-300.0 * (0.1 + 0.01 * j as f64) + 20.0 * 0.5, 21.0)
@@ -392,5 +392,59 @@ mod tests {
         });
         assert!(stiff < held, "{stiff} vs {held}");
         assert!(!matches!(r.end, EndReason::Diverged(_)), "{:?}", r.end);
+    }
+    /// The pitch aid: on both bodies, a trunk leaning forward gets a torque about the world's
+    /// y axis that leans it back (and nothing else is added where the other gains are zero);
+    /// in a walk (zero feedback) it keeps the trunk nearer the vertical.
+    #[test]
+    fn the_pitch_aid_holds_the_trunk_upright() {
+        struct MaxTilt(usize, f64);
+        impl Recorder for MaxTilt {
+            fn interval(&self) -> f64 {
+                0.0
+            }
+            fn record(&mut self, frame: &Frame<'_>) {
+                let r = frame.state.xrot[self.0];
+                self.1 = self.1.max(r[(2, 2)].clamp(-1.0, 1.0).acos());
+            }
+        }
+        let a = Assist {
+            pitch: 3000.0,
+            pitch_damping: 300.0,
+            ..Assist::default()
+        };
+        for w in [Walker::default_3d(), Walker::planar()] {
+            let mut st = SimState::new(w.body());
+            w.initial_state(&mut st);
+            let mut tau = vec![0.0; w.body().nv()];
+            a.apply(w.body(), w.trunk(), &mut st, &mut tau);
+            // Generalized forces of a torque about y: with zero velocities, the virtual power of
+            // a forward pitch rate of the trunk alone is negative for a forward lean.
+            let r = st.xrot[w.trunk()];
+            let lean = r[(0, 2)].atan2(r[(2, 2)]);
+            let mut probe = vec![0.0; w.body().nv()];
+            crate::external::add_torque(
+                w.body(),
+                &st,
+                w.trunk(),
+                &Vector3::new(0.0, -3000.0 * lean, 0.0),
+                &mut probe,
+            );
+            assert_eq!(tau, probe, "the pitch aid is that torque");
+            let walk = |assist: Assist| {
+                let cfg = WalkConfig {
+                    seconds: 1.5,
+                    assist,
+                    ..WalkConfig::default()
+                };
+                let mut rec = MaxTilt(w.trunk(), 0.0);
+                let r = simulate(&w, &cfg, &mut ZeroFeedback, Some(&mut rec));
+                (rec.1, r)
+            };
+            let (free, _) = walk(Assist::default());
+            let (held, r) = walk(a);
+            assert!(held < 0.5 * free, "{held} vs {free}");
+            assert!(!matches!(r.end, EndReason::Diverged(_)), "{:?}", r.end);
+        }
     }
 }

@@ -96,8 +96,12 @@ fn step_observed(
     // 5. Aid, ground and pushes: the tuning-only balance torque on the pelvis (off by
     //    default), a slope's tilt of gravity (flat by default), then the pushes active in this
     //    step, the last two as J^T F (none by default).
-    cfg.assist
-        .apply(walker.body(), &mut data.state, &mut data.tau);
+    cfg.assist.apply(
+        walker.body(),
+        walker.trunk(),
+        &mut data.state,
+        &mut data.tau,
+    );
     cfg.ground.apply(walker.body(), &data.state, &mut data.tau);
     if !data.pushes.is_empty() {
         let step = data.steps_taken - 1;
