@@ -323,6 +323,8 @@ fn a_horizon_aid_fades_to_none_at_full_length() {
         yaw_damping: 10.0,
         joints: 300.0,
         joints_damping: 20.0,
+        pitch: 500.0,
+        pitch_damping: 50.0,
     };
     let fade = HorizonAssist {
         assist: aid,
