@@ -418,7 +418,12 @@ impl RunDir {
     }
 
     /// Save a finished generation: checkpoint, then statistics, then the best controller.
-    pub fn save_generation(&self, ck: &Checkpoint, best_ctl: &str) -> Result<()> {
+    pub fn save_generation(
+        &self,
+        ck: &Checkpoint,
+        best_ctl: &str,
+        unaided_ctl: Option<&str>,
+    ) -> Result<()> {
         ck.save(&self.checkpoint_path())?;
         let mut stats = String::new();
         for s in &ck.state.history {
@@ -427,6 +432,9 @@ impl RunDir {
         }
         write_atomic(&self.path.join("stats.jsonl"), stats.as_bytes())?;
         write_atomic(&self.path.join("best.ctl"), best_ctl.as_bytes())?;
+        if let Some(text) = unaided_ctl {
+            write_atomic(&self.path.join("unaided.ctl"), text.as_bytes())?;
+        }
         Ok(())
     }
 

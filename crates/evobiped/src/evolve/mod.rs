@@ -4,8 +4,9 @@
 //! prepare:  config (file, embedded quick.toml, or the run folder's on --resume)
 //!           -> walking problem -> engine (fresh, with frozen networks, or from the checkpoint)
 //! drive:    init / step one generation -> snapshot to the writer thread (checkpoint,
-//!           stats.jsonl, best.ctl, timings.jsonl, walks.jsonl, written while the next
-//!           generation runs) -> progress (bar on a terminal, tracing lines otherwise)
+//!           stats.jsonl, best.ctl, unaided.ctl with a fading aid, timings.jsonl, walks.jsonl,
+//!           written while the next generation runs) -> progress (bar on a terminal,
+//!           tracing lines otherwise)
 //!           -> until termination; the writer is joined before drive returns
 //! ```
 //!
@@ -40,7 +41,7 @@ pub use evaluator::{
     LocalEvaluator, RunEvaluator,
 };
 use output::Progress;
-pub use output::{best_ctl, finish, milestones, summary};
+pub use output::{best_ctl, finish, milestones, summary, unaided_ctl};
 pub use setup::{build_problem, parse_fixed, population_bytes, run_hash};
 use setup::{default_out, fresh_engine, read_fixed_text};
 
@@ -287,6 +288,7 @@ fn drive_generations(
         let mut ck = session.engine.checkpoint();
         ck.run_tag = session.run_tag;
         let best = best_ctl(session);
+        let unaided = unaided_ctl(session);
         let snapshot_seconds = t1.elapsed().as_secs_f64();
         let evaluated = session.engine.state().evaluations_done - before;
         let mut line = timing_line(session, evaluator, evaluated, seconds);
@@ -298,6 +300,7 @@ fn drive_generations(
         writer.submit(writer::Save {
             checkpoint: ck,
             best_ctl: best,
+            unaided_ctl: unaided,
             timing: line,
             walks,
         })?;
@@ -309,8 +312,8 @@ fn drive_generations(
     }
 }
 
-/// Resumed: rewrite stats.jsonl and best.ctl from the checkpoint (a kill may have fallen
-/// between the checkpoint and them), leaving the checkpoint itself alone.
+/// Resumed: rewrite stats.jsonl, best.ctl (and unaided.ctl) from the checkpoint (a kill may
+/// have fallen between the checkpoint and them), leaving the checkpoint itself alone.
 fn rewrite_after_resume(session: &Session) -> Result<()> {
     let ck = session.engine.checkpoint();
     let stats: String = ck
@@ -324,6 +327,9 @@ fn rewrite_after_resume(session: &Session) -> Result<()> {
         &session.dir.path.join("best.ctl"),
         best_ctl(session).as_bytes(),
     )?;
+    if let Some(text) = unaided_ctl(session) {
+        crate::fsutil::write_atomic(&session.dir.path.join("unaided.ctl"), text.as_bytes())?;
+    }
     tracing::info!(
         "resuming {} after generation {}",
         session.dir.path.display(),

@@ -6,12 +6,60 @@ use super::*;
 /// The best group so far as controller file text (no wall-clock content).
 pub fn best_ctl(session: &Session) -> String {
     let state = session.engine.state();
-    // The networks' names (every position shares them, the genes' too).
-    let prims = &session.problem.primitive_sets()[0];
     let Some(best) = &state.best else {
         return String::new();
     };
-    let ev = &best.evaluation;
+    let title = format!("best of evobiped evolve: seed {}", state.seed);
+    group_ctl(
+        session,
+        &title,
+        &best.group,
+        &best.evaluation,
+        best.generation,
+        best_horizon(session),
+    )
+}
+
+/// With a fading balance aid (`problem.horizon.assist`): the best group of the latest
+/// generation, as controller file text, when that generation walked unaided (its horizon the
+/// full walk, so its best walk has no `aided` score). `best.ctl` is the best fitness of the
+/// whole run, and aided walks score higher than unaided ones, so it can be an aided walker
+/// that falls at once without the aid; this is the walker the run has without it (`unaided.ctl`,
+/// rewritten at each such generation). `None` without the aid or while the walks are aided.
+pub fn unaided_ctl(session: &Session) -> Option<String> {
+    session.config.problem.horizon.as_ref()?.aid()?;
+    let state = session.engine.state();
+    let stats = state.history.last()?;
+    if stats.best_scores.contains_key(score::AIDED) {
+        return None;
+    }
+    let i = stats.best_index;
+    let title = format!(
+        "best unaided group of evobiped evolve (the latest generation at full length): seed {}",
+        state.seed
+    );
+    Some(group_ctl(
+        session,
+        &title,
+        state.population.get(i)?,
+        state.evaluations.get(i)?,
+        stats.generation,
+        None,
+    ))
+}
+
+/// One group of the run as controller file text: its networks, a header naming the run and
+/// the walk it was scored on, and its parameter tail.
+fn group_ctl(
+    session: &Session,
+    title: &str,
+    group: &gp_core::Group,
+    ev: &gp_core::Evaluation,
+    generation: u64,
+    horizon: Option<f64>,
+) -> String {
+    // The networks' names (every position shares them, the genes' too).
+    let prims = &session.problem.primitive_sets()[0];
     let shown = |k: &str| {
         ev.scores
             .get(k)
@@ -19,13 +67,10 @@ pub fn best_ctl(session: &Session) -> String {
             .unwrap_or_else(|| "-".into())
     };
     let body = session.config.problem.body.name();
-    let horizon = best_horizon(session);
     let mut header = vec![
         format!("body: {body}"),
         format!(
-            "best of evobiped evolve: seed {}, generation {}, fitness {}, steps {}, distance {} m",
-            state.seed,
-            best.generation,
+            "{title}, generation {generation}, fitness {}, steps {}, distance {} m",
             ev.fitness,
             shown(score::STEPS),
             shown(score::DISTANCE)
@@ -48,10 +93,10 @@ pub fn best_ctl(session: &Session) -> String {
         );
     }
     controller::ctl::write_ctl(
-        &session.problem.networks(&best.group),
+        &session.problem.networks(group),
         prims,
         &header,
-        Some(&best_tail(session, &best.group, horizon)),
+        Some(&best_tail(session, group, horizon)),
     )
 }
 

@@ -35,6 +35,8 @@ pub struct Save {
     pub checkpoint: Checkpoint,
     /// Text of `best.ctl`.
     pub best_ctl: String,
+    /// Text of `unaided.ctl`, when the generation has one ([`super::unaided_ctl`]).
+    pub unaided_ctl: Option<String>,
     /// The generation's `timings.jsonl` line; the writer adds `save_seconds`, its own time
     /// for the checkpoint, statistics and best files.
     pub timing: serde_json::Map<String, serde_json::Value>,
@@ -45,7 +47,11 @@ pub struct Save {
 /// Write one generation's files in the fixed order (the synchronous path, also the thread's).
 pub fn write_save(dir: &RunDir, mut save: Save) -> Result<()> {
     let t = Instant::now();
-    dir.save_generation(&save.checkpoint, &save.best_ctl)?;
+    dir.save_generation(
+        &save.checkpoint,
+        &save.best_ctl,
+        save.unaided_ctl.as_deref(),
+    )?;
     save.timing
         .insert("save_seconds".into(), t.elapsed().as_secs_f64().into());
     dir.append_timing(&serde_json::Value::Object(save.timing))?;
@@ -172,6 +178,7 @@ mod tests {
             out.push(Save {
                 checkpoint: engine.checkpoint(),
                 best_ctl: format!("best of generation {g}\n"),
+                unaided_ctl: None,
                 timing,
                 walks: vec![serde_json::json!({ "generation": g, "us": [g, 2 * g] })],
             });

@@ -407,10 +407,12 @@ fn min_over_time_steps_scores_the_worse_walk_and_min_speed_holds_the_horizon() {
     assert!(total[1] < total[0], "walks: {total:?}");
 }
 
-/// `[problem.horizon] assist`: every generation's best walked with the aid at the fraction its
-/// horizon gives (none at full length, and then no `aided` score), no aided walk counts as a
-/// milestone, and `best.ctl` carries the aid its walk had, so `simulate` walks it as the run
-/// scored it.
+/// `[problem.horizon] assist` (all four parts: pelvis, yaw, the lateral hinges and the trunk's
+/// pitch): every generation's best walked with the aid at the fraction its horizon gives (none
+/// at full length, and then no `aided` score), no aided walk counts as a milestone, and
+/// `best.ctl` carries the aid its walk had, so `simulate` walks it as the run scored it; once a
+/// generation walks at full length, `unaided.ctl` is its best group, which `simulate` walks to
+/// that generation's best fitness without any aid.
 #[test]
 fn a_horizon_aid_fades_as_the_horizon_grows_and_best_ctl_carries_it() {
     let dir = scratch("evolve-horizon-aid");
@@ -422,27 +424,40 @@ fn a_horizon_aid_fades_as_the_horizon_grows_and_best_ctl_carries_it() {
             "--set",
             "problem.body=\"3d\"",
             "--set",
-            "walk.seconds=0.9",
+            "walk.seconds=0.6",
             "--set",
-            "problem.horizon={ start = 0.3, step = 0.3, assist = { roll = 400.0, roll_damping = 40.0, yaw = 100.0, yaw_damping = 10.0 } }",
+            "problem.horizon={ start = 0.3, step = 0.3, assist = { roll = 400.0, roll_damping = 40.0, yaw = 100.0, yaw_damping = 10.0, joints = 300.0, joints_damping = 20.0, pitch = 500.0, pitch_damping = 50.0 } }",
             "--threads",
             "1",
         ],
     );
-    let fraction = |h: f64| ((0.9 - h) / (0.9 - 0.3)).clamp(0.0, 1.0);
+    let fraction = |h: f64| ((0.6 - h) / (0.6 - 0.3)).clamp(0.0, 1.0);
     let mut last = None;
     for l in read(&out.join("stats.jsonl")).lines() {
         let l: serde_json::Value = serde_json::from_str(l).unwrap();
         let h = l["horizon_s"].as_f64().unwrap();
         let aided = l["best_scores"]["aided"].as_f64();
-        if h < 0.9 {
+        if h < 0.6 {
             assert_eq!(aided, Some(fraction(h)), "{l}");
         } else {
             assert_eq!(aided, None, "{l}");
         }
         last = Some((h, l["best_fitness"].as_f64().unwrap()));
     }
-    let (h, _) = last.expect("statistics were written");
+    let (h, last_best) = last.expect("statistics were written");
+    // The run reaches the full walk (the horizon grows each generation whose best did not
+    // fall), so the file is there; its walk is the last generation's best, unaided.
+    assert!(h >= 0.6, "the run reached the full walk: {h}");
+    let o = common::evobiped(&[
+        "simulate",
+        "--json",
+        "--controller",
+        out.join("unaided.ctl").to_str().unwrap(),
+    ]);
+    ok(&o);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert!(v.get("assist").is_none(), "{v}");
+    assert_eq!(v["fitness"].as_f64(), Some(last_best), "{v}");
     let run: serde_json::Value = serde_json::from_str(&read(&out.join("run.json"))).unwrap();
     assert!(run["result"].is_object(), "{run}");
     assert!(run["result"]["walks_to_8_steps"].is_null(), "{run}");
@@ -454,7 +469,7 @@ fn a_horizon_aid_fades_as_the_horizon_grows_and_best_ctl_carries_it() {
     ]);
     ok(&o);
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    if h < 0.9 {
+    if h < 0.6 {
         assert_eq!(
             v["assist"]["roll"].as_f64(),
             Some(400.0 * fraction(h)),
