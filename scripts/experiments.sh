@@ -43,6 +43,13 @@ RESTART4='gp.restart={walks=25000,score={name="forward_steps",min=4.0}}'
 # oscillators' constants.
 BOTH="${COUPLED%]},${LATERAL#problem.evolved_params=[}"
 
+# A balance aid that fades as the horizon grows (`[problem.horizon] assist`: full at the first
+# horizon, none at the full 20 s): LOCK holds the pelvis's roll and yaw and every hinge the
+# planar body locks (the 3D body moves nearly as the planar one); HARNESS also holds the
+# trunk's pitch against the forward fall.
+LOCK='problem.horizon.assist={roll=2000.0,roll_damping=200.0,yaw=500.0,yaw_damping=50.0,joints=4000.0,joints_damping=100.0}'
+HARNESS='problem.horizon.assist={roll=2000.0,roll_damping=200.0,yaw=500.0,yaw_damping=50.0,joints=4000.0,joints_damping=100.0,pitch=2000.0,pitch_damping=200.0}'
+
 # name | config | seeds | extra --set overrides (the mechanism switched off)
 RUNS=(
   "waist-only|configs/waist-only.toml|1 2 3 4 5|"
@@ -180,6 +187,9 @@ RUNS=(
   # and they are the coupled runs walk for walk (a rule that never fires is the run without
   # one, tested in gp-core).
   "scratch-3d-coupled-restart|configs/scratch-3d.toml|2 3 5|$TAGA $COUPLED $RESTART4"
+  # 2026-12-25, sixth session: the fading aids (experiments/README.md, "A fading harness").
+  "scratch-3d-lock|configs/scratch-3d.toml|1 2|$LOCK"
+  "scratch-3d-harness|configs/scratch-3d.toml|1 2 3 4 5|$HARNESS"
 )
 
 one() {

@@ -8,7 +8,10 @@ best controller walked again as the issue checks it (`evobiped simulate --second
 --stop-after-steps 0 --unaided`, so a fading aid the file still carries is off): distance, counted steps, speed, stride period, time survived, why it
 ended, the time it survives at dt 0.25 ms and with RK4, and the upper torso's mean and largest lean from the
 vertical (posture: people walk nearly upright); wall time from timings.jsonl (this 2-core machine, one thread per run, two runs at a
-time). Prints Markdown to stdout and writes experiments/scratch-tables.md.
+time). With a fading balance aid (`[problem.horizon] assist`) the final best is `unaided.ctl`
+where the run left one (the latest full-length generation's best group: best.ctl, the best
+fitness of the run, is then often an aided walker), marked in the seed column. Prints Markdown
+to stdout and writes experiments/scratch-tables.md.
 
     python3 scripts/scratch_table.py [NAME_PREFIX]
 """
@@ -30,8 +33,9 @@ def row(d):
     res = run.get("result") or {}
     cfg = tomllib.loads((d / "config.toml").read_text())
     body = cfg["problem"]["body"]
+    ctl = d / "unaided.ctl" if (d / "unaided.ctl").exists() else d / "best.ctl"
     out = subprocess.run(
-        [str(BIN), "simulate", "--controller", str(d / "best.ctl"), "--body", body,
+        [str(BIN), "simulate", "--controller", str(ctl), "--body", body,
          "--seconds", "20", "--stop-after-steps", "0", "--unaided", "--json"],
         capture_output=True, text=True, check=True)
     w = json.loads(out.stdout)
@@ -40,7 +44,7 @@ def row(d):
     other = []
     for extra in (["--dt", "0.00025"], ["--integrator", "rk4"]):
         o = subprocess.run(
-            [str(BIN), "simulate", "--controller", str(d / "best.ctl"), "--body", body,
+            [str(BIN), "simulate", "--controller", str(ctl), "--body", body,
              "--seconds", "20", "--stop-after-steps", "0", "--unaided", "--json", *extra],
             capture_output=True, text=True, check=True)
         other.append(json.loads(o.stdout)["time"])
@@ -64,6 +68,7 @@ def row(d):
     end = w["end"]
     return {
         "seed": int(d.name.removeprefix("seed")),
+        "file": ctl.name,
         "finished": "result" in run,
         "to8": res.get("walks_to_8_steps"),
         "to20": res.get("walks_to_20_s"),
@@ -101,7 +106,8 @@ def main():
         for r in rows:
             spent = fmt(r["walks"], "{}") + ("" if r["finished"] else " (running)")
             lines.append(
-                f"| {r['seed']} | {fmt(r['to8'], '{}')} | {fmt(r['to20'], '{}')} "
+                f"| {r['seed']}{'' if r['file'] == 'best.ctl' else ' (' + r['file'] + ')'} "
+                f"| {fmt(r['to8'], '{}')} | {fmt(r['to20'], '{}')} "
                 f"| {fmt(r['to20walk'], '{}')} | {spent} "
                 f"| {r['distance']:.2f} | {r['steps']} | {r['speed']:.2f} | {r['stride']:.2f} "
                 f"| {r['time']:.2f} | {r['end']} | {r['other'][0]:.2f} / {r['other'][1]:.2f} "

@@ -139,12 +139,12 @@ pub struct WalkConfig {
 /// time. Only the 3D (free-root) body has these rotations; the planar body ignores it.
 ///
 /// `joints` and `joints_damping` add a spring-damper `-joints * q - joints_damping * qdot` on
-/// every joint hinge the planar body locks (axis not along y: hip abduction and rotation, waist
-/// bending and twist, ankle inversion, shoulder abduction, ...) toward 0, the planar body's
-/// locked angle: at full strength the 3D body moves nearly as the planar one, whose walkers
-/// evolution finds. Its damping joins the joints' damping the body step treats implicitly
-/// (`SimState::dof_damping`), so a large one cannot make the step unstable. Off (0) by default
-/// and left out of files while off.
+/// every joint hinge the planar body locks (the 12 whose axis is not along y: hip adduction and
+/// rotation, ankle inversion, waist bend and twist, shoulder adduction and rotation) toward 0,
+/// the planar body's locked angle: at full strength the 3D body moves nearly as the planar one,
+/// whose walkers evolution finds. Its damping joins the joints' damping the body step treats
+/// implicitly (`SimState::dof_damping`), so a large one cannot make the step unstable. Off (0)
+/// by default and left out of files while off.
 ///
 /// `pitch` and `pitch_damping` hold the upper torso upright: a torque about the world's
 /// lateral (y) axis on the trunk segment, `-pitch * theta - pitch_damping * w_y`, `theta` the
