@@ -253,35 +253,50 @@ mod tests {
             .contains("assist.roll"));
     }
 
-    /// Pushed sideways, the 3D body with zero feedback rolls far less with a strong aid (the
-    /// aid acts in the walk loop).
-    #[test]
-    fn assist_acts_in_the_walk() {
-        struct MaxRoll(f64);
-        impl Recorder for MaxRoll {
+    /// The largest `measure` of the state over a zero-feedback walk of `seconds` with `assist`,
+    /// and the walk's result.
+    fn largest_in_walk(
+        w: &Walker,
+        seconds: f64,
+        assist: Assist,
+        measure: impl Fn(&SimState) -> f64,
+    ) -> (f64, WalkResult) {
+        struct Largest<F>(F, f64);
+        impl<F: Fn(&SimState) -> f64> Recorder for Largest<F> {
             fn interval(&self) -> f64 {
                 0.0
             }
             fn record(&mut self, frame: &Frame<'_>) {
-                let roll = frame.state.segment_angle(0).x.abs();
-                self.0 = self.0.max(roll);
+                self.1 = self.1.max((self.0)(frame.state));
             }
         }
+        let cfg = WalkConfig {
+            seconds,
+            assist,
+            ..WalkConfig::default()
+        };
+        let mut rec = Largest(measure, 0.0);
+        let r = simulate(w, &cfg, &mut ZeroFeedback, Some(&mut rec));
+        (rec.1, r)
+    }
+
+    /// The 3D walker pushed sideways at the start (lateral speed 0.5 m/s).
+    fn pushed_sideways() -> Walker {
         let w = Walker::default_3d();
         let initial = InitialPosture {
             lateral_speed: 0.5,
             ..w.initial().clone()
         };
-        let w = w.with_initial(initial).unwrap();
+        w.with_initial(initial).unwrap()
+    }
+
+    /// Pushed sideways, the 3D body with zero feedback rolls far less with a strong aid (the
+    /// aid acts in the walk loop).
+    #[test]
+    fn assist_acts_in_the_walk() {
+        let w = pushed_sideways();
         let roll = |assist: Assist| {
-            let cfg = WalkConfig {
-                seconds: 0.4,
-                assist,
-                ..WalkConfig::default()
-            };
-            let mut rec = MaxRoll(0.0);
-            simulate(&w, &cfg, &mut ZeroFeedback, Some(&mut rec));
-            rec.0
+            largest_in_walk(&w, 0.4, assist, |st: &SimState| st.segment_angle(0).x.abs()).0
         };
         let free = roll(Assist::default());
         let held = roll(Assist {
@@ -350,31 +365,14 @@ mod tests {
 
         // In a walk (zero feedback, pushed sideways at the start): the largest lateral hinge
         // angle over 1 s.
-        struct MaxLateral(Vec<usize>, f64);
-        impl Recorder for MaxLateral {
-            fn interval(&self) -> f64 {
-                0.0
-            }
-            fn record(&mut self, frame: &Frame<'_>) {
-                for &j in &self.0 {
-                    self.1 = self.1.max(frame.state.sensors.joint_angle[j].abs());
-                }
-            }
-        }
-        let initial = InitialPosture {
-            lateral_speed: 0.5,
-            ..w.initial().clone()
-        };
-        let w = w.with_initial(initial).unwrap();
+        let w = pushed_sideways();
         let walk = |assist: Assist| {
-            let cfg = WalkConfig {
-                seconds: 1.0,
-                assist,
-                ..WalkConfig::default()
-            };
-            let mut rec = MaxLateral(lateral.clone(), 0.0);
-            let r = simulate(&w, &cfg, &mut ZeroFeedback, Some(&mut rec));
-            (rec.1, r)
+            largest_in_walk(&w, 1.0, assist, |st: &SimState| {
+                lateral
+                    .iter()
+                    .map(|&j| st.sensors.joint_angle[j].abs())
+                    .fold(0.0, f64::max)
+            })
         };
         let (free, _) = walk(Assist::default());
         let (held, r) = walk(Assist {
@@ -398,16 +396,6 @@ mod tests {
     /// in a walk (zero feedback) it keeps the trunk nearer the vertical.
     #[test]
     fn the_pitch_aid_holds_the_trunk_upright() {
-        struct MaxTilt(usize, f64);
-        impl Recorder for MaxTilt {
-            fn interval(&self) -> f64 {
-                0.0
-            }
-            fn record(&mut self, frame: &Frame<'_>) {
-                let r = frame.state.xrot[self.0];
-                self.1 = self.1.max(r[(2, 2)].clamp(-1.0, 1.0).acos());
-            }
-        }
         let a = Assist {
             pitch: 3000.0,
             pitch_damping: 300.0,
@@ -431,15 +419,11 @@ mod tests {
                 &mut probe,
             );
             assert_eq!(tau, probe, "the pitch aid is that torque");
+            let trunk = w.trunk();
             let walk = |assist: Assist| {
-                let cfg = WalkConfig {
-                    seconds: 1.5,
-                    assist,
-                    ..WalkConfig::default()
-                };
-                let mut rec = MaxTilt(w.trunk(), 0.0);
-                let r = simulate(&w, &cfg, &mut ZeroFeedback, Some(&mut rec));
-                (rec.1, r)
+                largest_in_walk(&w, 1.5, assist, |st: &SimState| {
+                    st.xrot[trunk][(2, 2)].clamp(-1.0, 1.0).acos()
+                })
             };
             let (free, _) = walk(Assist::default());
             let (held, r) = walk(a);
