@@ -445,49 +445,43 @@ fn a_horizon_aid_fades_as_the_horizon_grows_and_best_ctl_carries_it() {
         last = Some((h, l["best_fitness"].as_f64().unwrap()));
     }
     let (h, last_best) = last.expect("statistics were written");
+    let simulate = |file: &str, extra: &[&str]| {
+        let path = out.join(file);
+        let mut args = vec!["simulate", "--json", "--controller", path.to_str().unwrap()];
+        args.extend_from_slice(extra);
+        let o = common::evobiped(&args);
+        ok(&o);
+        serde_json::from_slice::<serde_json::Value>(&o.stdout).unwrap()
+    };
     // The run reaches the full walk (the horizon grows each generation whose best did not
     // fall), so the file is there; its walk is the last generation's best, unaided.
     assert!(h >= 0.6, "the run reached the full walk: {h}");
-    let o = common::evobiped(&[
-        "simulate",
-        "--json",
-        "--controller",
-        out.join("unaided.ctl").to_str().unwrap(),
-    ]);
-    ok(&o);
-    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let v = simulate("unaided.ctl", &[]);
     assert!(v.get("assist").is_none(), "{v}");
     assert_eq!(v["fitness"].as_f64(), Some(last_best), "{v}");
     let run: serde_json::Value = serde_json::from_str(&read(&out.join("run.json"))).unwrap();
     assert!(run["result"].is_object(), "{run}");
     assert!(run["result"]["walks_to_8_steps"].is_null(), "{run}");
-    let o = common::evobiped(&[
-        "simulate",
-        "--json",
-        "--controller",
-        out.join("best.ctl").to_str().unwrap(),
-    ]);
-    ok(&o);
-    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    if h < 0.6 {
+    // best.ctl carries the aid of the generation whose best it is.
+    let (_, best) = stats_and_best(&out);
+    let hb = best["horizon_s"].as_f64().unwrap();
+    let v = simulate("best.ctl", &[]);
+    if hb < 0.6 {
         assert_eq!(
             v["assist"]["roll"].as_f64(),
-            Some(400.0 * fraction(h)),
+            Some(400.0 * fraction(hb)),
+            "{v}"
+        );
+        assert_eq!(
+            v["assist"]["pitch"].as_f64(),
+            Some(500.0 * fraction(hb)),
             "{v}"
         );
     } else {
         assert!(v.get("assist").is_none(), "{v}");
     }
     // `--unaided` walks the file without its aid.
-    let o = common::evobiped(&[
-        "simulate",
-        "--json",
-        "--unaided",
-        "--controller",
-        out.join("best.ctl").to_str().unwrap(),
-    ]);
-    ok(&o);
-    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let v = simulate("best.ctl", &["--unaided"]);
     assert!(v.get("assist").is_none(), "{v}");
 }
 
