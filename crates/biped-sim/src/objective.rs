@@ -76,6 +76,11 @@ pub struct ForwardWeights {
     /// Exponent of the survival factor that scales a fallen walk's step and distance credit
     /// (struct doc). Default 0 (off).
     pub survival: f64,
+    /// Penalty per N m s of balance aid the walk used (`WalkResult::aid_impulse`), so that
+    /// among aided walks the search prefers those that lean on the aid less. Default 0 (off),
+    /// left out of files while off.
+    #[serde(skip_serializing_if = "crate::walk::is_zero")]
+    pub aid: f64,
 }
 
 impl Default for ForwardWeights {
@@ -91,6 +96,7 @@ impl Default for ForwardWeights {
             speed_over: 0.0,
             energy: 0.0,
             survival: 0.0,
+            aid: 0.0,
         }
     }
 }
@@ -116,6 +122,7 @@ impl Objective {
             ("energy", w.energy),
             ("speed_min", w.speed_min),
             ("survival", w.survival),
+            ("aid", w.aid),
         ];
         for (name, v) in fields {
             if !(v.is_finite() && v >= 0.0) {
@@ -173,6 +180,8 @@ pub struct Measures<'a> {
     pub fell: bool,
     /// Positive muscle work, J.
     pub energy: f64,
+    /// The balance aid used, N m s (0 unaided).
+    pub aid_impulse: f64,
     /// Every heel strike.
     pub strikes: &'a [HeelStrike],
 }
@@ -209,6 +218,12 @@ pub fn forward_fitness(w: &ForwardWeights, m: &Measures<'_>) -> f64 {
         credit * (t_credit / m.horizon).clamp(0.0, 1.0).powf(w.survival)
     };
     let fitness = credit + w.time * t_credit - w.speed * miss - w.energy * m.energy;
+    // Off by default, and then left out, as `speed_over` below.
+    let fitness = if w.aid == 0.0 {
+        fitness
+    } else {
+        fitness - w.aid * m.aid_impulse
+    };
     // Off by default: the term is left out rather than added as 0 x ..., which keeps every
     // earlier run bit-identical even when `over * m.time` is not finite.
     if w.speed_over == 0.0 {
@@ -262,6 +277,7 @@ mod tests {
                 horizon: 5.0,
                 fell: true,
                 energy: 0.0,
+                aid_impulse: 0.0,
                 strikes,
             }
         }
@@ -294,6 +310,7 @@ mod tests {
                     horizon: 20.0,
                     fell: false,
                     energy: 0.0,
+                    aid_impulse: 0.0,
                     strikes,
                 },
             )
@@ -336,6 +353,7 @@ mod tests {
                     horizon: 4.0,
                     fell,
                     energy: 0.0,
+                    aid_impulse: 0.0,
                     strikes,
                 },
             )

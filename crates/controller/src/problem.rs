@@ -418,6 +418,7 @@ impl WalkProblem {
             let f = a.fraction(horizon, base.seconds);
             if f > 0.0 {
                 e = e.with_score(biped_sim::walk::score::AIDED, f);
+                e = e.with_score(biped_sim::walk::score::AID_IMPULSE, r.aid_impulse);
             }
         }
         for (g, &v) in self.genes.iter().zip(&values) {

@@ -213,11 +213,20 @@ impl Assist {
     /// Adds the aid's generalized forces to `tau` (the pelvis and joint parts on the free root
     /// only: its angular DOFs 3..6 are in the root frame; the trunk's pitch on both bodies),
     /// and the joint aid's damping to `st.dof_damping` (which the walk has just set to the
-    /// muscles'). `trunk` is the upper torso's segment.
-    pub(crate) fn apply(&self, body: &BodyModel, trunk: usize, st: &mut SimState, tau: &mut [f64]) {
+    /// muscles'). `trunk` is the upper torso's segment. Returns the size of the aid, N m: the
+    /// pelvis torque's norm plus the trunk torque's plus each hinge torque's magnitude (the
+    /// walk integrates it over time as `aid_impulse`).
+    pub(crate) fn apply(
+        &self,
+        body: &BodyModel,
+        trunk: usize,
+        st: &mut SimState,
+        tau: &mut [f64],
+    ) -> f64 {
         if !self.is_on() {
-            return;
+            return 0.0;
         }
+        let mut size = 0.0;
         if self.pitch != 0.0 || self.pitch_damping != 0.0 {
             let r = st.xrot[trunk];
             let lean = r[(0, 2)].atan2(r[(2, 2)]);
@@ -225,9 +234,10 @@ impl Assist {
             let torque =
                 nalgebra::Vector3::new(0.0, -self.pitch * lean - self.pitch_damping * w.y, 0.0);
             crate::external::add_torque(body, st, trunk, &torque, tau);
+            size += torque.y.abs();
         }
         if body.root != RootKind::Free {
-            return;
+            return size;
         }
         let ang = st.segment_angle(0);
         let w = st.sensors.segment_angular_velocity[0];
@@ -240,8 +250,9 @@ impl Assist {
         for k in 0..3 {
             tau[3 + k] += local[k];
         }
+        size += world.norm();
         if self.joints == 0.0 && self.joints_damping == 0.0 {
-            return;
+            return size;
         }
         let first = body.nv() - body.dofs.len();
         for (j, d) in body.dofs.iter().enumerate() {
@@ -249,9 +260,12 @@ impl Assist {
                 continue;
             }
             let (q, qd) = (st.sensors.joint_angle[j], st.sensors.joint_velocity[j]);
-            tau[first + j] += -self.joints * q - self.joints_damping * qd;
+            let t = -self.joints * q - self.joints_damping * qd;
+            tau[first + j] += t;
             st.dof_damping[j] += self.joints_damping;
+            size += t.abs();
         }
+        size
     }
 }
 

@@ -49,6 +49,8 @@ pub struct WalkData {
     /// The upper torso's lean from the vertical over the steps taken (written by the gait
     /// stage).
     pub(crate) lean: Lean,
+    /// The balance aid's size integrated over the walk, N m s (written by the aid stage).
+    pub(crate) aid_impulse: f64,
     /// Why the walk ended; `None` while it runs.
     pub(crate) end: Option<EndReason>,
     /// False if the walk never started (an invalid configuration): nothing is recorded.
@@ -112,6 +114,7 @@ impl WalkData {
             last_good_x: x0,
             fall_time: None,
             lean: Lean::default(),
+            aid_impulse: 0.0,
             end: invalid,
             started,
             pushes: if started {

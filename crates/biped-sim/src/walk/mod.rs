@@ -431,4 +431,44 @@ mod tests {
             assert!(!matches!(r.end, EndReason::Diverged(_)), "{:?}", r.end);
         }
     }
+    /// The aid's size integrated over the walk (`aid_impulse`): positive for an aided walk,
+    /// 0 for an unaided one; the forward objective's `aid` weight takes `aid * aid_impulse` off
+    /// the fitness and nothing else, and at 0 the fitness is the one without the weight.
+    #[test]
+    fn an_aided_walk_reports_its_aid_and_the_objective_can_charge_for_it() {
+        let w = pushed_sideways();
+        let aid = Assist {
+            roll: 800.0,
+            roll_damping: 80.0,
+            joints: 1000.0,
+            joints_damping: 50.0,
+            pitch: 1000.0,
+            pitch_damping: 100.0,
+            ..Assist::default()
+        };
+        let walk = |assist: Assist, charge: f64| {
+            let cfg = WalkConfig {
+                seconds: 1.0,
+                assist,
+                objective: crate::objective::Objective::Forward(crate::objective::ForwardWeights {
+                    aid: charge,
+                    ..Default::default()
+                }),
+                ..WalkConfig::default()
+            };
+            simulate(&w, &cfg, &mut ZeroFeedback, None)
+        };
+        let free = walk(Assist::default(), 0.0);
+        assert_eq!(free.aid_impulse, 0.0);
+        let held = walk(aid, 0.0);
+        assert!(held.aid_impulse > 10.0, "{}", held.aid_impulse);
+        let charged = walk(aid, 0.5);
+        assert_eq!(charged.aid_impulse, held.aid_impulse);
+        assert_eq!(
+            charged.fitness.to_bits(),
+            (held.fitness - 0.5 * held.aid_impulse).to_bits()
+        );
+        let free_charged = walk(Assist::default(), 0.5);
+        assert_eq!(free_charged.fitness.to_bits(), free.fitness.to_bits());
+    }
 }

@@ -174,6 +174,11 @@ pub struct WalkResult {
     pub trunk_lean_mean: f64,
     /// Largest such angle, rad.
     pub trunk_lean_max: f64,
+    /// The balance aid's size ([`super::Assist`]: the pelvis torque's norm plus the trunk's
+    /// plus each hinge's) integrated over the walk, N m s; 0 for an unaided walk, and then left
+    /// out of the JSON.
+    #[serde(skip_serializing_if = "super::is_zero")]
+    pub aid_impulse: f64,
     /// Every heel strike, counted or not.
     pub heel_strikes: Vec<HeelStrike>,
     /// The pushes ([`WalkConfig::pushes`], in order): when each started and its impulse.
@@ -211,6 +216,7 @@ impl WalkData {
                     horizon: cfg.seconds,
                     fell: !matches!(end, EndReason::Steps | EndReason::TimeLimit),
                     energy,
+                    aid_impulse: self.aid_impulse,
                     strikes: &self.strikes,
                 },
             ),
@@ -240,6 +246,7 @@ impl WalkData {
             },
             trunk_lean_mean: self.lean.mean(),
             trunk_lean_max: self.lean.max(),
+            aid_impulse: self.aid_impulse,
             heel_strikes: self.strikes.clone(),
             pushes: self
                 .pushes

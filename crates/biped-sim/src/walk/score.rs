@@ -38,6 +38,9 @@ pub const DIVERGED: &str = "diverged";
 /// fading aid, `[problem.horizon] assist`): such a walk is not an unaided one.
 pub const AIDED: &str = "aided";
 
+/// The balance aid the walk used, N m s (`WalkResult::aid_impulse`); reported with `aided`.
+pub const AID_IMPULSE: &str = "aid_impulse";
+
 /// The scores reported for every walk (`time_to_fall` and `aided` only for some), which an
 /// objective such as `gp.selection.over` may name.
 pub const EVERY_WALK: [&str; 12] = [

@@ -93,15 +93,16 @@ fn step_observed(
     // 4. Muscles: neuron outputs -> activations -> forces -> joint torques.
     muscles(walker, cfg, data);
     lap(data, Stage::Muscles);
-    // 5. Aid, ground and pushes: the tuning-only balance torque on the pelvis (off by
-    //    default), a slope's tilt of gravity (flat by default), then the pushes active in this
-    //    step, the last two as J^T F (none by default).
-    cfg.assist.apply(
+    // 5. Aid, ground and pushes: the training-only balance aid (off by default; its size
+    //    integrated as `aid_impulse`), a slope's tilt of gravity (flat by default), then the
+    //    pushes active in this step, the last two as J^T F (none by default).
+    let aid = cfg.assist.apply(
         walker.body(),
         walker.trunk(),
         &mut data.state,
         &mut data.tau,
     );
+    data.aid_impulse += aid * cfg.dt;
     cfg.ground.apply(walker.body(), &data.state, &mut data.tau);
     if !data.pushes.is_empty() {
         let step = data.steps_taken - 1;
