@@ -76,9 +76,11 @@ pub struct ForwardWeights {
     /// Exponent of the survival factor that scales a fallen walk's step and distance credit
     /// (struct doc). Default 0 (off).
     pub survival: f64,
-    /// Penalty per N m s of balance aid the walk used (`WalkResult::aid_impulse`), so that
-    /// among aided walks the search prefers those that lean on the aid less. Default 0 (off),
-    /// left out of files while off.
+    /// Penalty per N m of the balance aid's mean size over the walk (`WalkResult::aid_impulse`
+    /// over the time walked), charged for the whole horizon (`aid * mean * horizon`), so that
+    /// among aided walks the search prefers those that lean on the aid less, and a walk that
+    /// falls early is charged as much as one that uses the same aid to the end (charging the
+    /// impulse itself would pay for falling). Default 0 (off), left out of files while off.
     #[serde(skip_serializing_if = "crate::walk::is_zero")]
     pub aid: f64,
 }
@@ -219,10 +221,10 @@ pub fn forward_fitness(w: &ForwardWeights, m: &Measures<'_>) -> f64 {
     };
     let fitness = credit + w.time * t_credit - w.speed * miss - w.energy * m.energy;
     // Off by default, and then left out, as `speed_over` below.
-    let fitness = if w.aid == 0.0 {
+    let fitness = if w.aid == 0.0 || m.time <= 0.0 {
         fitness
     } else {
-        fitness - w.aid * m.aid_impulse
+        fitness - w.aid * (m.aid_impulse / m.time) * m.horizon
     };
     // Off by default: the term is left out rather than added as 0 x ..., which keeps every
     // earlier run bit-identical even when `over * m.time` is not finite.

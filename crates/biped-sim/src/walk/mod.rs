@@ -432,8 +432,9 @@ mod tests {
         }
     }
     /// The aid's size integrated over the walk (`aid_impulse`): positive for an aided walk,
-    /// 0 for an unaided one; the forward objective's `aid` weight takes `aid * aid_impulse` off
-    /// the fitness and nothing else, and at 0 the fitness is the one without the weight.
+    /// 0 for an unaided one; the forward objective's `aid` weight takes `aid` times the mean
+    /// aid times the horizon off the fitness and nothing else, and at 0 the fitness is the one
+    /// without the weight.
     #[test]
     fn an_aided_walk_reports_its_aid_and_the_objective_can_charge_for_it() {
         let w = pushed_sideways();
@@ -466,7 +467,7 @@ mod tests {
         assert_eq!(charged.aid_impulse, held.aid_impulse);
         assert_eq!(
             charged.fitness.to_bits(),
-            (held.fitness - 0.5 * held.aid_impulse).to_bits()
+            (held.fitness - 0.5 * (held.aid_impulse / held.time) * 1.0).to_bits()
         );
         let free_charged = walk(Assist::default(), 0.5);
         assert_eq!(free_charged.fitness.to_bits(), free.fitness.to_bits());
