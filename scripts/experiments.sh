@@ -49,6 +49,8 @@ BOTH="${COUPLED%]},${LATERAL#problem.evolved_params=[}"
 # trunk's pitch against the forward fall.
 LOCK='problem.horizon.assist={roll=2000.0,roll_damping=200.0,yaw=500.0,yaw_damping=50.0,joints=4000.0,joints_damping=100.0}'
 HARNESS='problem.horizon.assist={roll=2000.0,roll_damping=200.0,yaw=500.0,yaw_damping=50.0,joints=4000.0,joints_damping=100.0,pitch=2000.0,pitch_damping=200.0}'
+# HARNESS at half strength.
+HALF='problem.horizon.assist={roll=1000.0,roll_damping=100.0,yaw=250.0,yaw_damping=25.0,joints=2000.0,joints_damping=50.0,pitch=1000.0,pitch_damping=100.0}'
 
 # name | config | seeds | extra --set overrides (the mechanism switched off)
 RUNS=(
@@ -190,6 +192,11 @@ RUNS=(
   # 2026-12-25, sixth session: the fading aids (experiments/README.md, "A fading harness").
   "scratch-3d-lock|configs/scratch-3d.toml|1 2|$LOCK"
   "scratch-3d-harness|configs/scratch-3d.toml|1 2 3 4 5|$HARNESS"
+  # The same with the horizon (and so the aid) in 2 s steps; at half strength; with the aid
+  # charged (`walk.objective.aid`, per N m of mean aid over the horizon).
+  "scratch-3d-harness-fine|configs/scratch-3d.toml|1|$HARNESS problem.horizon.step=2.0"
+  "scratch-3d-harness-half|configs/scratch-3d.toml|1|$HALF problem.horizon.step=2.0"
+  "scratch-3d-harness-charged|configs/scratch-3d.toml|1|$HARNESS problem.horizon.step=2.0 walk.objective.aid=0.1"
 )
 
 one() {
