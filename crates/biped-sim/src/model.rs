@@ -192,6 +192,14 @@ pub struct Dof {
     pub parent: Option<usize>,
 }
 
+impl Dof {
+    /// Whether the axis lies along +-y, the sagittal plane's normal: the DOFs the planar body
+    /// keeps ([`BodyModel::to_planar`]; the joint aid holds the other hinges).
+    pub fn is_sagittal(&self) -> bool {
+        self.axis.y.abs() > 1.0 - 1e-9
+    }
+}
+
 /// One rigid segment.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Segment {
@@ -456,7 +464,7 @@ impl BodyModel {
             .map(|s| {
                 let dofs = self.dofs[s.dofs.clone()]
                     .iter()
-                    .filter(|d| d.axis.y.abs() > 1.0 - 1e-9)
+                    .filter(|d| d.is_sagittal())
                     // One hinge left of a three-hinge joint: no gimbal to guard.
                     .map(|d| Dof {
                         guard: None,

@@ -70,7 +70,7 @@ impl PostureController {
         let lean = (centre - com.x) / com.z.max(1e-9);
         for (j, d) in model.dofs.iter().enumerate() {
             let is_foot = model.segments[d.segment].foot.is_some();
-            if is_foot && d.axis.y.abs() > 1.0 - 1e-9 {
+            if is_foot && d.is_sagittal() {
                 // A foot DOF about -y rotates the shank about +y relative to the flat foot.
                 self.target[j] = -lean * d.axis.y;
             }
@@ -100,7 +100,7 @@ impl PostureController {
             let e = st.sensors.com.x - centre;
             let ed = st.sensors.com_velocity.x;
             for (j, dof) in model.dofs.iter().enumerate() {
-                if model.segments[dof.segment].foot.is_some() && dof.axis.y.abs() > 1.0 - 1e-9 {
+                if model.segments[dof.segment].foot.is_some() && dof.is_sagittal() {
                     // For an axis along -y a positive torque tilts the shank backwards.
                     tau[vo + j] += dof.axis.y * (k * e + d * ed);
                 }

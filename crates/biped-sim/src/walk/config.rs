@@ -256,7 +256,7 @@ impl Assist {
         }
         let first = body.nv() - body.dofs.len();
         for (j, d) in body.dofs.iter().enumerate() {
-            if d.kind != DofKind::Hinge || d.axis.y.abs() > 1.0 - 1e-9 {
+            if d.kind != DofKind::Hinge || d.is_sagittal() {
                 continue;
             }
             let (q, qd) = (st.sensors.joint_angle[j], st.sensors.joint_velocity[j]);
